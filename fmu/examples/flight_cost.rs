@@ -1,0 +1,34 @@
+//! Work and time of one flight of the default rocket at several tolerances (pure Rust, no
+//! FMI): `cargo run --release -p rocket3dof --example flight_cost [-- --to-apogee]`.
+use rocket3dof::model::{Flight, Params};
+use std::time::Instant;
+
+fn main() {
+    let p = Params::default();
+    let end = std::env::args().any(|a| a == "--to-apogee");
+    let p = Params { end_at_apogee: end, ..p };
+    let fly = |rtol: f64| {
+        let mut f = Flight::new(&p);
+        f.advance(&p, rtol, 1e4).unwrap();
+        f
+    };
+    let reference = fly(1e-13).h_max;
+    println!("rtol    rhs_evals  steps  rejected  apogee_m          error_m    us_per_flight");
+    for rtol in [1e-6, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12] {
+        let f = fly(rtol);
+        let n = 2000;
+        let start = Instant::now();
+        for _ in 0..n {
+            std::hint::black_box(fly(std::hint::black_box(rtol)));
+        }
+        let us = start.elapsed().as_secs_f64() / n as f64 * 1e6;
+        println!(
+            "{rtol:<7e} {:>9} {:>6} {:>9}  {:<16.6} {:>9.2e} {us:>10.1}",
+            f.stats.rhs_evaluations,
+            f.stats.accepted_steps,
+            f.stats.rejected_steps,
+            f.h_max,
+            (f.h_max - reference).abs()
+        );
+    }
+}

@@ -1,0 +1,284 @@
+//! Equations of motion: the paper's eq. 2.4 to 2.7 for a point mass over a flat,
+//! non-rotating Earth with constant gravity, written in Cartesian velocity.
+//!
+//! The paper integrates (V, gamma, h, r); its gamma-dot = (... - g cos gamma) / V is singular
+//! at V = 0, which is why it starts at V0 = 1e-3 m/s. In (vx, vz) the same equations are
+//! regular everywhere: gamma = atan2(vz, vx) and V = |v| are reported as outputs. The forces
+//! are the same: thrust at alpha_T to the velocity, drag along -v, lift normal to v (towards
+//! the upper side of the path), weight.
+
+use super::atmosphere::{self, Air};
+use super::params::Params;
+use super::thrust;
+
+/// Length of the state vector.
+pub const N: usize = 6;
+/// The integrated state: position, velocity, mass, and the integral of the negative part of
+/// the thrust command.
+pub type State = [f64; N];
+/// Downrange distance r, m.
+pub const X: usize = 0;
+/// Altitude h, m.
+pub const Z: usize = 1;
+/// Horizontal velocity, m/s.
+pub const VX: usize = 2;
+/// Vertical velocity, m/s.
+pub const VZ: usize = 3;
+/// Mass, kg.
+pub const M: usize = 4;
+/// Integral of max(0, -command) over the burn, N s.
+pub const NEG_IMPULSE: usize = 5;
+
+/// Where the vehicle is in its flight; the equations differ between phases.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// Resting on the pad: thrust does not yet exceed the weight component along the launch
+    /// direction. Nothing moves; propellant burns.
+    Pad = 0,
+    /// Constrained to the launch rail (only with `rail_length > 0`).
+    Rail = 1,
+    /// Free flight, boost and coast.
+    Free = 2,
+    /// The flight is over: ground impact, or apogee when `end_at_apogee` is set. The state
+    /// is frozen.
+    Ended = 3,
+}
+
+impl Phase {
+    pub fn from_u8(v: u8) -> Option<Self> {
+        [Self::Pad, Self::Rail, Self::Free, Self::Ended]
+            .into_iter()
+            .find(|p| *p as u8 == v)
+    }
+}
+
+/// Sines and cosines of the launch and thrust angles, computed once per step rather than
+/// in every right-hand-side evaluation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Angles {
+    pub sin_gamma0: f64,
+    pub cos_gamma0: f64,
+    pub sin_alpha: f64,
+    pub cos_alpha: f64,
+}
+
+impl Angles {
+    pub fn of(p: &Params) -> Self {
+        let (sin_gamma0, cos_gamma0) = p.gamma0.sin_cos();
+        let (sin_alpha, cos_alpha) = p.alpha_t.sin_cos();
+        Self {
+            sin_gamma0,
+            cos_gamma0,
+            sin_alpha,
+            cos_alpha,
+        }
+    }
+}
+
+/// What is switched on between two events. The integrator never steps across a change.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mode {
+    pub phase: Phase,
+    /// Inside the burn window with propellant left.
+    pub thrust_on: bool,
+    /// The ISA layer whose formula gives the air (see `atmosphere::isa_in_layer`).
+    pub layer: usize,
+    pub angles: Angles,
+}
+
+/// Forces and air data at one instant.
+#[derive(Clone, Copy, Debug)]
+pub struct Forces {
+    /// Delivered thrust, N (never negative).
+    pub thrust: f64,
+    /// Thrust command of the model, N (the Fourier series may be negative).
+    pub command: f64,
+    /// Drag, pressure plus (when on) skin friction, N.
+    pub drag: f64,
+    pub lift: f64,
+    /// Dynamic pressure, Pa.
+    pub q: f64,
+    pub speed: f64,
+    pub air: Air,
+}
+
+/// Altitude as it enters the ISA.
+#[inline]
+pub fn isa_altitude(p: &Params, z: f64) -> f64 {
+    if p.geopotential {
+        atmosphere::geopotential(z)
+    } else {
+        z
+    }
+}
+
+/// Skin-friction drag of eq. 2.8 to 2.10 on the wetted body pi d L: Blasius below the
+/// transition Reynolds number 5e5, Prandtl's one-seventh-power law above it.
+fn skin_friction_drag(p: &Params, air: &Air, speed: f64, q: f64) -> f64 {
+    let re = air.density * speed * p.l / air.viscosity();
+    if re <= 0.0 {
+        return 0.0;
+    }
+    let cf = if re < 5e5 {
+        0.664 / re.sqrt()
+    } else {
+        0.027 / re.powf(1.0 / 7.0)
+    };
+    cf * q * std::f64::consts::PI * p.d * p.l
+}
+
+/// Forces at time `t` (since ignition) in state `y`.
+#[inline]
+pub fn forces(p: &Params, mode: Mode, t: f64, y: &State) -> Forces {
+    let command = if mode.thrust_on {
+        thrust::command(p, t)
+    } else {
+        0.0
+    };
+    let speed = (y[VX] * y[VX] + y[VZ] * y[VZ]).sqrt();
+    let air = atmosphere::isa_in_layer(isa_altitude(p, y[Z]), mode.layer);
+    let q = 0.5 * air.density * speed * speed;
+    let mut drag = q * p.s_ref * p.cd;
+    if p.skin_friction {
+        drag += skin_friction_drag(p, &air, speed, q);
+    }
+    Forces {
+        thrust: command.max(0.0),
+        command,
+        drag,
+        lift: q * p.s_ref * p.cl,
+        q,
+        speed,
+        air,
+    }
+}
+
+/// Net acceleration along the launch direction while the vehicle rests on the pad; lift-off
+/// when it becomes positive.
+#[inline]
+pub fn liftoff_margin(p: &Params, mode: &Mode, f: &Forces, m: f64) -> f64 {
+    f.thrust * mode.angles.cos_alpha / m - p.g * mode.angles.sin_gamma0
+}
+
+/// The right-hand side dy/dt, and the rate of change of speed dV/dt (the `accel` output).
+#[inline]
+pub fn rhs(p: &Params, mode: Mode, t: f64, y: &State, dy: &mut State) -> f64 {
+    let f = forces(p, mode, t, y);
+    let m = y[M];
+    dy[M] = -f.thrust / p.exhaust_velocity();
+    dy[NEG_IMPULSE] = (-f.command).max(0.0);
+    let Angles {
+        sin_gamma0: sg0,
+        cos_gamma0: cg0,
+        sin_alpha: sa,
+        cos_alpha: ca,
+    } = mode.angles;
+    let accel = match mode.phase {
+        Phase::Pad | Phase::Ended => {
+            dy[X] = 0.0;
+            dy[Z] = 0.0;
+            dy[VX] = 0.0;
+            dy[VZ] = 0.0;
+            0.0
+        }
+        Phase::Rail => {
+            // One-dimensional motion along the rail; the rail takes the normal forces.
+            let s = y[X] * cg0 + y[Z] * sg0;
+            let v = y[VX] * cg0 + y[VZ] * sg0;
+            let mut a = (f.thrust * ca - f.drag * v.signum()) / m - p.g * sg0;
+            if s <= 0.0 && v <= 0.0 && a < 0.0 {
+                a = 0.0; // resting against the rail's foot
+            }
+            dy[X] = y[VX];
+            dy[Z] = y[VZ];
+            dy[VX] = a * cg0;
+            dy[VZ] = a * sg0;
+            a
+        }
+        Phase::Free => {
+            let (ux, uz) = if f.speed > 0.0 {
+                (y[VX] / f.speed, y[VZ] / f.speed)
+            } else {
+                (cg0, sg0) // at rest: the launch direction
+            };
+            let (nx, nz) = (-uz, ux);
+            let along = (f.thrust * ca - f.drag) / m;
+            let normal = (f.thrust * sa + f.lift) / m;
+            dy[X] = y[VX];
+            dy[Z] = y[VZ];
+            dy[VX] = along * ux + normal * nx;
+            dy[VZ] = along * uz + normal * nz - p.g;
+            along - p.g * uz
+        }
+    };
+    accel
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn free(p: &Params) -> Mode {
+        Mode {
+            phase: Phase::Free,
+            thrust_on: true,
+            layer: 0,
+            angles: Angles::of(p),
+        }
+    }
+
+    /// The Cartesian form reproduces the paper's polar eq. 2.11 wherever V > 0.
+    #[test]
+    fn cartesian_form_equals_the_paper_polar_form() {
+        let p = Params {
+            cl: 0.3,
+            alpha_t: 0.05,
+            ..Params::default()
+        };
+        let (v, gamma, h, m, t) = (250.0_f64, 1.2_f64, 3000.0, 30.0, 2.0);
+        let y = [10.0, h, v * gamma.cos(), v * gamma.sin(), m, 0.0];
+        let mut dy = [0.0; N];
+        let dvdt_out = rhs(&p, free(&p), t, &y, &mut dy);
+        let f = forces(&p, free(&p), t, &y);
+        // eq. 2.11
+        let dv = f.thrust / m * p.alpha_t.cos() - f.drag / m - p.g * gamma.sin();
+        let dgamma = (f.lift / m - p.g * gamma.cos() + f.thrust / m * p.alpha_t.sin()) / v;
+        let (dvx, dvz) = (
+            dv * gamma.cos() - v * gamma.sin() * dgamma,
+            dv * gamma.sin() + v * gamma.cos() * dgamma,
+        );
+        assert!((dy[VX] - dvx).abs() < 1e-10 && (dy[VZ] - dvz).abs() < 1e-10);
+        assert!((dvdt_out - dv).abs() < 1e-12);
+        assert!((dy[Z] - v * gamma.sin()).abs() < 1e-12); // eq. 2.6
+        assert!((dy[X] - v * gamma.cos()).abs() < 1e-12); // eq. 2.7
+        assert!((dy[M] + f.thrust / (p.g * p.isp)).abs() < 1e-15); // eq. 2.2
+    }
+
+    #[test]
+    fn negative_command_delivers_no_thrust_but_is_counted() {
+        let p = Params {
+            a0: -500.0,
+            ..Params::default()
+        };
+        let y = [0.0, 100.0, 0.0, 50.0, 30.0, 0.0];
+        let mut dy = [0.0; N];
+        rhs(&p, free(&p), 1.0, &y, &mut dy);
+        assert_eq!(dy[M], 0.0);
+        assert_eq!(dy[NEG_IMPULSE], 500.0);
+    }
+
+    #[test]
+    fn skin_friction_adds_drag_of_the_expected_size() {
+        let p = Params {
+            skin_friction: true,
+            ..Params::default()
+        };
+        let y = [0.0, 0.0, 0.0, 200.0, 30.0, 0.0];
+        let with = forces(&p, free(&p), 0.0, &y);
+        let without = forces(&Params::default(), free(&p), 0.0, &y);
+        // Re = 1.225 * 200 * 3 / 1.79e-5 = 4.1e7, turbulent: Cf = 0.027 / Re^(1/7) = 2.2e-3.
+        let re: f64 = 1.225 * 200.0 * 3.0 / 1.7894e-5;
+        let expect = 0.027 / re.powf(1.0 / 7.0) * with.q * std::f64::consts::PI * 0.131 * 3.0;
+        assert!(((with.drag - without.drag) - expect).abs() < 1e-3 * expect);
+    }
+}

@@ -1,0 +1,586 @@
+//! One flight from ignition to ground impact: the integrator loop, the events that end a
+//! step (lift-off, rail exit, burn end, flame-out, ISA layer bases, table points, impact),
+//! apogee location, and the outputs. Plain data (`Copy`): an FMU state is a copy of it.
+
+use super::atmosphere::{self, layer_base, layer_of, LAYERS};
+use super::dynamics::{self, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
+use super::integrator::{self, Step, Tolerance};
+use super::params::Params;
+use super::thrust;
+
+/// The largest step the integrator may take, s. The coast is smooth; this only keeps an
+/// event function from changing sign twice inside one step.
+const MAX_STEP: f64 = 10.0;
+
+/// Work counters, for benchmarks and for the integrator's accuracy-versus-cost curve.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    pub rhs_evaluations: u64,
+    pub accepted_steps: u64,
+    pub rejected_steps: u64,
+}
+
+/// How `advance` ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    /// The requested time was reached.
+    Reached,
+    /// The flight ended at `Flight::t`, before the requested time: ground impact, or apogee
+    /// with `end_at_apogee`.
+    Ended,
+}
+
+/// Why the integration could not continue.
+#[derive(Clone, Debug, PartialEq)]
+pub enum FlightError {
+    StepSizeUnderflow { t: f64, h: f64 },
+    NotFinite { t: f64 },
+}
+
+impl std::fmt::Display for FlightError {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self {
+            Self::StepSizeUnderflow { t, h } => write!(
+                f,
+                "the integrator's step size fell to {h:e} s at t = {t} s (tolerance too tight \
+                 for double precision, or the equations are not smooth there)"
+            ),
+            Self::NotFinite { t } => write!(f, "the state became NaN or infinite at t = {t} s"),
+        }
+    }
+}
+
+/// The values a host reads.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outputs {
+    pub h: f64,
+    pub r: f64,
+    pub v: f64,
+    pub gamma: f64,
+    pub vx: f64,
+    pub vz: f64,
+    pub m: f64,
+    pub f: f64,
+    pub d: f64,
+    pub q: f64,
+    pub rho: f64,
+    pub mach: f64,
+    pub accel: f64,
+    pub h_max: f64,
+    pub t_apogee: f64,
+    pub apogee_reached: bool,
+    pub fuel_used: f64,
+    pub fuel_remaining: f64,
+    pub impulse: f64,
+    pub negative_impulse: f64,
+}
+
+/// A state event: something changes where its function crosses zero.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Event {
+    Liftoff,
+    RailExit,
+    FlameOut,
+    /// Crossing into ISA layer `0`.
+    Layer(usize),
+    Impact,
+    /// Only with `end_at_apogee`: elsewhere the apogee is located without ending a step.
+    Apogee,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Flight {
+    /// Time since ignition, s.
+    pub t: f64,
+    pub y: State,
+    pub phase: Phase,
+    pub flamed_out: bool,
+    /// ISA layer the air formula is held to.
+    pub layer: usize,
+    /// Step size the controller proposes next; 0 before the first step.
+    pub h_next: f64,
+    /// Highest altitude so far and when it was reached.
+    pub h_max: f64,
+    pub t_h_max: f64,
+    /// The vertical velocity has crossed zero downwards in free flight.
+    pub apogee_reached: bool,
+    pub stats: Stats,
+}
+
+impl Flight {
+    /// At ignition: on the pad, velocity V0 along gamma0 (used from lift-off on).
+    pub fn new(p: &Params) -> Self {
+        let (s, c) = p.gamma0.sin_cos();
+        Self {
+            t: 0.0,
+            y: [0.0, 0.0, p.v0 * c, p.v0 * s, p.m0, 0.0],
+            phase: Phase::Pad,
+            flamed_out: false,
+            layer: layer_of(dynamics::isa_altitude(p, 0.0)),
+            h_next: 0.0,
+            h_max: 0.0,
+            t_h_max: 0.0,
+            apogee_reached: false,
+            stats: Stats::default(),
+        }
+    }
+
+    /// What is switched on from now until the next event.
+    pub fn mode(&self, p: &Params) -> Mode {
+        Mode {
+            phase: self.phase,
+            thrust_on: !self.flamed_out && self.t < p.t_burn,
+            layer: self.layer,
+            angles: dynamics::Angles::of(p),
+        }
+    }
+
+    /// The end of the current smooth stretch in time: burn end or a table point.
+    fn time_limit(&self, p: &Params, t_end: f64) -> f64 {
+        let mut limit = t_end;
+        if self.t < p.t_burn {
+            limit = limit.min(p.t_burn);
+        }
+        if !self.flamed_out && self.t < p.t_burn {
+            limit = limit.min(thrust::next_breakpoint(p, self.t));
+        }
+        limit
+    }
+
+    /// Lift off now if the thrust already exceeds the weight (checked at every step start,
+    /// so a host may change the thrust parameters before the first step).
+    fn check_liftoff_now(&mut self, p: &Params) {
+        if self.phase == Phase::Pad {
+            let mode = self.mode(p);
+            let f = dynamics::forces(p, mode, self.t, &self.y);
+            if dynamics::liftoff_margin(p, &mode, &f, self.y[M]) > 0.0 {
+                self.lift_off(p);
+            }
+        }
+    }
+
+    /// An event leaves the state within rounding of a layer base, on either side. Should the
+    /// flight then turn around there, the directional crossing would never be seen: take the
+    /// layer from the altitude once it is clearly (1 mm) inside another one.
+    fn resync_layer(&mut self, p: &Params) -> bool {
+        let h = dynamics::isa_altitude(p, self.y[Z]);
+        let actual = layer_of(h);
+        if actual != self.layer && (h - layer_base(actual.max(self.layer))).abs() > 1e-3 {
+            self.layer = actual;
+            return true;
+        }
+        false
+    }
+
+    fn lift_off(&mut self, p: &Params) {
+        self.phase = if p.rail_length > 0.0 {
+            Phase::Rail
+        } else {
+            Phase::Free
+        };
+    }
+
+    /// Integrate to `t_end` (time since ignition), or to ground impact if that comes first.
+    pub fn advance(&mut self, p: &Params, rtol: f64, t_end: f64) -> Result<Outcome, FlightError> {
+        // Absolute floors per component (m, m, m/s, m/s, kg, N s). The velocity floor is
+        // scaled by the launch speed: just after lift-off vx is V0 cos(gamma0) ~ 1.7e-7 m/s
+        // and its direction is still turning fast, so a 1e-10 m/s floor let the launch
+        // transient through with a 6 cm downrange error at 30 s (found against the scipy
+        // reference); scaled, it is below 1 mm.
+        let v_scale = p.v0.clamp(1e-6, 1.0);
+        let tol = Tolerance {
+            rtol,
+            atol: [rtol, rtol, rtol * v_scale, rtol * v_scale, rtol, rtol],
+        };
+        let mut k1 = [0.0; N];
+        let mut k1_valid = false;
+        let mut rejected = false;
+        loop {
+            if self.phase == Phase::Ended {
+                return Ok(Outcome::Ended);
+            }
+            if t_end - self.t <= 1e-12 * (1.0 + self.t.abs()) {
+                self.t = self.t.max(t_end);
+                return Ok(Outcome::Reached);
+            }
+            let phase_before = self.phase;
+            self.check_liftoff_now(p);
+            if self.resync_layer(p) {
+                k1_valid = false;
+            }
+            if self.phase != phase_before {
+                k1_valid = false;
+            }
+            let mode = self.mode(p);
+            let mut f = |t: f64, y: &State, dy: &mut State| {
+                dynamics::rhs(p, mode, t, y, dy);
+            };
+            if !k1_valid {
+                f(self.t, &self.y, &mut k1);
+                self.stats.rhs_evaluations += 1;
+                k1_valid = true;
+            }
+            if self.h_next <= 0.0 {
+                self.h_next = integrator::initial_step(&mut f, self.t, &self.y, &k1, &tol, MAX_STEP);
+                self.stats.rhs_evaluations += 1;
+            }
+            let t_limit = self.time_limit(p, t_end);
+            let h_wanted = self.h_next.min(MAX_STEP);
+            let to_limit = h_wanted >= t_limit - self.t;
+            let h = if to_limit { t_limit - self.t } else { h_wanted };
+            let s = integrator::step(&mut f, self.t, &self.y, &k1, h, &tol);
+            self.stats.rhs_evaluations += 6;
+            if s.error > 1.0 {
+                self.stats.rejected_steps += 1;
+                self.h_next = integrator::next_step_size(h, s.error, true);
+                rejected = true;
+                if self.h_next < 1e-14 * (1.0 + self.t.abs()) {
+                    return Err(FlightError::StepSizeUnderflow {
+                        t: self.t,
+                        h: self.h_next,
+                    });
+                }
+                continue;
+            }
+            if let Some((theta, event)) = self.first_event(p, mode, &s) {
+                // Take the step again, exactly to the event, so the state there has the
+                // method's full order; keep the controller's proposal for after it.
+                let h_event = theta * h;
+                let s_event = integrator::step(&mut f, self.t, &self.y, &k1, h_event, &tol);
+                self.stats.rhs_evaluations += 6;
+                self.accept(mode, &s_event, self.t + h_event)?;
+                self.apply(p, event);
+                k1_valid = false;
+            } else {
+                let h_proposed = integrator::next_step_size(h, s.error, rejected);
+                // A step shortened to meet a time limit says nothing about the step the
+                // solution allows: keep the larger proposal.
+                self.h_next = if to_limit {
+                    self.h_next.max(h_proposed)
+                } else {
+                    h_proposed
+                };
+                self.accept(mode, &s, if to_limit { t_limit } else { self.t + h })?;
+                k1 = s.k_new;
+                if to_limit && t_limit < t_end {
+                    k1_valid = false; // burn end or table point: the right-hand side changes
+                }
+            }
+            rejected = false;
+            self.stats.accepted_steps += 1;
+        }
+    }
+
+    /// Move to the end of an accepted step, locating an apogee inside it on the way.
+    fn accept(&mut self, mode: Mode, s: &Step<N>, t_new: f64) -> Result<(), FlightError> {
+        if !s.y_new.iter().all(|v| v.is_finite()) {
+            return Err(FlightError::NotFinite { t: self.t });
+        }
+        if mode.phase == Phase::Free && self.y[VZ] > 0.0 && s.y_new[VZ] <= 0.0 {
+            let theta = find_root(|th| s.at(th)[VZ], self.y[VZ], s.y_new[VZ]);
+            let h_top = s.at(theta)[Z];
+            if h_top > self.h_max {
+                self.h_max = h_top;
+                self.t_h_max = self.t + theta * s.h;
+            }
+            self.apogee_reached = true;
+        }
+        self.t = t_new;
+        self.y = s.y_new;
+        if self.y[Z] > self.h_max {
+            self.h_max = self.y[Z];
+            self.t_h_max = self.t;
+        }
+        Ok(())
+    }
+
+    /// The earliest state event inside the step, as a fraction of the step.
+    fn first_event(&self, p: &Params, mode: Mode, s: &Step<N>) -> Option<(f64, Event)> {
+        let mut best: Option<(f64, Event)> = None;
+        // Directional crossings only: an event whose function starts on the far side of
+        // zero (where the step before it ended) is not found again.
+        let mut consider = |g: &dyn Fn(f64) -> f64, rising: bool, event: Event| {
+            let (g0, g1) = (g(0.0), g(1.0));
+            let crosses = if rising {
+                g0 <= 0.0 && g1 > 0.0
+            } else {
+                g0 >= 0.0 && g1 < 0.0
+            };
+            if !crosses {
+                return;
+            }
+            let theta = find_root(g, g0, g1);
+            if best.is_none_or(|(b, _)| theta < b) {
+                best = Some((theta, event));
+            }
+        };
+        let margin = |th: f64| {
+            let y = s.at(th);
+            let f = dynamics::forces(p, mode, s.t + th * s.h, &y);
+            dynamics::liftoff_margin(p, &mode, &f, y[M])
+        };
+        let (sg0, cg0) = (mode.angles.sin_gamma0, mode.angles.cos_gamma0);
+        let rail = |th: f64| {
+            let y = s.at(th);
+            y[X] * cg0 + y[Z] * sg0 - p.rail_length
+        };
+        let fuel = |th: f64| s.at(th)[M] - p.dry_mass();
+        let altitude = |th: f64| s.at(th)[Z];
+        match mode.phase {
+            Phase::Pad => consider(&margin, true, Event::Liftoff),
+            Phase::Rail => consider(&rail, true, Event::RailExit),
+            Phase::Free => {
+                consider(&altitude, false, Event::Impact);
+                if p.end_at_apogee {
+                    consider(&|th| s.at(th)[VZ], false, Event::Apogee);
+                }
+            }
+            Phase::Ended => {}
+        }
+        if mode.thrust_on {
+            consider(&fuel, false, Event::FlameOut);
+        }
+        if matches!(mode.phase, Phase::Rail | Phase::Free) {
+            let isa_h = |th: f64| dynamics::isa_altitude(p, s.at(th)[Z]);
+            if mode.layer + 1 < LAYERS {
+                let top = layer_base(mode.layer + 1);
+                consider(&|th| isa_h(th) - top, true, Event::Layer(mode.layer + 1));
+            }
+            if mode.layer > 0 {
+                let bottom = layer_base(mode.layer);
+                consider(&|th| isa_h(th) - bottom, false, Event::Layer(mode.layer - 1));
+            }
+        }
+        best
+    }
+
+    fn apply(&mut self, p: &Params, event: Event) {
+        match event {
+            Event::Liftoff => self.lift_off(p),
+            Event::RailExit => self.phase = Phase::Free,
+            Event::FlameOut => self.flamed_out = true,
+            Event::Layer(i) => self.layer = i,
+            Event::Impact => {
+                self.phase = Phase::Ended;
+                self.y[Z] = 0.0;
+            }
+            Event::Apogee => {
+                self.phase = Phase::Ended;
+                self.apogee_reached = true;
+                if self.y[Z] >= self.h_max {
+                    (self.h_max, self.t_h_max) = (self.y[Z], self.t);
+                }
+            }
+        }
+    }
+
+    /// The outputs at the current time.
+    pub fn outputs(&self, p: &Params) -> Outputs {
+        let mode = self.mode(p);
+        let mut dy = [0.0; N];
+        let accel = dynamics::rhs(p, mode, self.t, &self.y, &mut dy);
+        let f = dynamics::forces(p, mode, self.t, &self.y);
+        let fuel_used = p.m0 - self.y[M];
+        Outputs {
+            h: self.y[Z],
+            r: self.y[X],
+            v: f.speed,
+            gamma: self.y[VZ].atan2(self.y[VX]),
+            vx: self.y[VX],
+            vz: self.y[VZ],
+            m: self.y[M],
+            f: f.thrust,
+            d: f.drag,
+            q: f.q,
+            rho: f.air.density,
+            mach: f.speed / f.air.speed_of_sound,
+            accel,
+            h_max: self.h_max,
+            t_apogee: self.t_h_max,
+            apogee_reached: self.apogee_reached,
+            fuel_used,
+            fuel_remaining: self.y[M] - p.dry_mass(),
+            impulse: fuel_used * p.exhaust_velocity(),
+            negative_impulse: self.y[NEG_IMPULSE],
+        }
+    }
+}
+
+/// A root of `g` on [0, 1], where g(0) = g0 and g(1) = g1 have opposite signs, by the
+/// Illinois variant of regula falsi. Returns the end of the final bracket on the far side of
+/// the crossing, so that the event has happened at the returned point.
+fn find_root(g: impl Fn(f64) -> f64, g0: f64, g1: f64) -> f64 {
+    let (mut a, mut b, mut ga, mut gb) = (0.0, 1.0, g0, g1);
+    let mut side = 0;
+    for _ in 0..100 {
+        if b - a < 1e-15 {
+            break;
+        }
+        let c = (a * gb - b * ga) / (gb - ga);
+        let c = if c.is_finite() && c > a && c < b {
+            c
+        } else {
+            0.5 * (a + b)
+        };
+        let gc = g(c);
+        if gc == 0.0 {
+            return c;
+        }
+        if (gc <= 0.0) == (ga <= 0.0) {
+            a = c;
+            ga = gc;
+            if side == -1 {
+                gb *= 0.5;
+            }
+            side = -1;
+        } else {
+            b = c;
+            gb = gc;
+            if side == 1 {
+                ga *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    b
+}
+
+/// Geometric altitude of an ISA layer base under the parameters' altitude convention.
+pub fn layer_base_altitude(p: &Params, layer: usize) -> f64 {
+    let h = layer_base(layer);
+    if p.geopotential {
+        atmosphere::geometric(h)
+    } else {
+        h
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn fly(p: &Params, rtol: f64) -> Flight {
+        let mut fl = Flight::new(p);
+        assert_eq!(fl.advance(p, rtol, 1000.0), Ok(Outcome::Ended));
+        fl
+    }
+
+    #[test]
+    fn default_rocket_reaches_about_12_7_km_and_lands() {
+        let p = Params::default();
+        let fl = fly(&p, 1e-10);
+        assert!(fl.apogee_reached);
+        assert!((fl.h_max - 12_700.0).abs() < 300.0, "apogee {}", fl.h_max);
+        assert!(fl.flamed_out || fl.t > p.t_burn);
+        // All the fuel is burned (the neutral series burns exactly m_fuel by t_burn).
+        assert!((fl.y[M] - p.dry_mass()).abs() < 1e-6);
+        assert_eq!(fl.y[Z], 0.0);
+    }
+
+    #[test]
+    fn apogee_converges_with_the_tolerance() {
+        let p = Params::default();
+        let reference = fly(&p, 1e-12).h_max;
+        let e8 = (fly(&p, 1e-8).h_max - reference).abs();
+        let e10 = (fly(&p, 1e-10).h_max - reference).abs();
+        assert!(e10 < 1e-3, "rtol 1e-10: {e10} m");
+        assert!(e8 < 2e-2, "rtol 1e-8: {e8} m");
+    }
+
+    #[test]
+    fn apogee_does_not_depend_on_where_the_host_stops() {
+        let p = Params::default();
+        let whole = fly(&p, 1e-10);
+        let mut chopped = Flight::new(&p);
+        let mut t = 0.0;
+        while chopped.advance(&p, 1e-10, t) == Ok(Outcome::Reached) {
+            t += 0.37;
+        }
+        assert!((whole.h_max - chopped.h_max).abs() < 1e-5);
+        assert!((whole.t_h_max - chopped.t_h_max).abs() < 1e-7);
+    }
+
+    #[test]
+    fn end_at_apogee_stops_exactly_there() {
+        let full = fly(&Params::default(), 1e-10);
+        let p = Params {
+            end_at_apogee: true,
+            ..Params::default()
+        };
+        let short = fly(&p, 1e-10);
+        assert!((short.h_max - full.h_max).abs() < 1e-6);
+        assert!((short.t - full.t_h_max).abs() < 1e-6);
+        assert!(short.y[VZ].abs() < 1e-6 && short.y[Z] == short.h_max);
+        assert!(short.stats.rhs_evaluations < full.stats.rhs_evaluations);
+    }
+
+    #[test]
+    fn heavy_vehicle_stays_on_the_pad() {
+        let p = Params {
+            a0: 100.0,
+            ..Params::default()
+        };
+        let mut fl = Flight::new(&p);
+        assert_eq!(fl.advance(&p, 1e-10, 50.0), Ok(Outcome::Reached));
+        assert_eq!(fl.phase, Phase::Pad);
+        assert_eq!(fl.y[Z], 0.0);
+        assert!(fl.y[M] < p.m0);
+    }
+
+    #[test]
+    fn late_ignition_lifts_off_when_thrust_exceeds_weight() {
+        // A table that ramps from 0 at t = 0 to 1000 N at t = 1 s: lift-off when
+        // F = m g sin(gamma0), i.e. at F ~ 340 N, t ~ 0.34 s.
+        let mut p = Params {
+            thrust_model: crate::model::params::ThrustModel::Table,
+            table_n: 3,
+            ..Params::default()
+        };
+        p.table_t[..3].copy_from_slice(&[0.0, 1.0, 6.0]);
+        p.table_f[..3].copy_from_slice(&[0.0, 1000.0, 1000.0]);
+        let mut fl = Flight::new(&p);
+        fl.advance(&p, 1e-10, 0.335).unwrap();
+        assert_eq!(fl.phase, Phase::Pad);
+        assert_eq!(fl.y[Z], 0.0);
+        fl.advance(&p, 1e-10, 0.34).unwrap();
+        assert_eq!(fl.phase, Phase::Free);
+        // Without a rail, a point mass that leaves the pad this slowly is turned over by
+        // gravity (gamma-dot = -g cos(gamma) / V with V ~ V0) and falls back: the model's
+        // physics, and the reason for `rail_length`.
+        assert_eq!(fl.advance(&p, 1e-10, 100.0), Ok(Outcome::Ended));
+        assert!(fl.h_max < 1.0);
+        // On a 3 m rail the same motor flies.
+        p.rail_length = 3.0;
+        let mut fl = Flight::new(&p);
+        assert_eq!(fl.advance(&p, 1e-10, 1000.0), Ok(Outcome::Ended));
+        assert!(fl.h_max > 500.0, "apogee {}", fl.h_max);
+    }
+
+    #[test]
+    fn rail_holds_the_launch_angle() {
+        let p = Params {
+            rail_length: 5.0,
+            gamma0: 80_f64.to_radians(),
+            ..Params::default()
+        };
+        let mut fl = Flight::new(&p);
+        fl.advance(&p, 1e-10, 0.05).unwrap();
+        assert_eq!(fl.phase, Phase::Rail);
+        assert!((fl.y[VZ].atan2(fl.y[VX]) - p.gamma0).abs() < 1e-12);
+        fl.advance(&p, 1e-10, 1.0).unwrap();
+        assert_eq!(fl.phase, Phase::Free);
+    }
+
+    #[test]
+    fn flame_out_when_the_series_would_burn_more_than_the_fuel() {
+        let p = Params {
+            a0: 2.0 * Params::default().a0,
+            ..Params::default()
+        };
+        let mut fl = Flight::new(&p);
+        fl.advance(&p, 1e-10, p.t_burn).unwrap();
+        assert!(fl.flamed_out);
+        assert!((fl.y[M] - p.dry_mass()).abs() < 1e-9);
+        assert_eq!(fl.outputs(&p).f, 0.0);
+    }
+}

@@ -1,0 +1,324 @@
+//! The Dormand-Prince 5(4) embedded Runge-Kutta pair (Hairer, Norsett & Wanner, "Solving
+//! Ordinary Differential Equations I", section II.4 and II.6) with its 4th-order continuous
+//! extension for event location, on fixed-size arrays.
+//!
+//! Hand-written rather than taken from a crate because the hot path of the optimizer is one
+//! flight per candidate: DESIGN.md measured `ode_solvers`' Dop853 at 26-33 us per flight and
+//! `differential-equations` at 38-49 us, both allocating per call and neither stopping a step
+//! at a state event, against 14-17 us for an allocation-free hand-written pair. This file is
+//! the whole integrator: one step with error estimate and dense output, and the step-size
+//! controller. The flight (`flight.rs`) decides where steps must end.
+
+/// Butcher tableau of DOPRI5 (FSAL: the 7th stage is the derivative at the new point).
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+/// Error coefficients: 5th-order weights minus the embedded 4th-order ones.
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+/// Continuous extension (Hairer's dense output of DOPRI5).
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+/// Error weights: |e_i| / (atol_i + rtol max(|y_i|, |y_new_i|)).
+#[derive(Clone, Copy, Debug)]
+pub struct Tolerance<const N: usize> {
+    pub rtol: f64,
+    pub atol: [f64; N],
+}
+
+/// One attempted step from `t` to `t + h`.
+#[derive(Clone, Copy, Debug)]
+pub struct Step<const N: usize> {
+    pub t: f64,
+    pub h: f64,
+    pub y_new: [f64; N],
+    /// Derivative at the new point (the first stage of the next step).
+    pub k_new: [f64; N],
+    /// Scaled RMS error estimate; the step is acceptable when it is <= 1.
+    pub error: f64,
+    /// Coefficients of the continuous extension.
+    dense: [[f64; N]; 5],
+}
+
+impl<const N: usize> Step<N> {
+    /// The solution at `t + theta h`, theta in [0, 1], accurate to 4th order.
+    #[inline]
+    pub fn at(&self, theta: f64) -> [f64; N] {
+        let [r1, r2, r3, r4, r5] = &self.dense;
+        let t1 = 1.0 - theta;
+        std::array::from_fn(|i| {
+            r1[i] + theta * (r2[i] + t1 * (r3[i] + theta * (r4[i] + t1 * r5[i])))
+        })
+    }
+}
+
+#[inline]
+fn combine<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f64; N] {
+    std::array::from_fn(|i| y[i] + h * terms.iter().map(|(a, k)| a * k[i]).sum::<f64>())
+}
+
+/// One DOPRI5 step. `k1` is f(t, y); the right-hand side is called six times.
+#[inline]
+pub fn step<const N: usize, F>(
+    f: &mut F,
+    t: f64,
+    y: &[f64; N],
+    k1: &[f64; N],
+    h: f64,
+    tol: &Tolerance<N>,
+) -> Step<N>
+where
+    F: FnMut(f64, &[f64; N], &mut [f64; N]),
+{
+    let mut k2 = [0.0; N];
+    let mut k3 = [0.0; N];
+    let mut k4 = [0.0; N];
+    let mut k5 = [0.0; N];
+    let mut k6 = [0.0; N];
+    let mut k7 = [0.0; N];
+    f(t + C2 * h, &combine(y, h, &[(A21, k1)]), &mut k2);
+    f(t + C3 * h, &combine(y, h, &[(A31, k1), (A32, &k2)]), &mut k3);
+    let y4 = combine(y, h, &[(A41, k1), (A42, &k2), (A43, &k3)]);
+    f(t + C4 * h, &y4, &mut k4);
+    let y5 = combine(y, h, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
+    f(t + C5 * h, &y5, &mut k5);
+    let y6 = combine(
+        y,
+        h,
+        &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+    );
+    f(t + h, &y6, &mut k6);
+    let y_new = combine(
+        y,
+        h,
+        &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+    );
+    f(t + h, &y_new, &mut k7);
+
+    let mut sum = 0.0;
+    for i in 0..N {
+        let e = h
+            * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+        let scale = tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs());
+        sum += (e / scale) * (e / scale);
+    }
+    let error = (sum / N as f64).sqrt();
+
+    let dense = {
+        let dy: [f64; N] = std::array::from_fn(|i| y_new[i] - y[i]);
+        let bspl: [f64; N] = std::array::from_fn(|i| h * k1[i] - dy[i]);
+        let r4: [f64; N] = std::array::from_fn(|i| dy[i] - h * k7[i] - bspl[i]);
+        let r5: [f64; N] = std::array::from_fn(|i| {
+            h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i])
+        });
+        [*y, dy, bspl, r4, r5]
+    };
+    Step {
+        t,
+        h,
+        y_new,
+        k_new: k7,
+        error: if error.is_nan() { f64::INFINITY } else { error },
+        dense,
+    }
+}
+
+/// The next step size after a step with scaled error `error` (Hairer's controller without
+/// the PI term: safety 0.9, growth limited to [0.2, 10], no growth right after a rejection).
+#[inline]
+pub fn next_step_size(h: f64, error: f64, after_rejection: bool) -> f64 {
+    let fac = if error == 0.0 {
+        10.0
+    } else {
+        (0.9 * error.powf(-0.2)).clamp(0.2, 10.0)
+    };
+    if after_rejection {
+        h * fac.min(1.0)
+    } else {
+        h * fac
+    }
+}
+
+/// Starting step size (Hairer's `hinit`): makes the first explicit Euler step's estimated
+/// error about the tolerance, from f at the start and at one trial point.
+pub fn initial_step<const N: usize, F>(
+    f: &mut F,
+    t: f64,
+    y: &[f64; N],
+    k1: &[f64; N],
+    tol: &Tolerance<N>,
+    h_max: f64,
+) -> f64
+where
+    F: FnMut(f64, &[f64; N], &mut [f64; N]),
+{
+    let scale: [f64; N] = std::array::from_fn(|i| tol.atol[i] + tol.rtol * y[i].abs());
+    let norm = |v: &[f64; N]| {
+        (v.iter()
+            .zip(&scale)
+            .map(|(x, s)| (x / s) * (x / s))
+            .sum::<f64>()
+            / N as f64)
+            .sqrt()
+    };
+    let (d0, d1) = (norm(y), norm(k1));
+    let mut h0 = if d0 < 1e-10 || d1 < 1e-10 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    };
+    h0 = h0.min(h_max);
+    let y1 = combine(y, h0, &[(1.0, k1)]);
+    let mut k2 = [0.0; N];
+    f(t + h0, &y1, &mut k2);
+    let diff: [f64; N] = std::array::from_fn(|i| k2[i] - k1[i]);
+    let d2 = norm(&diff) / h0;
+    let h1 = if d1.max(d2) <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / d1.max(d2)).powf(0.2)
+    };
+    (100.0 * h0).min(h1).min(h_max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// y'' = -y as a first-order system: y = (cos t, -sin t).
+    fn oscillator(_t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+        dy[0] = y[1];
+        dy[1] = -y[0];
+    }
+
+    fn integrate_fixed(h: f64, t_end: f64) -> [f64; 2] {
+        let tol = Tolerance {
+            rtol: 1.0,
+            atol: [1.0; 2],
+        };
+        let (mut t, mut y) = (0.0, [1.0, 0.0]);
+        let mut k = [0.0; 2];
+        oscillator(t, &y, &mut k);
+        while t < t_end - 1e-12 {
+            let s = step(&mut oscillator, t, &y, &k, h, &tol);
+            (t, y, k) = (t + h, s.y_new, s.k_new);
+        }
+        y
+    }
+
+    #[test]
+    fn global_error_is_fifth_order() {
+        let err = |h: f64| {
+            let y = integrate_fixed(h, 2.0);
+            ((y[0] - 2.0_f64.cos()).powi(2) + (y[1] + 2.0_f64.sin()).powi(2)).sqrt()
+        };
+        let (e1, e2) = (err(0.1), err(0.05));
+        let order = (e1 / e2).log2();
+        assert!((order - 5.0).abs() < 0.3, "observed order {order}");
+    }
+
+    #[test]
+    fn embedded_error_estimate_is_fourth_order_local() {
+        let tol = Tolerance {
+            rtol: 0.0,
+            atol: [1.0; 2],
+        };
+        let est = |h: f64| {
+            let mut k = [0.0; 2];
+            oscillator(0.0, &[1.0, 0.0], &mut k);
+            step(&mut oscillator, 0.0, &[1.0, 0.0], &k, h, &tol).error
+        };
+        // The local error of the 4th-order solution scales as h^5.
+        let order = (est(0.2) / est(0.1)).log2();
+        assert!((order - 5.0).abs() < 0.3, "observed order {order}");
+    }
+
+    #[test]
+    fn dense_output_is_fourth_order_inside_the_step() {
+        let tol = Tolerance {
+            rtol: 1.0,
+            atol: [1.0; 2],
+        };
+        let err = |h: f64| {
+            let mut k = [0.0; 2];
+            oscillator(0.0, &[1.0, 0.0], &mut k);
+            let s = step(&mut oscillator, 0.0, &[1.0, 0.0], &k, h, &tol);
+            (0..=10)
+                .map(|j| {
+                    let th = j as f64 / 10.0;
+                    (s.at(th)[0] - (th * h).cos()).abs()
+                })
+                .fold(0.0, f64::max)
+        };
+        // Local error of a 4th-order interpolant: h^5.
+        let order = (err(0.4) / err(0.2)).log2();
+        assert!(order > 4.7, "observed order {order}");
+        // It reproduces both ends exactly.
+        let mut k = [0.0; 2];
+        oscillator(0.0, &[1.0, 0.0], &mut k);
+        let s = step(&mut oscillator, 0.0, &[1.0, 0.0], &k, 0.3, &tol);
+        assert_eq!(s.at(0.0), [1.0, 0.0]);
+        assert!((s.at(1.0)[0] - s.y_new[0]).abs() < 1e-15);
+    }
+
+    #[test]
+    fn error_control_meets_the_tolerance() {
+        // Adaptive integration of the oscillator over 10 periods at several tolerances: the
+        // global error follows the tolerance (within a factor set by the error growth).
+        for rtol in [1e-6, 1e-8, 1e-10] {
+            let tol = Tolerance {
+                rtol,
+                atol: [rtol; 2],
+            };
+            let (mut t, mut y, t_end) = (0.0, [1.0, 0.0], 20.0 * std::f64::consts::PI);
+            let mut k = [0.0; 2];
+            oscillator(t, &y, &mut k);
+            let mut h = initial_step(&mut oscillator, t, &y, &k, &tol, 1.0);
+            let mut rejected = false;
+            while t < t_end {
+                let hs = h.min(t_end - t);
+                let s = step(&mut oscillator, t, &y, &k, hs, &tol);
+                if s.error <= 1.0 {
+                    (t, y, k) = (t + hs, s.y_new, s.k_new);
+                    h = next_step_size(hs, s.error, rejected);
+                    rejected = false;
+                } else {
+                    h = next_step_size(hs, s.error, true);
+                    rejected = true;
+                }
+            }
+            let e = (y[0] - 1.0).abs().max(y[1].abs());
+            assert!(e < 200.0 * rtol && e > 1e-3 * rtol, "rtol {rtol}: error {e}");
+        }
+    }
+}

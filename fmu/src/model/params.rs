@@ -1,0 +1,202 @@
+//! The vehicle, launch, thrust and solver data of one flight, with the paper's Table 1 as the
+//! default. Plain data: an FMU state is a copy of it.
+
+/// Highest harmonic of the Fourier thrust series.
+pub const HARMONICS: usize = 12;
+/// Most points of the thrust table (the paper's original curve had 63).
+pub const TABLE_POINTS: usize = 64;
+
+/// How the thrust is given.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ThrustModel {
+    /// The paper's eq. 2.1: a0 + sum a_i cos(i omega t) + b_i sin(i omega t).
+    Fourier = 1,
+    /// Linear interpolation of (t, F) points, zero outside the table.
+    Table = 2,
+    /// The input `F_in`, for example from another FMU.
+    Input = 3,
+}
+
+impl ThrustModel {
+    pub fn from_i32(v: i32) -> Option<Self> {
+        match v {
+            1 => Some(Self::Fourier),
+            2 => Some(Self::Table),
+            3 => Some(Self::Input),
+            _ => None,
+        }
+    }
+}
+
+/// Everything a flight depends on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    /// Lift-off mass, kg.
+    pub m0: f64,
+    /// Propellant mass, kg.
+    pub m_fuel: f64,
+    /// Specific impulse, s.
+    pub isp: f64,
+    /// Burn window: thrust acts only for 0 <= t < t_burn, s.
+    pub t_burn: f64,
+    /// Aerodynamic reference area, m2.
+    pub s_ref: f64,
+    /// Body diameter, m (skin-friction wetted area).
+    pub d: f64,
+    /// Body length, m (skin-friction Reynolds number and wetted area).
+    pub l: f64,
+    pub cd: f64,
+    pub cl: f64,
+    /// Thrust angle to the velocity vector, rad.
+    pub alpha_t: f64,
+    /// Gravity, m/s2 (also the g of mdot = F / (g Isp)).
+    pub g: f64,
+    /// Launch flight-path angle, rad.
+    pub gamma0: f64,
+    /// Launch speed, m/s (the paper's small start value that avoids the 1/V singularity).
+    pub v0: f64,
+    /// Launch rail length, m; 0 for none.
+    pub rail_length: f64,
+    /// Add eq. 2.8-2.10 skin friction to the drag.
+    pub skin_friction: bool,
+    /// Convert geometric altitude to geopotential before the ISA (as JSBSim does); off: the
+    /// altitude enters the ISA as geopotential, as the paper's MATLAB `atmosisa(h)`.
+    pub geopotential: bool,
+    /// End the flight at apogee (doStep then returns fmi2Discard, as at impact): an
+    /// optimizer that only needs the apogee skips the descent.
+    pub end_at_apogee: bool,
+    /// Relative tolerance of the integrator when the host does not set one.
+    pub rel_tol: f64,
+    pub thrust_model: ThrustModel,
+    pub a0: f64,
+    pub a: [f64; HARMONICS],
+    pub b: [f64; HARMONICS],
+    /// Fundamental angular frequency of the series, rad/s.
+    pub omega: f64,
+    /// Points in use in the thrust table.
+    pub table_n: i32,
+    pub table_t: [f64; TABLE_POINTS],
+    pub table_f: [f64; TABLE_POINTS],
+    /// Thrust input for the `Input` model, N.
+    pub f_in: f64,
+}
+
+/// Table 1 of the paper.
+pub const PAPER_M0: f64 = 34.68;
+pub const PAPER_M_FUEL: f64 = 10.84;
+pub const PAPER_ISP: f64 = 196.5;
+pub const PAPER_T_BURN: f64 = 6.16;
+pub const PAPER_G: f64 = 9.81;
+
+/// The constant thrust that burns `m_fuel` in `t_burn`: m_fuel g Isp / t_burn.
+pub fn neutral_thrust(m_fuel: f64, g: f64, isp: f64, t_burn: f64) -> f64 {
+    m_fuel * g * isp / t_burn
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        let neutral = neutral_thrust(PAPER_M_FUEL, PAPER_G, PAPER_ISP, PAPER_T_BURN);
+        let mut table_t = [0.0; TABLE_POINTS];
+        let mut table_f = [0.0; TABLE_POINTS];
+        table_t[1] = PAPER_T_BURN;
+        table_f[0] = neutral;
+        table_f[1] = neutral;
+        Self {
+            m0: PAPER_M0,
+            m_fuel: PAPER_M_FUEL,
+            isp: PAPER_ISP,
+            t_burn: PAPER_T_BURN,
+            s_ref: 0.01348,
+            d: 0.131,
+            l: 3.0,
+            cd: 0.24059,
+            cl: 0.0,
+            alpha_t: 0.0,
+            g: PAPER_G,
+            gamma0: 89.99_f64.to_radians(),
+            v0: 1e-3,
+            rail_length: 0.0,
+            skin_friction: false,
+            geopotential: false,
+            end_at_apogee: false,
+            rel_tol: 1e-10,
+            thrust_model: ThrustModel::Fourier,
+            a0: neutral,
+            a: [0.0; HARMONICS],
+            b: [0.0; HARMONICS],
+            omega: 2.0 * std::f64::consts::PI / PAPER_T_BURN,
+            table_n: 2,
+            table_t,
+            table_f,
+            f_in: 0.0,
+        }
+    }
+}
+
+impl Params {
+    /// Dry mass: what is left when all propellant is burned, kg.
+    pub fn dry_mass(&self) -> f64 {
+        self.m0 - self.m_fuel
+    }
+
+    /// Effective exhaust velocity g Isp, m/s.
+    pub fn exhaust_velocity(&self) -> f64 {
+        self.g * self.isp
+    }
+
+    /// The rules that tie several parameters together (single values are checked when set).
+    /// The message names the variables and the rule.
+    pub fn check_consistency(&self) -> Result<(), String> {
+        if self.m_fuel >= self.m0 {
+            return Err(format!(
+                "m_fuel = {} kg must be less than m0 = {} kg (the dry mass must be positive)",
+                self.m_fuel, self.m0
+            ));
+        }
+        if self.thrust_model == ThrustModel::Table {
+            let n = self.table_n as usize;
+            for k in 1..n {
+                if self.table_t[k] <= self.table_t[k - 1] {
+                    return Err(format!(
+                        "table_t[{}] = {} s must be greater than table_t[{}] = {} s \
+                         (table times must increase over the first table_n = {} points)",
+                        k + 1,
+                        self.table_t[k],
+                        k,
+                        self.table_t[k - 1],
+                        n
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_the_paper_table_1() {
+        let p = Params::default();
+        assert_eq!((p.m0, p.m_fuel, p.isp, p.t_burn), (34.68, 10.84, 196.5, 6.16));
+        // a0 burns exactly m_fuel in t_burn.
+        assert!((p.a0 * p.t_burn / p.exhaust_velocity() - p.m_fuel).abs() < 1e-12);
+        assert!(p.check_consistency().is_ok());
+    }
+
+    #[test]
+    fn consistency_names_the_variables() {
+        let mut p = Params {
+            m_fuel: 40.0,
+            ..Params::default()
+        };
+        assert!(p.check_consistency().unwrap_err().contains("m_fuel"));
+        p.m_fuel = 10.0;
+        p.thrust_model = ThrustModel::Table;
+        p.table_t[1] = 0.0;
+        let err = p.check_consistency().unwrap_err();
+        assert!(err.contains("table_t[2]"), "{err}");
+    }
+}

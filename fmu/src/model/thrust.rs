@@ -1,0 +1,105 @@
+//! The thrust command F(t) of each thrust model, before the burn window and the fuel
+//! supply are applied (that happens in the dynamics).
+
+use super::params::{Params, ThrustModel, HARMONICS};
+
+/// The commanded thrust at time `t` since ignition, N. The Fourier series may be negative;
+/// a motor cannot push backwards, so the flight uses `max(0, command)` and integrates the
+/// negative part separately (`negative_impulse`) so an optimizer can see it.
+#[inline]
+pub fn command(p: &Params, t: f64) -> f64 {
+    match p.thrust_model {
+        ThrustModel::Fourier => fourier(p, t),
+        ThrustModel::Table => table(p, t),
+        ThrustModel::Input => p.f_in,
+    }
+}
+
+/// Eq. 2.1 with up to 12 harmonics. cos(i x) and sin(i x) come from the angle-addition
+/// recurrence: one sin_cos per call instead of 24.
+#[inline]
+pub fn fourier(p: &Params, t: f64) -> f64 {
+    let (s1, c1) = (p.omega * t).sin_cos();
+    let (mut s, mut c) = (s1, c1);
+    let mut f = p.a0;
+    for i in 0..HARMONICS {
+        f += p.a[i] * c + p.b[i] * s;
+        (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+    }
+    f
+}
+
+/// Linear interpolation of the first `table_n` points; zero outside them.
+#[inline]
+pub fn table(p: &Params, t: f64) -> f64 {
+    let n = p.table_n as usize;
+    let (ts, fs) = (&p.table_t[..n], &p.table_f[..n]);
+    if n == 0 || t < ts[0] || t > ts[n - 1] {
+        return 0.0;
+    }
+    // First point at or beyond t; the table is short, a linear scan is as fast as bisection.
+    let k = ts.iter().position(|&tk| tk >= t).unwrap_or(n - 1).max(1);
+    let w = (t - ts[k - 1]) / (ts[k] - ts[k - 1]);
+    fs[k - 1] + w * (fs[k] - fs[k - 1])
+}
+
+/// The next time after `t` at which the thrust command has a kink or a jump that the
+/// integrator must not step across: the table's points (and its ends, where it drops to
+/// zero). The burn end is handled by the flight. `f64::INFINITY` when there is none.
+pub fn next_breakpoint(p: &Params, t: f64) -> f64 {
+    if p.thrust_model != ThrustModel::Table {
+        return f64::INFINITY;
+    }
+    let n = p.table_n as usize;
+    p.table_t[..n]
+        .iter()
+        .copied()
+        .find(|&tk| tk > t)
+        .unwrap_or(f64::INFINITY)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fourier_matches_the_direct_sum() {
+        let mut p = Params::default();
+        for i in 0..HARMONICS {
+            p.a[i] = 100.0 / (i + 1) as f64;
+            p.b[i] = -70.0 * (i as f64 - 5.5);
+        }
+        for k in 0..50 {
+            let t = 0.13 * k as f64;
+            let direct: f64 = p.a0
+                + (0..HARMONICS)
+                    .map(|i| {
+                        let x = (i + 1) as f64 * p.omega * t;
+                        p.a[i] * x.cos() + p.b[i] * x.sin()
+                    })
+                    .sum::<f64>();
+            assert!((fourier(&p, t) - direct).abs() < 1e-9 * direct.abs().max(1.0));
+        }
+    }
+
+    #[test]
+    fn table_interpolates_and_is_zero_outside() {
+        let mut p = Params {
+            thrust_model: ThrustModel::Table,
+            table_n: 3,
+            ..Params::default()
+        };
+        p.table_t[..3].copy_from_slice(&[0.5, 1.5, 3.5]);
+        p.table_f[..3].copy_from_slice(&[100.0, 300.0, 100.0]);
+        assert_eq!(command(&p, 0.4), 0.0);
+        assert_eq!(command(&p, 0.5), 100.0);
+        assert_eq!(command(&p, 1.0), 200.0);
+        assert_eq!(command(&p, 1.5), 300.0);
+        assert_eq!(command(&p, 2.5), 200.0);
+        assert_eq!(command(&p, 3.5), 100.0);
+        assert_eq!(command(&p, 3.6), 0.0);
+        assert_eq!(next_breakpoint(&p, 0.0), 0.5);
+        assert_eq!(next_breakpoint(&p, 1.5), 3.5);
+        assert_eq!(next_breakpoint(&p, 3.5), f64::INFINITY);
+    }
+}

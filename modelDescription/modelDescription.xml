@@ -1,0 +1,692 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{28725b93-b8d8-7bdb-6e4f-4fa9c0e9ace6}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s">
+      <BaseUnit kg="1" m="1" s="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="ThrustModel">
+      <Enumeration>
+        <Item name="fourier" value="1" description="Fourier series a0 + sum a[i] cos(i omega t) + b[i] sin(i omega t) (paper eq. 2.1)"/>
+        <Item name="table" value="2" description="linear interpolation of table_t, table_F; zero outside the table"/>
+        <Item name="input" value="3" description="the input F_in"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="errors: refused calls and values, with the reason"/>
+    <Category name="logStatusWarning" description="warnings"/>
+    <Category name="logEvents" description="flight events: lift-off, rail exit, flame-out, apogee, impact"/>
+    <Category name="logCalls" description="every FMI call (verbose)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="150" tolerance="1e-10" stepSize="0.05"/>
+  <ModelVariables>
+    <ScalarVariable name="m0" valueReference="0" description="lift-off mass (with propellant)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="34.68" min="0" max="10000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_fuel" valueReference="1" description="propellant mass; must be less than m0" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg" start="10.84" min="0" max="10000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Isp" valueReference="2" description="specific impulse; mdot = F / (g Isp)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="196.5" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_burn" valueReference="3" description="burn window: thrust acts for 0 &lt;= t &lt; t_burn while propellant remains" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="6.16" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="S_ref" valueReference="4" description="aerodynamic reference area" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m2" start="0.01348" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="d" valueReference="5" description="body diameter (skin-friction wetted area pi d L)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.131" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="L" valueReference="6" description="body length (skin-friction Reynolds number)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="3" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="CD" valueReference="7" description="drag coefficient, D = q S_ref CD" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.24059" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="CL" valueReference="8" description="lift coefficient, L = q S_ref CL" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="-1000" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_T" valueReference="9" description="thrust angle to the velocity vector" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0" min="-1.5707963267948966" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="10" description="gravity (constant), also in mdot = F / (g Isp)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s2" start="9.81" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma0" valueReference="11" description="launch flight-path angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.5706217938696971" min="0" max="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="V0" valueReference="12" description="speed at lift-off (the paper&apos;s small start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.001" min="0" max="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="rail_length" valueReference="13" description="launch rail length; 0 for none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0" min="0" max="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="skin_friction" valueReference="14" description="add skin-friction drag (paper eq. 2.8 to 2.10)" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="geopotential" valueReference="15" description="convert geometric altitude to geopotential before the ISA (as JSBSim); false: altitude enters the ISA as geopotential (as MATLAB atmosisa)" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="end_at_apogee" valueReference="16" description="end the flight at apogee (doStep returns fmi2Discard and fmi2Terminated is true, as at ground impact)" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="rel_tol" valueReference="17" description="integrator relative tolerance when fmi2SetupExperiment defines none" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1e-10" min="1e-14" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_model" valueReference="18" description="how the thrust is given" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ThrustModel" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="a0" valueReference="19" description="Fourier constant term (default: the neutral thrust m_fuel g Isp / t_burn of Table 1)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="3392.189707792208" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[1]" valueReference="20" description="Fourier cosine coefficient of harmonic 1" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[2]" valueReference="21" description="Fourier cosine coefficient of harmonic 2" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[3]" valueReference="22" description="Fourier cosine coefficient of harmonic 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[4]" valueReference="23" description="Fourier cosine coefficient of harmonic 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[5]" valueReference="24" description="Fourier cosine coefficient of harmonic 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[6]" valueReference="25" description="Fourier cosine coefficient of harmonic 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[7]" valueReference="26" description="Fourier cosine coefficient of harmonic 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[8]" valueReference="27" description="Fourier cosine coefficient of harmonic 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[9]" valueReference="28" description="Fourier cosine coefficient of harmonic 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[10]" valueReference="29" description="Fourier cosine coefficient of harmonic 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[11]" valueReference="30" description="Fourier cosine coefficient of harmonic 11" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[12]" valueReference="31" description="Fourier cosine coefficient of harmonic 12" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="b[1]" valueReference="32" description="Fourier sine coefficient of harmonic 1" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="b[2]" valueReference="33" description="Fourier sine coefficient of harmonic 2" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="b[3]" valueReference="34" description="Fourier sine coefficient of harmonic 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="b[4]" valueReference="35" description="Fourier sine coefficient of harmonic 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="b[5]" valueReference="36" description="Fourier sine coefficient of harmonic 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="b[6]" valueReference="37" description="Fourier sine coefficient of harmonic 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="b[7]" valueReference="38" description="Fourier sine coefficient of harmonic 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="b[8]" valueReference="39" description="Fourier sine coefficient of harmonic 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="b[9]" valueReference="40" description="Fourier sine coefficient of harmonic 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="b[10]" valueReference="41" description="Fourier sine coefficient of harmonic 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="b[11]" valueReference="42" description="Fourier sine coefficient of harmonic 11" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="b[12]" valueReference="43" description="Fourier sine coefficient of harmonic 12" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega" valueReference="44" description="Fourier fundamental frequency (default 2 pi / t_burn of Table 1)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="1.0199976148018808" min="0" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_n" valueReference="45" description="number of thrust table points in use" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="2" min="2" max="64"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[1]" valueReference="46" description="thrust table time 1; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[2]" valueReference="47" description="thrust table time 2; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="6.16" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[3]" valueReference="48" description="thrust table time 3; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[4]" valueReference="49" description="thrust table time 4; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[5]" valueReference="50" description="thrust table time 5; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[6]" valueReference="51" description="thrust table time 6; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[7]" valueReference="52" description="thrust table time 7; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[8]" valueReference="53" description="thrust table time 8; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[9]" valueReference="54" description="thrust table time 9; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[10]" valueReference="55" description="thrust table time 10; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[11]" valueReference="56" description="thrust table time 11; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[12]" valueReference="57" description="thrust table time 12; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[13]" valueReference="58" description="thrust table time 13; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[14]" valueReference="59" description="thrust table time 14; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[15]" valueReference="60" description="thrust table time 15; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[16]" valueReference="61" description="thrust table time 16; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[17]" valueReference="62" description="thrust table time 17; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[18]" valueReference="63" description="thrust table time 18; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[19]" valueReference="64" description="thrust table time 19; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[20]" valueReference="65" description="thrust table time 20; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[21]" valueReference="66" description="thrust table time 21; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[22]" valueReference="67" description="thrust table time 22; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[23]" valueReference="68" description="thrust table time 23; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[24]" valueReference="69" description="thrust table time 24; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[25]" valueReference="70" description="thrust table time 25; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[26]" valueReference="71" description="thrust table time 26; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[27]" valueReference="72" description="thrust table time 27; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[28]" valueReference="73" description="thrust table time 28; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[29]" valueReference="74" description="thrust table time 29; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[30]" valueReference="75" description="thrust table time 30; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[31]" valueReference="76" description="thrust table time 31; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[32]" valueReference="77" description="thrust table time 32; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[33]" valueReference="78" description="thrust table time 33; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[34]" valueReference="79" description="thrust table time 34; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[35]" valueReference="80" description="thrust table time 35; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[36]" valueReference="81" description="thrust table time 36; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[37]" valueReference="82" description="thrust table time 37; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[38]" valueReference="83" description="thrust table time 38; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[39]" valueReference="84" description="thrust table time 39; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[40]" valueReference="85" description="thrust table time 40; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[41]" valueReference="86" description="thrust table time 41; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[42]" valueReference="87" description="thrust table time 42; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[43]" valueReference="88" description="thrust table time 43; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[44]" valueReference="89" description="thrust table time 44; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[45]" valueReference="90" description="thrust table time 45; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[46]" valueReference="91" description="thrust table time 46; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[47]" valueReference="92" description="thrust table time 47; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[48]" valueReference="93" description="thrust table time 48; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[49]" valueReference="94" description="thrust table time 49; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[50]" valueReference="95" description="thrust table time 50; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[51]" valueReference="96" description="thrust table time 51; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[52]" valueReference="97" description="thrust table time 52; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[53]" valueReference="98" description="thrust table time 53; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[54]" valueReference="99" description="thrust table time 54; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[55]" valueReference="100" description="thrust table time 55; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[56]" valueReference="101" description="thrust table time 56; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[57]" valueReference="102" description="thrust table time 57; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[58]" valueReference="103" description="thrust table time 58; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[59]" valueReference="104" description="thrust table time 59; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[60]" valueReference="105" description="thrust table time 60; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[61]" valueReference="106" description="thrust table time 61; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[62]" valueReference="107" description="thrust table time 62; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[63]" valueReference="108" description="thrust table time 63; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_t[64]" valueReference="109" description="thrust table time 64; increasing over the first table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[1]" valueReference="110" description="thrust table value 1" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="3392.189707792208" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[2]" valueReference="111" description="thrust table value 2" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="3392.189707792208" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[3]" valueReference="112" description="thrust table value 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[4]" valueReference="113" description="thrust table value 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[5]" valueReference="114" description="thrust table value 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[6]" valueReference="115" description="thrust table value 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[7]" valueReference="116" description="thrust table value 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[8]" valueReference="117" description="thrust table value 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[9]" valueReference="118" description="thrust table value 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[10]" valueReference="119" description="thrust table value 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[11]" valueReference="120" description="thrust table value 11" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[12]" valueReference="121" description="thrust table value 12" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[13]" valueReference="122" description="thrust table value 13" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[14]" valueReference="123" description="thrust table value 14" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[15]" valueReference="124" description="thrust table value 15" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[16]" valueReference="125" description="thrust table value 16" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[17]" valueReference="126" description="thrust table value 17" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[18]" valueReference="127" description="thrust table value 18" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[19]" valueReference="128" description="thrust table value 19" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[20]" valueReference="129" description="thrust table value 20" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[21]" valueReference="130" description="thrust table value 21" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[22]" valueReference="131" description="thrust table value 22" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[23]" valueReference="132" description="thrust table value 23" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[24]" valueReference="133" description="thrust table value 24" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[25]" valueReference="134" description="thrust table value 25" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[26]" valueReference="135" description="thrust table value 26" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[27]" valueReference="136" description="thrust table value 27" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[28]" valueReference="137" description="thrust table value 28" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[29]" valueReference="138" description="thrust table value 29" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[30]" valueReference="139" description="thrust table value 30" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[31]" valueReference="140" description="thrust table value 31" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[32]" valueReference="141" description="thrust table value 32" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[33]" valueReference="142" description="thrust table value 33" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[34]" valueReference="143" description="thrust table value 34" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[35]" valueReference="144" description="thrust table value 35" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[36]" valueReference="145" description="thrust table value 36" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[37]" valueReference="146" description="thrust table value 37" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[38]" valueReference="147" description="thrust table value 38" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[39]" valueReference="148" description="thrust table value 39" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[40]" valueReference="149" description="thrust table value 40" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[41]" valueReference="150" description="thrust table value 41" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[42]" valueReference="151" description="thrust table value 42" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[43]" valueReference="152" description="thrust table value 43" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[44]" valueReference="153" description="thrust table value 44" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[45]" valueReference="154" description="thrust table value 45" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[46]" valueReference="155" description="thrust table value 46" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[47]" valueReference="156" description="thrust table value 47" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[48]" valueReference="157" description="thrust table value 48" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[49]" valueReference="158" description="thrust table value 49" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[50]" valueReference="159" description="thrust table value 50" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[51]" valueReference="160" description="thrust table value 51" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[52]" valueReference="161" description="thrust table value 52" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[53]" valueReference="162" description="thrust table value 53" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[54]" valueReference="163" description="thrust table value 54" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[55]" valueReference="164" description="thrust table value 55" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[56]" valueReference="165" description="thrust table value 56" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[57]" valueReference="166" description="thrust table value 57" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[58]" valueReference="167" description="thrust table value 58" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[59]" valueReference="168" description="thrust table value 59" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[60]" valueReference="169" description="thrust table value 60" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[61]" valueReference="170" description="thrust table value 61" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[62]" valueReference="171" description="thrust table value 62" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[63]" valueReference="172" description="thrust table value 63" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="table_F[64]" valueReference="173" description="thrust table value 64" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0" min="0" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_in" valueReference="174" description="thrust input for thrust_model = input; negative values deliver no thrust" causality="input" variability="continuous">
+      <Real unit="N" start="0" min="-1e9" max="1e9"/>
+    </ScalarVariable>
+    <ScalarVariable name="h" valueReference="175" description="altitude" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="r" valueReference="176" description="downrange distance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="V" valueReference="177" description="speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma" valueReference="178" description="flight-path angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="vx" valueReference="179" description="horizontal velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="vz" valueReference="180" description="vertical velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="m" valueReference="181" description="mass" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="F" valueReference="182" description="delivered thrust" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="D" valueReference="183" description="drag" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="q" valueReference="184" description="dynamic pressure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho" valueReference="185" description="air density" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="mach" valueReference="186" description="Mach number" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="accel" valueReference="187" description="rate of change of speed dV/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_max" valueReference="188" description="highest altitude so far (apogee once apogee_reached), located by root finding" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_apogee" valueReference="189" description="time of h_max" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="apogee_reached" valueReference="190" description="the vertical velocity has crossed zero downwards" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_used" valueReference="191" description="propellant burned" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="fuel_remaining" valueReference="192" description="propellant left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="impulse" valueReference="193" description="total impulse delivered" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="negative_impulse" valueReference="194" description="integral of the negative part of the thrust command over the burn (not delivered)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
