@@ -1,0 +1,281 @@
+//! The Rocket3DOF FMU seen from a host: loaded with the `fmi` crate, value references looked
+//! up by name in its modelDescription.xml (the host never links the FMU's own code), and one
+//! flight per candidate restored from a snapshot taken after initialization.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
+use fmi::fmi2::schema::ScalarVariableElement;
+use fmi::fmi2::Fmi2Error;
+use fmi::traits::FmiImport;
+
+pub type Result<T> = std::result::Result<T, Error>;
+
+#[derive(Debug)]
+pub enum Error {
+    Load(String),
+    UnknownVariable(String),
+    /// An FMI call failed; `what` says which, with the values involved.
+    Call { what: String, error: Fmi2Error },
+}
+
+impl std::fmt::Display for Error {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self {
+            Error::Load(e) => write!(f, "cannot load the FMU: {e}"),
+            Error::UnknownVariable(n) => write!(f, "the FMU has no variable named {n:?}"),
+            Error::Call { what, error } => write!(f, "{what} failed: fmi2{error}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+fn call<T>(what: impl FnOnce() -> String, r: std::result::Result<T, Fmi2Error>) -> Result<T> {
+    r.map_err(|error| Error::Call {
+        what: what(),
+        error,
+    })
+}
+
+/// The FMU built and packaged by this project's build.rs.
+pub fn default_path() -> PathBuf {
+    PathBuf::from(env!("ROCKET3DOF_FMU"))
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Real,
+    Integer,
+    Boolean,
+}
+
+/// An unpacked FMU and its variables by name. Shared by all worker threads.
+pub struct Fmu {
+    import: Fmi2Import,
+    vars: HashMap<String, (u32, Kind)>,
+}
+
+// SAFETY: `Fmi2Import` is an unpacked directory and a parsed model description; it is only
+// read after construction. Each thread makes its own instance (FMI allows parallel ones).
+unsafe impl Sync for Fmu {}
+unsafe impl Send for Fmu {}
+
+impl Fmu {
+    pub fn load(path: &Path) -> Result<Self> {
+        let import: Fmi2Import = fmi::import::from_path(path)
+            .map_err(|e| Error::Load(format!("{}: {e}", path.display())))?;
+        let vars = import
+            .model_description()
+            .model_variables
+            .variables
+            .iter()
+            .filter_map(|v| {
+                let kind = match v.elem {
+                    ScalarVariableElement::Real { .. } => Kind::Real,
+                    ScalarVariableElement::Integer { .. } | ScalarVariableElement::Enumeration => {
+                        Kind::Integer
+                    }
+                    ScalarVariableElement::Boolean { .. } => Kind::Boolean,
+                    ScalarVariableElement::String => return None,
+                };
+                Some((v.name.clone(), (v.value_reference, kind)))
+            })
+            .collect();
+        Ok(Self { import, vars })
+    }
+
+    /// Value reference of a variable.
+    pub fn vr(&self, name: &str) -> Result<u32> {
+        self.vars
+            .get(name)
+            .map(|(vr, _)| *vr)
+            .ok_or_else(|| Error::UnknownVariable(name.to_string()))
+    }
+
+    fn kind(&self, name: &str) -> Result<(u32, Kind)> {
+        self.vars
+            .get(name)
+            .copied()
+            .ok_or_else(|| Error::UnknownVariable(name.to_string()))
+    }
+}
+
+/// What one flight delivers to an optimizer.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FlightSummary {
+    pub apogee_m: f64,
+    pub t_apogee_s: f64,
+    pub fuel_used_kg: f64,
+    pub negative_impulse_ns: f64,
+    /// Time at which the FMU ended the flight (apogee or impact), s.
+    pub t_end_s: f64,
+}
+
+/// One trajectory sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sample {
+    pub t: f64,
+    pub h: f64,
+    pub r: f64,
+    pub v: f64,
+    pub m: f64,
+    pub f: f64,
+}
+
+const SUMMARY: [&str; 3] = ["h_max", "t_apogee", "fuel_used"];
+const SAMPLE: [&str; 5] = ["h", "r", "V", "m", "F"];
+
+/// A CS instance of the FMU with a snapshot after initialization: `fly` restores it, sets
+/// the candidate's tunable parameters and flies to apogee in one doStep.
+pub struct Flyer {
+    instance: InstanceCS,
+    snapshot: FmuState,
+    summary_vrs: [u32; 3],
+    negative_impulse_vr: u32,
+    sample_vrs: [u32; 5],
+    end_at_apogee_vr: u32,
+}
+
+/// Set a parameter of any type by name, as the model description declares it.
+fn set_any(fmu: &Fmu, inst: &mut InstanceCS, name: &str, value: f64) -> Result<()> {
+    let (vr, kind) = fmu.kind(name)?;
+    let what = || format!("setting {name} = {value}");
+    match kind {
+        Kind::Real => call(what, inst.set_real(&[vr], &[value]))?,
+        Kind::Integer => call(what, inst.set_integer(&[vr], &[value as i32]))?,
+        Kind::Boolean => call(what, inst.set_boolean(&[vr], &[(value != 0.0) as i32]))?,
+    };
+    Ok(())
+}
+
+/// Longest flight the optimizer asks for, s (the FMU ends it at apogee long before).
+const FLIGHT_LIMIT_S: f64 = 1.0e4;
+
+impl Flyer {
+    /// Instantiate with `setup` (fixed and starting parameters, by name), initialize, and
+    /// snapshot. The flight ends at apogee (`end_at_apogee`) unless `setup` says otherwise.
+    pub fn new(fmu: &Fmu, setup: &[(&str, f64)]) -> Result<Self> {
+        let mut instance = fmu
+            .import
+            .instantiate_cs("apogee", false, false)
+            .map_err(|e| Error::Load(format!("fmi2Instantiate: {e}")))?;
+        for (name, value) in [("end_at_apogee", 1.0)].iter().chain(setup) {
+            set_any(fmu, &mut instance, name, *value)?;
+        }
+        let inst = &mut instance;
+        call(|| "fmi2SetupExperiment".into(), inst.setup_experiment(None, 0.0, None))?;
+        call(|| "fmi2EnterInitializationMode".into(), Common::enter_initialization_mode(inst))?;
+        call(|| "fmi2ExitInitializationMode".into(), Common::exit_initialization_mode(inst))?;
+        let snapshot = call(|| "fmi2GetFMUstate".into(), inst.get_fmu_state())?;
+        let vr = |names: &[&str]| -> Result<Vec<u32>> { names.iter().map(|n| fmu.vr(n)).collect() };
+        Ok(Self {
+            instance,
+            snapshot,
+            summary_vrs: vr(&SUMMARY)?.try_into().expect("3 names"),
+            negative_impulse_vr: fmu.vr("negative_impulse")?,
+            sample_vrs: vr(&SAMPLE)?.try_into().expect("5 names"),
+            end_at_apogee_vr: fmu.vr("end_at_apogee")?,
+        })
+    }
+
+    fn restore(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        call(
+            || "fmi2SetFMUstate".into(),
+            self.instance.set_fmu_state(&self.snapshot).into(),
+        )?;
+        call(
+            || format!("fmi2SetReal of {} parameters {values:?}", vrs.len()),
+            self.instance.set_real(vrs, values),
+        )?;
+        Ok(())
+    }
+
+    /// Fly one candidate: the Real parameters `vrs` set to `values`.
+    pub fn fly(&mut self, vrs: &[u32], values: &[f64]) -> Result<FlightSummary> {
+        self.restore(vrs, values)?;
+        let t_end = match self.instance.do_step(0.0, FLIGHT_LIMIT_S, true) {
+            Ok(_) => FLIGHT_LIMIT_S,
+            Err(Fmi2Error::Discard) => call(
+                || "fmi2GetRealStatus".into(),
+                self.instance.last_successful_time(),
+            )?,
+            Err(error) => {
+                return Err(Error::Call {
+                    what: format!("fmi2DoStep with parameters {values:?}"),
+                    error,
+                })
+            }
+        };
+        let mut out = [0.0; 4];
+        let vrs = [
+            self.summary_vrs[0],
+            self.summary_vrs[1],
+            self.summary_vrs[2],
+            self.negative_impulse_vr,
+        ];
+        call(|| "fmi2GetReal".into(), self.instance.get_real(&vrs, &mut out))?;
+        Ok(FlightSummary {
+            apogee_m: out[0],
+            t_apogee_s: out[1],
+            fuel_used_kg: out[2],
+            negative_impulse_ns: out[3],
+            t_end_s: t_end,
+        })
+    }
+
+    /// The trajectory of one candidate, sampled every `dt`, to apogee or (when `to_ground`)
+    /// to ground impact.
+    pub fn trajectory(
+        &mut self,
+        vrs: &[u32],
+        values: &[f64],
+        dt: f64,
+        to_ground: bool,
+    ) -> Result<Vec<Sample>> {
+        self.restore(vrs, values)?;
+        let end_vr = self.end_at_apogee_vr;
+        call(
+            || "setting end_at_apogee".into(),
+            self.instance.set_boolean(&[end_vr], &[(!to_ground) as i32]),
+        )?;
+        let mut samples = vec![self.sample(0.0)?];
+        let mut t = 0.0;
+        loop {
+            match self.instance.do_step(t, dt, true) {
+                Ok(_) => t += dt,
+                Err(Fmi2Error::Discard) => {
+                    let t_end = call(|| "fmi2GetRealStatus".into(), self.instance.last_successful_time())?;
+                    samples.push(self.sample(t_end)?);
+                    return Ok(samples);
+                }
+                Err(error) => {
+                    return Err(Error::Call {
+                        what: format!("fmi2DoStep at t = {t}"),
+                        error,
+                    })
+                }
+            }
+            samples.push(self.sample(t)?);
+            if t > FLIGHT_LIMIT_S {
+                return Ok(samples);
+            }
+        }
+    }
+
+    fn sample(&mut self, t: f64) -> Result<Sample> {
+        let mut v = [0.0; 5];
+        let vrs = self.sample_vrs;
+        call(|| "fmi2GetReal".into(), self.instance.get_real(&vrs, &mut v))?;
+        Ok(Sample {
+            t,
+            h: v[0],
+            r: v[1],
+            v: v[2],
+            m: v[3],
+            f: v[4],
+        })
+    }
+}

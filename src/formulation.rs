@@ -1,0 +1,497 @@
+//! The three ways to pose "most apogee for the fuel": the paper's Fourier series over the
+//! fixed burn window, a free thrust table over a longer window (Goddard's problem), and a
+//! boost-sustain motor. Each maps scaled design variables z to FMU parameters and states its
+//! linear constraints; the SQP does the rest.
+
+use crate::sqp::Constraints;
+
+/// The vehicle data the formulations need (the FMU's defaults are the paper's Table 1).
+#[derive(Clone, Copy, Debug)]
+pub struct Vehicle {
+    pub m_fuel: f64,
+    pub isp: f64,
+    pub g: f64,
+    pub t_burn: f64,
+}
+
+impl Vehicle {
+    pub const PAPER: Vehicle = Vehicle {
+        m_fuel: 10.84,
+        isp: 196.5,
+        g: 9.81,
+        t_burn: 6.16,
+    };
+
+    /// Total impulse of the propellant, N s.
+    pub fn impulse(&self) -> f64 {
+        self.m_fuel * self.g * self.isp
+    }
+
+    /// The constant thrust that burns the propellant in t_burn, N.
+    pub fn neutral_thrust(&self) -> f64 {
+        self.impulse() / self.t_burn
+    }
+}
+
+/// Keep the commanded thrust this far above zero at the constraint points, N, so that the
+/// curve between them (and the QP's tolerance) stays above -1e-6 N.
+pub const THRUST_MARGIN: f64 = 1e-3;
+/// The paper's coefficient bounds, N.
+pub const COEFFICIENT_BOUND: f64 = 1e5;
+
+pub trait Formulation {
+    fn name(&self) -> &'static str;
+    /// Fixed FMU parameters of every flight (thrust model, table layout, ...).
+    fn setup(&self) -> Vec<(String, f64)>;
+    /// The Real parameters set per candidate.
+    fn parameter_names(&self) -> Vec<String>;
+    fn parameters(&self, z: &[f64]) -> Vec<f64>;
+    fn constraints(&self, z: &[f64]) -> Constraints;
+    /// Commanded thrust at t, N.
+    fn thrust(&self, z: &[f64], t: f64) -> f64;
+    /// The time span over which the thrust may be nonzero, s.
+    fn window(&self, z: &[f64]) -> f64;
+    /// Starting points for the global stage (before projection onto the constraints).
+    fn starts(&self, count: usize, seed: u64) -> Vec<Vec<f64>>;
+    /// The neutral curve in this formulation's variables, if it can express it.
+    fn neutral(&self) -> Vec<f64>;
+}
+
+/// A small deterministic generator for multi-start points (xorshift64*).
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Self(seed.wrapping_mul(0x9E3779B97F4A7C15) | 1)
+    }
+    /// Uniform in [0, 1).
+    pub fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545F4914F6CDD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+// The paper's Fourier series -------------------------------------------------------------------
+
+/// F(t) = a0 + sum a_i cos(i w t) + b_i sin(i w t) on [0, t_burn]; z = (a0, a_1..a_n,
+/// b_1..b_n) / F_neutral.
+pub struct Fourier {
+    pub vehicle: Vehicle,
+    pub harmonics: usize,
+    pub omega: f64,
+    /// Upper thrust bound, N (None: only the coefficient bounds).
+    pub peak: Option<f64>,
+    /// Constraint grid points over the burn.
+    pub grid: usize,
+}
+
+impl Fourier {
+    pub fn new(vehicle: Vehicle, harmonics: usize, half_period: bool, peak: Option<f64>) -> Self {
+        let period = if half_period { 2.0 } else { 1.0 } * vehicle.t_burn;
+        Self {
+            vehicle,
+            harmonics,
+            omega: 2.0 * std::f64::consts::PI / period,
+            peak,
+            grid: 40 * harmonics.max(1) + 1,
+        }
+    }
+
+    fn scale(&self) -> f64 {
+        self.vehicle.neutral_thrust()
+    }
+
+    /// d F / d z at time t: the basis functions times the scale.
+    fn basis(&self, t: f64) -> Vec<f64> {
+        let n = self.harmonics;
+        let s = self.scale();
+        let mut row = vec![s; 2 * n + 1];
+        for i in 1..=n {
+            let x = i as f64 * self.omega * t;
+            row[i] = s * x.cos();
+            row[n + i] = s * x.sin();
+        }
+        row
+    }
+
+    /// Times of the local extremes of F(z) on [0, t_burn], refined by golden section.
+    fn extremes(&self, z: &[f64]) -> Vec<f64> {
+        let tb = self.vehicle.t_burn;
+        let k = 20 * self.grid;
+        let f: Vec<f64> = (0..=k).map(|j| self.thrust(z, tb * j as f64 / k as f64)).collect();
+        let mut out = vec![];
+        for j in 1..k {
+            let is_min = f[j] <= f[j - 1] && f[j] <= f[j + 1];
+            let is_max = f[j] >= f[j - 1] && f[j] >= f[j + 1];
+            if is_min || is_max {
+                let sign = if is_min { 1.0 } else { -1.0 };
+                let (mut a, mut b) = (tb * (j - 1) as f64 / k as f64, tb * (j + 1) as f64 / k as f64);
+                let r = 0.5 * (5f64.sqrt() - 1.0);
+                for _ in 0..40 {
+                    let (c, d) = (b - r * (b - a), a + r * (b - a));
+                    if sign * self.thrust(z, c) < sign * self.thrust(z, d) {
+                        b = d;
+                    } else {
+                        a = c;
+                    }
+                }
+                out.push(0.5 * (a + b));
+            }
+        }
+        out
+    }
+}
+
+impl Formulation for Fourier {
+    fn name(&self) -> &'static str {
+        "fourier"
+    }
+
+    fn setup(&self) -> Vec<(String, f64)> {
+        vec![
+            ("thrust_model".into(), 1.0),
+            ("omega".into(), self.omega),
+            ("t_burn".into(), self.vehicle.t_burn),
+        ]
+    }
+
+    fn parameter_names(&self) -> Vec<String> {
+        let n = self.harmonics;
+        let mut names = vec!["a0".to_string()];
+        names.extend((1..=n).map(|i| format!("a[{i}]")));
+        names.extend((1..=n).map(|i| format!("b[{i}]")));
+        names
+    }
+
+    fn parameters(&self, z: &[f64]) -> Vec<f64> {
+        z.iter().map(|z| z * self.scale()).collect()
+    }
+
+    fn constraints(&self, z: &[f64]) -> Constraints {
+        let n = self.harmonics;
+        let (tb, w, s) = (self.vehicle.t_burn, self.omega, self.scale());
+        // Fuel: the integral of F over [0, t_burn] is the total impulse (exact, linear).
+        let mut fuel = vec![s * tb; 2 * n + 1];
+        for i in 1..=n {
+            let iw = i as f64 * w;
+            fuel[i] = s * (iw * tb).sin() / iw;
+            fuel[n + i] = s * (1.0 - (iw * tb).cos()) / iw;
+        }
+        let mut times: Vec<f64> = (0..self.grid)
+            .map(|k| tb * k as f64 / (self.grid - 1) as f64)
+            .collect();
+        times.extend(self.extremes(z));
+        let mut ineq = Vec::new();
+        for t in times {
+            let row = self.basis(t);
+            if let Some(peak) = self.peak {
+                ineq.push((row.iter().map(|x| -x).collect(), -(peak - THRUST_MARGIN)));
+            }
+            ineq.push((row, THRUST_MARGIN));
+        }
+        let bound = COEFFICIENT_BOUND / s;
+        Constraints {
+            ineq,
+            eq: vec![(fuel, self.vehicle.impulse())],
+            lower: vec![-bound; 2 * n + 1],
+            upper: vec![bound; 2 * n + 1],
+        }
+    }
+
+    fn thrust(&self, z: &[f64], t: f64) -> f64 {
+        self.basis(t).iter().zip(z).map(|(b, z)| b * z).sum()
+    }
+
+    fn window(&self, _z: &[f64]) -> f64 {
+        self.vehicle.t_burn
+    }
+
+    fn starts(&self, count: usize, seed: u64) -> Vec<Vec<f64>> {
+        let n = self.harmonics;
+        let mut rng = Rng::new(seed);
+        (0..count)
+            .map(|_| {
+                let mut z = self.neutral();
+                for i in 1..=n {
+                    let amp = 0.8 / i as f64;
+                    z[i] = rng.uniform(-amp, amp);
+                    z[n + i] = rng.uniform(-amp, amp);
+                }
+                z
+            })
+            .collect()
+    }
+
+    fn neutral(&self) -> Vec<f64> {
+        let mut z = vec![0.0; 2 * self.harmonics + 1];
+        z[0] = 1.0;
+        z
+    }
+}
+
+// Free thrust table (Goddard) --------------------------------------------------------------------
+
+/// Thrust at K equally spaced nodes over a window longer than t_burn, linear in between:
+/// burn timing is free. z_k = F_k / F_neutral.
+pub struct FreeTable {
+    pub vehicle: Vehicle,
+    pub nodes: usize,
+    pub window: f64,
+    pub peak: f64,
+}
+
+impl FreeTable {
+    fn times(&self) -> Vec<f64> {
+        (0..self.nodes)
+            .map(|k| self.window * k as f64 / (self.nodes - 1) as f64)
+            .collect()
+    }
+}
+
+impl Formulation for FreeTable {
+    fn name(&self) -> &'static str {
+        "free"
+    }
+
+    fn setup(&self) -> Vec<(String, f64)> {
+        let mut s = vec![
+            ("thrust_model".into(), 2.0),
+            ("table_n".into(), self.nodes as f64),
+            ("t_burn".into(), self.window),
+        ];
+        for (k, t) in self.times().iter().enumerate() {
+            s.push((format!("table_t[{}]", k + 1), *t));
+        }
+        s
+    }
+
+    fn parameter_names(&self) -> Vec<String> {
+        (1..=self.nodes).map(|k| format!("table_F[{k}]")).collect()
+    }
+
+    fn parameters(&self, z: &[f64]) -> Vec<f64> {
+        let s = self.vehicle.neutral_thrust();
+        z.iter().map(|z| (z * s).max(0.0)).collect()
+    }
+
+    fn constraints(&self, _z: &[f64]) -> Constraints {
+        let s = self.vehicle.neutral_thrust();
+        let dt = self.window / (self.nodes - 1) as f64;
+        // Trapezoid weights: exact for the piecewise-linear thrust.
+        let mut fuel = vec![s * dt; self.nodes];
+        fuel[0] *= 0.5;
+        fuel[self.nodes - 1] *= 0.5;
+        Constraints {
+            ineq: vec![],
+            eq: vec![(fuel, self.vehicle.impulse())],
+            lower: vec![0.0; self.nodes],
+            upper: vec![self.peak / s; self.nodes],
+        }
+    }
+
+    fn thrust(&self, z: &[f64], t: f64) -> f64 {
+        let s = self.vehicle.neutral_thrust();
+        let x = t / self.window * (self.nodes - 1) as f64;
+        if !(0.0..=(self.nodes - 1) as f64).contains(&x) {
+            return 0.0;
+        }
+        let k = (x.floor() as usize).min(self.nodes - 2);
+        let w = x - k as f64;
+        s * (z[k] * (1.0 - w) + z[k + 1] * w)
+    }
+
+    fn window(&self, _z: &[f64]) -> f64 {
+        self.window
+    }
+
+    fn starts(&self, count: usize, seed: u64) -> Vec<Vec<f64>> {
+        let mut rng = Rng::new(seed);
+        let top = self.peak / self.vehicle.neutral_thrust();
+        (0..count)
+            .map(|_| {
+                // A random boost level and length, then a random sustain level.
+                let (boost, tb) = (rng.uniform(0.5, 1.0) * top, rng.uniform(0.05, 0.3) * self.window);
+                let sustain = rng.uniform(0.02, 0.3);
+                self.times()
+                    .iter()
+                    .map(|&t| if t <= tb { boost } else { sustain })
+                    .collect()
+            })
+            .collect()
+    }
+
+    fn neutral(&self) -> Vec<f64> {
+        self.times()
+            .iter()
+            .map(|&t| if t <= self.vehicle.t_burn { 1.0 } else { 0.0 })
+            .collect()
+    }
+}
+
+// Boost-sustain motor ----------------------------------------------------------------------------
+
+/// A two-level motor: boost thrust F_b, then sustain thrust F_s, with the propellant split
+/// f : (1 - f) between them. z = (F_b / F_n, F_s / F_n, f); the fuel equality holds by
+/// construction. Flown as a 4-point table.
+pub struct DualThrust {
+    pub vehicle: Vehicle,
+    pub peak: f64,
+}
+
+/// Width of the step from boost to sustain in the table, s.
+const STEP_WIDTH: f64 = 1e-6;
+
+impl DualThrust {
+    /// (boost end, sustain end) times for z.
+    pub fn timing(&self, z: &[f64]) -> (f64, f64) {
+        let s = self.vehicle.neutral_thrust();
+        let (fb, fs, f) = (z[0] * s, z[1] * s, z[2]);
+        let total = self.vehicle.impulse();
+        let t_boost = f * total / fb;
+        let rest = total - fb * t_boost - STEP_WIDTH * 0.5 * (fb + fs);
+        (t_boost, t_boost + STEP_WIDTH + rest / fs)
+    }
+}
+
+impl Formulation for DualThrust {
+    fn name(&self) -> &'static str {
+        "dual-thrust"
+    }
+
+    fn setup(&self) -> Vec<(String, f64)> {
+        vec![("thrust_model".into(), 2.0), ("table_n".into(), 4.0)]
+    }
+
+    fn parameter_names(&self) -> Vec<String> {
+        let mut n: Vec<String> = (1..=4).map(|k| format!("table_t[{k}]")).collect();
+        n.extend((1..=4).map(|k| format!("table_F[{k}]")));
+        n.push("t_burn".into());
+        n
+    }
+
+    fn parameters(&self, z: &[f64]) -> Vec<f64> {
+        let s = self.vehicle.neutral_thrust();
+        let (t1, t2) = self.timing(z);
+        vec![
+            0.0,
+            t1,
+            t1 + STEP_WIDTH,
+            t2,
+            z[0] * s,
+            z[0] * s,
+            z[1] * s,
+            z[1] * s,
+            t2 + 1.0,
+        ]
+    }
+
+    fn constraints(&self, _z: &[f64]) -> Constraints {
+        let top = self.peak / self.vehicle.neutral_thrust();
+        Constraints {
+            ineq: vec![],
+            eq: vec![],
+            lower: vec![0.1, 0.02, 0.01],
+            upper: vec![top, top, 0.99],
+        }
+    }
+
+    fn thrust(&self, z: &[f64], t: f64) -> f64 {
+        let s = self.vehicle.neutral_thrust();
+        let (t1, t2) = self.timing(z);
+        if t < 0.0 || t > t2 {
+            0.0
+        } else if t <= t1 {
+            z[0] * s
+        } else if t <= t1 + STEP_WIDTH {
+            s * (z[0] + (z[1] - z[0]) * (t - t1) / STEP_WIDTH)
+        } else {
+            z[1] * s
+        }
+    }
+
+    fn window(&self, z: &[f64]) -> f64 {
+        self.timing(z).1
+    }
+
+    fn starts(&self, count: usize, seed: u64) -> Vec<Vec<f64>> {
+        let mut rng = Rng::new(seed);
+        let top = self.peak / self.vehicle.neutral_thrust();
+        (0..count)
+            .map(|_| {
+                vec![
+                    rng.uniform(0.5, 1.0) * top,
+                    rng.uniform(0.03, 0.4),
+                    rng.uniform(0.3, 0.9),
+                ]
+            })
+            .collect()
+    }
+
+    fn neutral(&self) -> Vec<f64> {
+        vec![1.0, 1.0, 0.5]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn integral(f: &dyn Formulation, z: &[f64]) -> f64 {
+        let w = f.window(z);
+        let n = 200_000;
+        (0..n)
+            .map(|k| f.thrust(z, (k as f64 + 0.5) * w / n as f64) * w / n as f64)
+            .sum()
+    }
+
+    #[test]
+    fn fourier_fuel_row_is_the_integral_of_the_series() {
+        for half in [false, true] {
+            let f = Fourier::new(Vehicle::PAPER, 4, half, Some(7000.0));
+            let z = vec![1.0, 0.1, -0.2, 0.05, 0.3, 0.2, -0.1, 0.07, 0.0];
+            let (row, _) = &f.constraints(&z).eq[0];
+            let linear: f64 = row.iter().zip(&z).map(|(a, z)| a * z).sum();
+            assert!((linear - integral(&f, &z)).abs() < 1e-6 * linear.abs());
+        }
+    }
+
+    #[test]
+    fn fourier_extremes_are_found() {
+        let f = Fourier::new(Vehicle::PAPER, 2, false, None);
+        let z = vec![1.0, 0.5, 0.0, 0.0, 0.0]; // 1 + 0.5 cos(w t): min at t_b / 2
+        let ex = f.extremes(&z);
+        assert!(ex.iter().any(|t| (t - 3.08).abs() < 1e-6), "{ex:?}");
+    }
+
+    #[test]
+    fn free_table_fuel_row_is_exact() {
+        let f = FreeTable {
+            vehicle: Vehicle::PAPER,
+            nodes: 11,
+            window: 20.0,
+            peak: 7000.0,
+        };
+        let z: Vec<f64> = (0..11).map(|k| (k as f64 * 0.7).sin().abs()).collect();
+        let (row, _) = &f.constraints(&z).eq[0];
+        let linear: f64 = row.iter().zip(&z).map(|(a, z)| a * z).sum();
+        assert!((linear - integral(&f, &z)).abs() < 1e-6 * linear);
+    }
+
+    #[test]
+    fn dual_thrust_burns_exactly_the_fuel() {
+        let f = DualThrust {
+            vehicle: Vehicle::PAPER,
+            peak: 7000.0,
+        };
+        let z = vec![1.8, 0.12, 0.6];
+        let p = f.parameters(&z);
+        // Trapezoids over the 4-point table.
+        let impulse: f64 = (0..3).map(|k| 0.5 * (p[4 + k] + p[5 + k]) * (p[k + 1] - p[k])).sum();
+        assert!((impulse - Vehicle::PAPER.impulse()).abs() < 1e-9 * impulse);
+    }
+}

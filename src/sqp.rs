@@ -1,0 +1,355 @@
+//! Sequential quadratic programming for a smooth objective under linear constraints, the
+//! shape of every formulation here: the fuel equality, thrust bounds on a time grid and
+//! coefficient bounds are all linear in the design variables.
+//!
+//! Each iteration solves the QP  min 1/2 d'Bd + g'd  s.t. the constraints at z + d and a
+//! trust box |d_i| <= delta, with clarabel (a pure-Rust interior-point solver); B is a damped
+//! BFGS approximation (Powell), g a central finite-difference gradient evaluated as one
+//! parallel batch. Iterates stay feasible, so the line search needs only the objective and
+//! the fuel equality holds at every iterate to the QP's precision.
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, SupportedConeT,
+    ZeroConeT,
+};
+use nalgebra::{DMatrix, DVector};
+
+/// Linear constraints in the (scaled) design variables z.
+#[derive(Clone, Debug, Default)]
+pub struct Constraints {
+    /// Rows a with a . z >= b.
+    pub ineq: Vec<(Vec<f64>, f64)>,
+    /// Rows c with c . z = d.
+    pub eq: Vec<(Vec<f64>, f64)>,
+    pub lower: Vec<f64>,
+    pub upper: Vec<f64>,
+}
+
+impl Constraints {
+    /// Largest violation at z (0 when feasible).
+    pub fn violation(&self, z: &[f64]) -> f64 {
+        let dot = |a: &[f64]| a.iter().zip(z).map(|(a, z)| a * z).sum::<f64>();
+        let ineq = self.ineq.iter().map(|(a, b)| (b - dot(a)).max(0.0));
+        let eq = self.eq.iter().map(|(c, d)| (dot(c) - d).abs());
+        let bounds = z
+            .iter()
+            .zip(self.lower.iter().zip(&self.upper))
+            .map(|(z, (lo, hi))| (lo - z).max(z - hi).max(0.0));
+        ineq.chain(eq).chain(bounds).fold(0.0, f64::max)
+    }
+}
+
+/// What the solver needs from a formulation.
+pub trait Problem {
+    /// Objective values (to minimize) of a batch of points, evaluated in parallel; a failed
+    /// evaluation is `f64::INFINITY`.
+    fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64>;
+    /// The linear constraints to impose around z (a formulation may add points of its
+    /// time grid where the current curve has its extremes).
+    fn constraints(&self, z: &[f64]) -> Constraints;
+}
+
+#[derive(Clone, Debug)]
+pub struct Settings {
+    pub max_iterations: usize,
+    /// Central-difference step in the scaled variables.
+    pub fd_step: f64,
+    /// Stop when the objective improves by less than this over an iteration...
+    pub f_tol: f64,
+    /// ...and the step is shorter than this (infinity norm, scaled variables).
+    pub step_tol: f64,
+    pub trust_initial: f64,
+    pub trust_max: f64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            max_iterations: 200,
+            fd_step: 1e-4,
+            f_tol: 1e-9,
+            step_tol: 1e-6,
+            trust_initial: 0.1,
+            trust_max: 1.0,
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    pub z: Vec<f64>,
+    pub f: f64,
+    pub iterations: usize,
+}
+
+fn csc(rows: &[Vec<f64>], n: usize) -> CscMatrix<f64> {
+    let m = rows.len();
+    let mut colptr = vec![0];
+    let mut rowval = vec![];
+    let mut nzval = vec![];
+    for j in 0..n {
+        for (i, row) in rows.iter().enumerate() {
+            if row[j] != 0.0 {
+                rowval.push(i);
+                nzval.push(row[j]);
+            }
+        }
+        colptr.push(rowval.len());
+    }
+    CscMatrix::new(m, n, colptr, rowval, nzval)
+}
+
+/// Solve min 1/2 d'Pd + q'd subject to the constraints at z + d and |d_i| <= trust.
+fn solve_qp(p: &DMatrix<f64>, q: &[f64], cons: &Constraints, z: &[f64], trust: f64) -> Option<Vec<f64>> {
+    let n = q.len();
+    let dot = |a: &[f64]| a.iter().zip(z).map(|(a, z)| a * z).sum::<f64>();
+    // clarabel: A d + s = b with s in the cones.
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    let mut rhs = Vec::new();
+    for (c, d) in &cons.eq {
+        rows.push(c.clone());
+        rhs.push(d - dot(c));
+    }
+    let n_eq = rows.len();
+    for (a, b) in &cons.ineq {
+        rows.push(a.iter().map(|x| -x).collect());
+        rhs.push(dot(a) - b);
+    }
+    for i in 0..n {
+        let mut e = vec![0.0; n];
+        e[i] = 1.0;
+        let up = (cons.upper[i] - z[i]).min(trust);
+        let down = (z[i] - cons.lower[i]).min(trust);
+        rows.push(e.clone());
+        rhs.push(up.max(0.0));
+        e[i] = -1.0;
+        rows.push(e);
+        rhs.push(down.max(0.0));
+    }
+    let upper_p: Vec<Vec<f64>> = (0..n)
+        .map(|i| (0..n).map(|j| if j >= i { p[(i, j)] } else { 0.0 }).collect())
+        .collect();
+    let p_csc = csc(&upper_p, n);
+    let a_csc = csc(&rows, n);
+    let mut cones: Vec<SupportedConeT<f64>> = Vec::new();
+    if n_eq > 0 {
+        cones.push(ZeroConeT(n_eq));
+    }
+    cones.push(NonnegativeConeT(rows.len() - n_eq));
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .tol_gap_abs(1e-10)
+        .tol_gap_rel(1e-10)
+        .tol_feas(1e-10)
+        .max_iter(200)
+        .build()
+        .ok()?;
+    let mut solver = DefaultSolver::new(&p_csc, q, &a_csc, &rhs, &cones, settings).ok()?;
+    solver.solve();
+    let d = solver.solution.x.clone();
+    let usable = match solver.solution.status {
+        SolverStatus::Solved | SolverStatus::AlmostSolved => true,
+        // Interior-point solvers can stall just short of their tolerances; the point is
+        // still good when it is feasible.
+        SolverStatus::InsufficientProgress | SolverStatus::MaxIterations => {
+            let z_new: Vec<f64> = z.iter().zip(&d).map(|(z, d)| z + d).collect();
+            cons.violation(&z_new) < 1e-6
+        }
+        _ => false,
+    };
+    usable.then_some(d)
+}
+
+/// The feasible point nearest to z (used to start from an arbitrary guess).
+pub fn project(z: &[f64], cons: &Constraints) -> Option<Vec<f64>> {
+    let n = z.len();
+    let d = solve_qp(&DMatrix::identity(n, n), &vec![0.0; n], cons, z, f64::INFINITY)?;
+    Some(z.iter().zip(&d).map(|(z, d)| z + d).collect())
+}
+
+fn gradient(problem: &mut dyn Problem, z: &[f64], h: f64) -> Vec<f64> {
+    let n = z.len();
+    let mut points = Vec::with_capacity(2 * n);
+    for i in 0..n {
+        for sign in [1.0, -1.0] {
+            let mut p = z.to_vec();
+            p[i] += sign * h;
+            points.push(p);
+        }
+    }
+    let f = problem.values(&points);
+    (0..n).map(|i| (f[2 * i] - f[2 * i + 1]) / (2.0 * h)).collect()
+}
+
+/// Minimize from a feasible z0.
+pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcome {
+    let n = z0.len();
+    let mut z = z0;
+    let mut f = problem.values(std::slice::from_ref(&z))[0];
+    let mut g = gradient(problem, &z, s.fd_step);
+    let mut b = DMatrix::<f64>::identity(n, n);
+    let mut trust = s.trust_initial;
+    let mut iterations = 0;
+    while iterations < s.max_iterations {
+        iterations += 1;
+        let cons = problem.constraints(&z);
+        let Some(d) = solve_qp(&b, &g, &cons, &z, trust) else {
+            break;
+        };
+        let d_norm = d.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        if d_norm < s.step_tol {
+            break;
+        }
+        let slope: f64 = g.iter().zip(&d).map(|(g, d)| g * d).sum();
+        // Try the full step and two shorter ones as one parallel batch.
+        let alphas = [1.0, 0.5, 0.25];
+        let trials: Vec<Vec<f64>> = alphas
+            .iter()
+            .map(|a| z.iter().zip(&d).map(|(z, d)| z + a * d).collect())
+            .collect();
+        let values = problem.values(&trials);
+        let accepted = (0..alphas.len())
+            .find(|&k| values[k].is_finite() && values[k] <= f + 1e-4 * alphas[k] * slope.min(0.0));
+        let Some(k) = accepted else {
+            trust *= 0.25;
+            if trust < s.step_tol {
+                break;
+            }
+            continue;
+        };
+        let (alpha, z_new, f_new) = (alphas[k], trials[k].clone(), values[k]);
+        let g_new = gradient(problem, &z_new, s.fd_step);
+        bfgs_update(&mut b, &z, &z_new, &g, &g_new);
+        trust = if alpha == 1.0 && d_norm >= 0.99 * trust {
+            (2.0 * trust).min(s.trust_max)
+        } else {
+            (alpha * d_norm).max(trust * 0.5).max(s.step_tol)
+        };
+        let improvement = f - f_new;
+        z = z_new;
+        f = f_new;
+        g = g_new;
+        if improvement.abs() < s.f_tol && alpha * d_norm < 1e3 * s.step_tol {
+            break;
+        }
+    }
+    // The constraints of a formulation may move with z (points where the curve has its
+    // extremes): make sure the final point satisfies those of its own.
+    for _ in 0..5 {
+        let cons = problem.constraints(&z);
+        if cons.violation(&z) <= 1e-9 {
+            break;
+        }
+        match project(&z, &cons) {
+            Some(p) => {
+                z = p;
+                f = problem.values(std::slice::from_ref(&z))[0];
+            }
+            None => break,
+        }
+    }
+    Outcome { z, f, iterations }
+}
+
+/// Powell-damped BFGS update: B stays positive definite even where the curvature along the
+/// step is negative (the apogee is not concave everywhere).
+fn bfgs_update(b: &mut DMatrix<f64>, z: &[f64], z_new: &[f64], g: &[f64], g_new: &[f64]) {
+    let s = DVector::from_iterator(z.len(), z_new.iter().zip(z).map(|(a, b)| a - b));
+    let y = DVector::from_iterator(g.len(), g_new.iter().zip(g).map(|(a, b)| a - b));
+    let bs = &*b * &s;
+    let sbs = s.dot(&bs);
+    if sbs <= 1e-300 {
+        return;
+    }
+    let sy = s.dot(&y);
+    let theta = if sy >= 0.2 * sbs {
+        1.0
+    } else {
+        0.8 * sbs / (sbs - sy)
+    };
+    let r = &y * theta + &bs * (1.0 - theta);
+    let sr = s.dot(&r);
+    if sr <= 1e-300 {
+        return;
+    }
+    *b += &r * r.transpose() / sr - &bs * bs.transpose() / sbs;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Rosenbrock in 2-D on the half-plane x + y >= 1.5, x = free; the constrained optimum
+    /// is the unconstrained one (1, 1), which satisfies x + y = 2 >= 1.5.
+    struct Rosen {
+        evaluations: usize,
+        cut: f64,
+    }
+
+    impl Problem for Rosen {
+        fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
+            self.evaluations += zs.len();
+            zs.iter()
+                .map(|z| (1.0 - z[0]).powi(2) + 100.0 * (z[1] - z[0] * z[0]).powi(2))
+                .collect()
+        }
+        fn constraints(&self, _z: &[f64]) -> Constraints {
+            Constraints {
+                ineq: vec![(vec![-1.0, 0.0], -self.cut)], // x <= cut
+                eq: vec![],
+                lower: vec![-5.0; 2],
+                upper: vec![5.0; 2],
+            }
+        }
+    }
+
+    #[test]
+    fn finds_the_rosenbrock_minimum() {
+        let mut p = Rosen {
+            evaluations: 0,
+            cut: 10.0,
+        };
+        let out = minimize(&mut p, vec![-1.2, 1.0], &Settings::default());
+        assert!((out.z[0] - 1.0).abs() < 1e-4 && (out.z[1] - 1.0).abs() < 1e-4, "{:?}", out);
+    }
+
+    #[test]
+    fn stops_on_an_active_constraint_with_the_kkt_point() {
+        // With x <= 0.5 the minimum is on the boundary: x = 0.5, y = 0.25.
+        let mut p = Rosen {
+            evaluations: 0,
+            cut: 0.5,
+        };
+        let out = minimize(&mut p, vec![-1.2, 1.0], &Settings::default());
+        assert!((out.z[0] - 0.5).abs() < 1e-6, "{:?}", out);
+        assert!((out.z[1] - 0.25).abs() < 1e-4, "{:?}", out);
+    }
+
+    #[test]
+    fn keeps_an_equality_exactly() {
+        // min (x-2)^2 + (y-2)^2 + (w-2)^2 with x + y + w = 3: the answer is (1, 1, 1).
+        struct Sphere;
+        impl Problem for Sphere {
+            fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
+                zs.iter().map(|z| z.iter().map(|x| (x - 2.0).powi(2)).sum()).collect()
+            }
+            fn constraints(&self, _z: &[f64]) -> Constraints {
+                Constraints {
+                    ineq: vec![],
+                    eq: vec![(vec![1.0; 3], 3.0)],
+                    lower: vec![-10.0; 3],
+                    upper: vec![10.0; 3],
+                }
+            }
+        }
+        let cons = Sphere.constraints(&[]);
+        let z0 = project(&[5.0, -1.0, 0.0], &cons).unwrap();
+        assert!(cons.violation(&z0) < 1e-9);
+        let out = minimize(&mut Sphere, z0, &Settings::default());
+        for x in &out.z {
+            assert!((x - 1.0).abs() < 1e-6, "{:?}", out);
+        }
+        assert!(cons.violation(&out.z) < 1e-9);
+    }
+}
