@@ -18,7 +18,10 @@ pub enum Error {
     Load(String),
     UnknownVariable(String),
     /// An FMI call failed; `what` says which, with the values involved.
-    Call { what: String, error: Fmi2Error },
+    Call {
+        what: String,
+        error: Fmi2Error,
+    },
 }
 
 impl std::fmt::Display for Error {
@@ -121,12 +124,15 @@ pub struct Sample {
     pub h: f64,
     pub r: f64,
     pub v: f64,
+    pub vz: f64,
     pub m: f64,
     pub f: f64,
+    /// Drag, N.
+    pub d: f64,
 }
 
 const SUMMARY: [&str; 3] = ["h_max", "t_apogee", "fuel_used"];
-const SAMPLE: [&str; 5] = ["h", "r", "V", "m", "F"];
+const SAMPLE: [&str; 7] = ["h", "r", "V", "vz", "m", "F", "D"];
 
 /// A CS instance of the FMU with a snapshot after initialization: `fly` restores it, sets
 /// the candidate's tunable parameters and flies to apogee in one doStep.
@@ -135,7 +141,7 @@ pub struct Flyer {
     snapshot: FmuState,
     summary_vrs: [u32; 3],
     negative_impulse_vr: u32,
-    sample_vrs: [u32; 5],
+    sample_vrs: [u32; 7],
     end_at_apogee_vr: u32,
 }
 
@@ -166,9 +172,18 @@ impl Flyer {
             set_any(fmu, &mut instance, name, *value)?;
         }
         let inst = &mut instance;
-        call(|| "fmi2SetupExperiment".into(), inst.setup_experiment(None, 0.0, None))?;
-        call(|| "fmi2EnterInitializationMode".into(), Common::enter_initialization_mode(inst))?;
-        call(|| "fmi2ExitInitializationMode".into(), Common::exit_initialization_mode(inst))?;
+        call(
+            || "fmi2SetupExperiment".into(),
+            inst.setup_experiment(None, 0.0, None),
+        )?;
+        call(
+            || "fmi2EnterInitializationMode".into(),
+            Common::enter_initialization_mode(inst),
+        )?;
+        call(
+            || "fmi2ExitInitializationMode".into(),
+            Common::exit_initialization_mode(inst),
+        )?;
         let snapshot = call(|| "fmi2GetFMUstate".into(), inst.get_fmu_state())?;
         let vr = |names: &[&str]| -> Result<Vec<u32>> { names.iter().map(|n| fmu.vr(n)).collect() };
         Ok(Self {
@@ -176,7 +191,7 @@ impl Flyer {
             snapshot,
             summary_vrs: vr(&SUMMARY)?.try_into().expect("3 names"),
             negative_impulse_vr: fmu.vr("negative_impulse")?,
-            sample_vrs: vr(&SAMPLE)?.try_into().expect("5 names"),
+            sample_vrs: vr(&SAMPLE)?.try_into().expect("7 names"),
             end_at_apogee_vr: fmu.vr("end_at_apogee")?,
         })
     }
@@ -216,7 +231,10 @@ impl Flyer {
             self.summary_vrs[2],
             self.negative_impulse_vr,
         ];
-        call(|| "fmi2GetReal".into(), self.instance.get_real(&vrs, &mut out))?;
+        call(
+            || "fmi2GetReal".into(),
+            self.instance.get_real(&vrs, &mut out),
+        )?;
         Ok(FlightSummary {
             apogee_m: out[0],
             t_apogee_s: out[1],
@@ -247,7 +265,10 @@ impl Flyer {
             match self.instance.do_step(t, dt, true) {
                 Ok(_) => t += dt,
                 Err(Fmi2Error::Discard) => {
-                    let t_end = call(|| "fmi2GetRealStatus".into(), self.instance.last_successful_time())?;
+                    let t_end = call(
+                        || "fmi2GetRealStatus".into(),
+                        self.instance.last_successful_time(),
+                    )?;
                     samples.push(self.sample(t_end)?);
                     return Ok(samples);
                 }
@@ -266,16 +287,21 @@ impl Flyer {
     }
 
     fn sample(&mut self, t: f64) -> Result<Sample> {
-        let mut v = [0.0; 5];
+        let mut v = [0.0; 7];
         let vrs = self.sample_vrs;
-        call(|| "fmi2GetReal".into(), self.instance.get_real(&vrs, &mut v))?;
+        call(
+            || "fmi2GetReal".into(),
+            self.instance.get_real(&vrs, &mut v),
+        )?;
         Ok(Sample {
             t,
             h: v[0],
             r: v[1],
             v: v[2],
-            m: v[3],
-            f: v[4],
+            vz: v[3],
+            m: v[4],
+            f: v[5],
+            d: v[6],
         })
     }
 }

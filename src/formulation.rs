@@ -65,14 +65,14 @@ impl Rng {
         Self(seed.wrapping_mul(0x9E3779B97F4A7C15) | 1)
     }
     /// Uniform in [0, 1).
-    pub fn next(&mut self) -> f64 {
+    pub fn unit(&mut self) -> f64 {
         self.0 ^= self.0 >> 12;
         self.0 ^= self.0 << 25;
         self.0 ^= self.0 >> 27;
         (self.0.wrapping_mul(0x2545F4914F6CDD1D) >> 11) as f64 / (1u64 << 53) as f64
     }
     pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
+        lo + (hi - lo) * self.unit()
     }
 }
 
@@ -98,7 +98,7 @@ impl Fourier {
             harmonics,
             omega: 2.0 * std::f64::consts::PI / period,
             peak,
-            grid: 40 * harmonics.max(1) + 1,
+            grid: 20 * harmonics.max(1) + 1,
         }
     }
 
@@ -123,14 +123,19 @@ impl Fourier {
     fn extremes(&self, z: &[f64]) -> Vec<f64> {
         let tb = self.vehicle.t_burn;
         let k = 20 * self.grid;
-        let f: Vec<f64> = (0..=k).map(|j| self.thrust(z, tb * j as f64 / k as f64)).collect();
+        let f: Vec<f64> = (0..=k)
+            .map(|j| self.thrust(z, tb * j as f64 / k as f64))
+            .collect();
         let mut out = vec![];
         for j in 1..k {
             let is_min = f[j] <= f[j - 1] && f[j] <= f[j + 1];
             let is_max = f[j] >= f[j - 1] && f[j] >= f[j + 1];
             if is_min || is_max {
                 let sign = if is_min { 1.0 } else { -1.0 };
-                let (mut a, mut b) = (tb * (j - 1) as f64 / k as f64, tb * (j + 1) as f64 / k as f64);
+                let (mut a, mut b) = (
+                    tb * (j - 1) as f64 / k as f64,
+                    tb * (j + 1) as f64 / k as f64,
+                );
                 let r = 0.5 * (5f64.sqrt() - 1.0);
                 for _ in 0..40 {
                     let (c, d) = (b - r * (b - a), a + r * (b - a));
@@ -315,7 +320,10 @@ impl Formulation for FreeTable {
         (0..count)
             .map(|_| {
                 // A random boost level and length, then a random sustain level.
-                let (boost, tb) = (rng.uniform(0.5, 1.0) * top, rng.uniform(0.05, 0.3) * self.window);
+                let (boost, tb) = (
+                    rng.uniform(0.5, 1.0) * top,
+                    rng.uniform(0.05, 0.3) * self.window,
+                );
                 let sustain = rng.uniform(0.02, 0.3);
                 self.times()
                     .iter()
@@ -364,7 +372,14 @@ impl Formulation for DualThrust {
     }
 
     fn setup(&self) -> Vec<(String, f64)> {
-        vec![("thrust_model".into(), 2.0), ("table_n".into(), 4.0)]
+        // A valid table to initialize with; every flight then sets its own.
+        let mut s = vec![("thrust_model".into(), 2.0), ("table_n".into(), 4.0)];
+        s.extend(
+            self.parameter_names()
+                .into_iter()
+                .zip(self.parameters(&self.neutral())),
+        );
+        s
     }
 
     fn parameter_names(&self) -> Vec<String> {
@@ -491,7 +506,9 @@ mod tests {
         let z = vec![1.8, 0.12, 0.6];
         let p = f.parameters(&z);
         // Trapezoids over the 4-point table.
-        let impulse: f64 = (0..3).map(|k| 0.5 * (p[4 + k] + p[5 + k]) * (p[k + 1] - p[k])).sum();
+        let impulse: f64 = (0..3)
+            .map(|k| 0.5 * (p[4 + k] + p[5 + k]) * (p[k + 1] - p[k]))
+            .sum();
         assert!((impulse - Vehicle::PAPER.impulse()).abs() < 1e-9 * impulse);
     }
 }

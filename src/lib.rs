@@ -1,8 +1,10 @@
 //! apogee: thrust-profile optimization of a sounding rocket through the Rocket3DOF FMU.
 
+pub mod curves;
 pub mod fmu;
-pub mod sqp;
 pub mod formulation;
 pub mod optimize;
+pub mod plot;
 pub mod pool;
 pub mod report;
+pub mod sqp;

@@ -133,16 +133,23 @@ fn progress(total: u64, quiet: bool, label: &str) -> indicatif::ProgressBar {
     }
     let bar = indicatif::ProgressBar::new(total);
     bar.set_style(
-        indicatif::ProgressStyle::with_template("{msg:>24} [{bar:30}] {pos}/{len} starts, {elapsed}")
-            .expect("template")
-            .progress_chars("=> "),
+        indicatif::ProgressStyle::with_template(
+            "{msg:>24} [{bar:30}] {pos}/{len} starts, {elapsed}",
+        )
+        .expect("template")
+        .progress_chars("=> "),
     );
     bar.set_message(label.to_string());
     bar
 }
 
 /// Run the formulation's stages.
-pub fn run(fmu: Arc<Fmu>, form: &dyn Formulation, vehicle: Vehicle, opts: &Options) -> Result<Report, String> {
+pub fn run(
+    fmu: Arc<Fmu>,
+    form: &dyn Formulation,
+    vehicle: Vehicle,
+    opts: &Options,
+) -> Result<Report, String> {
     let started = Instant::now();
     let mut setup = form.setup();
     setup.push(("rel_tol".into(), FLIGHT_RTOL));
@@ -155,7 +162,14 @@ pub fn run(fmu: Arc<Fmu>, form: &dyn Formulation, vehicle: Vehicle, opts: &Optio
     neutral_setup.push(("rel_tol".into(), FLIGHT_RTOL));
     let mut neutral_pool = Pool::new(fmu, neutral_setup, neutral_form.parameter_names(), 1)?;
     let t = Instant::now();
-    let neutral = describe(&neutral_form, &mut neutral_pool, "neutral", neutral_form.neutral(), 0, 0.0)?;
+    let neutral = describe(
+        &neutral_form,
+        &mut neutral_pool,
+        "neutral",
+        neutral_form.neutral(),
+        0,
+        0.0,
+    )?;
     let neutral_apogee = neutral.flight.apogee_m;
     stages.push(Stage {
         wall_s: t.elapsed().as_secs_f64(),
@@ -173,15 +187,32 @@ pub fn run(fmu: Arc<Fmu>, form: &dyn Formulation, vehicle: Vehicle, opts: &Optio
     let cons = form.constraints(&original);
     let z0 = sqp::project(&original, &cons).ok_or("the original curve cannot be made feasible")?;
     if opts.original.is_some() {
-        stages.push(describe(form, objective.pool, "original", original.clone(), 0, 0.0)?);
+        stages.push(describe(
+            form,
+            objective.pool,
+            "original",
+            original.clone(),
+            0,
+            0.0,
+        )?);
     }
     let (t, f0) = (Instant::now(), objective.pool.flights());
     let local = sqp::minimize(&mut objective, z0, &settings);
     if std::env::var("APOGEE_DEBUG").is_ok() {
-        eprintln!("local: f {} iterations {} z {:?}", local.f, local.iterations, local.z);
+        eprintln!(
+            "local: f {} iterations {} z {:?}",
+            local.f, local.iterations, local.z
+        );
     }
     let flights = objective.pool.flights() - f0;
-    stages.push(describe(form, objective.pool, "stage 1: local SQP", local.z.clone(), flights, t.elapsed().as_secs_f64())?);
+    stages.push(describe(
+        form,
+        objective.pool,
+        "stage 1: local SQP",
+        local.z.clone(),
+        flights,
+        t.elapsed().as_secs_f64(),
+    )?);
 
     // Stage 2: multi-start, short SQP runs, then the best polished to convergence.
     let (t, f0) = (Instant::now(), objective.pool.flights());
@@ -212,7 +243,14 @@ pub fn run(fmu: Arc<Fmu>, form: &dyn Formulation, vehicle: Vehicle, opts: &Optio
     let polished = sqp::minimize(&mut objective, best.z.clone(), &settings);
     let best = if polished.f <= best.f { polished } else { best };
     let flights = objective.pool.flights() - f0;
-    stages.push(describe(form, objective.pool, "stage 2: global + polish", best.z, flights, t.elapsed().as_secs_f64())?);
+    stages.push(describe(
+        form,
+        objective.pool,
+        "stage 2: global + polish",
+        best.z,
+        flights,
+        t.elapsed().as_secs_f64(),
+    )?);
 
     Ok(Report {
         formulation: form.name(),

@@ -85,7 +85,9 @@ impl Pool {
             out[i] = Some(r);
         }
         self.flights += batch.len();
-        out.into_iter().map(|r| r.expect("every job answered")).collect()
+        out.into_iter()
+            .map(|r| r.expect("every job answered"))
+            .collect()
     }
 
     /// Flights flown so far.

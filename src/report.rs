@@ -16,7 +16,16 @@ pub fn table(r: &Report) -> String {
     let _ = writeln!(
         s,
         "{:<26} {:>12} {:>8} {:>10} {:>10} {:>10} {:>9} {:>9} {:>8} {:>8}",
-        "stage", "apogee_m", "gain_%", "fuel_kg", "peak_N", "min_N", "burnout_s", "apogee_s", "flights", "wall_s"
+        "stage",
+        "apogee_m",
+        "gain_%",
+        "fuel_kg",
+        "peak_N",
+        "min_N",
+        "burnout_s",
+        "apogee_s",
+        "flights",
+        "wall_s"
     );
     for st in &r.stages {
         let _ = writeln!(

@@ -10,8 +10,8 @@
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
-    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, SupportedConeT,
-    ZeroConeT,
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
+    SupportedConeT, ZeroConeT,
 };
 use nalgebra::{DMatrix, DVector};
 
@@ -101,7 +101,13 @@ fn csc(rows: &[Vec<f64>], n: usize) -> CscMatrix<f64> {
 }
 
 /// Solve min 1/2 d'Pd + q'd subject to the constraints at z + d and |d_i| <= trust.
-fn solve_qp(p: &DMatrix<f64>, q: &[f64], cons: &Constraints, z: &[f64], trust: f64) -> Option<Vec<f64>> {
+fn solve_qp(
+    p: &DMatrix<f64>,
+    q: &[f64],
+    cons: &Constraints,
+    z: &[f64],
+    trust: f64,
+) -> Option<Vec<f64>> {
     let n = q.len();
     let dot = |a: &[f64]| a.iter().zip(z).map(|(a, z)| a * z).sum::<f64>();
     // clarabel: A d + s = b with s in the cones.
@@ -128,7 +134,11 @@ fn solve_qp(p: &DMatrix<f64>, q: &[f64], cons: &Constraints, z: &[f64], trust: f
         rhs.push(down.max(0.0));
     }
     let upper_p: Vec<Vec<f64>> = (0..n)
-        .map(|i| (0..n).map(|j| if j >= i { p[(i, j)] } else { 0.0 }).collect())
+        .map(|i| {
+            (0..n)
+                .map(|j| if j >= i { p[(i, j)] } else { 0.0 })
+                .collect()
+        })
         .collect();
     let p_csc = csc(&upper_p, n);
     let a_csc = csc(&rows, n);
@@ -164,7 +174,13 @@ fn solve_qp(p: &DMatrix<f64>, q: &[f64], cons: &Constraints, z: &[f64], trust: f
 /// The feasible point nearest to z (used to start from an arbitrary guess).
 pub fn project(z: &[f64], cons: &Constraints) -> Option<Vec<f64>> {
     let n = z.len();
-    let d = solve_qp(&DMatrix::identity(n, n), &vec![0.0; n], cons, z, f64::INFINITY)?;
+    let d = solve_qp(
+        &DMatrix::identity(n, n),
+        &vec![0.0; n],
+        cons,
+        z,
+        f64::INFINITY,
+    )?;
     Some(z.iter().zip(&d).map(|(z, d)| z + d).collect())
 }
 
@@ -179,7 +195,9 @@ fn gradient(problem: &mut dyn Problem, z: &[f64], h: f64) -> Vec<f64> {
         }
     }
     let f = problem.values(&points);
-    (0..n).map(|i| (f[2 * i] - f[2 * i + 1]) / (2.0 * h)).collect()
+    (0..n)
+        .map(|i| (f[2 * i] - f[2 * i + 1]) / (2.0 * h))
+        .collect()
 }
 
 /// Minimize from a feasible z0.
@@ -311,7 +329,11 @@ mod tests {
             cut: 10.0,
         };
         let out = minimize(&mut p, vec![-1.2, 1.0], &Settings::default());
-        assert!((out.z[0] - 1.0).abs() < 1e-4 && (out.z[1] - 1.0).abs() < 1e-4, "{:?}", out);
+        assert!(
+            (out.z[0] - 1.0).abs() < 1e-4 && (out.z[1] - 1.0).abs() < 1e-4,
+            "{:?}",
+            out
+        );
     }
 
     #[test]
@@ -332,7 +354,9 @@ mod tests {
         struct Sphere;
         impl Problem for Sphere {
             fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
-                zs.iter().map(|z| z.iter().map(|x| (x - 2.0).powi(2)).sum()).collect()
+                zs.iter()
+                    .map(|z| z.iter().map(|x| (x - 2.0).powi(2)).sum())
+                    .collect()
             }
             fn constraints(&self, _z: &[f64]) -> Constraints {
                 Constraints {

@@ -1,10 +1,157 @@
+//! The packaged .fmu loaded with the `fmi` crate, as any Rust host would: lifecycle,
+//! parameters, FMU state, parallel instances, communication-step independence.
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::Fmi2Error;
+use fmi::traits::{FmiImport, FmiStatus};
+
 use apogee::fmu::{default_path, Flyer, Fmu};
 
+fn import() -> Fmi2Import {
+    fmi::import::from_path(default_path()).expect("the FMU build.rs packaged")
+}
+
+fn vr(import: &Fmi2Import, name: &str) -> u32 {
+    import
+        .model_description()
+        .model_variable_by_name(name)
+        .unwrap()
+        .value_reference
+}
+
+fn initialized(import: &Fmi2Import) -> InstanceCS {
+    let mut inst = import.instantiate_cs("test", false, false).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    Common::enter_initialization_mode(&mut inst).unwrap();
+    Common::exit_initialization_mode(&mut inst).unwrap();
+    inst
+}
+
+fn real(inst: &mut InstanceCS, import: &Fmi2Import, name: &str) -> f64 {
+    let mut v = [0.0];
+    inst.get_real(&[vr(import, name)], &mut v).unwrap();
+    v[0]
+}
+
+/// Step with `dt` until the FMU ends the flight; returns (h_max, t_apogee, end time).
+fn fly_with_step(import: &Fmi2Import, dt: f64) -> (f64, f64, f64) {
+    let mut inst = initialized(import);
+    let mut t = 0.0;
+    loop {
+        match inst.do_step(t, dt, true) {
+            Ok(_) => t += dt,
+            Err(Fmi2Error::Discard) => break,
+            Err(e) => panic!("doStep at {t}: {e}"),
+        }
+    }
+    assert!(inst.terminated().unwrap());
+    let end = inst.last_successful_time().unwrap();
+    (
+        real(&mut inst, import, "h_max"),
+        real(&mut inst, import, "t_apogee"),
+        end,
+    )
+}
+
 #[test]
-fn loads_and_flies() {
+fn whole_lifecycle_to_ground_impact() {
+    let import = import();
+    let (h_max, t_apogee, t_end) = fly_with_step(&import, 0.5);
+    assert!((h_max - 12_694.37).abs() < 0.05, "{h_max}");
+    assert!((t_apogee - 50.33).abs() < 0.01);
+    assert!(t_end > 100.0 && t_end < 110.0, "impact at {t_end}");
+    let mut inst = initialized(&import);
+    Common::terminate(&mut inst).unwrap();
+    Common::reset(&mut inst).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    Common::enter_initialization_mode(&mut inst).unwrap();
+    Common::exit_initialization_mode(&mut inst).unwrap();
+    inst.do_step(0.0, 10.0, true).unwrap();
+    assert!(real(&mut inst, &import, "h") > 1000.0);
+}
+
+#[test]
+fn apogee_does_not_depend_on_the_communication_step() {
+    let import = import();
+    let (one, t_one, _) = fly_with_step(&import, 1e4);
+    for dt in [0.001, 0.013, 1.0, 7.3] {
+        let (h, t, _) = fly_with_step(&import, dt);
+        assert!((h - one).abs() < 1e-4, "dt {dt}: {h} vs {one}");
+        assert!((t - t_one).abs() < 1e-6, "dt {dt}: {t} vs {t_one}");
+    }
+}
+
+#[test]
+fn parameters_change_the_flight() {
+    let import = import();
+    let mut inst = import.instantiate_cs("heavy", false, false).unwrap();
+    inst.set_real(&[vr(&import, "m0")], &[44.68]).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    Common::enter_initialization_mode(&mut inst).unwrap();
+    Common::exit_initialization_mode(&mut inst).unwrap();
+    let _ = inst.do_step(0.0, 1e4, true);
+    let heavy = real(&mut inst, &import, "h_max");
+    assert!(heavy < 12_000.0, "10 kg more must fly lower: {heavy}");
+    // A fixed parameter cannot change after initialization; a tunable one can.
+    let mut inst = initialized(&import);
+    assert!(inst.set_real(&[vr(&import, "m0")], &[30.0]).is_err());
+    assert!(inst.set_real(&[vr(&import, "CD")], &[0.3]).is_ok());
+}
+
+#[test]
+fn a_restored_state_continues_bit_identically() {
+    let import = import();
+    let mut inst = initialized(&import);
+    inst.do_step(0.0, 3.0, true).unwrap();
+    let saved = inst.get_fmu_state().unwrap();
+    let bytes = inst.serialize_fmu_state(&saved).unwrap();
+    inst.do_step(3.0, 20.0, true).unwrap();
+    let first = real(&mut inst, &import, "h");
+    inst.set_fmu_state(&saved).ok().unwrap();
+    inst.do_step(3.0, 20.0, true).unwrap();
+    assert_eq!(real(&mut inst, &import, "h").to_bits(), first.to_bits());
+    // The same through serialization, in a fresh instance.
+    let mut other = initialized(&import);
+    let state = other.deserialize_fmu_state(&bytes).unwrap();
+    other.set_fmu_state(&state).ok().unwrap();
+    other.do_step(3.0, 20.0, true).unwrap();
+    assert_eq!(real(&mut other, &import, "h").to_bits(), first.to_bits());
+}
+
+#[test]
+fn two_instances_fly_in_parallel_threads() {
     let fmu = Fmu::load(&default_path()).unwrap();
-    let mut f = Flyer::new(&fmu, &[]).unwrap();
-    let s = f.fly(&[], &[]).unwrap();
-    println!("{s:?}");
-    assert!((s.apogee_m - 12694.37).abs() < 0.1);
+    let a0 = fmu.vr("a0").unwrap();
+    let alone: Vec<f64> = [3000.0, 3392.0]
+        .iter()
+        .map(|&f| {
+            Flyer::new(&fmu, &[("t_burn", 6.16)])
+                .unwrap()
+                .fly(&[a0], &[f])
+                .unwrap()
+                .apogee_m
+        })
+        .collect();
+    let parallel: Vec<f64> = std::thread::scope(|s| {
+        let handles: Vec<_> = [3000.0, 3392.0]
+            .iter()
+            .map(|&f| {
+                let fmu = &fmu;
+                s.spawn(move || {
+                    let mut flyer = Flyer::new(fmu, &[("t_burn", 6.16)]).unwrap();
+                    (0..50)
+                        .map(|_| flyer.fly(&[a0], &[f]).unwrap().apogee_m)
+                        .last()
+                        .unwrap()
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(alone, parallel);
+    assert!(
+        alone[0] < alone[1],
+        "less thrust, same window: less fuel, lower apogee"
+    );
 }

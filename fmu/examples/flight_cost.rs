@@ -6,7 +6,10 @@ use std::time::Instant;
 fn main() {
     let p = Params::default();
     let end = std::env::args().any(|a| a == "--to-apogee");
-    let p = Params { end_at_apogee: end, ..p };
+    let p = Params {
+        end_at_apogee: end,
+        ..p
+    };
     let fly = |rtol: f64| {
         let mut f = Flight::new(&p);
         f.advance(&p, rtol, 1e4).unwrap();

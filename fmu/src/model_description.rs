@@ -17,9 +17,15 @@ pub const MODEL_IDENTIFIER: &str = "Rocket3DOF";
 
 /// Log categories the FMU knows (fmi2SetDebugLogging).
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logStatusError", "errors: refused calls and values, with the reason"),
+    (
+        "logStatusError",
+        "errors: refused calls and values, with the reason",
+    ),
     ("logStatusWarning", "warnings"),
-    ("logEvents", "flight events: lift-off, rail exit, flame-out, apogee, impact"),
+    (
+        "logEvents",
+        "flight events: lift-off, rail exit, flame-out, apogee, impact",
+    ),
     ("logCalls", "every FMI call (verbose)"),
 ];
 
@@ -136,15 +142,14 @@ fn write(guid: &str) -> io::Result<String> {
                 .write_empty()?;
             write_units(w)?;
             write_types(w)?;
-            w.create_element("LogCategories")
-                .write_inner_content(|w| {
-                    for (name, description) in LOG_CATEGORIES {
-                        w.create_element("Category")
-                            .with_attributes([("name", *name), ("description", *description)])
-                            .write_empty()?;
-                    }
-                    Ok(())
-                })?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (name, description) in LOG_CATEGORIES {
+                    w.create_element("Category")
+                        .with_attributes([("name", *name), ("description", *description)])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
             w.create_element("DefaultExperiment")
                 .with_attributes([
                     ("startTime", "0"),
@@ -169,58 +174,63 @@ fn write(guid: &str) -> io::Result<String> {
 }
 
 fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    w.create_element("UnitDefinitions").write_inner_content(|w| {
-        for (name, exponents) in UNITS {
-            let base: Vec<(&str, String)> = ["kg", "m", "s", "rad"]
-                .iter()
-                .zip(exponents)
-                .filter(|(_, e)| **e != 0)
-                .map(|(b, e)| (*b, e.to_string()))
-                .collect();
-            w.create_element("Unit")
-                .with_attribute(("name", *name))
-                .write_inner_content(|w| {
-                    w.create_element("BaseUnit")
-                        .with_attributes(base.iter().map(|(b, e)| (*b, e.as_str())))
-                        .write_empty()?;
-                    for (unit, display, factor) in DISPLAY_UNITS {
-                        if unit == name {
-                            let factor = format!("{factor}");
-                            w.create_element("DisplayUnit")
-                                .with_attributes([("name", *display), ("factor", factor.as_str())])
-                                .write_empty()?;
+    w.create_element("UnitDefinitions")
+        .write_inner_content(|w| {
+            for (name, exponents) in UNITS {
+                let base: Vec<(&str, String)> = ["kg", "m", "s", "rad"]
+                    .iter()
+                    .zip(exponents)
+                    .filter(|(_, e)| **e != 0)
+                    .map(|(b, e)| (*b, e.to_string()))
+                    .collect();
+                w.create_element("Unit")
+                    .with_attribute(("name", *name))
+                    .write_inner_content(|w| {
+                        w.create_element("BaseUnit")
+                            .with_attributes(base.iter().map(|(b, e)| (*b, e.as_str())))
+                            .write_empty()?;
+                        for (unit, display, factor) in DISPLAY_UNITS {
+                            if unit == name {
+                                let factor = format!("{factor}");
+                                w.create_element("DisplayUnit")
+                                    .with_attributes([
+                                        ("name", *display),
+                                        ("factor", factor.as_str()),
+                                    ])
+                                    .write_empty()?;
+                            }
                         }
-                    }
-                    Ok(())
-                })?;
-        }
-        Ok(())
-    })?;
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
     Ok(())
 }
 
 fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    w.create_element("TypeDefinitions").write_inner_content(|w| {
-        w.create_element("SimpleType")
-            .with_attribute(("name", "ThrustModel"))
-            .write_inner_content(|w| {
-                w.create_element("Enumeration").write_inner_content(|w| {
-                    for (name, value, description) in THRUST_MODELS {
-                        let value = (*value as i32).to_string();
-                        w.create_element("Item")
-                            .with_attributes([
-                                ("name", *name),
-                                ("value", value.as_str()),
-                                ("description", *description),
-                            ])
-                            .write_empty()?;
-                    }
+    w.create_element("TypeDefinitions")
+        .write_inner_content(|w| {
+            w.create_element("SimpleType")
+                .with_attribute(("name", "ThrustModel"))
+                .write_inner_content(|w| {
+                    w.create_element("Enumeration").write_inner_content(|w| {
+                        for (name, value, description) in THRUST_MODELS {
+                            let value = (*value as i32).to_string();
+                            w.create_element("Item")
+                                .with_attributes([
+                                    ("name", *name),
+                                    ("value", value.as_str()),
+                                    ("description", *description),
+                                ])
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
                     Ok(())
                 })?;
-                Ok(())
-            })?;
-        Ok(())
-    })?;
+            Ok(())
+        })?;
     Ok(())
 }
 
@@ -291,19 +301,20 @@ fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, _)| (i + 1).to_string())
         .collect();
-    w.create_element("ModelStructure").write_inner_content(|w| {
-        for section in ["Outputs", "InitialUnknowns"] {
-            w.create_element(section).write_inner_content(|w| {
-                for index in &outputs {
-                    w.create_element("Unknown")
-                        .with_attribute(("index", index.as_str()))
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-        }
-        Ok(())
-    })?;
+    w.create_element("ModelStructure")
+        .write_inner_content(|w| {
+            for section in ["Outputs", "InitialUnknowns"] {
+                w.create_element(section).write_inner_content(|w| {
+                    for index in &outputs {
+                        w.create_element("Unknown")
+                            .with_attribute(("index", index.as_str()))
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+            }
+            Ok(())
+        })?;
     Ok(())
 }
 

@@ -249,41 +249,244 @@ fn build_table() -> Vec<Variable> {
     let n = Some("N");
     let rad = Some("rad");
     let big = 1e9; // thrust coefficients: far beyond any motor, far below overflow
-    row("m0", Var::M0, Real, Fixed, kg, positive(1e7), "lift-off mass (with propellant)");
-    row("m_fuel", Var::MFuel, Real, Tunable, kg, range(0.0, 1e7), "propellant mass; must be less than m0");
-    row("Isp", Var::Isp, Real, Tunable, s, positive(1e5), "specific impulse; mdot = F / (g Isp)");
-    row("t_burn", Var::TBurn, Real, Tunable, s, positive(1e5), "burn window: thrust acts for 0 <= t < t_burn while propellant remains");
-    row("S_ref", Var::SRef, Real, Tunable, Some("m2"), range(0.0, 1e3), "aerodynamic reference area");
-    row("d", Var::D, Real, Tunable, m, positive(1e3), "body diameter (skin-friction wetted area pi d L)");
-    row("L", Var::L, Real, Tunable, m, positive(1e3), "body length (skin-friction Reynolds number)");
-    row("CD", Var::Cd, Real, Tunable, None, range(0.0, 1e3), "drag coefficient, D = q S_ref CD");
-    row("CL", Var::Cl, Real, Tunable, None, range(-1e3, 1e3), "lift coefficient, L = q S_ref CL");
-    row("alpha_T", Var::AlphaT, Real, Tunable, rad, range(-PI / 2.0, PI / 2.0), "thrust angle to the velocity vector");
-    row("g", Var::G, Real, Tunable, Some("m/s2"), positive(1e3), "gravity (constant), also in mdot = F / (g Isp)");
-    row("gamma0", Var::Gamma0, Real, Fixed, rad, range(0.0, PI), "launch flight-path angle");
-    row("V0", Var::V0, Real, Fixed, Some("m/s"), range(0.0, 1e4), "speed at lift-off (the paper's small start value)");
-    row("rail_length", Var::RailLength, Real, Fixed, m, range(0.0, 1e4), "launch rail length; 0 for none");
-    row("skin_friction", Var::SkinFriction, Boolean, Tunable, None, Rule::None, "add skin-friction drag (paper eq. 2.8 to 2.10)");
+    row(
+        "m0",
+        Var::M0,
+        Real,
+        Fixed,
+        kg,
+        positive(1e7),
+        "lift-off mass (with propellant)",
+    );
+    row(
+        "m_fuel",
+        Var::MFuel,
+        Real,
+        Tunable,
+        kg,
+        range(0.0, 1e7),
+        "propellant mass; must be less than m0",
+    );
+    row(
+        "Isp",
+        Var::Isp,
+        Real,
+        Tunable,
+        s,
+        positive(1e5),
+        "specific impulse; mdot = F / (g Isp)",
+    );
+    row(
+        "t_burn",
+        Var::TBurn,
+        Real,
+        Tunable,
+        s,
+        positive(1e5),
+        "burn window: thrust acts for 0 <= t < t_burn while propellant remains",
+    );
+    row(
+        "S_ref",
+        Var::SRef,
+        Real,
+        Tunable,
+        Some("m2"),
+        range(0.0, 1e3),
+        "aerodynamic reference area",
+    );
+    row(
+        "d",
+        Var::D,
+        Real,
+        Tunable,
+        m,
+        positive(1e3),
+        "body diameter (skin-friction wetted area pi d L)",
+    );
+    row(
+        "L",
+        Var::L,
+        Real,
+        Tunable,
+        m,
+        positive(1e3),
+        "body length (skin-friction Reynolds number)",
+    );
+    row(
+        "CD",
+        Var::Cd,
+        Real,
+        Tunable,
+        None,
+        range(0.0, 1e3),
+        "drag coefficient, D = q S_ref CD",
+    );
+    row(
+        "CL",
+        Var::Cl,
+        Real,
+        Tunable,
+        None,
+        range(-1e3, 1e3),
+        "lift coefficient, L = q S_ref CL",
+    );
+    row(
+        "alpha_T",
+        Var::AlphaT,
+        Real,
+        Tunable,
+        rad,
+        range(-PI / 2.0, PI / 2.0),
+        "thrust angle to the velocity vector",
+    );
+    row(
+        "g",
+        Var::G,
+        Real,
+        Tunable,
+        Some("m/s2"),
+        positive(1e3),
+        "gravity (constant), also in mdot = F / (g Isp)",
+    );
+    row(
+        "gamma0",
+        Var::Gamma0,
+        Real,
+        Fixed,
+        rad,
+        range(0.0, PI),
+        "launch flight-path angle",
+    );
+    row(
+        "V0",
+        Var::V0,
+        Real,
+        Fixed,
+        Some("m/s"),
+        range(0.0, 1e4),
+        "speed at lift-off (the paper's small start value)",
+    );
+    row(
+        "rail_length",
+        Var::RailLength,
+        Real,
+        Fixed,
+        m,
+        range(0.0, 1e4),
+        "launch rail length; 0 for none",
+    );
+    row(
+        "skin_friction",
+        Var::SkinFriction,
+        Boolean,
+        Tunable,
+        None,
+        Rule::None,
+        "add skin-friction drag (paper eq. 2.8 to 2.10)",
+    );
     row("geopotential", Var::Geopotential, Boolean, Tunable, None, Rule::None, "convert geometric altitude to geopotential before the ISA (as JSBSim); false: altitude enters the ISA as geopotential (as MATLAB atmosisa)");
     row("end_at_apogee", Var::EndAtApogee, Boolean, Tunable, None, Rule::None, "end the flight at apogee (doStep returns fmi2Discard and fmi2Terminated is true, as at ground impact)");
-    row("rel_tol", Var::RelTol, Real, Tunable, None, range(1e-14, 1e-2), "integrator relative tolerance when fmi2SetupExperiment defines none");
-    row("thrust_model", Var::ThrustModel, Enumeration, Fixed, None, range(1.0, 3.0), "how the thrust is given");
-    row("a0", Var::A0, Real, Tunable, n, range(-big, big), "Fourier constant term (default: the neutral thrust m_fuel g Isp / t_burn of Table 1)");
+    row(
+        "rel_tol",
+        Var::RelTol,
+        Real,
+        Tunable,
+        None,
+        range(1e-14, 1e-2),
+        "integrator relative tolerance when fmi2SetupExperiment defines none",
+    );
+    row(
+        "thrust_model",
+        Var::ThrustModel,
+        Enumeration,
+        Fixed,
+        None,
+        range(1.0, 3.0),
+        "how the thrust is given",
+    );
+    row(
+        "a0",
+        Var::A0,
+        Real,
+        Tunable,
+        n,
+        range(-big, big),
+        "Fourier constant term (default: the neutral thrust m_fuel g Isp / t_burn of Table 1)",
+    );
     for i in 0..HARMONICS {
-        row(&format!("a[{}]", i + 1), Var::A(i), Real, Tunable, n, range(-big, big), &format!("Fourier cosine coefficient of harmonic {}", i + 1));
+        row(
+            &format!("a[{}]", i + 1),
+            Var::A(i),
+            Real,
+            Tunable,
+            n,
+            range(-big, big),
+            &format!("Fourier cosine coefficient of harmonic {}", i + 1),
+        );
     }
     for i in 0..HARMONICS {
-        row(&format!("b[{}]", i + 1), Var::B(i), Real, Tunable, n, range(-big, big), &format!("Fourier sine coefficient of harmonic {}", i + 1));
+        row(
+            &format!("b[{}]", i + 1),
+            Var::B(i),
+            Real,
+            Tunable,
+            n,
+            range(-big, big),
+            &format!("Fourier sine coefficient of harmonic {}", i + 1),
+        );
     }
-    row("omega", Var::Omega, Real, Tunable, Some("rad/s"), range(0.0, 1e6), "Fourier fundamental frequency (default 2 pi / t_burn of Table 1)");
-    row("table_n", Var::TableN, Integer, Tunable, None, range(2.0, TABLE_POINTS as f64), "number of thrust table points in use");
+    row(
+        "omega",
+        Var::Omega,
+        Real,
+        Tunable,
+        Some("rad/s"),
+        range(0.0, 1e6),
+        "Fourier fundamental frequency (default 2 pi / t_burn of Table 1)",
+    );
+    row(
+        "table_n",
+        Var::TableN,
+        Integer,
+        Tunable,
+        None,
+        range(2.0, TABLE_POINTS as f64),
+        "number of thrust table points in use",
+    );
     for i in 0..TABLE_POINTS {
-        row(&format!("table_t[{}]", i + 1), Var::TableT(i), Real, Tunable, s, range(0.0, 1e5), &format!("thrust table time {}; increasing over the first table_n points", i + 1));
+        row(
+            &format!("table_t[{}]", i + 1),
+            Var::TableT(i),
+            Real,
+            Tunable,
+            s,
+            range(0.0, 1e5),
+            &format!(
+                "thrust table time {}; increasing over the first table_n points",
+                i + 1
+            ),
+        );
     }
     for i in 0..TABLE_POINTS {
-        row(&format!("table_F[{}]", i + 1), Var::TableF(i), Real, Tunable, n, range(0.0, big), &format!("thrust table value {}", i + 1));
+        row(
+            &format!("table_F[{}]", i + 1),
+            Var::TableF(i),
+            Real,
+            Tunable,
+            n,
+            range(0.0, big),
+            &format!("thrust table value {}", i + 1),
+        );
     }
-    row("F_in", Var::FIn, Real, Continuous, n, range(-big, big), "thrust input for thrust_model = input; negative values deliver no thrust");
+    row(
+        "F_in",
+        Var::FIn,
+        Real,
+        Continuous,
+        n,
+        range(-big, big),
+        "thrust input for thrust_model = input; negative values deliver no thrust",
+    );
     let outputs: [(&str, Out, Type, Option<&'static str>, &str); 20] = [
         ("h", Out::H, Real, m, "altitude"),
         ("r", Out::R, Real, m, "downrange distance"),
@@ -297,18 +500,62 @@ fn build_table() -> Vec<Variable> {
         ("q", Out::Q, Real, Some("Pa"), "dynamic pressure"),
         ("rho", Out::Rho, Real, Some("kg/m3"), "air density"),
         ("mach", Out::Mach, Real, None, "Mach number"),
-        ("accel", Out::Accel, Real, Some("m/s2"), "rate of change of speed dV/dt"),
-        ("h_max", Out::HMax, Real, m, "highest altitude so far (apogee once apogee_reached), located by root finding"),
+        (
+            "accel",
+            Out::Accel,
+            Real,
+            Some("m/s2"),
+            "rate of change of speed dV/dt",
+        ),
+        (
+            "h_max",
+            Out::HMax,
+            Real,
+            m,
+            "highest altitude so far (apogee once apogee_reached), located by root finding",
+        ),
         ("t_apogee", Out::TApogee, Real, s, "time of h_max"),
-        ("apogee_reached", Out::ApogeeReached, Boolean, None, "the vertical velocity has crossed zero downwards"),
+        (
+            "apogee_reached",
+            Out::ApogeeReached,
+            Boolean,
+            None,
+            "the vertical velocity has crossed zero downwards",
+        ),
         ("fuel_used", Out::FuelUsed, Real, kg, "propellant burned"),
-        ("fuel_remaining", Out::FuelRemaining, Real, kg, "propellant left"),
-        ("impulse", Out::Impulse, Real, Some("N.s"), "total impulse delivered"),
-        ("negative_impulse", Out::NegativeImpulse, Real, Some("N.s"), "integral of the negative part of the thrust command over the burn (not delivered)"),
+        (
+            "fuel_remaining",
+            Out::FuelRemaining,
+            Real,
+            kg,
+            "propellant left",
+        ),
+        (
+            "impulse",
+            Out::Impulse,
+            Real,
+            Some("N.s"),
+            "total impulse delivered",
+        ),
+        (
+            "negative_impulse",
+            Out::NegativeImpulse,
+            Real,
+            Some("N.s"),
+            "integral of the negative part of the thrust command over the burn (not delivered)",
+        ),
     ];
     for (name, out, ty, unit, description) in outputs {
         let variability = if ty == Real { Continuous } else { Discrete };
-        row(name, Var::Out(out), ty, variability, unit, Rule::None, description);
+        row(
+            name,
+            Var::Out(out),
+            ty,
+            variability,
+            unit,
+            Rule::None,
+            description,
+        );
     }
     t
 }
@@ -383,7 +630,10 @@ pub fn start(v: &Variable) -> Option<Value> {
 pub fn check(v: &Variable, value: Value) -> Result<(), String> {
     let x = value.as_f64();
     if !x.is_finite() {
-        return Err(format!("{} = {x} is not allowed: it must be a finite number", v.name));
+        return Err(format!(
+            "{} = {x} is not allowed: it must be a finite number",
+            v.name
+        ));
     }
     if let Rule::Range {
         min,
@@ -477,7 +727,10 @@ mod tests {
             let p = Params::default();
             crate::model::Flight::new(&p).outputs(&p)
         };
-        for v in variables().iter().filter(|v| v.causality != Causality::Output) {
+        for v in variables()
+            .iter()
+            .filter(|v| v.causality != Causality::Output)
+        {
             let mut p = Params::default();
             let value = match v.ty {
                 Type::Real => Value::Real(match v.rule {

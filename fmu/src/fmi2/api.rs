@@ -210,12 +210,16 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Component) -> Status {
-    guarded(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode())
+    guarded(c, "fmi2EnterInitializationMode", |i| {
+        i.enter_initialization_mode()
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Component) -> Status {
-    guarded(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode())
+    guarded(c, "fmi2ExitInitializationMode", |i| {
+        i.exit_initialization_mode()
+    })
 }
 
 #[no_mangle]
@@ -339,7 +343,15 @@ pub unsafe extern "C" fn fmi2SetInteger(
     n: usize,
     value: *const Integer,
 ) -> Status {
-    set_values(c, vr, n, value, Type::Integer, "fmi2SetInteger", Value::Integer)
+    set_values(
+        c,
+        vr,
+        n,
+        value,
+        Type::Integer,
+        "fmi2SetInteger",
+        Value::Integer,
+    )
 }
 
 #[no_mangle]
@@ -410,7 +422,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuStatePtr) 
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuStatePtr) -> Status {
-    guarded(c, "fmi2SetFMUstate", |inst| inst.set_fmu_state(state as *mut Sim))
+    guarded(c, "fmi2SetFMUstate", |inst| {
+        inst.set_fmu_state(state as *mut Sim)
+    })
 }
 
 #[no_mangle]
@@ -432,9 +446,11 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: FmuStatePtr,
     size: *mut usize,
 ) -> Status {
-    guarded(c, "fmi2SerializedFMUstateSize", |inst| match size.as_mut() {
-        None => null_argument(inst, "fmi2SerializedFMUstateSize", "size"),
-        Some(size) => inst.serialized_size(state as *mut Sim, size),
+    guarded(c, "fmi2SerializedFMUstateSize", |inst| {
+        match size.as_mut() {
+            None => null_argument(inst, "fmi2SerializedFMUstateSize", "size"),
+            Some(size) => inst.serialized_size(state as *mut Sim, size),
+        }
     })
 }
 
@@ -462,7 +478,11 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 ) -> Status {
     guarded(c, "fmi2DeSerializeFMUstate", |inst| {
         let (Some(buf), Some(slot)) = (slice(bytes as *const u8, size), state.as_mut()) else {
-            return null_argument(inst, "fmi2DeSerializeFMUstate", "serializedState or FMUstate");
+            return null_argument(
+                inst,
+                "fmi2DeSerializeFMUstate",
+                "serializedState or FMUstate",
+            );
         };
         let mut p = *slot as *mut Sim;
         let s = inst.deserialize(buf, &mut p);
@@ -543,15 +563,18 @@ pub unsafe extern "C" fn fmi2DoStep(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: Component) -> Status {
     guarded(c, "fmi2CancelStep", |inst| {
-        inst.unsupported(Call::CancelStep, "fmi2CancelStep", "doStep never runs asynchronously")
+        inst.unsupported(
+            Call::CancelStep,
+            "fmi2CancelStep",
+            "doStep never runs asynchronously",
+        )
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStatus(c: Component, _kind: c_int, _value: *mut Status) -> Status {
     guarded(c, "fmi2GetStatus", |inst| {
-        inst.unsupported(
-            Call::GetStatus,
+        inst.no_status(
             "fmi2GetStatus",
             "doStep never returns fmi2Pending, so there is no asynchronous status",
         )
@@ -573,7 +596,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     _value: *mut Integer,
 ) -> Status {
     guarded(c, "fmi2GetIntegerStatus", |inst| {
-        inst.unsupported(Call::GetStatus, "fmi2GetIntegerStatus", "no integer status kinds exist")
+        inst.no_status("fmi2GetIntegerStatus", "no integer status kinds exist")
     })
 }
 
@@ -596,8 +619,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     _value: *mut FmiString,
 ) -> Status {
     guarded(c, "fmi2GetStringStatus", |inst| {
-        inst.unsupported(
-            Call::GetStatus,
+        inst.no_status(
             "fmi2GetStringStatus",
             "fmi2PendingStatus is never available: doStep is synchronous",
         )

@@ -164,8 +164,11 @@ impl Instance {
 
     /// Refuse a call that the state machine does not allow now.
     pub fn check(&self, call: Call, function: &str) -> Result<(), Status> {
-        self.log
-            .log(Status::Ok, Category::Calls, &format!("{function} in state {:?}", self.sim.state));
+        self.log.log(
+            Status::Ok,
+            Category::Calls,
+            &format!("{function} in state {:?}", self.sim.state),
+        );
         if call.allowed() & self.sim.state.bit() != 0 {
             return Ok(());
         }
@@ -320,6 +323,11 @@ impl Instance {
     ) -> Status {
         status((|| {
             self.check(Call::GetValues, function)?;
+            // Check every value reference before writing any value: a refused call leaves
+            // the host's array as it was.
+            for vr in vrs {
+                self.variable(*vr, ty, function)?;
+            }
             let outputs = self.outputs();
             for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
                 let v = self.variable(*vr, ty, function)?;
@@ -346,6 +354,16 @@ impl Instance {
                 params
                     .check_consistency()
                     .map_err(|e| self.error(&format!("{function}: {e}; nothing was changed")))?;
+                // Propellant already burned cannot be taken back: a lower m_fuel would put
+                // the mass below the new dry mass (negative fuel_remaining).
+                let burned = params.m0 - self.sim.flight.y[crate::model::dynamics::M];
+                if params.m_fuel < self.sim.params.m_fuel && params.m_fuel < burned {
+                    return Err(self.error(&format!(
+                        "{function}: m_fuel = {} kg must not be less than the {burned} kg of \
+                         propellant already burned; nothing was changed",
+                        params.m_fuel
+                    )));
+                }
             }
             self.sim.params = params;
             Ok(Status::Ok)
@@ -434,7 +452,11 @@ impl Instance {
                     );
                     Ok(Status::Discard)
                 }
-                Err(e @ (FlightError::StepSizeUnderflow { .. } | FlightError::NotFinite { .. })) => {
+                Err(
+                    e @ (FlightError::StepSizeUnderflow { .. }
+                    | FlightError::NotFinite { .. }
+                    | FlightError::TooManySteps { .. }),
+                ) => {
                     self.sim.state = State::Error;
                     Err(self.error(&format!("fmi2DoStep: {e}")))
                 }
@@ -452,17 +474,30 @@ impl Instance {
             self.log.log(
                 Status::Ok,
                 Category::Events,
-                &format!("phase {:?} -> {:?} by t = {} s", before.phase, after.phase, t0 + after.t),
+                &format!(
+                    "phase {:?} -> {:?} by t = {} s",
+                    before.phase,
+                    after.phase,
+                    t0 + after.t
+                ),
             );
         }
         if !before.flamed_out && after.flamed_out {
-            self.log.log(Status::Ok, Category::Events, "flame-out: the propellant is gone");
+            self.log.log(
+                Status::Ok,
+                Category::Events,
+                "flame-out: the propellant is gone",
+            );
         }
         if !before.apogee_reached && after.apogee_reached {
             self.log.log(
                 Status::Ok,
                 Category::Events,
-                &format!("apogee h_max = {} m at t = {} s", after.h_max, t0 + after.t_h_max),
+                &format!(
+                    "apogee h_max = {} m at t = {} s",
+                    after.h_max,
+                    t0 + after.t_h_max
+                ),
             );
         }
     }
@@ -471,7 +506,7 @@ impl Instance {
         status((|| {
             self.check(Call::GetStatus, "fmi2GetRealStatus")?;
             if kind != super::types::LAST_SUCCESSFUL_TIME {
-                return Err(self.error(&format!(
+                return Ok(self.status_not_available(&format!(
                     "fmi2GetRealStatus: status kind {kind} is not available (only fmi2LastSuccessfulTime)"
                 )));
             }
@@ -484,12 +519,30 @@ impl Instance {
         status((|| {
             self.check(Call::GetStatus, "fmi2GetBooleanStatus")?;
             if kind != super::types::TERMINATED {
-                return Err(self.error(&format!(
+                return Ok(self.status_not_available(&format!(
                     "fmi2GetBooleanStatus: status kind {kind} is not available (only fmi2Terminated)"
                 )));
             }
             *value = self.sim.ended as i32;
             Ok(Status::Ok)
+        })())
+    }
+
+    /// A status this FMU cannot give: fmi2Discard, not fmi2Error (FMI 2.0.4, 2.1.3: "For
+    /// co-simulation: fmi2Discard is returned also if the slave is not able to return the
+    /// required status information"; 4.2.3: "If a status is required which cannot be
+    /// retrieved by the slave it returns fmi2Discard").
+    fn status_not_available(&self, message: &str) -> Status {
+        self.log.log(Status::Discard, Category::Warning, message);
+        Status::Discard
+    }
+
+    /// fmi2GetStatus, fmi2GetIntegerStatus, fmi2GetStringStatus: allowed where the standard
+    /// allows them, but nothing to report (doStep is synchronous): fmi2Discard.
+    pub fn no_status(&self, function: &str, why: &str) -> Status {
+        status((|| {
+            self.check(Call::GetStatus, function)?;
+            Ok(self.status_not_available(&format!("{function}: {why}")))
         })())
     }
 
@@ -531,6 +584,8 @@ impl Instance {
         Ok(Status::Ok)
     }
 
+    // The pointer is dereferenced only after `owns` found it in this instance's own list.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn set_fmu_state(&mut self, p: *mut Sim) -> Status {
         status((|| {
             self.check(Call::FmuState, "fmi2SetFMUstate")?;
@@ -576,6 +631,8 @@ impl Instance {
         })())
     }
 
+    // The pointer is dereferenced only after `owns` found it in this instance's own list.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn serialize(&self, p: *mut Sim, buffer: &mut [u8]) -> Status {
         status((|| {
             self.check(Call::FmuState, "fmi2SerializeFMUstate")?;

@@ -109,7 +109,9 @@ struct Reader<'a> {
 
 impl Reader<'_> {
     fn take<const K: usize>(&mut self) -> [u8; K] {
-        let b: [u8; K] = self.buf[self.at..self.at + K].try_into().expect("length checked");
+        let b: [u8; K] = self.buf[self.at..self.at + K]
+            .try_into()
+            .expect("length checked");
         self.at += K;
         b
     }
@@ -154,8 +156,10 @@ pub fn decode(bytes: &[u8]) -> Result<Sim, String> {
         return Err("the serialized state is corrupt (checksum mismatch)".into());
     }
     let mut r = Reader { buf: bytes, at: 12 };
-    let mut sim = Sim::default();
-    sim.state = State::from_u8(r.u8()).ok_or("unknown instance state")?;
+    let mut sim = Sim {
+        state: State::from_u8(r.u8()).ok_or("unknown instance state")?,
+        ..Sim::default()
+    };
     let [start, stop, tol, time, last] = [r.f64(), r.f64(), r.f64(), r.f64(), r.f64()];
     if !(start.is_finite() && time.is_finite() && last.is_finite() && !stop.is_nan()) {
         return Err("the serialized state holds a non-finite time".into());
@@ -197,7 +201,10 @@ pub fn decode(bytes: &[u8]) -> Result<Sim, String> {
         accepted_steps: r.u64(),
         rejected_steps: r.u64(),
     };
-    let finite = f.y.iter().chain([&f.t, &f.h_next, &f.h_max, &f.t_h_max]).all(|x| x.is_finite());
+    let finite =
+        f.y.iter()
+            .chain([&f.t, &f.h_next, &f.h_max, &f.t_h_max])
+            .all(|x| x.is_finite());
     if !finite || f.h_next < 0.0 {
         return Err("the serialized state holds a non-finite flight state".into());
     }

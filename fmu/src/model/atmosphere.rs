@@ -60,11 +60,14 @@ pub struct Air {
     pub pressure: f64,
     /// Density, kg/m3.
     pub density: f64,
-    /// Speed of sound, m/s.
-    pub speed_of_sound: f64,
 }
 
 impl Air {
+    /// Speed of sound, m/s (a method: the equations of motion do not need it).
+    pub fn speed_of_sound(&self) -> f64 {
+        (GAMMA_AIR * R_AIR * self.temperature).sqrt()
+    }
+
     /// Dynamic viscosity by Sutherland's law, Pa s.
     pub fn viscosity(&self) -> f64 {
         1.458e-6 * self.temperature.powf(1.5) / (self.temperature + 110.4)
@@ -117,7 +120,6 @@ pub fn isa_in_layer(h: f64, i: usize) -> Air {
         temperature,
         pressure,
         density: pressure / (R_AIR * temperature),
-        speed_of_sound: (GAMMA_AIR * R_AIR * temperature).sqrt(),
     }
 }
 
@@ -149,7 +151,7 @@ mod tests {
             assert!((air.temperature - t).abs() < 1e-3, "T at {h}");
             assert!(rel(air.pressure, p) < 1e-4, "p at {h}: {}", air.pressure);
             assert!(rel(air.density, rho) < 1e-4, "rho at {h}: {}", air.density);
-            assert!(rel(air.speed_of_sound, a) < 1e-5, "a at {h}");
+            assert!(rel(air.speed_of_sound(), a) < 1e-5, "a at {h}");
         }
     }
 

@@ -84,6 +84,8 @@ pub struct Mode {
     /// The ISA layer whose formula gives the air (see `atmosphere::isa_in_layer`).
     pub layer: usize,
     pub angles: Angles,
+    /// Highest Fourier harmonic with a nonzero coefficient (the series stops there).
+    pub harmonics: usize,
 }
 
 /// Forces and air data at one instant.
@@ -128,10 +130,10 @@ fn skin_friction_drag(p: &Params, air: &Air, speed: f64, q: f64) -> f64 {
 }
 
 /// Forces at time `t` (since ignition) in state `y`.
-#[inline]
+#[inline(always)]
 pub fn forces(p: &Params, mode: Mode, t: f64, y: &State) -> Forces {
     let command = if mode.thrust_on {
-        thrust::command(p, t)
+        thrust::command(p, t, mode.harmonics)
     } else {
         0.0
     };
@@ -173,7 +175,7 @@ pub fn rhs(p: &Params, mode: Mode, t: f64, y: &State, dy: &mut State) -> f64 {
         sin_alpha: sa,
         cos_alpha: ca,
     } = mode.angles;
-    let accel = match mode.phase {
+    match mode.phase {
         Phase::Pad | Phase::Ended => {
             dy[X] = 0.0;
             dy[Z] = 0.0;
@@ -210,8 +212,7 @@ pub fn rhs(p: &Params, mode: Mode, t: f64, y: &State, dy: &mut State) -> f64 {
             dy[VZ] = along * uz + normal * nz - p.g;
             along - p.g * uz
         }
-    };
-    accel
+    }
 }
 
 #[cfg(test)]
@@ -224,6 +225,7 @@ mod tests {
             thrust_on: true,
             layer: 0,
             angles: Angles::of(p),
+            harmonics: thrust::harmonics_in_use(p),
         }
     }
 

@@ -12,6 +12,12 @@ use super::thrust;
 /// event function from changing sign twice inside one step.
 const MAX_STEP: f64 = 10.0;
 
+/// The most integrator steps (accepted and rejected) one `advance` may take: about one
+/// second of CPU. A flight needs a few hundred; without a bound a host's single doStep
+/// could run for days (a Fourier series at omega = 1e6 rad/s over a long burn, or a
+/// vacuum coast of 1e12 s at `MAX_STEP`), which to the host is a hang.
+pub const MAX_STEPS_PER_ADVANCE: u64 = 2_000_000;
+
 /// Work counters, for benchmarks and for the integrator's accuracy-versus-cost curve.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
@@ -33,8 +39,18 @@ pub enum Outcome {
 /// Why the integration could not continue.
 #[derive(Clone, Debug, PartialEq)]
 pub enum FlightError {
-    StepSizeUnderflow { t: f64, h: f64 },
-    NotFinite { t: f64 },
+    StepSizeUnderflow {
+        t: f64,
+        h: f64,
+    },
+    NotFinite {
+        t: f64,
+    },
+    /// `MAX_STEPS_PER_ADVANCE` steps did not reach the requested time.
+    TooManySteps {
+        t: f64,
+        t_end: f64,
+    },
 }
 
 impl std::fmt::Display for FlightError {
@@ -46,6 +62,13 @@ impl std::fmt::Display for FlightError {
                  for double precision, or the equations are not smooth there)"
             ),
             Self::NotFinite { t } => write!(f, "the state became NaN or infinite at t = {t} s"),
+            Self::TooManySteps { t, t_end } => write!(
+                f,
+                "{MAX_STEPS_PER_ADVANCE} integrator steps reached only t = {t} s of the \
+                 requested {t_end} s (the thrust varies too fast for the integrator, e.g. a \
+                 large omega; or the communication step is far longer than the flight): use \
+                 shorter communication steps"
+            ),
         }
     }
 }
@@ -132,6 +155,7 @@ impl Flight {
             thrust_on: !self.flamed_out && self.t < p.t_burn,
             layer: self.layer,
             angles: dynamics::Angles::of(p),
+            harmonics: thrust::harmonics_in_use(p),
         }
     }
 
@@ -195,6 +219,7 @@ impl Flight {
         let mut k1 = [0.0; N];
         let mut k1_valid = false;
         let mut rejected = false;
+        let mut steps = 0u64;
         loop {
             if self.phase == Phase::Ended {
                 return Ok(Outcome::Ended);
@@ -202,6 +227,11 @@ impl Flight {
             if t_end - self.t <= 1e-12 * (1.0 + self.t.abs()) {
                 self.t = self.t.max(t_end);
                 return Ok(Outcome::Reached);
+            }
+            if !self.flamed_out && self.y[M] <= p.dry_mass() {
+                // The tank is empty already (m_fuel = 0, or a restored state): no thrust.
+                // The flame-out event only sees the mass cross the dry mass.
+                self.flamed_out = true;
             }
             let phase_before = self.phase;
             self.check_liftoff_now(p);
@@ -212,6 +242,16 @@ impl Flight {
                 k1_valid = false;
             }
             let mode = self.mode(p);
+            if mode.phase == Phase::Pad && !mode.thrust_on {
+                // Resting on the pad with the motor off, nothing changes (every derivative
+                // is zero): jump, rather than walk a long wait in steps of MAX_STEP.
+                self.t = t_end;
+                return Ok(Outcome::Reached);
+            }
+            steps += 1;
+            if steps > MAX_STEPS_PER_ADVANCE {
+                return Err(FlightError::TooManySteps { t: self.t, t_end });
+            }
             let mut f = |t: f64, y: &State, dy: &mut State| {
                 dynamics::rhs(p, mode, t, y, dy);
             };
@@ -221,13 +261,20 @@ impl Flight {
                 k1_valid = true;
             }
             if self.h_next <= 0.0 {
-                self.h_next = integrator::initial_step(&mut f, self.t, &self.y, &k1, &tol, MAX_STEP);
+                self.h_next =
+                    integrator::initial_step(&mut f, self.t, &self.y, &k1, &tol, MAX_STEP);
                 self.stats.rhs_evaluations += 1;
             }
             let t_limit = self.time_limit(p, t_end);
             let h_wanted = self.h_next.min(MAX_STEP);
             let to_limit = h_wanted >= t_limit - self.t;
             let h = if to_limit { t_limit - self.t } else { h_wanted };
+            // A step too short to move the time (h = 0 from `initial_step` when the
+            // right-hand side overflows, e.g. g Isp ~ 1e-298 m/s; or h below the rounding of
+            // a huge t) would be accepted with zero error and the loop would never end.
+            if !to_limit && !(h > 1e-14 * (1.0 + self.t.abs())) {
+                return Err(FlightError::StepSizeUnderflow { t: self.t, h });
+            }
             let s = integrator::step(&mut f, self.t, &self.y, &k1, h, &tol);
             self.stats.rhs_evaluations += 6;
             if s.error > 1.0 {
@@ -348,7 +395,11 @@ impl Flight {
             }
             if mode.layer > 0 {
                 let bottom = layer_base(mode.layer);
-                consider(&|th| isa_h(th) - bottom, false, Event::Layer(mode.layer - 1));
+                consider(
+                    &|th| isa_h(th) - bottom,
+                    false,
+                    Event::Layer(mode.layer - 1),
+                );
             }
         }
         best
@@ -393,7 +444,7 @@ impl Flight {
             d: f.drag,
             q: f.q,
             rho: f.air.density,
-            mach: f.speed / f.air.speed_of_sound,
+            mach: f.speed / f.air.speed_of_sound(),
             accel,
             h_max: self.h_max,
             t_apogee: self.t_h_max,

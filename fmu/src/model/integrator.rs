@@ -107,7 +107,11 @@ where
     let mut k6 = [0.0; N];
     let mut k7 = [0.0; N];
     f(t + C2 * h, &combine(y, h, &[(A21, k1)]), &mut k2);
-    f(t + C3 * h, &combine(y, h, &[(A31, k1), (A32, &k2)]), &mut k3);
+    f(
+        t + C3 * h,
+        &combine(y, h, &[(A31, k1), (A32, &k2)]),
+        &mut k3,
+    );
     let y4 = combine(y, h, &[(A41, k1), (A42, &k2), (A43, &k3)]);
     f(t + C4 * h, &y4, &mut k4);
     let y5 = combine(y, h, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
@@ -127,8 +131,7 @@ where
 
     let mut sum = 0.0;
     for i in 0..N {
-        let e = h
-            * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+        let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
         let scale = tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs());
         sum += (e / scale) * (e / scale);
     }
@@ -318,7 +321,10 @@ mod tests {
                 }
             }
             let e = (y[0] - 1.0).abs().max(y[1].abs());
-            assert!(e < 200.0 * rtol && e > 1e-3 * rtol, "rtol {rtol}: error {e}");
+            assert!(
+                e < 200.0 * rtol && e > 1e-3 * rtol,
+                "rtol {rtol}: error {e}"
+            );
         }
     }
 }

@@ -180,7 +180,10 @@ mod tests {
     #[test]
     fn defaults_are_the_paper_table_1() {
         let p = Params::default();
-        assert_eq!((p.m0, p.m_fuel, p.isp, p.t_burn), (34.68, 10.84, 196.5, 6.16));
+        assert_eq!(
+            (p.m0, p.m_fuel, p.isp, p.t_burn),
+            (34.68, 10.84, 196.5, 6.16)
+        );
         // a0 burns exactly m_fuel in t_burn.
         assert!((p.a0 * p.t_burn / p.exhaust_velocity() - p.m_fuel).abs() < 1e-12);
         assert!(p.check_consistency().is_ok());

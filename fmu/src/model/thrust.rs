@@ -6,10 +6,11 @@ use super::params::{Params, ThrustModel, HARMONICS};
 /// The commanded thrust at time `t` since ignition, N. The Fourier series may be negative;
 /// a motor cannot push backwards, so the flight uses `max(0, command)` and integrates the
 /// negative part separately (`negative_impulse`) so an optimizer can see it.
+/// `harmonics` is where the series may stop (see [`harmonics_in_use`]).
 #[inline]
-pub fn command(p: &Params, t: f64) -> f64 {
+pub fn command(p: &Params, t: f64, harmonics: usize) -> f64 {
     match p.thrust_model {
-        ThrustModel::Fourier => fourier(p, t),
+        ThrustModel::Fourier => fourier(p, t, harmonics),
         ThrustModel::Table => table(p, t),
         ThrustModel::Input => p.f_in,
     }
@@ -18,15 +19,23 @@ pub fn command(p: &Params, t: f64) -> f64 {
 /// Eq. 2.1 with up to 12 harmonics. cos(i x) and sin(i x) come from the angle-addition
 /// recurrence: one sin_cos per call instead of 24.
 #[inline]
-pub fn fourier(p: &Params, t: f64) -> f64 {
+pub fn fourier(p: &Params, t: f64, harmonics: usize) -> f64 {
     let (s1, c1) = (p.omega * t).sin_cos();
     let (mut s, mut c) = (s1, c1);
     let mut f = p.a0;
-    for i in 0..HARMONICS {
+    for i in 0..harmonics.min(HARMONICS) {
         f += p.a[i] * c + p.b[i] * s;
         (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
     }
     f
+}
+
+/// The highest harmonic with a nonzero coefficient: the terms above it are all zero.
+pub fn harmonics_in_use(p: &Params) -> usize {
+    (0..HARMONICS)
+        .rev()
+        .find(|&i| p.a[i] != 0.0 || p.b[i] != 0.0)
+        .map_or(0, |i| i + 1)
 }
 
 /// Linear interpolation of the first `table_n` points; zero outside them.
@@ -78,7 +87,7 @@ mod tests {
                         p.a[i] * x.cos() + p.b[i] * x.sin()
                     })
                     .sum::<f64>();
-            assert!((fourier(&p, t) - direct).abs() < 1e-9 * direct.abs().max(1.0));
+            assert!((fourier(&p, t, HARMONICS) - direct).abs() < 1e-9 * direct.abs().max(1.0));
         }
     }
 
@@ -91,13 +100,13 @@ mod tests {
         };
         p.table_t[..3].copy_from_slice(&[0.5, 1.5, 3.5]);
         p.table_f[..3].copy_from_slice(&[100.0, 300.0, 100.0]);
-        assert_eq!(command(&p, 0.4), 0.0);
-        assert_eq!(command(&p, 0.5), 100.0);
-        assert_eq!(command(&p, 1.0), 200.0);
-        assert_eq!(command(&p, 1.5), 300.0);
-        assert_eq!(command(&p, 2.5), 200.0);
-        assert_eq!(command(&p, 3.5), 100.0);
-        assert_eq!(command(&p, 3.6), 0.0);
+        assert_eq!(command(&p, 0.4, 0), 0.0);
+        assert_eq!(command(&p, 0.5, 0), 100.0);
+        assert_eq!(command(&p, 1.0, 0), 200.0);
+        assert_eq!(command(&p, 1.5, 0), 300.0);
+        assert_eq!(command(&p, 2.5, 0), 200.0);
+        assert_eq!(command(&p, 3.5, 0), 100.0);
+        assert_eq!(command(&p, 3.6, 0), 0.0);
         assert_eq!(next_breakpoint(&p, 0.0), 0.5);
         assert_eq!(next_breakpoint(&p, 1.5), 3.5);
         assert_eq!(next_breakpoint(&p, 3.5), f64::INFINITY);

@@ -1,0 +1,467 @@
+//! A small FMI 2.0 host for the robustness tests: it calls the exported C functions of
+//! `rocket3dof::fmi2::api` directly (the same code as the packaged .so), records every log
+//! message per instance, and knows the states of the co-simulation state machine on its
+//! own (nothing here is imported from the FMU's `instance.rs`, so the tests check the FMU
+//! against the standard rather than against itself).
+
+#![allow(dead_code)]
+
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::sync::Mutex;
+
+pub use rocket3dof::fmi2::api::*;
+pub use rocket3dof::fmi2::types::{
+    CallbackFunctions, CallbackLogger, Component, FmuStatePtr, Status, CO_SIMULATION,
+    DO_STEP_STATUS, LAST_SUCCESSFUL_TIME, PENDING_STATUS, TERMINATED,
+};
+use rocket3dof::model_description::guid;
+
+pub const OK: Status = Status::Ok;
+pub const DISCARD: Status = Status::Discard;
+pub const ERROR: Status = Status::Error;
+
+/// One message the FMU sent to the logger callback.
+#[derive(Clone, Debug)]
+pub struct Message {
+    pub status: i32,
+    pub category: String,
+    pub text: String,
+}
+
+/// The messages of one instance (its componentEnvironment points here).
+#[derive(Default)]
+pub struct Log(pub Mutex<Vec<Message>>);
+
+impl Log {
+    pub fn len(&self) -> usize {
+        self.0.lock().unwrap().len()
+    }
+    pub fn since(&self, n: usize) -> Vec<Message> {
+        self.0.lock().unwrap()[n..].to_vec()
+    }
+    pub fn all(&self) -> Vec<Message> {
+        self.0.lock().unwrap().clone()
+    }
+}
+
+/// The logger. fmi2CallbackLogger is C-variadic, which stable Rust cannot define; the FMU
+/// always calls it with the format "%s" and exactly one string argument, and on the SysV
+/// x86-64 and AArch64 Linux ABIs a variadic call with pointer arguments passes them exactly
+/// as a call of this fixed-argument function does (fmpy's ctypes logger relies on the same).
+unsafe extern "C" fn record(
+    env: *mut c_void,
+    _instance_name: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    format: *const c_char,
+    message: *const c_char,
+) {
+    let text = |p: *const c_char| {
+        if p.is_null() {
+            "<NULL>".to_string()
+        } else {
+            CStr::from_ptr(p).to_string_lossy().into_owned()
+        }
+    };
+    assert_eq!(text(format), "%s", "the FMU must log through a \"%s\" format");
+    if let Some(log) = (env as *const Log).as_ref() {
+        log.0.lock().unwrap().push(Message {
+            status,
+            category: text(category),
+            text: text(message),
+        });
+    }
+}
+
+type FixedLogger =
+    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
+
+pub fn logger() -> CallbackLogger {
+    // SAFETY: see `record`: same size, and the FMU passes exactly these arguments.
+    Some(unsafe { std::mem::transmute::<FixedLogger, _>(record as FixedLogger) })
+}
+
+pub fn callbacks(log: &Log) -> CallbackFunctions {
+    CallbackFunctions {
+        logger: logger(),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: log as *const Log as *mut c_void,
+    }
+}
+
+/// The states of the FMI 2.0 co-simulation state machine a synchronous slave can be in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum St {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+}
+
+pub const STATES: [St; 6] = [
+    St::Instantiated,
+    St::InitializationMode,
+    St::StepComplete,
+    St::StepFailed,
+    St::Terminated,
+    St::Error,
+];
+
+/// An instance with its own log; freed on drop.
+pub struct Fmu {
+    pub c: Component,
+    pub log: Box<Log>,
+    callbacks: Box<CallbackFunctions>,
+}
+
+// The tests move instances into threads; the FMU keeps no thread affinity.
+unsafe impl Send for Fmu {}
+
+pub fn cstr(s: &str) -> CString {
+    CString::new(s).unwrap()
+}
+
+impl Fmu {
+    pub fn new() -> Self {
+        Self::named("test", false)
+    }
+
+    pub fn named(name: &str, logging_on: bool) -> Self {
+        let log = Box::<Log>::default();
+        let callbacks = Box::new(callbacks(&log));
+        let (name, guid) = (cstr(name), cstr(guid()));
+        let resources = cstr("file:///nonexistent/resources");
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                CO_SIMULATION,
+                guid.as_ptr(),
+                resources.as_ptr(),
+                &*callbacks,
+                0,
+                logging_on as i32,
+            )
+        };
+        assert!(!c.is_null(), "fmi2Instantiate failed: {:?}", log.all());
+        Self { c, log, callbacks }
+    }
+
+    /// Messages logged with status fmi2Error since `n`.
+    pub fn errors_since(&self, n: usize) -> Vec<String> {
+        self.log
+            .since(n)
+            .into_iter()
+            .filter(|m| m.status == ERROR as i32)
+            .map(|m| m.text)
+            .collect()
+    }
+
+    pub fn last_error(&self) -> String {
+        self.errors_since(0).pop().unwrap_or_default()
+    }
+
+    /// Call `f`; if it returns fmi2Error, assert that it logged why, and return the message.
+    pub fn checked(&self, what: &str, f: impl FnOnce() -> Status) -> (Status, String) {
+        let n = self.log.len();
+        let s = f();
+        let errors = self.errors_since(n);
+        if s == ERROR {
+            assert!(!errors.is_empty(), "{what} returned fmi2Error without logging why");
+        }
+        for m in self.log.since(n) {
+            assert!(
+                !m.text.contains("internal error"),
+                "{what}: the FMU panicked inside: {}",
+                m.text
+            );
+        }
+        (s, errors.join(" | "))
+    }
+
+    pub fn setup(&self, stop: Option<f64>) -> Status {
+        unsafe {
+            fmi2SetupExperiment(self.c, 0, 0.0, 0.0, stop.is_some() as i32, stop.unwrap_or(0.0))
+        }
+    }
+    pub fn enter(&self) -> Status {
+        unsafe { fmi2EnterInitializationMode(self.c) }
+    }
+    pub fn exit(&self) -> Status {
+        unsafe { fmi2ExitInitializationMode(self.c) }
+    }
+    pub fn terminate(&self) -> Status {
+        unsafe { fmi2Terminate(self.c) }
+    }
+    pub fn reset(&self) -> Status {
+        unsafe { fmi2Reset(self.c) }
+    }
+    pub fn do_step(&self, t: f64, h: f64) -> Status {
+        unsafe { fmi2DoStep(self.c, t, h, 1) }
+    }
+
+    /// Setup, enter and exit initialization mode: StepComplete (asserts every call is OK).
+    pub fn initialize(&self) {
+        assert_eq!(self.setup(None), OK, "{:?}", self.log.all());
+        assert_eq!(self.enter(), OK, "{:?}", self.log.all());
+        assert_eq!(self.exit(), OK, "{:?}", self.log.all());
+    }
+
+    pub fn set_real(&self, vr: u32, x: f64) -> Status {
+        unsafe { fmi2SetReal(self.c, &vr, 1, &x) }
+    }
+    pub fn set_integer(&self, vr: u32, x: i32) -> Status {
+        unsafe { fmi2SetInteger(self.c, &vr, 1, &x) }
+    }
+    pub fn set_boolean(&self, vr: u32, x: bool) -> Status {
+        let b = x as i32;
+        unsafe { fmi2SetBoolean(self.c, &vr, 1, &b) }
+    }
+    pub fn get_real(&self, vr: u32) -> (Status, f64) {
+        let mut x = f64::NAN;
+        let s = unsafe { fmi2GetReal(self.c, &vr, 1, &mut x) };
+        (s, x)
+    }
+    pub fn get_integer(&self, vr: u32) -> (Status, i32) {
+        let mut x = i32::MIN;
+        let s = unsafe { fmi2GetInteger(self.c, &vr, 1, &mut x) };
+        (s, x)
+    }
+    pub fn get_boolean(&self, vr: u32) -> (Status, i32) {
+        let mut x = -1;
+        let s = unsafe { fmi2GetBoolean(self.c, &vr, 1, &mut x) };
+        (s, x)
+    }
+    pub fn real(&self, name: &str) -> f64 {
+        let (s, x) = self.get_real(vr(name));
+        assert_eq!(s, OK, "get {name}: {}", self.last_error());
+        x
+    }
+    pub fn set(&self, name: &str, x: f64) -> Status {
+        let v = var(name);
+        match v.ty {
+            Ty::Real => self.set_real(v.vr, x),
+            Ty::Integer | Ty::Enumeration => self.set_integer(v.vr, x as i32),
+            Ty::Boolean => self.set_boolean(v.vr, x != 0.0),
+        }
+    }
+    /// Set, asserting OK.
+    pub fn put(&self, name: &str, x: f64) {
+        let s = self.set(name, x);
+        assert_eq!(s, OK, "set {name} = {x}: {}", self.last_error());
+    }
+
+    pub fn last_successful_time(&self) -> (Status, f64) {
+        let mut t = f64::NAN;
+        let s = unsafe { fmi2GetRealStatus(self.c, LAST_SUCCESSFUL_TIME, &mut t) };
+        (s, t)
+    }
+    pub fn terminated(&self) -> (Status, i32) {
+        let mut b = -1;
+        let s = unsafe { fmi2GetBooleanStatus(self.c, TERMINATED, &mut b) };
+        (s, b)
+    }
+
+    /// Every output, as (name, value) (Booleans as 0 or 1); asserts the calls succeed.
+    pub fn outputs(&self) -> Vec<(String, f64)> {
+        model_variables()
+            .iter()
+            .filter(|v| v.causality == "output")
+            .map(|v| {
+                let x = match v.ty {
+                    Ty::Real => {
+                        let (s, x) = self.get_real(v.vr);
+                        assert_eq!(s, OK, "get {}: {}", v.name, self.last_error());
+                        x
+                    }
+                    _ => {
+                        let (s, b) = self.get_boolean(v.vr);
+                        assert_eq!(s, OK, "get {}: {}", v.name, self.last_error());
+                        b as f64
+                    }
+                };
+                (v.name.clone(), x)
+            })
+            .collect()
+    }
+
+    /// Step with `h` until the flight ends (Discard), fails (Error) or `t_end` is reached.
+    /// Returns the last status and the time reached.
+    pub fn fly(&self, h: f64, t_end: f64) -> (Status, f64) {
+        let mut t = 0.0;
+        loop {
+            let step = h.min(t_end - t);
+            if step <= 0.0 {
+                return (OK, t);
+            }
+            let s = self.do_step(t, step);
+            match s {
+                OK => t += step,
+                DISCARD => return (s, self.last_successful_time().1),
+                _ => return (s, t),
+            }
+        }
+    }
+
+    /// Drive a fresh instance into state `st` by ordinary calls.
+    ///
+    /// StepFailed: the flight ends at apogee (end_at_apogee), doStep returns fmi2Discard.
+    /// Error: see [`into_error`].
+    pub fn drive(&self, st: St) {
+        match st {
+            St::Instantiated => {}
+            St::InitializationMode => {
+                assert_eq!(self.setup(None), OK);
+                assert_eq!(self.enter(), OK);
+            }
+            St::StepComplete => {
+                self.initialize();
+                assert_eq!(self.do_step(0.0, 1.0), OK, "{}", self.last_error());
+            }
+            St::StepFailed => {
+                self.put("end_at_apogee", 1.0);
+                self.initialize();
+                assert_eq!(self.do_step(0.0, 1000.0), DISCARD, "{}", self.last_error());
+            }
+            St::Terminated => {
+                self.drive(St::StepComplete);
+                assert_eq!(self.terminate(), OK);
+            }
+            St::Error => into_error(self),
+        }
+    }
+}
+
+/// The documented way into the Error state through legal calls only: g = 1e-300 m/s2 obeys
+/// its rule (0 < g <= 1000) but makes the exhaust velocity g Isp ~ 2e-298 m/s, so the mass
+/// flow F / (g Isp) overflows at ignition; the integrator cannot take a step, doStep returns
+/// fmi2Error and the instance is in the Error state (only Get*, the FMU-state functions,
+/// fmi2Reset and fmi2FreeInstance are allowed there).
+pub fn into_error(fmu: &Fmu) {
+    fmu.put("g", 1e-300);
+    fmu.initialize();
+    let (s, why) = fmu.checked("doStep into Error", || fmu.do_step(0.0, 1.0));
+    assert_eq!(s, ERROR, "expected the flight to fail");
+    assert!(why.contains("step size"), "{why}");
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+        let _ = &self.callbacks;
+    }
+}
+
+// The model description, read from the XML the host sees -----------------------------------
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ty {
+    Real,
+    Integer,
+    Boolean,
+    Enumeration,
+}
+
+#[derive(Clone, Debug)]
+pub struct ModelVariable {
+    pub name: String,
+    pub vr: u32,
+    pub ty: Ty,
+    pub causality: String,
+    pub variability: String,
+    pub start: Option<f64>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+}
+
+/// The ScalarVariables of modelDescription.xml (as written by the FMU crate for build.rs).
+pub fn model_variables() -> &'static [ModelVariable] {
+    static VARS: std::sync::LazyLock<Vec<ModelVariable>> =
+        std::sync::LazyLock::new(|| parse(&rocket3dof::model_description::xml()));
+    &VARS
+}
+
+fn parse(xml: &str) -> Vec<ModelVariable> {
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut out = Vec::new();
+    let mut current: Option<ModelVariable> = None;
+    loop {
+        match reader.read_event().expect("valid XML") {
+            Event::Eof => break,
+            Event::Start(e) | Event::Empty(e) => {
+                let attr = |k: &str| {
+                    e.attributes()
+                        .flatten()
+                        .find(|a| a.key.as_ref() == k.as_bytes())
+                        .map(|a| a.unescape_value().unwrap().into_owned())
+                };
+                let num = |k: &str| attr(k).map(|s| s.parse::<f64>().unwrap());
+                match e.name().as_ref() {
+                    b"ScalarVariable" => {
+                        current = Some(ModelVariable {
+                            name: attr("name").unwrap(),
+                            vr: attr("valueReference").unwrap().parse().unwrap(),
+                            ty: Ty::Real,
+                            causality: attr("causality").unwrap_or("local".into()),
+                            variability: attr("variability").unwrap_or("continuous".into()),
+                            start: None,
+                            min: None,
+                            max: None,
+                        })
+                    }
+                    kind @ (b"Real" | b"Integer" | b"Boolean" | b"Enumeration") => {
+                        if let Some(v) = current.as_mut() {
+                            v.ty = match kind {
+                                b"Real" => Ty::Real,
+                                b"Integer" => Ty::Integer,
+                                b"Boolean" => Ty::Boolean,
+                                _ => Ty::Enumeration,
+                            };
+                            v.start = match attr("start").as_deref() {
+                                Some("true") => Some(1.0),
+                                Some("false") => Some(0.0),
+                                Some(s) => Some(s.parse().unwrap()),
+                                None => None,
+                            };
+                            v.min = num("min");
+                            v.max = num("max");
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            Event::End(e) if e.name().as_ref() == b"ScalarVariable" => {
+                out.push(current.take().unwrap());
+            }
+            _ => {}
+        }
+    }
+    assert!(out.len() > 50, "parsed only {} variables", out.len());
+    out
+}
+
+pub fn var(name: &str) -> &'static ModelVariable {
+    model_variables()
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+}
+
+pub fn vr(name: &str) -> u32 {
+    var(name).vr
+}
+
+/// Every value is finite (no NaN, no infinity).
+pub fn assert_finite(what: &str, outputs: &[(String, f64)]) {
+    for (name, x) in outputs {
+        assert!(x.is_finite(), "{what}: output {name} = {x}");
+    }
+}
+
+pub fn output<'a>(outputs: &'a [(String, f64)], name: &str) -> f64 {
+    outputs.iter().find(|(n, _)| n == name).unwrap().1
+}

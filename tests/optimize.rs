@@ -1,0 +1,105 @@
+//! The optimizer end to end through the packaged FMU: the paper's case (n = 6, peak 2x
+//! neutral) must reproduce its +2.5 % and V shape with the constraints held; the free and
+//! boost-sustain formulations must beat it.
+
+use std::sync::Arc;
+
+use apogee::fmu::{default_path, Flyer, Fmu};
+use apogee::formulation::{DualThrust, Formulation, Fourier, FreeTable, Vehicle};
+use apogee::optimize::{run, Options, Report};
+
+fn optimize(form: &dyn Formulation, starts: usize) -> (Arc<Fmu>, Report) {
+    let fmu = Arc::new(Fmu::load(&default_path()).unwrap());
+    let opts = Options {
+        workers: 2,
+        starts,
+        seed: 7,
+        original: None,
+        quiet: true,
+    };
+    let report = run(fmu.clone(), form, Vehicle::PAPER, &opts).unwrap();
+    (fmu, report)
+}
+
+/// Fly z again in a fresh instance at the FMU's default tolerance.
+fn refly(fmu: &Fmu, form: &dyn Formulation, z: &[f64]) -> f64 {
+    let setup: Vec<(String, f64)> = form.setup();
+    let setup: Vec<(&str, f64)> = setup.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    let vrs: Vec<u32> = form
+        .parameter_names()
+        .iter()
+        .map(|n| fmu.vr(n).unwrap())
+        .collect();
+    let mut flyer = Flyer::new(fmu, &setup).unwrap();
+    flyer.fly(&vrs, &form.parameters(z)).unwrap().apogee_m
+}
+
+#[test]
+fn paper_case_reproduces_the_v_and_its_gain() {
+    let v = Vehicle::PAPER;
+    let neutral = v.neutral_thrust();
+    let form = Fourier::new(v, 6, false, Some(2.0 * neutral));
+    let (fmu, r) = optimize(&form, 3);
+    let best = r.best();
+    let gain = r.gain_pct(best);
+    // The paper: +2.5 % over the neutral curve (9588 m vs 9351 m).
+    assert!((2.0..3.0).contains(&gain), "gain {gain} %");
+    // Fuel equality, measured by the FMU on the re-flown curve.
+    assert!(
+        (best.flight.fuel_used_kg - v.m_fuel).abs() < 1e-6,
+        "{}",
+        best.flight.fuel_used_kg
+    );
+    // Thrust >= 0 and <= the peak on a grid ten times finer than the constraint grid.
+    let fine = 10 * form.grid;
+    let thrust: Vec<f64> = (0..=fine)
+        .map(|k| form.thrust(&best.z, v.t_burn * k as f64 / fine as f64))
+        .collect();
+    let (min, max) = thrust
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), &f| (a.min(f), b.max(f)));
+    assert!(min >= -1e-6, "min thrust {min}");
+    assert!(max <= 2.0 * neutral + 1e-6, "peak {max}");
+    // The V: at the peak at both ends, down to (near) zero in the middle third of the burn
+    // and low there on average (the bottom of the V is a Fourier-rippled low sustain).
+    let third: Vec<f64> = thrust[fine / 3..2 * fine / 3].to_vec();
+    let lowest = third.iter().cloned().fold(f64::MAX, f64::min);
+    let mean = third.iter().sum::<f64>() / third.len() as f64;
+    assert!(
+        lowest < 0.02 * neutral,
+        "the V reaches (near) zero: {lowest}"
+    );
+    assert!(mean < 0.5 * neutral, "the middle third is low: {mean}");
+    assert!(thrust[0] > 1.9 * neutral && thrust[fine] > 1.9 * neutral);
+    // The reported apogee is what the FMU flies at its default tolerance.
+    assert!((refly(&fmu, &form, &best.z) - best.flight.apogee_m).abs() < 1e-3);
+}
+
+#[test]
+fn free_timing_and_boost_sustain_beat_the_fourier_v() {
+    let v = Vehicle::PAPER;
+    let peak = 2.0 * v.neutral_thrust();
+    let free = FreeTable {
+        vehicle: v,
+        nodes: 41,
+        window: 4.0 * v.t_burn,
+        peak,
+    };
+    let (_, rf) = optimize(&free, 1);
+    let dual = DualThrust { vehicle: v, peak };
+    let (_, rd) = optimize(&dual, 3);
+    let (gf, gd) = (rf.gain_pct(rf.best()), rd.gain_pct(rd.best()));
+    // Goddard's problem: several percent above the V's +2.5 %.
+    assert!(gf > 4.5, "free: {gf} %");
+    assert!(gd > 4.5, "dual-thrust: {gd} %");
+    for r in [&rf, &rd] {
+        let b = r.best();
+        assert!((b.flight.fuel_used_kg - v.m_fuel).abs() < 1e-6);
+        assert!(b.min_thrust_n >= -1e-6 && b.peak_thrust_n <= peak + 1e-6);
+        assert!(
+            b.burnout_s > v.t_burn,
+            "burn timing is free: {}",
+            b.burnout_s
+        );
+    }
+}
