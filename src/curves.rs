@@ -201,6 +201,51 @@ pub fn thin(points: &[(f64, f64)], max: usize) -> Vec<(f64, f64)> {
     kept
 }
 
+/// A curve the FMU's table can hold: the curve itself if it has at most `max` points, else
+/// `thin`'s knots with their values refitted by least squares to all the points (weighted by
+/// their time spacing, as a continuous L2 fit). Keeping the original values would bias the
+/// impulse: a chord lies below a concave arc of the curve and above a convex one.
+pub fn fit_table(points: &[(f64, f64)], max: usize) -> Vec<(f64, f64)> {
+    if points.len() <= max {
+        return points.to_vec();
+    }
+    let knots: Vec<f64> = thin(points, max).iter().map(|p| p.0).collect();
+    let n = points.len();
+    // Trapezoid weights of the points; sqrt for the least-squares rows.
+    let weight = |i: usize| {
+        let left = if i > 0 {
+            points[i].0 - points[i - 1].0
+        } else {
+            0.0
+        };
+        let right = if i + 1 < n {
+            points[i + 1].0 - points[i].0
+        } else {
+            0.0
+        };
+        (0.5 * (left + right)).sqrt()
+    };
+    let mut design = DMatrix::zeros(n, knots.len());
+    for (i, &(t, _)) in points.iter().enumerate() {
+        let k = knots
+            .partition_point(|&tk| tk < t)
+            .clamp(1, knots.len() - 1);
+        let u = (t - knots[k - 1]) / (knots[k] - knots[k - 1]);
+        design[(i, k - 1)] = weight(i) * (1.0 - u);
+        design[(i, k)] = weight(i) * u;
+    }
+    let y = DVector::from_iterator(n, (0..n).map(|i| weight(i) * points[i].1));
+    let values = design
+        .svd(true, true)
+        .solve(&y, 1e-12)
+        .expect("U and V were computed");
+    knots
+        .iter()
+        .zip(values.iter())
+        .map(|(&t, &f)| (t, f.max(0.0)))
+        .collect()
+}
+
 /// Linear interpolation of a curve, zero outside it (as the FMU's table).
 pub fn interpolate(points: &[(f64, f64)], t: f64) -> f64 {
     let (first, last) = (points[0], points[points.len() - 1]);
@@ -228,6 +273,14 @@ pub struct FourierSeries {
 impl FourierSeries {
     pub fn harmonics(&self) -> usize {
         self.a.len().max(self.b.len())
+    }
+
+    /// The largest coefficient magnitude, N.
+    pub fn largest_coefficient(&self) -> f64 {
+        self.a
+            .iter()
+            .chain(&self.b)
+            .fold(self.a0.abs(), |m, c| m.max(c.abs()))
     }
 
     pub fn eval(&self, t: f64) -> f64 {
@@ -271,13 +324,18 @@ pub struct Fit {
 const OMEGA_SCAN: usize = 600;
 
 /// Least-squares fit of `harmonics` harmonics to the points, with omega free in
-/// `omega_range` (equal ends: omega fixed). Variable projection: for each omega the
-/// coefficients are a linear least-squares problem, solved exactly; omega is then a 1-D
-/// search, a fine scan (the residual is multimodal in omega) refined by golden section.
+/// `omega_range` (equal ends: omega fixed) and every coefficient within +-`max_coefficient`.
+///
+/// Variable projection: for each omega the coefficients are a linear least-squares problem,
+/// solved exactly; omega is then a 1-D search, a fine scan (the residual is multimodal in
+/// omega) refined by golden section. The coefficient bound matters: as omega falls the basis
+/// tends to polynomials, the residual keeps falling and the coefficients grow without bound,
+/// cancelling each other. Omegas whose coefficients break the bound are rejected.
 pub fn fit_fourier(
     points: &[(f64, f64)],
     harmonics: usize,
     omega_range: (f64, f64),
+    max_coefficient: f64,
 ) -> Result<Fit, String> {
     let unknowns = 2 * harmonics + 2;
     if points.len() < unknowns {
@@ -292,22 +350,44 @@ pub fn fit_fourier(
             "omega range [{lo}, {hi}] must satisfy 0 < lo <= hi"
         ));
     }
-    let rms = |w: f64| linear_fit(points, harmonics, w).1;
-    let omega = if hi == lo {
-        lo
-    } else {
-        let step = (hi - lo) / OMEGA_SCAN as f64;
-        let scan: Vec<f64> = (0..=OMEGA_SCAN)
-            .map(|k| rms(lo + step * k as f64))
-            .collect();
-        let best = (0..scan.len())
-            .min_by(|&i, &j| scan[i].total_cmp(&scan[j]))
-            .expect("a scan");
-        let a = lo + step * best.saturating_sub(1) as f64;
-        let b = (lo + step * (best + 1) as f64).min(hi);
-        golden_section(rms, a, b)
+    // The RMS residual at omega, infinite where the coefficients break the bound.
+    let cost = |w: f64| {
+        let (series, rms) = linear_fit(points, harmonics, w);
+        if series.largest_coefficient() <= max_coefficient {
+            rms
+        } else {
+            f64::INFINITY
+        }
     };
+    let step = (hi - lo) / OMEGA_SCAN as f64;
+    let scan: Vec<(f64, f64)> = if hi == lo {
+        vec![(lo, cost(lo))]
+    } else {
+        (0..=OMEGA_SCAN)
+            .map(|k| lo + step * k as f64)
+            .map(|w| (w, cost(w)))
+            .collect()
+    };
+    let (k, &(mut omega, mut best)) = scan
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
+        .expect("a scan");
+    if best.is_infinite() {
+        return Err(format!(
+            "no omega in [{lo}, {hi}] rad/s gives coefficients within +-{max_coefficient} N"
+        ));
+    }
+    if scan.len() > 1 {
+        let a = scan[k.saturating_sub(1)].0;
+        let b = scan[(k + 1).min(scan.len() - 1)].0;
+        let refined = golden_section(cost, a, b);
+        if cost(refined) <= best {
+            (omega, best) = (refined, cost(refined));
+        }
+    }
     let (series, rms) = linear_fit(points, harmonics, omega);
+    debug_assert_eq!(rms, best);
     Ok(Fit { series, rms })
 }
 
@@ -433,6 +513,27 @@ Y200 75 500 P 1.0 2.0 Other
     }
 
     #[test]
+    fn refitted_table_keeps_the_impulse_of_a_smooth_curve() {
+        // A concave arc: chords between kept points lose area, refitted knots do not.
+        let pts: Vec<(f64, f64)> = (0..=1000)
+            .map(|k| {
+                let t = 6.0 * k as f64 / 1000.0;
+                (t, 1000.0 + 3000.0 * (std::f64::consts::PI * t / 6.0).sin())
+            })
+            .collect();
+        let exact = impulse(&pts);
+        let kept = thin(&pts, 16);
+        let fitted = fit_table(&pts, 16);
+        assert_eq!(fitted.len(), 16);
+        let (e_kept, e_fit) = (
+            (impulse(&kept) - exact).abs(),
+            (impulse(&fitted) - exact).abs(),
+        );
+        assert!(e_fit < 0.05 * e_kept, "kept {e_kept}, fitted {e_fit}");
+        assert_eq!(fit_table(&pts[..10], 16), pts[..10].to_vec());
+    }
+
+    #[test]
     fn interpolation_is_the_fmu_table() {
         let pts = [(1.0, 10.0), (2.0, 30.0), (4.0, 10.0)];
         assert_eq!(interpolate(&pts, 0.5), 0.0);
@@ -457,7 +558,7 @@ Y200 75 500 P 1.0 2.0 Other
                 (t, truth.eval(t))
             })
             .collect();
-        let fit = fit_fourier(&pts, 7, (PI / t_end, 4.0 * PI / t_end)).unwrap();
+        let fit = fit_fourier(&pts, 7, (PI / t_end, 4.0 * PI / t_end), 1e5).unwrap();
         let s = &fit.series;
         assert!((s.omega - truth.omega).abs() < 1e-8, "omega {}", s.omega);
         assert!((s.a0 - truth.a0).abs() < 1e-4, "a0 {}", s.a0);
@@ -479,10 +580,27 @@ Y200 75 500 P 1.0 2.0 Other
     }
 
     #[test]
+    fn fit_keeps_the_coefficients_bounded() {
+        // A trapezoid: the residual falls toward low omega while the coefficients grow.
+        let pts: Vec<(f64, f64)> = (0..=200)
+            .map(|k| {
+                let t = 6.0 * k as f64 / 200.0;
+                (t, 3000.0 * (t / 0.2).min(1.0).min((6.0 - t) / 0.5))
+            })
+            .collect();
+        let range = (PI / 6.0, 4.0 * PI / 6.0);
+        let free = fit_fourier(&pts, 7, range, f64::INFINITY).unwrap();
+        let bounded = fit_fourier(&pts, 7, range, 1e5).unwrap();
+        assert!(free.series.largest_coefficient() > 1e5);
+        assert!(bounded.series.largest_coefficient() <= 1e5);
+        assert!(bounded.rms >= free.rms && bounded.series.omega > free.series.omega);
+    }
+
+    #[test]
     fn fit_with_fixed_omega_is_linear_least_squares() {
         // A constant curve: a0 is its value, everything else zero.
         let pts: Vec<(f64, f64)> = (0..40).map(|k| (k as f64 * 0.1, 500.0)).collect();
-        let fit = fit_fourier(&pts, 3, (1.0, 1.0)).unwrap();
+        let fit = fit_fourier(&pts, 3, (1.0, 1.0), f64::INFINITY).unwrap();
         assert!((fit.series.a0 - 500.0).abs() < 1e-9);
         assert!(fit
             .series

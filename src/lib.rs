@@ -3,6 +3,7 @@
 pub mod curves;
 pub mod fmu;
 pub mod formulation;
+pub mod goddard;
 pub mod optimize;
 pub mod plot;
 pub mod pool;

@@ -8,7 +8,9 @@ use std::sync::Arc;
 
 use apogee::curves::{self, Curve, FourierSeries, FMU_HARMONICS, TABLE_POINTS};
 use apogee::fmu::{default_path, FlightSummary, Flyer, Fmu, Sample};
-use apogee::formulation::{DualThrust, Formulation, FreeTable, Fourier, Vehicle, COEFFICIENT_BOUND};
+use apogee::formulation::{
+    DualThrust, Formulation, Fourier, FreeTable, Vehicle, COEFFICIENT_BOUND,
+};
 use apogee::optimize::{self, Options, Report};
 use apogee::plot::{self, Run, Series};
 use apogee::report;
@@ -67,8 +69,12 @@ struct OptimizeArgs {
     #[arg(long, default_value_t = 5.0)]
     window: f64,
     /// Starting points of the global stage.
-    #[arg(long, default_value_t = 12)]
+    #[arg(long, default_value_t = 6)]
     starts: usize,
+    /// The original thrust curve (CSV table or RASP .eng), fitted by the Fourier series at
+    /// the formulation's omega; stage 1 starts from it (default: the neutral curve).
+    #[arg(long)]
+    original: Option<PathBuf>,
     #[arg(long, default_value_t = 1)]
     seed: u64,
     /// Worker threads, each with its own FMU instance (default: all cores).
@@ -132,8 +138,9 @@ struct VehicleArgs {
     /// Specific impulse, s (default 196.5).
     #[arg(long)]
     isp: Option<f64>,
-    /// Launch rail length, m (default 0: free flight from lift-off). A curve that starts
-    /// from zero thrust lifts off with thrust = weight and, without a rail, tips over.
+    /// Launch rail length, m (default: none, or 1 m when the thrust at ignition does not
+    /// exceed the weight: such a curve lifts off at thrust = weight at the tiny launch speed
+    /// and, without a rail, tips over at once).
     #[arg(long)]
     rail_length: Option<f64>,
 }
@@ -154,6 +161,10 @@ struct FitArgs {
     /// Upper end of the omega search, rad/s (default 4 pi / T).
     #[arg(long)]
     omega_max: Option<f64>,
+    /// Bound on every coefficient, N (the paper's). As omega falls the residual keeps
+    /// falling while the coefficients grow and cancel; the bound stops that.
+    #[arg(long, default_value_t = COEFFICIENT_BOUND)]
+    max_coefficient: f64,
     /// Fit to this many evenly spaced samples of the interpolated curve instead of the
     /// file's points (which may be unevenly spaced).
     #[arg(long)]
@@ -202,11 +213,19 @@ fn optimize(fmu: Arc<Fmu>, args: OptimizeArgs) -> Result<(), String> {
     let peak = if args.no_peak {
         None
     } else {
-        Some(args.peak_thrust.unwrap_or(args.peak_ratio * vehicle.neutral_thrust()))
+        Some(
+            args.peak_thrust
+                .unwrap_or(args.peak_ratio * vehicle.neutral_thrust()),
+        )
     };
     let bounded = peak.unwrap_or(COEFFICIENT_BOUND);
     let form: Box<dyn Formulation> = match args.formulation {
-        Form::Fourier => Box::new(Fourier::new(vehicle, args.harmonics, args.half_period, peak)),
+        Form::Fourier => Box::new(Fourier::new(
+            vehicle,
+            args.harmonics,
+            args.half_period,
+            peak,
+        )),
         Form::Free => Box::new(FreeTable {
             vehicle,
             nodes: args.nodes.clamp(3, TABLE_POINTS),
@@ -221,17 +240,25 @@ fn optimize(fmu: Arc<Fmu>, args: OptimizeArgs) -> Result<(), String> {
     let workers = args
         .workers
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let original = match (&args.original, args.formulation) {
+        (None, _) => None,
+        (Some(path), Form::Fourier) => Some(original_coefficients(path, &args, vehicle)?),
+        (Some(_), _) => return Err("--original applies to --formulation fourier".into()),
+    };
     let opts = Options {
         workers,
         starts: args.starts,
         seed: args.seed,
-        original: None,
+        original,
         quiet: args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()),
     };
     let r = optimize::run(fmu.clone(), form.as_ref(), vehicle, &opts)?;
     print!("{}", report::table(&r));
     if let Some(p) = &args.json {
-        write(p, &serde_json::to_string_pretty(&report::json(&r)).expect("JSON"))?;
+        write(
+            p,
+            &serde_json::to_string_pretty(&report::json(&r)).expect("JSON"),
+        )?;
     }
     if let Some(dir) = &args.out {
         write_optimize_outputs(&fmu, form.as_ref(), &r, dir)?;
@@ -239,38 +266,112 @@ fn optimize(fmu: Arc<Fmu>, args: OptimizeArgs) -> Result<(), String> {
     Ok(())
 }
 
+/// The original curve as the Fourier formulation's scaled coefficients: a linear
+/// least-squares fit at the formulation's own omega (the paper's Fig. 5 step).
+fn original_coefficients(
+    path: &Path,
+    args: &OptimizeArgs,
+    vehicle: Vehicle,
+) -> Result<Vec<f64>, String> {
+    let curve = curves::load(path)?;
+    let period = if args.half_period { 2.0 } else { 1.0 } * vehicle.t_burn;
+    let omega = 2.0 * std::f64::consts::PI / period;
+    let fit = curves::fit_fourier(&curve.points, args.harmonics, (omega, omega), f64::INFINITY)?;
+    eprintln!(
+        "original curve {}: {} points fitted by {} harmonics, RMS residual {:.1} N",
+        path.display(),
+        curve.points.len(),
+        args.harmonics,
+        fit.rms
+    );
+    let s = vehicle.neutral_thrust();
+    let n = args.harmonics;
+    let coefficient = |c: &[f64], i: usize| c.get(i).copied().unwrap_or(0.0) / s;
+    let mut z = vec![fit.series.a0 / s];
+    z.extend((0..n).map(|i| coefficient(&fit.series.a, i)));
+    z.extend((0..n).map(|i| coefficient(&fit.series.b, i)));
+    Ok(z)
+}
+
 /// thrust_curves.csv, trajectories.csv and their plots (the paper's Fig. 7 and 8).
-fn write_optimize_outputs(fmu: &Fmu, form: &dyn Formulation, r: &Report, dir: &Path) -> Result<(), String> {
+fn write_optimize_outputs(
+    fmu: &Fmu,
+    form: &dyn Formulation,
+    r: &Report,
+    dir: &Path,
+) -> Result<(), String> {
     create_dir(dir)?;
     report::write_curves_csv(r, dir).map_err(|e| io_error(dir, e))?;
-    // The neutral stage is a one-term Fourier series; the others are the formulation's.
+    // The first stage (optimize::run's neutral curve) is a one-term Fourier series; the
+    // others are in the formulation's variables.
     let neutral = Fourier::new(r.vehicle, 1, false, None);
     let mut runs = Vec::new();
     for (k, st) in r.stages.iter().enumerate() {
         let f: &dyn Formulation = if k == 0 { &neutral } else { form };
-        let z = if k == 0 { neutral.neutral() } else { st.z.clone() };
+        let z = if k == 0 {
+            neutral.neutral()
+        } else {
+            st.z.clone()
+        };
         let setup = f.setup();
-        runs.push(trajectory(fmu, &setup, &f.parameter_names(), &f.parameters(&z), 0.05)?);
+        runs.push(trajectory(
+            fmu,
+            &setup,
+            &f.parameter_names(),
+            &f.parameters(&z),
+            0.05,
+        )?);
     }
     let labeled: Vec<Run> = r
         .stages
         .iter()
         .zip(&runs)
-        .map(|(st, s)| Run { label: &st.name, samples: s })
+        .map(|(st, s)| Run {
+            label: &st.name,
+            samples: s,
+        })
         .collect();
     write(&dir.join("trajectories.csv"), &trajectories_csv(&labeled))?;
     let curves: Vec<Series> = r
         .stages
         .iter()
-        .map(|st| Series { label: &st.name, points: st.curve.clone() })
+        .map(|st| Series {
+            label: &st.name,
+            points: with_cutoff(&st.curve),
+        })
         .collect();
     let what = format!("{} formulation", r.formulation);
-    plot::thrust_curves(&dir.join("thrust_curves.svg"), &format!("thrust curves, {what}"), &curves)?;
-    plot::trajectories(&dir.join("trajectories.svg"), &format!("trajectories, {what}"), &labeled)
+    plot::thrust_curves(
+        &dir.join("thrust_curves.svg"),
+        &format!("thrust curves, {what}"),
+        &curves,
+    )?;
+    plot::trajectories(
+        &dir.join("trajectories.svg"),
+        &format!("trajectories, {what}"),
+        &labeled,
+    )
+}
+
+/// A curve for plotting: with the drop to zero at its end drawn, if it ends above zero.
+fn with_cutoff(curve: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let mut c = curve.to_vec();
+    if let Some(&(t, f)) = c.last() {
+        if f != 0.0 {
+            c.push((t, 0.0));
+        }
+    }
+    c
 }
 
 /// Fly one candidate (FMU parameters by name) to apogee, sampled every `dt`.
-fn trajectory(fmu: &Fmu, setup: &[(String, f64)], names: &[String], values: &[f64], dt: f64) -> Result<Vec<Sample>, String> {
+fn trajectory(
+    fmu: &Fmu,
+    setup: &[(String, f64)],
+    names: &[String],
+    values: &[f64],
+    dt: f64,
+) -> Result<Vec<Sample>, String> {
     let setup: Vec<(&str, f64)> = setup.iter().map(|(n, v)| (n.as_str(), *v)).collect();
     let mut flyer = Flyer::new(fmu, &setup).map_err(|e| e.to_string())?;
     let vrs: Vec<u32> = names
@@ -278,26 +379,43 @@ fn trajectory(fmu: &Fmu, setup: &[(String, f64)], names: &[String], values: &[f6
         .map(|n| fmu.vr(n))
         .collect::<Result<_, _>>()
         .map_err(|e| e.to_string())?;
-    flyer.trajectory(&vrs, values, dt, false).map_err(|e| e.to_string())
+    flyer
+        .trajectory(&vrs, values, dt, false)
+        .map_err(|e| e.to_string())
 }
 
 /// trajectories.csv: one block of samples per run.
 fn trajectories_csv(runs: &[Run]) -> String {
     let mut csv = String::from("stage,t_s,h_m,r_m,V_mps,m_kg,F_N\n");
     for run in runs {
+        let label = csv_field(run.label);
         for s in run.samples {
-            let _ = writeln!(csv, "{},{},{},{},{},{},{}", run.label, s.t, s.h, s.r, s.v, s.m, s.f);
+            let _ = writeln!(
+                csv,
+                "{label},{},{},{},{},{},{}",
+                s.t, s.h, s.r, s.v, s.m, s.f
+            );
         }
     }
     csv
+}
+
+/// A CSV field, quoted if it holds a comma or a quote.
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
 }
 
 /// thrust_curves.csv for curves that are not optimizer stages.
 fn curves_csv(curves: &[Series]) -> String {
     let mut csv = String::from("stage,t_s,F_N\n");
     for c in curves {
+        let label = csv_field(c.label);
         for (t, f) in &c.points {
-            let _ = writeln!(csv, "{},{t},{f}", c.label);
+            let _ = writeln!(csv, "{label},{t},{f}");
         }
     }
     csv
@@ -312,12 +430,19 @@ struct Flight {
     setup: Vec<(String, f64)>,
     /// The commanded thrust, finely sampled over the burn window.
     thrust: Vec<(f64, f64)>,
-    /// Further curves to plot with it (the original of a thinned table).
-    extra: Vec<(String, Vec<(f64, f64)>)>,
+    /// Delivered impulse over the burn window and the negative part not delivered, N s.
+    impulse: (f64, f64),
+    /// The curve as thrust_curves.csv gives it: the table flown, or the series sampled.
+    listed: Vec<(f64, f64)>,
+    /// The original of a resampled table, with its label.
+    original: Option<(String, Vec<(f64, f64)>)>,
     t_burn: f64,
 }
 
 fn simulate(fmu: &Fmu, args: &SimulateArgs) -> Result<(), String> {
+    if args.dt.is_nan() || args.dt <= 0.0 {
+        return Err(format!("--dt {} must be positive", args.dt));
+    }
     let v = &args.vehicle;
     let vehicle = Vehicle {
         m_fuel: v.m_fuel.unwrap_or(Vehicle::PAPER.m_fuel),
@@ -340,7 +465,10 @@ fn simulate(fmu: &Fmu, args: &SimulateArgs) -> Result<(), String> {
     let summary = fly(fmu, &setup)?;
     print!("{}", flight_report(&flight, &vehicle, &summary));
     if let Some(p) = &args.json {
-        write(p, &serde_json::to_string_pretty(&flight_json(&flight, &vehicle, &summary)).expect("JSON"))?;
+        write(
+            p,
+            &serde_json::to_string_pretty(&flight_json(&flight, &vehicle, &summary)).expect("JSON"),
+        )?;
     }
     if let Some(dir) = &args.out {
         let samples = trajectory(fmu, &setup, &[], &[], args.dt)?;
@@ -379,26 +507,30 @@ fn fly(fmu: &Fmu, setup: &[(String, f64)]) -> Result<FlightSummary, String> {
     flyer.fly(&[], &[]).map_err(|e| e.to_string())
 }
 
-/// A table curve, thinned to the FMU's 64 points if longer, with t_burn its last time.
+/// A table curve, resampled to the FMU's 64 points if longer, with t_burn its last time.
 fn table_flight(curve: Curve, t_burn: Option<f64>, vehicle: &Vehicle) -> Result<Flight, String> {
     let n = curve.points.len();
     if let Some(h) = &curve.eng {
         println!(
-            "motor {} ({}): {} points; the file's propellant {} kg is not used, the vehicle's \
-             m_fuel = {} kg is (--m-fuel to change)",
-            h.name, h.manufacturer, n, h.prop_mass_kg, vehicle.m_fuel
+            "motor {} ({}), {n} points, propellant {} kg in the file; flying the vehicle's \
+             m_fuel = {} kg (--m-fuel to change)",
+            h.name, h.manufacturer, h.prop_mass_kg, vehicle.m_fuel
         );
     }
-    let points = curves::thin(&curve.points, TABLE_POINTS);
-    let mut extra = Vec::new();
+    let points = curves::fit_table(&curve.points, TABLE_POINTS);
+    let mut original = None;
     if points.len() < n {
         let (i0, i1) = (curves::impulse(&curve.points), curves::impulse(&points));
         println!(
-            "note: the curve has {n} points and the FMU's table holds {TABLE_POINTS}: thinned \
-             to {TABLE_POINTS} of its points (impulse {i0:.1} -> {i1:.1} N s, {:+.4} %)",
+            "note: the curve has {n} points and the FMU's table holds {TABLE_POINTS}: resampled \
+             to {TABLE_POINTS} points, least-squares values at {TABLE_POINTS} of its times \
+             (impulse {i0:.3} -> {i1:.3} N s, {:+.5} %)",
             100.0 * (i1 / i0 - 1.0)
         );
-        extra.push((format!("{} (file, {n} points)", curve.name), curve.points.clone()));
+        original = Some((
+            format!("{} (file: {n} points)", curve.name),
+            curve.points.clone(),
+        ));
     }
     let t_burn = t_burn.unwrap_or(points[points.len() - 1].0);
     let mut setup = vec![
@@ -410,11 +542,14 @@ fn table_flight(curve: Curve, t_burn: Option<f64>, vehicle: &Vehicle) -> Result<
         setup.push((format!("table_t[{}]", k + 1), *t));
         setup.push((format!("table_F[{}]", k + 1), *f));
     }
+    let thrust = table_samples(&points, t_burn);
     Ok(Flight {
         label: curve.name,
         setup,
-        thrust: sample(|t| curves::interpolate(&points, t), t_burn),
-        extra,
+        impulse: delivered_impulse(&thrust),
+        thrust,
+        listed: points,
+        original,
         t_burn,
     })
 }
@@ -434,7 +569,10 @@ fn fourier_flight(args: &SimulateArgs, vehicle: &Vehicle) -> Result<Flight, Stri
             series.harmonics()
         ));
     }
-    let mut setup = vec![("thrust_model".to_string(), 1.0), ("t_burn".to_string(), t_burn)];
+    let mut setup = vec![
+        ("thrust_model".to_string(), 1.0),
+        ("t_burn".to_string(), t_burn),
+    ];
     setup.extend(series.parameters());
     // Harmonics not given are zero (the FMU's defaults are too, but say so).
     for i in series.a.len()..FMU_HARMONICS {
@@ -443,16 +581,21 @@ fn fourier_flight(args: &SimulateArgs, vehicle: &Vehicle) -> Result<Flight, Stri
     for i in series.b.len()..FMU_HARMONICS {
         setup.push((format!("b[{}]", i + 1), 0.0));
     }
-    let label = if series.harmonics() == 0 && args.a0.is_none() {
-        "neutral".to_string()
-    } else {
-        format!("Fourier, {} harmonics", series.harmonics())
+    let label = match (series.harmonics(), args.a0) {
+        (0, None) => "neutral".to_string(),
+        (0, Some(a0)) => format!("constant {a0} N"),
+        (n, _) => format!("Fourier series ({n} harmonics)"),
     };
     Ok(Flight {
         label,
         setup,
         thrust: sample(|t| series.eval(t), t_burn),
-        extra: vec![],
+        impulse: series_impulse(&series, t_burn),
+        listed: sample(|t| series.eval(t), t_burn)
+            .into_iter()
+            .step_by(10)
+            .collect(),
+        original: None,
         t_burn,
     })
 }
@@ -469,6 +612,15 @@ fn sample(f: impl Fn(f64) -> f64, t_burn: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// A table sampled as `sample` does, with its own points added: trapezoids are then exact.
+fn table_samples(points: &[(f64, f64)], t_burn: f64) -> Vec<(f64, f64)> {
+    let mut s = sample(|t| curves::interpolate(points, t), t_burn);
+    s.extend(points.iter().filter(|p| p.0 <= t_burn));
+    s.sort_by(|a, b| a.0.total_cmp(&b.0));
+    s.dedup_by(|a, b| a.0 == b.0);
+    s
+}
+
 /// The impulse the curve delivers over the burn window (its positive part) and the
 /// negative part that a motor cannot deliver, N s.
 fn delivered_impulse(thrust: &[(f64, f64)]) -> (f64, f64) {
@@ -477,45 +629,82 @@ fn delivered_impulse(thrust: &[(f64, f64)]) -> (f64, f64) {
     (curves::impulse(&pos), -curves::impulse(&neg))
 }
 
-/// Relative impulse mismatch beyond which simulate warns.
-const IMPULSE_TOLERANCE: f64 = 1e-4;
+/// The delivered and the negative impulse of a series over [0, t_burn], N s (composite
+/// Simpson: the trapezoids of `delivered_impulse` would be off by ~1e-6 for many harmonics).
+fn series_impulse(series: &FourierSeries, t_burn: f64) -> (f64, f64) {
+    let n = 2 * CURVE_SAMPLES;
+    let h = t_burn / n as f64;
+    let (mut pos, mut neg) = (0.0, 0.0);
+    for k in 0..=n {
+        let w = if k == 0 || k == n {
+            1.0
+        } else if k % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        let f = series.eval(k as f64 * h);
+        pos += w * f.max(0.0);
+        neg -= w * f.min(0.0);
+    }
+    (pos * h / 3.0, neg * h / 3.0)
+}
+
+/// Propellant mismatch beyond which simulate warns, kg (the optimizer's fuel tolerance).
+const FUEL_TOLERANCE_KG: f64 = 1e-6;
 
 fn flight_report(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> String {
-    let (impulse, negative) = delivered_impulse(&flight.thrust);
+    let (impulse, negative) = flight.impulse;
     let fuel = vehicle.impulse();
     let mut out = String::new();
-    let _ = writeln!(out, "curve      {} (burn window {:.3} s)", flight.label, flight.t_burn);
-    let _ = writeln!(out, "impulse    {impulse:.3} N s (m_fuel g Isp = {fuel:.3} N s)");
+    let _ = writeln!(
+        out,
+        "curve      {}; burn window {:.3} s",
+        flight.label, flight.t_burn
+    );
+    let _ = writeln!(
+        out,
+        "impulse    {impulse:.3} N s (m_fuel g Isp = {fuel:.3} N s)"
+    );
     let _ = writeln!(out, "apogee     {:.3} m", s.apogee_m);
     let _ = writeln!(out, "t_apogee   {:.3} s", s.t_apogee_s);
-    let _ = writeln!(out, "fuel used  {:.6} kg of {} kg", s.fuel_used_kg, vehicle.m_fuel);
-    let mismatch = impulse / fuel - 1.0;
-    if mismatch > IMPULSE_TOLERANCE {
+    let _ = writeln!(
+        out,
+        "fuel used  {:.6} kg of {} kg",
+        s.fuel_used_kg, vehicle.m_fuel
+    );
+    let excess = impulse - fuel;
+    let (kg, pct) = (excess / (vehicle.g * vehicle.isp), 100.0 * excess / fuel);
+    if kg > FUEL_TOLERANCE_KG {
         let _ = writeln!(
             out,
-            "warning: the curve's impulse exceeds m_fuel g Isp by {:.3} %: the propellant runs \
-             out at t = {:.3} s and the rest of the curve is not flown",
-            100.0 * mismatch,
+            "warning: the curve's impulse exceeds m_fuel g Isp by {excess:.3} N s ({kg:.6} kg of \
+             propellant, {pct:.4} %): the propellant runs out at t = {:.3} s, before the curve ends",
             burnout(&flight.thrust, fuel)
         );
-    } else if mismatch < -IMPULSE_TOLERANCE {
+    } else if kg < -FUEL_TOLERANCE_KG {
         let _ = writeln!(
             out,
-            "warning: the curve's impulse falls short of m_fuel g Isp by {:.3} %: {:.4} kg of \
-             propellant is carried unburned",
-            -100.0 * mismatch,
+            "warning: the curve's impulse falls short of m_fuel g Isp by {:.3} N s ({:.4} %): \
+             {:.6} kg of propellant is carried unburned",
+            -excess,
+            -pct,
             vehicle.m_fuel - s.fuel_used_kg
         );
     }
     if s.apogee_m < 1.0 {
         let _ = writeln!(
             out,
-            "warning: the rocket never climbed: the flight ended at t = {:.3} s",
+            "warning: the rocket never climbed: the flight ended at t = {:.3} s (a curve that \
+             starts at the weight needs a launch rail: --rail-length)",
             s.t_end_s
         );
     }
-    if negative > 0.0 {
-        let _ = writeln!(out, "warning: the curve is negative in places: {negative:.3} N s not delivered");
+    if negative > 1e-6 {
+        let _ = writeln!(
+            out,
+            "warning: the curve is negative in places: {negative:.3} N s not delivered"
+        );
     }
     out
 }
@@ -535,7 +724,7 @@ fn burnout(thrust: &[(f64, f64)], total: f64) -> f64 {
 }
 
 fn flight_json(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> serde_json::Value {
-    let (impulse, negative) = delivered_impulse(&flight.thrust);
+    let (impulse, negative) = flight.impulse;
     serde_json::json!({
         "curve": flight.label,
         "t_burn_s": flight.t_burn,
@@ -552,16 +741,37 @@ fn flight_json(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> serde_j
 /// The same files as optimize --out, for one curve.
 fn write_simulate_outputs(flight: &Flight, samples: &[Sample], dir: &Path) -> Result<(), String> {
     create_dir(dir)?;
-    let mut curves = vec![Series { label: &flight.label, points: flight.thrust.clone() }];
-    for (label, points) in &flight.extra {
-        curves.push(Series { label, points: points.clone() });
-    }
-    write(&dir.join("thrust_curves.csv"), &curves_csv(&curves))?;
-    let runs = [Run { label: &flight.label, samples }];
+    // A resampled table: the file's curve, then the flown one over it.
+    let flown = match &flight.original {
+        Some(_) => format!("{} (flown: {TABLE_POINTS} points)", flight.label),
+        None => flight.label.clone(),
+    };
+    let original = flight
+        .original
+        .iter()
+        .map(|(label, points)| (label, points.clone()));
+    let listed: Vec<Series> = original
+        .clone()
+        .chain([(&flown, flight.listed.clone())])
+        .map(|(label, points)| Series { label, points })
+        .collect();
+    write(&dir.join("thrust_curves.csv"), &curves_csv(&listed))?;
+    let curves: Vec<Series> = original
+        .chain([(&flown, with_cutoff(&flight.thrust))])
+        .map(|(label, points)| Series { label, points })
+        .collect();
+    let runs = [Run {
+        label: &flight.label,
+        samples,
+    }];
     write(&dir.join("trajectories.csv"), &trajectories_csv(&runs))?;
     let title = format!("thrust curve, {}", flight.label);
     plot::thrust_curves(&dir.join("thrust_curves.svg"), &title, &curves)?;
-    plot::trajectories(&dir.join("trajectories.svg"), &format!("trajectory, {}", flight.label), &runs)
+    plot::trajectories(
+        &dir.join("trajectories.svg"),
+        &format!("trajectory, {}", flight.label),
+        &runs,
+    )
 }
 
 // fit ------------------------------------------------------------------------------------------
@@ -580,10 +790,23 @@ fn fit(args: &FitArgs) -> Result<(), String> {
         Some(n) => uniform(&curve.points, n.max(2)),
         None => curve.points.clone(),
     };
-    let fit = curves::fit_fourier(&data, args.harmonics, range)?;
+    let fit = curves::fit_fourier(&data, args.harmonics, range, args.max_coefficient)?;
     print!("{}", fit_report(&curve, &data, &fit, range));
+    let free = curves::fit_fourier(&data, args.harmonics, range, f64::INFINITY)?;
+    if free.rms < fit.rms * (1.0 - 1e-9) {
+        println!(
+            "note: the coefficient bound +-{} N is active: without it omega {:.6} rad/s gives \
+             RMS {:.4} N with coefficients up to {:.4e} N (--max-coefficient)",
+            args.max_coefficient,
+            free.series.omega,
+            free.rms,
+            free.series.largest_coefficient()
+        );
+    }
     if args.harmonics > FMU_HARMONICS {
-        eprintln!("warning: the FMU's series holds {FMU_HARMONICS} harmonics; this fit cannot be flown");
+        eprintln!(
+            "warning: the FMU's series holds {FMU_HARMONICS} harmonics; this fit cannot be flown"
+        );
     }
     if let Some(dir) = &args.out {
         write_fit_outputs(&curve, &data, &fit.series, dir)?;
@@ -603,14 +826,20 @@ fn uniform(points: &[(f64, f64)], n: usize) -> Vec<(f64, f64)> {
 }
 
 fn list(v: &[f64]) -> String {
-    v.iter().map(|x| format!("{x:.6}")).collect::<Vec<_>>().join(",")
+    v.iter()
+        .map(|x| format!("{x:.6}"))
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 fn fit_report(curve: &Curve, data: &[(f64, f64)], fit: &curves::Fit, range: (f64, f64)) -> String {
     let s = &fit.series;
     let t_end = data[data.len() - 1].0;
     let peak = data.iter().map(|p| p.1).fold(0.0, f64::max);
-    let max_residual = data.iter().map(|&(t, f)| (s.eval(t) - f).abs()).fold(0.0, f64::max);
+    let max_residual = data
+        .iter()
+        .map(|&(t, f)| (s.eval(t) - f).abs())
+        .fold(0.0, f64::max);
     let fitted = sample(|t| s.eval(t), t_end);
     let mut out = String::new();
     let search = if range.0 == range.1 {
@@ -626,10 +855,22 @@ fn fit_report(curve: &Curve, data: &[(f64, f64)], fit: &curves::Fit, range: (f64
         s.harmonics(),
         2 * s.harmonics() + 1
     );
-    let _ = writeln!(out, "omega  {:.9} rad/s (period {:.6} s)", s.omega, 2.0 * PI / s.omega);
+    let _ = writeln!(
+        out,
+        "omega  {:.9} rad/s (period {:.6} s)",
+        s.omega,
+        2.0 * PI / s.omega
+    );
     let _ = writeln!(out, "a0     {:.6}", s.a0);
     for i in 0..s.harmonics() {
-        let _ = writeln!(out, "a[{}]   {:>14.6}   b[{}]   {:>14.6}", i + 1, s.a[i], i + 1, s.b[i]);
+        let _ = writeln!(
+            out,
+            "a[{}]   {:>14.6}   b[{}]   {:>14.6}",
+            i + 1,
+            s.a[i],
+            i + 1,
+            s.b[i]
+        );
     }
     let _ = writeln!(
         out,
@@ -657,7 +898,12 @@ fn fit_report(curve: &Curve, data: &[(f64, f64)], fit: &curves::Fit, range: (f64
 }
 
 /// fit.svg (the paper's Fig. 5) and fit.csv: the data and the series at the data's times.
-fn write_fit_outputs(curve: &Curve, data: &[(f64, f64)], s: &FourierSeries, dir: &Path) -> Result<(), String> {
+fn write_fit_outputs(
+    curve: &Curve,
+    data: &[(f64, f64)],
+    s: &FourierSeries,
+    dir: &Path,
+) -> Result<(), String> {
     create_dir(dir)?;
     let mut csv = String::from("t_s,F_N,fit_N\n");
     for &(t, f) in data {
@@ -666,6 +912,14 @@ fn write_fit_outputs(curve: &Curve, data: &[(f64, f64)], s: &FourierSeries, dir:
     write(&dir.join("fit.csv"), &csv)?;
     let t_end = data[data.len() - 1].0;
     let label = format!("Fourier fit, {} terms", 2 * s.harmonics() + 1);
-    let fitted = Series { label: &label, points: sample(|t| s.eval(t), t_end) };
-    plot::fit(&dir.join("fit.svg"), &format!("Fourier fit of {}", curve.name), data, fitted)
+    let fitted = Series {
+        label: &label,
+        points: sample(|t| s.eval(t), t_end),
+    };
+    plot::fit(
+        &dir.join("fit.svg"),
+        &format!("Fourier fit of {}", curve.name),
+        data,
+        fitted,
+    )
 }

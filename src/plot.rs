@@ -169,17 +169,27 @@ fn lines(area: &Area, axes: &Axes, series: &[Series], marks: &[(f64, f64)]) -> D
         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
     }
     if !marks.is_empty() {
-        let style = ShapeStyle { color: PALETTE[2].to_rgba(), filled: false, stroke_width: 1 };
+        let style = ShapeStyle {
+            color: PALETTE[2].to_rgba(),
+            filled: false,
+            stroke_width: 1,
+        };
         chart
             .draw_series(marks.iter().map(|&p| Circle::new(p, 3, style)))?
             .label("data")
             .legend(move |(x, y)| Circle::new((x + 12, y), 3, style));
     }
     // The legend's size in pixels, as the labels are drawn (about 7 px a character).
-    let labels = series.iter().map(|s| s.label).chain((!marks.is_empty()).then_some("data"));
+    let labels = series
+        .iter()
+        .map(|s| s.label)
+        .chain((!marks.is_empty()).then_some("data"));
     let (count, longest) = labels.fold((0, 0), |(n, w), l| (n + 1, w.max(l.chars().count())));
     let (w, h) = chart.plotting_area().dim_in_pixel();
-    let size = ((longest * 7 + 60) as f64 / w as f64, (count * 19 + 20) as f64 / h as f64);
+    let size = (
+        (longest * 7 + 60) as f64 / w as f64,
+        (count * 19 + 20) as f64 / h as f64,
+    );
     let mut paths: Vec<&[(f64, f64)]> = curves.iter().map(|c| c.as_slice()).collect();
     paths.push(marks);
     let position = legend_spot(&paths, (x0, x1), (y0, y1), size);
@@ -199,7 +209,12 @@ fn tick_format(range: f64) -> impl Fn(&f64) -> String {
 
 /// Where the legend covers the fewest points of the lines (sampled along their segments):
 /// `size` is the legend's width and height as fractions of the plot.
-fn legend_spot(paths: &[&[(f64, f64)]], xr: (f64, f64), yr: (f64, f64), size: (f64, f64)) -> SeriesLabelPosition {
+fn legend_spot(
+    paths: &[&[(f64, f64)]],
+    xr: (f64, f64),
+    yr: (f64, f64),
+    size: (f64, f64),
+) -> SeriesLabelPosition {
     use SeriesLabelPosition::*;
     let (w, h) = (size.0.min(1.0), size.1.min(1.0));
     // (position, left, bottom) of each candidate box, in fractions of the plot; y upward.
@@ -233,7 +248,10 @@ fn legend_spot(paths: &[&[(f64, f64)]], xr: (f64, f64), yr: (f64, f64), size: (f
             .count()
     };
     // min_by_key keeps the first of equals: the order above is the preference.
-    spots.into_iter().min_by_key(covered).map_or(UpperRight, |s| s.0)
+    spots
+        .into_iter()
+        .min_by_key(covered)
+        .map_or(UpperRight, |s| s.0)
 }
 
 fn line_style(k: usize) -> ShapeStyle {

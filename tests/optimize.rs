@@ -103,3 +103,36 @@ fn free_timing_and_boost_sustain_beat_the_fourier_v() {
         );
     }
 }
+
+/// Residuals of Goddard's singular-arc condition D (1 + V/c) = m g along the sustain arc of
+/// the boost-sustain optimum (printed for the README; asserted loosely: a constant sustain
+/// can only follow the singular arc on average).
+#[test]
+fn boost_sustain_optimum_sits_near_goddards_singular_arc() {
+    let v = Vehicle::PAPER;
+    let peak = 2.0 * v.neutral_thrust();
+    let dual = DualThrust { vehicle: v, peak };
+    let (fmu, r) = optimize(&dual, 3);
+    let best = r.best();
+    let setup = dual.setup();
+    let setup: Vec<(&str, f64)> = setup.iter().map(|(n, x)| (n.as_str(), *x)).collect();
+    let vrs: Vec<u32> = dual
+        .parameter_names()
+        .iter()
+        .map(|n| fmu.vr(n).unwrap())
+        .collect();
+    let mut flyer = Flyer::new(&fmu, &setup).unwrap();
+    let traj = flyer
+        .trajectory(&vrs, &dual.parameters(&best.z), 0.01, false)
+        .unwrap();
+    let res = apogee::goddard::singular_arc_residuals(&traj, v.g * v.isp, v.g, 1.0, 0.99 * peak);
+    assert!(res.len() > 100, "a sustain arc of {} samples", res.len());
+    let mean = res.iter().sum::<f64>() / res.len() as f64;
+    let worst = res.iter().fold(0.0_f64, |m, r| m.max(r.abs()));
+    println!(
+        "singular-arc residual: mean {mean:+.4}, max |r| {worst:.4} over {} samples",
+        res.len()
+    );
+    assert!(mean.abs() < 0.01, "mean residual {mean}");
+    assert!(worst < 0.05, "largest residual {worst}");
+}
