@@ -17,7 +17,7 @@ fn main() {
     };
     let reference = fly(1e-13).h_max;
     println!("rtol    rhs_evals  steps  rejected  apogee_m          error_m    us_per_flight");
-    for rtol in [1e-6, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12] {
+    for rtol in [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12] {
         let f = fly(rtol);
         let n = 2000;
         let start = Instant::now();

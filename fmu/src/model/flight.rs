@@ -211,10 +211,15 @@ impl Flight {
         // and its direction is still turning fast, so a 1e-10 m/s floor let the launch
         // transient through with a 6 cm downrange error at 30 s (found against the scipy
         // reference); scaled, it is below 1 mm.
+        //
+        // The relative part weighs position and velocity as vectors (by |r| and |v|), not per
+        // component: in a near-vertical flight vx stays ~1e-4 of V, and weighting it by its
+        // own size made the integrator resolve it to 1e-10 of itself for the whole flight.
         let v_scale = p.v0.clamp(1e-6, 1.0);
         let tol = Tolerance {
             rtol,
             atol: [rtol, rtol, rtol * v_scale, rtol * v_scale, rtol, rtol],
+            group: [0, 0, 1, 1, 2, 3],
         };
         let mut k1 = [0.0; N];
         let mut k1_valid = false;

@@ -54,6 +54,33 @@ const D7: f64 = 69997945.0 / 29380423.0;
 pub struct Tolerance<const N: usize> {
     pub rtol: f64,
     pub atol: [f64; N],
+    /// Components with the same group number share one magnitude in the relative part of
+    /// the error weight: the Euclidean norm of the group (a vector's components are then
+    /// weighted by the vector's length, not each by its own size). Distinct numbers: the
+    /// classical per-component weights.
+    pub group: [u8; N],
+}
+
+impl<const N: usize> Tolerance<N> {
+    /// Per-component weights (every component its own group).
+    pub fn componentwise(rtol: f64, atol: [f64; N]) -> Self {
+        Self {
+            rtol,
+            atol,
+            group: std::array::from_fn(|i| i as u8),
+        }
+    }
+
+    /// The magnitude each component's relative tolerance applies to.
+    fn magnitudes(&self, y: &[f64; N]) -> [f64; N] {
+        std::array::from_fn(|i| {
+            (0..N)
+                .filter(|&j| self.group[j] == self.group[i])
+                .map(|j| y[j] * y[j])
+                .sum::<f64>()
+                .sqrt()
+        })
+    }
 }
 
 /// One attempted step from `t` to `t + h`.
@@ -130,9 +157,10 @@ where
     f(t + h, &y_new, &mut k7);
 
     let mut sum = 0.0;
+    let (size, size_new) = (tol.magnitudes(y), tol.magnitudes(&y_new));
     for i in 0..N {
         let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-        let scale = tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs());
+        let scale = tol.atol[i] + tol.rtol * size[i].max(size_new[i]);
         sum += (e / scale) * (e / scale);
     }
     let error = (sum / N as f64).sqrt();
@@ -225,10 +253,7 @@ mod tests {
     }
 
     fn integrate_fixed(h: f64, t_end: f64) -> [f64; 2] {
-        let tol = Tolerance {
-            rtol: 1.0,
-            atol: [1.0; 2],
-        };
+        let tol = Tolerance::componentwise(1.0, [1.0; 2]);
         let (mut t, mut y) = (0.0, [1.0, 0.0]);
         let mut k = [0.0; 2];
         oscillator(t, &y, &mut k);
@@ -252,10 +277,7 @@ mod tests {
 
     #[test]
     fn embedded_error_estimate_is_fourth_order_local() {
-        let tol = Tolerance {
-            rtol: 0.0,
-            atol: [1.0; 2],
-        };
+        let tol = Tolerance::componentwise(0.0, [1.0; 2]);
         let est = |h: f64| {
             let mut k = [0.0; 2];
             oscillator(0.0, &[1.0, 0.0], &mut k);
@@ -268,10 +290,7 @@ mod tests {
 
     #[test]
     fn dense_output_is_fourth_order_inside_the_step() {
-        let tol = Tolerance {
-            rtol: 1.0,
-            atol: [1.0; 2],
-        };
+        let tol = Tolerance::componentwise(1.0, [1.0; 2]);
         let err = |h: f64| {
             let mut k = [0.0; 2];
             oscillator(0.0, &[1.0, 0.0], &mut k);
@@ -299,10 +318,7 @@ mod tests {
         // Adaptive integration of the oscillator over 10 periods at several tolerances: the
         // global error follows the tolerance (within a factor set by the error growth).
         for rtol in [1e-6, 1e-8, 1e-10] {
-            let tol = Tolerance {
-                rtol,
-                atol: [rtol; 2],
-            };
+            let tol = Tolerance::componentwise(rtol, [rtol; 2]);
             let (mut t, mut y, t_end) = (0.0, [1.0, 0.0], 20.0 * std::f64::consts::PI);
             let mut k = [0.0; 2];
             oscillator(t, &y, &mut k);
