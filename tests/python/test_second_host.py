@@ -1,0 +1,62 @@
+"""A second, independent FMI host: fmi-sim (the rust-fmi project's simulator, `cargo install
+fmi-sim`) flies the packaged FMU from the command line; its apogee and impact time must
+equal fmpy's for the same parameters.
+
+fmi-sim is found as $FMI_SIM, else on PATH, else in <repo>/.tools/bin (where
+scripts/setup installs it). A missing binary fails the test: CI installs it.
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+from fmpy import simulate_fmu
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def fmi_sim() -> str:
+    for candidate in (os.environ.get("FMI_SIM"), shutil.which("fmi-sim"), REPO / ".tools/bin/fmi-sim"):
+        if candidate and Path(candidate).is_file():
+            return str(candidate)
+    pytest.fail("fmi-sim not found: run scripts/setup (cargo install fmi-sim --root .tools)")
+
+
+def fly_fmi_sim(fmu: str, tmp_path: Path, start: dict[str, float]) -> dict[str, float]:
+    """Run fmi-sim's co-simulation to impact; return the last output row."""
+    out = tmp_path / "fmi_sim.csv"
+    args = [fmi_sim(), "--model", fmu, "-o", str(out), "co-simulation", "-f", "200", "--step", "0.1"]
+    for name, value in start.items():
+        args += ["--init-values", f"{name}={value}"]
+    subprocess.run(args, check=True, capture_output=True, timeout=120)
+    with out.open() as f:
+        rows = list(csv.DictReader(f))
+    return {k: (float(v) if v not in ("true", "false") else v == "true") for k, v in rows[-1].items()}
+
+
+CASES = {
+    "default": {},
+    "heavier, rippled thrust": {"m0": 40.0, "a[1]": 500.0, "b[2]": -300.0},
+    "drag and a 3 m rail": {"CD": 0.35, "rail_length": 3.0},
+}
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_fmi_sim_flies_the_fmu_like_fmpy(fmu_path, tmp_path, case):
+    start = CASES[case]
+    last = fly_fmi_sim(fmu_path, tmp_path, start)
+    result = simulate_fmu(fmu_path, stop_time=200, output_interval=0.1, start_values=start,
+                          output=["h_max", "t_apogee"])
+    # Same library, same parameters, same integrator tolerance: the apogee depends on neither
+    # host's communication step (it is located on the dense output), so the two agree to
+    # rounding, and both stop at the same ground impact.
+    assert last["apogee_reached"] is True
+    assert abs(last["h_max"] - result["h_max"][-1]) < 1e-6, (last["h_max"], result["h_max"][-1])
+    assert abs(last["t_apogee"] - result["t_apogee"][-1]) < 1e-9
+    assert abs(last["time"] - result["time"][-1]) < 1e-6, "both end at ground impact"
+    assert last["h"] == 0.0
