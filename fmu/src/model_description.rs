@@ -3,7 +3,6 @@
 //! changes the GUID and a stale .fmu cannot be paired with a newer library.
 
 use std::io;
-use std::sync::LazyLock;
 
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
@@ -35,20 +34,25 @@ pub const DEFAULT_STEP_SIZE: f64 = 0.05;
 
 /// The GUID of this build's interface.
 pub fn guid() -> &'static str {
-    static GUID: LazyLock<String> = LazyLock::new(|| {
+    // A fixed-size array, not a String: the statics of a shared library are not dropped
+    // when a host unloads it (dlclose), so a heap GUID was lost with every load (valgrind).
+    static GUID: std::sync::OnceLock<[u8; 38]> = std::sync::OnceLock::new();
+    let bytes = GUID.get_or_init(|| {
         let xml = write("").expect("writing XML to memory");
-        let h = fnv1a_128(xml.as_bytes());
-        let hex = format!("{h:032x}");
-        format!(
+        let hex = format!("{:032x}", fnv1a_128(xml.as_bytes()));
+        let guid = format!(
             "{{{}-{}-{}-{}-{}}}",
             &hex[..8],
             &hex[8..12],
             &hex[12..16],
             &hex[16..20],
             &hex[20..]
-        )
+        );
+        guid.as_bytes()
+            .try_into()
+            .expect("a GUID has 38 characters")
     });
-    &GUID
+    std::str::from_utf8(bytes).expect("ASCII")
 }
 
 /// The complete modelDescription.xml.

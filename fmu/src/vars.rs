@@ -5,7 +5,8 @@
 //! hash of that XML.
 
 use std::f64::consts::PI;
-use std::sync::LazyLock;
+use std::ptr::null_mut;
+use std::sync::atomic::{AtomicPtr, Ordering};
 
 use crate::model::params::{Params, ThrustModel, HARMONICS, TABLE_POINTS};
 use crate::model::Outputs;
@@ -198,10 +199,41 @@ pub const THRUST_MODELS: &[(&str, ThrustModel, &str)] = &[
     ("input", ThrustModel::Input, "the input F_in"),
 ];
 
+/// The table, built on first use. Not a `LazyLock`: the statics of a shared library are
+/// not dropped when the host unloads it (dlclose; fmpy does that after every simulate_fmu),
+/// so a lazily built table was lost with every load (about 78 KB, valgrind "definitely
+/// lost"). `fmi2::api` frees it when the library is unloaded ([`free_table`]).
+static TABLE: AtomicPtr<Vec<Variable>> = AtomicPtr::new(null_mut());
+
 /// Every variable, in value-reference order.
 pub fn variables() -> &'static [Variable] {
-    static TABLE: LazyLock<Vec<Variable>> = LazyLock::new(build_table);
-    &TABLE
+    let p = TABLE.load(Ordering::Acquire);
+    if !p.is_null() {
+        // SAFETY: set once from Box::into_raw below, freed only by `free_table`.
+        return unsafe { &*p };
+    }
+    let new = Box::into_raw(Box::new(build_table()));
+    match TABLE.compare_exchange(null_mut(), new, Ordering::AcqRel, Ordering::Acquire) {
+        // SAFETY: as above.
+        Ok(_) => unsafe { &*new },
+        Err(built) => {
+            // Another thread was first; ours was never shared.
+            drop(unsafe { Box::from_raw(new) });
+            unsafe { &*built }
+        }
+    }
+}
+
+/// Free the table (a later [`variables`] builds it again).
+///
+/// # Safety
+/// No reference obtained from [`variables`] (or the functions that return table rows) may be
+/// used after this call: for the library's unload, when no FMU function is running.
+pub unsafe fn free_table() {
+    let p = TABLE.swap(null_mut(), Ordering::AcqRel);
+    if !p.is_null() {
+        drop(Box::from_raw(p));
+    }
 }
 
 /// The row of a value reference.
@@ -626,6 +658,17 @@ pub fn start(v: &Variable) -> Option<Value> {
     Some(get(v.var, &p, &out))
 }
 
+/// A number for a message: plain where that is short, else in exponent form (`{}` writes
+/// 1e300 with 301 digits).
+pub fn num(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-4..1e15).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// Check a value against the variable's rule; the message names the variable and the rule.
 pub fn check(v: &Variable, value: Value) -> Result<(), String> {
     let x = value.as_f64();
@@ -646,8 +689,10 @@ pub fn check(v: &Variable, value: Value) -> Result<(), String> {
             let lower = if above_min { "<" } else { "<=" };
             let unit = v.unit.map(|u| format!(" {u}")).unwrap_or_default();
             return Err(format!(
-                "{} = {x}{unit} is out of range: it must satisfy {min} {lower} {} <= {max}",
-                v.name, v.name
+                "{} = {}{unit} is out of range: it must satisfy {min} {lower} {} <= {max}",
+                v.name,
+                num(x),
+                v.name
             ));
         }
     }

@@ -7,12 +7,34 @@
 
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use super::instance::{Call, Instance, Sim, State};
 use super::logger::{Category, Logger};
 use super::types::*;
 use crate::model_description::{guid, MODEL_IDENTIFIER};
 use crate::vars::{Type, Value};
+
+/// Instances alive in this process, so that the library's unload knows whether a host
+/// thread may still be inside the FMU (a count for that only: no instance state is global).
+static LIVE_INSTANCES: AtomicUsize = AtomicUsize::new(0);
+
+/// Runs when the host unloads the library (dlclose) and at process exit. Rust does not drop
+/// statics, so the variable table built on first use would be lost with every load; it is
+/// freed here unless an instance is still alive (then a thread of the host may still be in
+/// an FMU call, so it is left alone: a host that never frees its instances leaks anyway).
+#[cfg(target_os = "linux")]
+extern "C" fn unload() {
+    if LIVE_INSTANCES.load(Ordering::SeqCst) == 0 {
+        // SAFETY: no instance is alive, so no FMU call holds a reference into the table.
+        unsafe { crate::vars::free_table() };
+    }
+}
+
+#[cfg(target_os = "linux")]
+#[used]
+#[link_section = ".fini_array"]
+static UNLOAD: extern "C" fn() = unload;
 
 /// Marks a live instance; cleared when it is freed, so a stale pointer is refused.
 const MAGIC: u64 = 0x5233_444f_465f_4649; // "R3DOF_FI"
@@ -109,6 +131,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: Boolean,
     logging_on: Boolean,
 ) -> Component {
+    // Counted from here: this call reads the variable table (the GUID) before it has an
+    // instance.
+    LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
     let result = catch_unwind(AssertUnwindSafe(|| {
         let name = match instance_name.as_ref() {
             Some(_) => CStr::from_ptr(instance_name).to_string_lossy().into_owned(),
@@ -156,7 +181,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
         });
         Box::into_raw(handle) as Component
     }));
-    result.unwrap_or(std::ptr::null_mut())
+    let c = result.unwrap_or(std::ptr::null_mut());
+    if c.is_null() {
+        LIVE_INSTANCES.fetch_sub(1, Ordering::SeqCst);
+    }
+    c
 }
 
 #[no_mangle]
@@ -166,6 +195,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Component) {
         let boxed = Box::from_raw(h as *mut Handle);
         // Dropping frees the FMU states the host did not free; never unwind into C.
         let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
+        LIVE_INSTANCES.fetch_sub(1, Ordering::SeqCst);
     }
 }
 

@@ -164,11 +164,11 @@ impl Instance {
 
     /// Refuse a call that the state machine does not allow now.
     pub fn check(&self, call: Call, function: &str) -> Result<(), Status> {
-        self.log.log(
-            Status::Ok,
-            Category::Calls,
-            &format!("{function} in state {:?}", self.sim.state),
-        );
+        if self.log.enabled(Category::Calls) {
+            // Formatted only when asked for: no allocation on the hot path otherwise.
+            let message = format!("{function} in state {:?}", self.sim.state);
+            self.log.log(Status::Ok, Category::Calls, &message);
+        }
         if call.allowed() & self.sim.state.bit() != 0 {
             return Ok(());
         }
@@ -452,13 +452,25 @@ impl Instance {
                     );
                     Ok(Status::Discard)
                 }
-                Err(
-                    e @ (FlightError::StepSizeUnderflow { .. }
-                    | FlightError::NotFinite { .. }
-                    | FlightError::TooManySteps { .. }),
-                ) => {
+                Err(e) => {
                     self.sim.state = State::Error;
-                    Err(self.error(&format!("fmi2DoStep: {e}")))
+                    // Values at the far ends of their ranges (g or Isp near 1e-300, m0 near
+                    // 1e-300 kg) overflow the mass flow F / (g Isp) or the acceleration F / m:
+                    // say which quantities, since the integrator cannot.
+                    let hint = match e {
+                        FlightError::TooManySteps { .. } => String::new(),
+                        _ => format!(
+                            "; the equations overflow double precision for these parameters \
+                             (exhaust velocity g * Isp = {} m/s, m0 = {} kg, m_fuel = {} kg)",
+                            vars::num(p.exhaust_velocity()),
+                            vars::num(p.m0),
+                            vars::num(p.m_fuel)
+                        ),
+                    };
+                    Err(self.error(&format!(
+                        "fmi2DoStep: {e}{hint}. The instance is now in the Error state: \
+                         fmi2Reset, or fmi2SetFMUstate to a saved state, to go on"
+                    )))
                 }
             }
         })())

@@ -12,8 +12,8 @@ use super::thrust;
 /// event function from changing sign twice inside one step.
 const MAX_STEP: f64 = 10.0;
 
-/// The most integrator steps (accepted and rejected) one `advance` may take: about one
-/// second of CPU. A flight needs a few hundred; without a bound a host's single doStep
+/// The most integrator steps (accepted and rejected) one `advance` may take: one to two
+/// seconds of CPU. A flight needs a few hundred; without a bound a host's single doStep
 /// could run for days (a Fourier series at omega = 1e6 rad/s over a long burn, or a
 /// vacuum coast of 1e12 s at `MAX_STEP`), which to the host is a hang.
 pub const MAX_STEPS_PER_ADVANCE: u64 = 2_000_000;
@@ -277,7 +277,7 @@ impl Flight {
             // A step too short to move the time (h = 0 from `initial_step` when the
             // right-hand side overflows, e.g. g Isp ~ 1e-298 m/s; or h below the rounding of
             // a huge t) would be accepted with zero error and the loop would never end.
-            if !to_limit && !(h > 1e-14 * (1.0 + self.t.abs())) {
+            if !to_limit && (h.is_nan() || h <= 1e-14 * (1.0 + self.t.abs())) {
                 return Err(FlightError::StepSizeUnderflow { t: self.t, h });
             }
             let s = integrator::step(&mut f, self.t, &self.y, &k1, h, &tol);

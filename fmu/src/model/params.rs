@@ -150,7 +150,8 @@ impl Params {
         if self.m_fuel >= self.m0 {
             return Err(format!(
                 "m_fuel = {} kg must be less than m0 = {} kg (the dry mass must be positive)",
-                self.m_fuel, self.m0
+                crate::vars::num(self.m_fuel),
+                crate::vars::num(self.m0)
             ));
         }
         if self.thrust_model == ThrustModel::Table {

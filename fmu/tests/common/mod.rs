@@ -4,7 +4,7 @@
 //! own (nothing here is imported from the FMU's `instance.rs`, so the tests check the FMU
 //! against the standard rather than against itself).
 
-#![allow(dead_code)]
+#![allow(dead_code, unused_imports)]
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::Mutex;
@@ -63,7 +63,11 @@ unsafe extern "C" fn record(
             CStr::from_ptr(p).to_string_lossy().into_owned()
         }
     };
-    assert_eq!(text(format), "%s", "the FMU must log through a \"%s\" format");
+    assert_eq!(
+        text(format),
+        "%s",
+        "the FMU must log through a \"%s\" format"
+    );
     if let Some(log) = (env as *const Log).as_ref() {
         log.0.lock().unwrap().push(Message {
             status,
@@ -73,12 +77,22 @@ unsafe extern "C" fn record(
     }
 }
 
-type FixedLogger =
-    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
+type FixedLogger = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const c_char,
+);
+
+/// fmi2CallbackLogger without the Option.
+type VariadicLogger =
+    unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char, ...);
 
 pub fn logger() -> CallbackLogger {
     // SAFETY: see `record`: same size, and the FMU passes exactly these arguments.
-    Some(unsafe { std::mem::transmute::<FixedLogger, _>(record as FixedLogger) })
+    Some(unsafe { std::mem::transmute::<FixedLogger, VariadicLogger>(record as FixedLogger) })
 }
 
 pub fn callbacks(log: &Log) -> CallbackFunctions {
@@ -168,9 +182,18 @@ impl Fmu {
     pub fn checked(&self, what: &str, f: impl FnOnce() -> Status) -> (Status, String) {
         let n = self.log.len();
         let s = f();
+        (s, self.check_log_since(n, what, s))
+    }
+
+    /// After a call that returned `s`: an fmi2Error must have logged a reason, and nothing
+    /// may have panicked inside the FMU. Returns the error messages since `n`.
+    pub fn check_log_since(&self, n: usize, what: &str, s: Status) -> String {
         let errors = self.errors_since(n);
         if s == ERROR {
-            assert!(!errors.is_empty(), "{what} returned fmi2Error without logging why");
+            assert!(
+                !errors.is_empty(),
+                "{what} returned fmi2Error without logging why"
+            );
         }
         for m in self.log.since(n) {
             assert!(
@@ -179,12 +202,19 @@ impl Fmu {
                 m.text
             );
         }
-        (s, errors.join(" | "))
+        errors.join(" | ")
     }
 
     pub fn setup(&self, stop: Option<f64>) -> Status {
         unsafe {
-            fmi2SetupExperiment(self.c, 0, 0.0, 0.0, stop.is_some() as i32, stop.unwrap_or(0.0))
+            fmi2SetupExperiment(
+                self.c,
+                0,
+                0.0,
+                0.0,
+                stop.is_some() as i32,
+                stop.unwrap_or(0.0),
+            )
         }
     }
     pub fn enter(&self) -> Status {
@@ -288,10 +318,11 @@ impl Fmu {
             .collect()
     }
 
-    /// Step with `h` until the flight ends (Discard), fails (Error) or `t_end` is reached.
+    /// Step with `h` from the FMU's time until the flight ends (Discard), fails (Error) or
+    /// `t_end` is reached.
     /// Returns the last status and the time reached.
     pub fn fly(&self, h: f64, t_end: f64) -> (Status, f64) {
-        let mut t = 0.0;
+        let mut t = self.last_successful_time().1; // the FMU's time
         loop {
             let step = h.min(t_end - t);
             if step <= 0.0 {
@@ -385,60 +416,60 @@ pub fn model_variables() -> &'static [ModelVariable] {
 }
 
 fn parse(xml: &str) -> Vec<ModelVariable> {
-    use quick_xml::events::Event;
-    let mut reader = quick_xml::Reader::from_str(xml);
-    let mut out = Vec::new();
-    let mut current: Option<ModelVariable> = None;
-    loop {
-        match reader.read_event().expect("valid XML") {
-            Event::Eof => break,
-            Event::Start(e) | Event::Empty(e) => {
-                let attr = |k: &str| {
-                    e.attributes()
-                        .flatten()
-                        .find(|a| a.key.as_ref() == k.as_bytes())
-                        .map(|a| a.unescape_value().unwrap().into_owned())
-                };
-                let num = |k: &str| attr(k).map(|s| s.parse::<f64>().unwrap());
-                match e.name().as_ref() {
-                    b"ScalarVariable" => {
-                        current = Some(ModelVariable {
-                            name: attr("name").unwrap(),
-                            vr: attr("valueReference").unwrap().parse().unwrap(),
-                            ty: Ty::Real,
-                            causality: attr("causality").unwrap_or("local".into()),
-                            variability: attr("variability").unwrap_or("continuous".into()),
-                            start: None,
-                            min: None,
-                            max: None,
-                        })
-                    }
-                    kind @ (b"Real" | b"Integer" | b"Boolean" | b"Enumeration") => {
-                        if let Some(v) = current.as_mut() {
-                            v.ty = match kind {
-                                b"Real" => Ty::Real,
-                                b"Integer" => Ty::Integer,
-                                b"Boolean" => Ty::Boolean,
-                                _ => Ty::Enumeration,
-                            };
-                            v.start = match attr("start").as_deref() {
-                                Some("true") => Some(1.0),
-                                Some("false") => Some(0.0),
-                                Some(s) => Some(s.parse().unwrap()),
-                                None => None,
-                            };
-                            v.min = num("min");
-                            v.max = num("max");
-                        }
-                    }
-                    _ => {}
-                }
-            }
-            Event::End(e) if e.name().as_ref() == b"ScalarVariable" => {
-                out.push(current.take().unwrap());
-            }
-            _ => {}
+    // The generated XML is regular: one element per tag, attributes as key="value".
+    fn attrs(tag: &str) -> Vec<(&str, &str)> {
+        let mut out = Vec::new();
+        let mut rest = tag;
+        while let Some(eq) = rest.find("=\"") {
+            let key = rest[..eq]
+                .rsplit(|c: char| c.is_whitespace())
+                .next()
+                .unwrap();
+            let after = &rest[eq + 2..];
+            let close = after.find('"').expect("closing quote");
+            out.push((key, &after[..close]));
+            rest = &after[close + 1..];
         }
+        out
+    }
+    let mut out = Vec::new();
+    for block in xml.split("<ScalarVariable ").skip(1) {
+        let block = &block[..block.find("</ScalarVariable>").expect("closed")];
+        let head_end = block.find('>').unwrap();
+        let head = attrs(&block[..head_end]);
+        let get = |list: &[(&str, &str)], k: &str| {
+            list.iter()
+                .find(|(key, _)| *key == k)
+                .map(|(_, v)| v.to_string())
+        };
+        let body = block[head_end + 1..].trim_start();
+        let kind = body[1..]
+            .split(|c: char| c.is_whitespace() || c == '/' || c == '>')
+            .next()
+            .unwrap();
+        let child = attrs(&body[..body.find('>').unwrap()]);
+        let num = |k: &str| get(&child, k).map(|s| s.parse::<f64>().unwrap());
+        out.push(ModelVariable {
+            name: get(&head, "name").unwrap(),
+            vr: get(&head, "valueReference").unwrap().parse().unwrap(),
+            ty: match kind {
+                "Real" => Ty::Real,
+                "Integer" => Ty::Integer,
+                "Boolean" => Ty::Boolean,
+                "Enumeration" => Ty::Enumeration,
+                other => panic!("type {other}"),
+            },
+            causality: get(&head, "causality").unwrap_or("local".into()),
+            variability: get(&head, "variability").unwrap_or("continuous".into()),
+            start: match get(&child, "start").as_deref() {
+                Some("true") => Some(1.0),
+                Some("false") => Some(0.0),
+                Some(s) => Some(s.parse().unwrap()),
+                None => None,
+            },
+            min: num("min"),
+            max: num("max"),
+        });
     }
     assert!(out.len() > 50, "parsed only {} variables", out.len());
     out
@@ -462,6 +493,6 @@ pub fn assert_finite(what: &str, outputs: &[(String, f64)]) {
     }
 }
 
-pub fn output<'a>(outputs: &'a [(String, f64)], name: &str) -> f64 {
+pub fn output(outputs: &[(String, f64)], name: &str) -> f64 {
     outputs.iter().find(|(n, _)| n == name).unwrap().1
 }

@@ -1,0 +1,388 @@
+//! A host for valgrind memcheck (scripts/valgrind): exercises the FMU's C ABI (the same
+//! code as the packaged .so, linked from the rlib) so that every allocation the FMU makes
+//! is freed and no byte it reads is invalid or uninitialized.
+//!
+//! `valgrind_driver flight | instances N | states N | unfreed | all`
+//!
+//! - flight: full flights with logging of every call and event (default rocket to impact
+//!   at 0.05 s steps, reading every output each step; an end_at_apogee flight; a flight into
+//!   the Error state, reset, flown again; a 64-point table; a rewind with fmi2SetFMUstate).
+//! - instances N: N instantiate/free cycles (each logs one refused call).
+//! - states N: N cycles of get/set/size/serialize/deserialize/free of FMU states on an
+//!   instance in flight, plus deserialization of damaged bytes.
+//! - unfreed: instances in every state freed while holding states the host never freed
+//!   (fmi2FreeInstance must free them).
+
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ptr::{null, null_mut};
+
+use rocket3dof::fmi2::api::*;
+use rocket3dof::fmi2::types::{CallbackFunctions, Component, FmuStatePtr, Status, CO_SIMULATION};
+use rocket3dof::vars::{self, Causality, Type};
+
+static mut MESSAGES: usize = 0;
+
+/// The FMU calls its (C-variadic) logger with "%s" and one string; on x86-64 and AArch64
+/// Linux that is passed like this fixed-argument function (see fmu/tests/common).
+unsafe extern "C" fn logger(
+    _env: *mut c_void,
+    _name: *const c_char,
+    _status: c_int,
+    category: *const c_char,
+    _format: *const c_char,
+    message: *const c_char,
+) {
+    // Read every byte, so memcheck checks the strings the FMU hands over.
+    let n = CStr::from_ptr(category).to_bytes().len() + CStr::from_ptr(message).to_bytes().len();
+    MESSAGES += (n > 0) as usize;
+}
+
+type Fixed = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const c_char,
+);
+
+type Variadic =
+    unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char, ...);
+
+fn callbacks() -> CallbackFunctions {
+    CallbackFunctions {
+        // SAFETY: see `logger`.
+        logger: Some(unsafe { std::mem::transmute::<Fixed, Variadic>(logger as Fixed) }),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: null_mut(),
+    }
+}
+
+fn instantiate(cb: &CallbackFunctions, logging: bool) -> Component {
+    let name = CString::new("memcheck").unwrap();
+    let guid = CString::new(rocket3dof::model_description::guid()).unwrap();
+    let c = unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            CO_SIMULATION,
+            guid.as_ptr(),
+            null(),
+            cb,
+            0,
+            logging as i32,
+        )
+    };
+    assert!(!c.is_null());
+    c
+}
+
+fn vr(name: &str) -> u32 {
+    vars::by_name(name).unwrap().value_reference()
+}
+
+fn check(s: Status, want: Status, what: &str) {
+    assert_eq!(s, want, "{what}");
+}
+
+fn init(c: Component) {
+    unsafe {
+        check(
+            fmi2SetupExperiment(c, 1, 1e-10, 0.0, 0, 0.0),
+            Status::Ok,
+            "setup",
+        );
+        check(fmi2EnterInitializationMode(c), Status::Ok, "enter");
+        check(fmi2ExitInitializationMode(c), Status::Ok, "exit");
+    }
+}
+
+fn set(c: Component, name: &str, x: f64) {
+    let v = vars::by_name(name).unwrap();
+    let r = v.value_reference();
+    let s = unsafe {
+        match v.ty {
+            Type::Real => fmi2SetReal(c, &r, 1, &x),
+            Type::Integer | Type::Enumeration => fmi2SetInteger(c, &r, 1, &(x as i32)),
+            Type::Boolean => fmi2SetBoolean(c, &r, 1, &((x != 0.0) as i32)),
+        }
+    };
+    check(s, Status::Ok, name);
+}
+
+/// Every output, read one call per type.
+fn read_outputs(c: Component) -> f64 {
+    let reals: Vec<u32> = vars::variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.ty == Type::Real)
+        .map(|v| v.value_reference())
+        .collect();
+    let mut x = vec![0.0; reals.len()];
+    unsafe {
+        check(
+            fmi2GetReal(c, reals.as_ptr(), reals.len(), x.as_mut_ptr()),
+            Status::Ok,
+            "get",
+        )
+    };
+    let mut b = 0;
+    unsafe {
+        check(
+            fmi2GetBoolean(c, &vr("apogee_reached"), 1, &mut b),
+            Status::Ok,
+            "get b",
+        )
+    };
+    x.iter().sum::<f64>() + b as f64
+}
+
+fn fly(c: Component, h: f64) -> f64 {
+    let mut t = 0.0;
+    let mut sum = 0.0;
+    loop {
+        match unsafe { fmi2DoStep(c, t, h, 1) } {
+            Status::Ok => t += h,
+            Status::Discard => break,
+            s => panic!("doStep: {s:?}"),
+        }
+        sum += read_outputs(c);
+    }
+    let mut last = 0.0;
+    unsafe { check(fmi2GetRealStatus(c, 2, &mut last), Status::Ok, "last time") };
+    sum + last
+}
+
+fn flight() {
+    let cb = callbacks();
+    let c = instantiate(&cb, true);
+    let cats = [c"logEvents".as_ptr(), c"logCalls".as_ptr()];
+    unsafe {
+        check(
+            fmi2SetDebugLogging(c, 1, 2, cats.as_ptr()),
+            Status::Ok,
+            "logging",
+        )
+    };
+    init(c);
+    let mut checksum = fly(c, 0.05);
+    unsafe {
+        check(fmi2Terminate(c), Status::Ok, "terminate");
+        check(fmi2Reset(c), Status::Ok, "reset");
+    }
+    set(c, "end_at_apogee", 1.0);
+    init(c);
+    checksum += fly(c, 1.0);
+    // Into the Error state (g = 1e-300: the mass flow overflows), refused calls, reset.
+    unsafe { check(fmi2Reset(c), Status::Ok, "reset") };
+    set(c, "g", 1e-300);
+    init(c);
+    unsafe {
+        check(fmi2DoStep(c, 0.0, 1.0, 1), Status::Error, "into Error");
+        check(fmi2DoStep(c, 0.0, 1.0, 1), Status::Error, "not allowed");
+        check(
+            fmi2SetReal(c, &vr("CD"), 1, &f64::NAN),
+            Status::Error,
+            "refused",
+        );
+        checksum += read_outputs(c);
+        check(fmi2Reset(c), Status::Ok, "reset");
+    }
+    // A 64-point table on a rail, rewound at 10 s and flown again.
+    set(c, "thrust_model", 2.0);
+    set(c, "table_n", 64.0);
+    set(c, "rail_length", 3.0);
+    for i in 0..64 {
+        set(c, &format!("table_t[{}]", i + 1), i as f64 * 0.1);
+        set(c, &format!("table_F[{}]", i + 1), 1000.0 + 10.0 * i as f64);
+    }
+    init(c);
+    let mut p: FmuStatePtr = null_mut();
+    unsafe {
+        check(fmi2DoStep(c, 0.0, 10.0, 1), Status::Ok, "10 s");
+        check(fmi2GetFMUstate(c, &mut p), Status::Ok, "get state");
+        check(fmi2DoStep(c, 10.0, 1000.0, 1), Status::Discard, "to impact");
+        check(fmi2SetFMUstate(c, p), Status::Ok, "rewind");
+        check(fmi2DoStep(c, 10.0, 1000.0, 1), Status::Discard, "again");
+        check(fmi2FreeFMUstate(c, &mut p), Status::Ok, "free state");
+        fmi2FreeInstance(c);
+    }
+    println!(
+        "flight: OK ({} log messages, checksum {checksum:.3})",
+        unsafe { MESSAGES }
+    );
+}
+
+fn instances(n: usize) {
+    let cb = callbacks();
+    for i in 0..n {
+        let c = instantiate(&cb, i % 2 == 0);
+        unsafe {
+            check(
+                fmi2SetReal(c, &vr("CD"), 1, &f64::NAN),
+                Status::Error,
+                "refused",
+            );
+            fmi2FreeInstance(c);
+        }
+    }
+    // Refused instantiations allocate nothing that stays.
+    let name = CString::new("x").unwrap();
+    for _ in 0..100 {
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                CO_SIMULATION,
+                c"wrong".as_ptr(),
+                null(),
+                &cb,
+                0,
+                0,
+            )
+        };
+        assert!(c.is_null());
+    }
+    println!("instances: {n} instantiate/free cycles OK");
+}
+
+fn serialize(c: Component, p: FmuStatePtr) -> Vec<u8> {
+    let mut n = 0usize;
+    unsafe { check(fmi2SerializedFMUstateSize(c, p, &mut n), Status::Ok, "size") };
+    let mut buf = vec![0u8; n];
+    unsafe {
+        check(
+            fmi2SerializeFMUstate(c, p, buf.as_mut_ptr() as *mut c_char, n),
+            Status::Ok,
+            "serialize",
+        )
+    };
+    buf
+}
+
+fn states(n: usize) {
+    let cb = callbacks();
+    let c = instantiate(&cb, false);
+    init(c);
+    unsafe { check(fmi2DoStep(c, 0.0, 5.0, 1), Status::Ok, "5 s") };
+    for _ in 0..n {
+        let mut p: FmuStatePtr = null_mut();
+        let mut q: FmuStatePtr = null_mut();
+        unsafe {
+            check(fmi2GetFMUstate(c, &mut p), Status::Ok, "get");
+            check(fmi2SetFMUstate(c, p), Status::Ok, "set");
+            let bytes = serialize(c, p);
+            check(
+                fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const c_char, bytes.len(), &mut q),
+                Status::Ok,
+                "deserialize",
+            );
+            check(fmi2GetFMUstate(c, &mut q), Status::Ok, "overwrite");
+            check(fmi2FreeFMUstate(c, &mut p), Status::Ok, "free p");
+            check(fmi2FreeFMUstate(c, &mut q), Status::Ok, "free q");
+        }
+    }
+    // Damaged and arbitrary bytes.
+    let mut p: FmuStatePtr = null_mut();
+    unsafe { check(fmi2GetFMUstate(c, &mut p), Status::Ok, "get") };
+    let good = serialize(c, p);
+    for i in 0..good.len() {
+        let mut bad = good.clone();
+        bad[i] ^= 0x5a;
+        let mut q: FmuStatePtr = null_mut();
+        let s =
+            unsafe { fmi2DeSerializeFMUstate(c, bad.as_ptr() as *const c_char, bad.len(), &mut q) };
+        check(s, Status::Error, "damaged");
+        let s = unsafe { fmi2DeSerializeFMUstate(c, bad.as_ptr() as *const c_char, i, &mut q) };
+        check(s, Status::Error, "truncated");
+    }
+    unsafe { fmi2FreeInstance(c) };
+    println!(
+        "states: {n} get/set/serialize/deserialize/free cycles, {} damaged inputs OK",
+        2 * good.len()
+    );
+}
+
+fn unfreed() {
+    let cb = callbacks();
+    let mut held = 0;
+    for k in 0..6 {
+        let c = instantiate(&cb, true);
+        if k >= 1 {
+            unsafe {
+                check(
+                    fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+                    Status::Ok,
+                    "setup",
+                );
+                check(fmi2EnterInitializationMode(c), Status::Ok, "enter");
+            }
+        }
+        // k: 0 Instantiated, 1 InitializationMode, 2 StepComplete, 3 StepFailed,
+        // 4 Terminated, 5 Error.
+        if k >= 2 {
+            if k == 3 {
+                set(c, "end_at_apogee", 1.0);
+            }
+            if k == 5 {
+                set(c, "g", 1e-300); // the mass flow overflows: Error
+            }
+            unsafe { check(fmi2ExitInitializationMode(c), Status::Ok, "exit") };
+            let (h, want) = match k {
+                3 => (1000.0, Status::Discard),
+                5 => (1.0, Status::Error),
+                _ => (1.0, Status::Ok),
+            };
+            unsafe { check(fmi2DoStep(c, 0.0, h, 1), want, "step") };
+        }
+        if k == 4 {
+            unsafe { check(fmi2Terminate(c), Status::Ok, "terminate") };
+        }
+        for _ in 0..50 {
+            let mut p: FmuStatePtr = null_mut();
+            unsafe { check(fmi2GetFMUstate(c, &mut p), Status::Ok, "get") };
+            held += 1;
+        }
+        let mut p: FmuStatePtr = null_mut();
+        unsafe { check(fmi2GetFMUstate(c, &mut p), Status::Ok, "get") };
+        let bytes = serialize(c, p);
+        for _ in 0..20 {
+            let mut q: FmuStatePtr = null_mut();
+            unsafe {
+                check(
+                    fmi2DeSerializeFMUstate(
+                        c,
+                        bytes.as_ptr() as *const c_char,
+                        bytes.len(),
+                        &mut q,
+                    ),
+                    Status::Ok,
+                    "de",
+                )
+            };
+            held += 1;
+        }
+        unsafe { fmi2FreeInstance(c) }; // frees the 71 states this host never freed
+    }
+    println!("unfreed: {held} states left to fmi2FreeInstance in 6 states OK");
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let n = |i: usize| args.get(i).and_then(|s| s.parse().ok()).unwrap_or(10_000);
+    match args.first().map(String::as_str) {
+        Some("flight") => flight(),
+        Some("instances") => instances(n(1)),
+        Some("states") => states(n(1)),
+        Some("unfreed") => unfreed(),
+        Some("all") | None => {
+            flight();
+            instances(n(1));
+            states(n(1));
+            unfreed();
+        }
+        Some(other) => {
+            eprintln!("unknown mode {other}: flight | instances N | states N | unfreed | all");
+            std::process::exit(2);
+        }
+    }
+}

@@ -1,0 +1,594 @@
+"""Conformance of the packaged library, called through ctypes (no fmpy wrapper in between).
+
+The shared library of the packaged Rocket3DOF.fmu (binaries/linux64/Rocket3DOF.so, as a host
+loads it) is driven directly:
+
+* the conformance matrix: every exported FMI 2.0 function in every state of the
+  co-simulation state machine that a synchronous slave reaches (instantiated,
+  initialization mode, step complete, step failed, terminated, error), with valid and
+  invalid arguments (NULL pointers, empty and large arrays, invalid value references,
+  wrong types). The expected table is written here from the FMI 2.0.4 standard
+  (section 4.2.4), independently of the FMU's own table. Calls the standard allows give
+  their documented result; the others return fmi2Error with a logged reason and leave the
+  state unchanged; the process survives all of it;
+* the bad-value battery, iterated over the model description: every parameter and input
+  set to NaN, +-inf, 0, -1, +-1e300, its bounds and just beyond them. Refused values are
+  named in the message with their rule; accepted ones are flown to impact or 1,000 s and
+  every output stays finite.
+
+The Rust tests in fmu/tests run the same ideas (with fuzzing, threads and leak counting)
+against the FMU crate itself; this file checks the artifact that is shipped.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import os
+from ctypes import (CFUNCTYPE, POINTER, byref, c_char, c_char_p, c_double, c_int, c_size_t,
+                    c_uint, c_void_p)
+from typing import Callable, Dict, List, Optional, Tuple
+
+import pytest
+
+OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
+LAST_SUCCESSFUL_TIME, TERMINATED_KIND, DO_STEP_STATUS, PENDING_STATUS = 2, 3, 0, 1
+CO_SIMULATION = 1
+
+# States of the FMI 2.0 co-simulation state machine reachable by a synchronous slave.
+INST, INIT, STEP, FAIL, TERM, ERR = "Instantiated", "InitMode", "StepComplete", "StepFailed", "Terminated", "Error"
+STATES = (INST, INIT, STEP, FAIL, TERM, ERR)
+ALL = set(STATES)
+
+# FMI 2.0.4, section 4.2.4, co-simulation: where each function may be called.
+ALLOWED: Dict[str, set] = {
+    "fmi2SetDebugLogging": ALL,
+    "fmi2SetupExperiment": {INST},
+    "fmi2EnterInitializationMode": {INST},
+    "fmi2ExitInitializationMode": {INIT},
+    "fmi2Terminate": {STEP, FAIL},
+    "fmi2Reset": ALL,
+    "fmi2GetReal": ALL - {INST},
+    "fmi2GetInteger": ALL - {INST},
+    "fmi2GetBoolean": ALL - {INST},
+    "fmi2GetString": ALL - {INST},
+    "fmi2SetReal": {INST, INIT, STEP},
+    "fmi2SetInteger": {INST, INIT, STEP},
+    "fmi2SetBoolean": {INST, INIT, STEP},
+    "fmi2SetString": {INST, INIT, STEP},
+    "fmi2GetFMUstate": ALL,
+    "fmi2SetFMUstate": ALL,
+    "fmi2FreeFMUstate": ALL,
+    "fmi2SerializedFMUstateSize": ALL,
+    "fmi2SerializeFMUstate": ALL,
+    "fmi2DeSerializeFMUstate": ALL,
+    "fmi2GetDirectionalDerivative": ALL - {INST},
+    "fmi2SetRealInputDerivatives": {INST, INIT, STEP},
+    "fmi2GetRealOutputDerivatives": {STEP, FAIL, TERM, ERR},
+    "fmi2DoStep": {STEP},
+    "fmi2CancelStep": set(),  # stepInProgress only, which a synchronous slave never enters
+    "fmi2GetStatus": {STEP, FAIL, TERM},
+    "fmi2GetRealStatus": {STEP, FAIL, TERM},
+    "fmi2GetIntegerStatus": {STEP, FAIL, TERM},
+    "fmi2GetBooleanStatus": {STEP, FAIL, TERM},
+    "fmi2GetStringStatus": {STEP, FAIL, TERM},
+}
+
+LOGGER = CFUNCTYPE(None, c_void_p, c_char_p, c_int, c_char_p, c_char_p, c_char_p)
+
+
+class Callbacks(ctypes.Structure):
+    _fields_ = [("logger", LOGGER), ("allocateMemory", c_void_p), ("freeMemory", c_void_p),
+                ("stepFinished", c_void_p), ("componentEnvironment", c_void_p)]
+
+
+P = c_void_p
+VRS = POINTER(c_uint)
+SIGNATURES = {
+    "fmi2GetTypesPlatform": (c_char_p, []),
+    "fmi2GetVersion": (c_char_p, []),
+    "fmi2Instantiate": (P, [c_char_p, c_int, c_char_p, c_char_p, POINTER(Callbacks), c_int, c_int]),
+    "fmi2FreeInstance": (None, [P]),
+    "fmi2SetDebugLogging": (c_int, [P, c_int, c_size_t, POINTER(c_char_p)]),
+    "fmi2SetupExperiment": (c_int, [P, c_int, c_double, c_double, c_int, c_double]),
+    "fmi2EnterInitializationMode": (c_int, [P]),
+    "fmi2ExitInitializationMode": (c_int, [P]),
+    "fmi2Terminate": (c_int, [P]),
+    "fmi2Reset": (c_int, [P]),
+    "fmi2GetReal": (c_int, [P, VRS, c_size_t, POINTER(c_double)]),
+    "fmi2GetInteger": (c_int, [P, VRS, c_size_t, POINTER(c_int)]),
+    "fmi2GetBoolean": (c_int, [P, VRS, c_size_t, POINTER(c_int)]),
+    "fmi2GetString": (c_int, [P, VRS, c_size_t, POINTER(c_char_p)]),
+    "fmi2SetReal": (c_int, [P, VRS, c_size_t, POINTER(c_double)]),
+    "fmi2SetInteger": (c_int, [P, VRS, c_size_t, POINTER(c_int)]),
+    "fmi2SetBoolean": (c_int, [P, VRS, c_size_t, POINTER(c_int)]),
+    "fmi2SetString": (c_int, [P, VRS, c_size_t, POINTER(c_char_p)]),
+    "fmi2GetFMUstate": (c_int, [P, POINTER(P)]),
+    "fmi2SetFMUstate": (c_int, [P, P]),
+    "fmi2FreeFMUstate": (c_int, [P, POINTER(P)]),
+    "fmi2SerializedFMUstateSize": (c_int, [P, P, POINTER(c_size_t)]),
+    "fmi2SerializeFMUstate": (c_int, [P, P, POINTER(c_char), c_size_t]),
+    "fmi2DeSerializeFMUstate": (c_int, [P, POINTER(c_char), c_size_t, POINTER(P)]),
+    "fmi2GetDirectionalDerivative": (c_int, [P, VRS, c_size_t, VRS, c_size_t, POINTER(c_double), POINTER(c_double)]),
+    "fmi2SetRealInputDerivatives": (c_int, [P, VRS, c_size_t, POINTER(c_int), POINTER(c_double)]),
+    "fmi2GetRealOutputDerivatives": (c_int, [P, VRS, c_size_t, POINTER(c_int), POINTER(c_double)]),
+    "fmi2DoStep": (c_int, [P, c_double, c_double, c_int]),
+    "fmi2CancelStep": (c_int, [P]),
+    "fmi2GetStatus": (c_int, [P, c_int, POINTER(c_int)]),
+    "fmi2GetRealStatus": (c_int, [P, c_int, POINTER(c_double)]),
+    "fmi2GetIntegerStatus": (c_int, [P, c_int, POINTER(c_int)]),
+    "fmi2GetBooleanStatus": (c_int, [P, c_int, POINTER(c_int)]),
+    "fmi2GetStringStatus": (c_int, [P, c_int, POINTER(c_char_p)]),
+}
+
+
+def buf(b: bytes) -> ctypes.Array:
+    return ctypes.create_string_buffer(b, len(b))
+
+
+def uints(values) -> ctypes.Array:
+    return (c_uint * len(values))(*values)
+
+
+def doubles(values) -> ctypes.Array:
+    return (c_double * len(values))(*values)
+
+
+def ints(values) -> ctypes.Array:
+    return (c_int * len(values))(*values)
+
+
+# ---------------------------------------------------------------------------
+# Fixtures: the library and the model description
+# ---------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def lib(unzipdir, model_description):
+    path = os.path.join(unzipdir, "binaries", "linux64", model_description.coSimulation.modelIdentifier + ".so")
+    dll = ctypes.CDLL(path)
+    for name, (restype, argtypes) in SIGNATURES.items():
+        f = getattr(dll, name)  # every function is exported (AttributeError otherwise)
+        f.restype, f.argtypes = restype, argtypes
+    return dll
+
+
+@pytest.fixture(scope="module")
+def md(model_description):
+    return model_description
+
+
+class Host:
+    """One instance with its own log, and the calls the tests need."""
+
+    def __init__(self, lib, md, name: str = "conformance", logging_on: bool = False):
+        self.lib, self.md = lib, md
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.vars = {v.name: v for v in md.modelVariables}
+        self.log: List[Tuple[int, str, str]] = []
+
+        def record(env, instance, status, category, fmt, message):
+            assert fmt == b"%s", fmt
+            self.log.append((status, (category or b"").decode(), (message or b"").decode()))
+
+        self._logger = LOGGER(record)  # kept alive as long as the instance
+        self._callbacks = Callbacks(self._logger, None, None, None, None)
+        self.c = lib.fmi2Instantiate(name.encode(), CO_SIMULATION, md.guid.encode(), b"file:///tmp",
+                                     byref(self._callbacks), 0, int(logging_on))
+        assert self.c, f"fmi2Instantiate failed: {self.log}"
+
+    def free(self):
+        if self.c:
+            self.lib.fmi2FreeInstance(self.c)
+            self.c = None
+
+    def errors_since(self, n: int) -> List[str]:
+        return [m for s, _, m in self.log[n:] if s == ERROR]
+
+    # plain calls
+    def setup(self, stop: Optional[float] = None) -> int:
+        return self.lib.fmi2SetupExperiment(self.c, 0, 0.0, 0.0, int(stop is not None), stop or 0.0)
+
+    def enter(self) -> int:
+        return self.lib.fmi2EnterInitializationMode(self.c)
+
+    def exit(self) -> int:
+        return self.lib.fmi2ExitInitializationMode(self.c)
+
+    def initialize(self):
+        assert (self.setup(), self.enter(), self.exit()) == (OK, OK, OK), self.log
+
+    def step(self, t: float, h: float) -> int:
+        return self.lib.fmi2DoStep(self.c, t, h, 1)
+
+    def set(self, name: str, x) -> int:
+        v = self.vars[name]
+        vr = uints([v.valueReference])
+        if v.type == "Real":
+            return self.lib.fmi2SetReal(self.c, vr, 1, doubles([x]))
+        if v.type == "Boolean":
+            return self.lib.fmi2SetBoolean(self.c, vr, 1, ints([int(bool(x))]))
+        return self.lib.fmi2SetInteger(self.c, vr, 1, ints([int(x)]))
+
+    def get(self, name: str) -> float:
+        v = self.vars[name]
+        vr = uints([v.valueReference])
+        if v.type == "Real":
+            out = doubles([math.nan])
+            assert self.lib.fmi2GetReal(self.c, vr, 1, out) == OK, self.log[-1:]
+        else:
+            out = ints([-99])
+            getter = self.lib.fmi2GetBoolean if v.type == "Boolean" else self.lib.fmi2GetInteger
+            assert getter(self.c, vr, 1, out) == OK, self.log[-1:]
+        return out[0]
+
+    def outputs(self) -> Dict[str, float]:
+        return {v.name: self.get(v.name) for v in self.md.modelVariables if v.causality == "output"}
+
+    def last_time(self) -> Tuple[int, float]:
+        t = c_double(math.nan)
+        return self.lib.fmi2GetRealStatus(self.c, LAST_SUCCESSFUL_TIME, byref(t)), t.value
+
+    def get_state(self) -> c_void_p:
+        p = c_void_p()
+        assert self.lib.fmi2GetFMUstate(self.c, byref(p)) == OK
+        return p
+
+    def serialize(self, p: c_void_p) -> bytes:
+        n = c_size_t()
+        assert self.lib.fmi2SerializedFMUstateSize(self.c, p, byref(n)) == OK
+        buf = ctypes.create_string_buffer(n.value)
+        assert self.lib.fmi2SerializeFMUstate(self.c, p, buf, n.value) == OK
+        return buf.raw
+
+    def drive(self, state: str):
+        """Into `state` by ordinary calls (Error: g = 1e-300 overflows the mass flow F/(g Isp))."""
+        if state == INIT:
+            assert (self.setup(), self.enter()) == (OK, OK)
+        elif state == STEP:
+            self.initialize()
+            assert self.step(0.0, 1.0) == OK
+        elif state == FAIL:
+            assert self.set("end_at_apogee", 1) == OK
+            self.initialize()
+            assert self.step(0.0, 1000.0) == DISCARD
+        elif state == TERM:
+            self.drive(STEP)
+            assert self.lib.fmi2Terminate(self.c) == OK
+        elif state == ERR:
+            assert self.set("g", 1e-300) == OK
+            self.initialize()
+            n = len(self.log)
+            assert self.step(0.0, 1.0) == ERROR
+            assert any("step size" in m for m in self.errors_since(n)), self.log[n:]
+
+    def probe(self) -> str:
+        """The current state, by calls that change nothing (refused ones only log)."""
+        lib, c = self.lib, self.c
+        get = lib.fmi2GetReal(c, None, 0, None) == OK
+        setv = lib.fmi2SetReal(c, None, 0, None) == OK
+        status = self.last_time()[0] == OK
+        table = {(False, True, False): INST, (True, True, False): INIT, (True, True, True): STEP,
+                 (True, False, False): ERR}
+        if (get, setv, status) in table:
+            return table[(get, setv, status)]
+        assert (get, setv, status) == (True, False, True)
+        saved = self.get_state()
+        failed = lib.fmi2Terminate(c) == OK
+        assert lib.fmi2SetFMUstate(c, saved) == OK
+        assert lib.fmi2FreeFMUstate(c, byref(saved)) == OK
+        return FAIL if failed else TERM
+
+
+# ---------------------------------------------------------------------------
+# The matrix
+# ---------------------------------------------------------------------------
+
+
+class Ctx:
+    def __init__(self, host: Host, state: str, pc: c_void_p, blob: bytes):
+        self.h, self.state, self.pc, self.blob = host, state, pc, blob
+        self.time = host.last_time()[1] if state == STEP else 0.0
+
+
+FOREIGN = ctypes.create_string_buffer(4096)  # memory no instance made
+
+
+def foreign() -> c_void_p:
+    return c_void_p(ctypes.addressof(FOREIGN))
+
+
+def real_vrs(x: Ctx) -> List[int]:
+    return [v.valueReference for v in x.h.md.modelVariables if v.type == "Real"]
+
+
+def get_reals(x: Ctx, vrs) -> int:
+    out = doubles([math.nan] * len(vrs))
+    s = x.h.lib.fmi2GetReal(x.h.c, uints(vrs), len(vrs), out)
+    if s == OK:
+        assert all(math.isfinite(v) for v in out), (x.state, list(out))
+    return s
+
+
+# (function, arguments, result where allowed: "ok" | "error" | "discard" | set of states with OK,
+#  state after an OK call or None, the call)
+CASES: List[Tuple[str, str, object, Optional[str], Callable[[Ctx], int]]] = [
+    ("fmi2SetDebugLogging", "on, all categories", "ok", None, lambda x: x.h.lib.fmi2SetDebugLogging(x.h.c, 1, 0, None)),
+    ("fmi2SetDebugLogging", "logEvents", "ok", None, lambda x: x.h.lib.fmi2SetDebugLogging(x.h.c, 1, 1, (c_char_p * 1)(b"logEvents"))),
+    ("fmi2SetDebugLogging", "unknown category", "error", None, lambda x: x.h.lib.fmi2SetDebugLogging(x.h.c, 1, 1, (c_char_p * 1)(b"nope"))),
+    ("fmi2SetDebugLogging", "categories NULL, n = 2", "error", None, lambda x: x.h.lib.fmi2SetDebugLogging(x.h.c, 1, 2, None)),
+    ("fmi2SetupExperiment", "valid", "ok", None, lambda x: x.h.lib.fmi2SetupExperiment(x.h.c, 1, 1e-8, 0.0, 1, 100.0)),
+    ("fmi2SetupExperiment", "tolerance NaN", "error", None, lambda x: x.h.lib.fmi2SetupExperiment(x.h.c, 1, math.nan, 0.0, 0, 0.0)),
+    ("fmi2SetupExperiment", "stop before start", "error", None, lambda x: x.h.lib.fmi2SetupExperiment(x.h.c, 0, 0.0, 5.0, 1, 1.0)),
+    ("fmi2EnterInitializationMode", "", "ok", INIT, lambda x: x.h.lib.fmi2EnterInitializationMode(x.h.c)),
+    ("fmi2ExitInitializationMode", "", "ok", STEP, lambda x: x.h.lib.fmi2ExitInitializationMode(x.h.c)),
+    ("fmi2Terminate", "", "ok", TERM, lambda x: x.h.lib.fmi2Terminate(x.h.c)),
+    ("fmi2Reset", "", "ok", INST, lambda x: x.h.lib.fmi2Reset(x.h.c)),
+    ("fmi2GetReal", "every Real variable", "ok", None, lambda x: get_reals(x, real_vrs(x))),
+    ("fmi2GetReal", "100,000 values", "ok", None, lambda x: get_reals(x, (real_vrs(x) * 1000)[:100_000])),
+    ("fmi2GetReal", "n = 0, NULL arrays", "ok", None, lambda x: x.h.lib.fmi2GetReal(x.h.c, None, 0, None)),
+    ("fmi2GetReal", "vr NULL", "error", None, lambda x: x.h.lib.fmi2GetReal(x.h.c, None, 1, doubles([0.0]))),
+    ("fmi2GetReal", "value NULL", "error", None, lambda x: x.h.lib.fmi2GetReal(x.h.c, uints([0]), 1, None)),
+    ("fmi2GetReal", "vr 9999", "error", None, lambda x: get_reals(x, [9999])),
+    ("fmi2GetReal", "a Boolean", "error", None, lambda x: get_reals(x, [x.h.vr["skin_friction"]])),
+    ("fmi2GetInteger", "table_n, thrust_model", "ok", None, lambda x: x.h.lib.fmi2GetInteger(x.h.c, uints([x.h.vr["table_n"], x.h.vr["thrust_model"]]), 2, ints([0, 0]))),
+    ("fmi2GetInteger", "a Real", "error", None, lambda x: x.h.lib.fmi2GetInteger(x.h.c, uints([0]), 1, ints([0]))),
+    ("fmi2GetBoolean", "apogee_reached", "ok", None, lambda x: x.h.lib.fmi2GetBoolean(x.h.c, uints([x.h.vr["apogee_reached"]]), 1, ints([0]))),
+    ("fmi2GetBoolean", "a Real", "error", None, lambda x: x.h.lib.fmi2GetBoolean(x.h.c, uints([0]), 1, ints([0]))),
+    ("fmi2GetString", "n = 0", "ok", None, lambda x: x.h.lib.fmi2GetString(x.h.c, None, 0, None)),
+    ("fmi2GetString", "vr 0", "error", None, lambda x: x.h.lib.fmi2GetString(x.h.c, uints([0]), 1, (c_char_p * 1)())),
+    ("fmi2SetReal", "tunable CD", {INST, INIT, STEP}, None, lambda x: x.h.set("CD", 0.3)),
+    ("fmi2SetReal", "input F_in", {INST, INIT, STEP}, None, lambda x: x.h.set("F_in", 10.0)),
+    ("fmi2SetReal", "fixed m0", {INST, INIT}, None, lambda x: x.h.set("m0", 30.0)),
+    ("fmi2SetReal", "output h", "error", None, lambda x: x.h.set("h", 1.0)),
+    ("fmi2SetReal", "CD NaN", "error", None, lambda x: x.h.set("CD", math.nan)),
+    ("fmi2SetReal", "10,000 values", {INST, INIT, STEP}, None, lambda x: x.h.lib.fmi2SetReal(x.h.c, uints([x.h.vr["CD"]] * 10_000), 10_000, doubles([0.25] * 10_000))),
+    ("fmi2SetReal", "value NULL", "error", None, lambda x: x.h.lib.fmi2SetReal(x.h.c, uints([0]), 1, None)),
+    ("fmi2SetReal", "a Boolean", "error", None, lambda x: x.h.lib.fmi2SetReal(x.h.c, uints([x.h.vr["skin_friction"]]), 1, doubles([1.0]))),
+    ("fmi2SetInteger", "table_n = 3", {INST, INIT, STEP}, None, lambda x: x.h.set("table_n", 3)),
+    ("fmi2SetInteger", "table_n = 65", "error", None, lambda x: x.h.set("table_n", 65)),
+    ("fmi2SetInteger", "fixed thrust_model = 2", {INST, INIT}, None, lambda x: x.h.set("thrust_model", 2)),
+    ("fmi2SetBoolean", "skin_friction", {INST, INIT, STEP}, None, lambda x: x.h.set("skin_friction", 1)),
+    ("fmi2SetBoolean", "output apogee_reached", "error", None, lambda x: x.h.set("apogee_reached", 1)),
+    ("fmi2SetString", "n = 0", {INST, INIT, STEP}, None, lambda x: x.h.lib.fmi2SetString(x.h.c, None, 0, None)),
+    ("fmi2SetString", "vr 0", "error", None, lambda x: x.h.lib.fmi2SetString(x.h.c, uints([0]), 1, (c_char_p * 1)(b"x"))),
+    ("fmi2GetFMUstate", "new", "ok", None, lambda x: x.h.lib.fmi2GetFMUstate(x.h.c, byref(c_void_p()))),
+    ("fmi2GetFMUstate", "NULL", "error", None, lambda x: x.h.lib.fmi2GetFMUstate(x.h.c, None)),
+    ("fmi2GetFMUstate", "foreign", "error", None, lambda x: x.h.lib.fmi2GetFMUstate(x.h.c, byref(foreign()))),
+    ("fmi2SetFMUstate", "from StepComplete", "ok", STEP, lambda x: x.h.lib.fmi2SetFMUstate(x.h.c, x.pc)),
+    ("fmi2SetFMUstate", "NULL", "error", None, lambda x: x.h.lib.fmi2SetFMUstate(x.h.c, None)),
+    ("fmi2SetFMUstate", "foreign", "error", None, lambda x: x.h.lib.fmi2SetFMUstate(x.h.c, foreign())),
+    ("fmi2FreeFMUstate", "own", "ok", None, lambda x: x.h.lib.fmi2FreeFMUstate(x.h.c, byref(x.pc))),
+    ("fmi2FreeFMUstate", "foreign", "error", None, lambda x: x.h.lib.fmi2FreeFMUstate(x.h.c, byref(foreign()))),
+    ("fmi2FreeFMUstate", "NULL", "error", None, lambda x: x.h.lib.fmi2FreeFMUstate(x.h.c, None)),
+    ("fmi2SerializedFMUstateSize", "own", "ok", None, lambda x: x.h.lib.fmi2SerializedFMUstateSize(x.h.c, x.pc, byref(c_size_t()))),
+    ("fmi2SerializedFMUstateSize", "size NULL", "error", None, lambda x: x.h.lib.fmi2SerializedFMUstateSize(x.h.c, x.pc, None)),
+    ("fmi2SerializeFMUstate", "exact size", "ok", None, lambda x: x.h.lib.fmi2SerializeFMUstate(x.h.c, x.pc, ctypes.create_string_buffer(len(x.blob)), len(x.blob))),
+    ("fmi2SerializeFMUstate", "one byte short", "error", None, lambda x: x.h.lib.fmi2SerializeFMUstate(x.h.c, x.pc, ctypes.create_string_buffer(len(x.blob)), len(x.blob) - 1)),
+    ("fmi2DeSerializeFMUstate", "valid", "ok", None, lambda x: x.h.lib.fmi2DeSerializeFMUstate(x.h.c, buf(x.blob), len(x.blob), byref(c_void_p()))),
+    ("fmi2DeSerializeFMUstate", "garbage", "error", None, lambda x: x.h.lib.fmi2DeSerializeFMUstate(x.h.c, buf(bytes(range(256)) * 2), 512, byref(c_void_p()))),
+    ("fmi2DeSerializeFMUstate", "truncated", "error", None, lambda x: x.h.lib.fmi2DeSerializeFMUstate(x.h.c, buf(x.blob), len(x.blob) - 1, byref(c_void_p()))),
+    ("fmi2DeSerializeFMUstate", "NULL bytes", "error", None, lambda x: x.h.lib.fmi2DeSerializeFMUstate(x.h.c, None, 100, byref(c_void_p()))),
+    ("fmi2GetDirectionalDerivative", "not provided", "error", None, lambda x: x.h.lib.fmi2GetDirectionalDerivative(x.h.c, uints([0]), 1, uints([0]), 1, doubles([1.0]), doubles([0.0]))),
+    ("fmi2SetRealInputDerivatives", "not provided", "error", None, lambda x: x.h.lib.fmi2SetRealInputDerivatives(x.h.c, uints([0]), 1, ints([1]), doubles([1.0]))),
+    ("fmi2GetRealOutputDerivatives", "not provided", "error", None, lambda x: x.h.lib.fmi2GetRealOutputDerivatives(x.h.c, uints([0]), 1, ints([1]), doubles([0.0]))),
+    ("fmi2DoStep", "0.1 s", "ok", None, lambda x: x.h.step(x.time, 0.1)),
+    ("fmi2DoStep", "h < 0", "error", None, lambda x: x.h.step(x.time, -1.0)),
+    ("fmi2DoStep", "h NaN", "error", None, lambda x: x.h.step(x.time, math.nan)),
+    ("fmi2DoStep", "wrong time", "error", None, lambda x: x.h.step(x.time + 3.0, 0.1)),
+    ("fmi2CancelStep", "", "error", None, lambda x: x.h.lib.fmi2CancelStep(x.h.c)),
+    ("fmi2GetStatus", "fmi2DoStepStatus", "discard", None, lambda x: x.h.lib.fmi2GetStatus(x.h.c, DO_STEP_STATUS, byref(c_int()))),
+    ("fmi2GetRealStatus", "fmi2LastSuccessfulTime", "ok", None, lambda x: x.h.last_time()[0]),
+    ("fmi2GetRealStatus", "another kind", "discard", None, lambda x: x.h.lib.fmi2GetRealStatus(x.h.c, PENDING_STATUS, byref(c_double()))),
+    ("fmi2GetRealStatus", "value NULL", "error", None, lambda x: x.h.lib.fmi2GetRealStatus(x.h.c, LAST_SUCCESSFUL_TIME, None)),
+    ("fmi2GetIntegerStatus", "any kind", "discard", None, lambda x: x.h.lib.fmi2GetIntegerStatus(x.h.c, DO_STEP_STATUS, byref(c_int()))),
+    ("fmi2GetBooleanStatus", "fmi2Terminated", "ok", None, lambda x: x.h.lib.fmi2GetBooleanStatus(x.h.c, TERMINATED_KIND, byref(c_int()))),
+    ("fmi2GetBooleanStatus", "another kind", "discard", None, lambda x: x.h.lib.fmi2GetBooleanStatus(x.h.c, LAST_SUCCESSFUL_TIME, byref(c_int()))),
+    ("fmi2GetStringStatus", "fmi2PendingStatus", "discard", None, lambda x: x.h.lib.fmi2GetStringStatus(x.h.c, PENDING_STATUS, byref(c_char_p()))),
+]
+
+
+def prepare(lib, md, state: str) -> Ctx:
+    h = Host(lib, md)
+    h.initialize()
+    pc = h.get_state()
+    blob = h.serialize(pc)
+    assert h.lib.fmi2Reset(h.c) == OK
+    h.drive(state)
+    return Ctx(h, state, pc, blob)
+
+
+def expected(function: str, want, state: str) -> int:
+    if state not in ALLOWED[function]:
+        return ERROR
+    if isinstance(want, set):
+        return OK if state in want else ERROR
+    return {"ok": OK, "error": ERROR, "discard": DISCARD}[want]
+
+
+def test_every_function_is_exported_and_covered(lib):
+    for name in ALLOWED:
+        assert any(c[0] == name for c in CASES), f"no case for {name}"
+    assert lib.fmi2GetTypesPlatform() == b"default"
+    assert lib.fmi2GetVersion() == b"2.0"
+
+
+@pytest.mark.parametrize("state", STATES)
+def test_conformance_matrix(lib, md, state):
+    """Each case on a fresh instance driven into `state`: status and state afterwards."""
+    for function, args, want, after, call in CASES:
+        x = prepare(lib, md, state)
+        try:
+            assert x.h.probe() == state
+            n = len(x.h.log)
+            status = call(x)
+            what = f"{function} ({args}) in {state}"
+            assert status == expected(function, want, state), f"{what}: {status}, log {x.h.log[n:]}"
+            if status == ERROR:
+                errors = x.h.errors_since(n)
+                assert errors, f"{what}: fmi2Error without a logged reason"
+                if state not in ALLOWED[function]:
+                    assert any("not allowed" in e or "NULL" in e for e in errors), f"{what}: {errors}"
+            if status == DISCARD:
+                assert any(s == DISCARD for s, _, _ in x.h.log[n:]), f"{what}: Discard without a message"
+            assert not any("internal error" in m for _, _, m in x.h.log), f"{what}: a panic inside the FMU"
+            now = after if (status == OK and after) else state
+            assert x.h.probe() == now, f"{what}: wrong state afterwards"
+        finally:
+            x.h.free()
+
+
+def test_null_instance_is_refused_everywhere(lib):
+    """Every function with a NULL component: fmi2Error, no crash."""
+    d, i = c_double(), c_int()
+    calls = [
+        lib.fmi2SetDebugLogging(None, 1, 0, None), lib.fmi2SetupExperiment(None, 0, 0.0, 0.0, 0, 0.0),
+        lib.fmi2EnterInitializationMode(None), lib.fmi2ExitInitializationMode(None), lib.fmi2Terminate(None),
+        lib.fmi2Reset(None), lib.fmi2GetReal(None, uints([0]), 1, doubles([0.0])),
+        lib.fmi2SetReal(None, uints([0]), 1, doubles([0.0])), lib.fmi2GetFMUstate(None, byref(c_void_p())),
+        lib.fmi2DoStep(None, 0.0, 1.0, 0), lib.fmi2GetRealStatus(None, LAST_SUCCESSFUL_TIME, byref(d)),
+        lib.fmi2GetBooleanStatus(None, TERMINATED_KIND, byref(i)), lib.fmi2CancelStep(None),
+    ]
+    assert calls == [ERROR] * len(calls)
+    lib.fmi2FreeInstance(None)
+
+
+def test_instantiate_refusals_are_logged(lib, md):
+    log = []
+
+    def record(env, instance, status, category, fmt, message):
+        log.append((status, message.decode()))
+
+    logger = LOGGER(record)
+    cb = Callbacks(logger, None, None, None, None)
+    for name, kind, guid in [(None, CO_SIMULATION, md.guid.encode()), (b"x", 0, md.guid.encode()),
+                             (b"x", CO_SIMULATION, b"{wrong}"), (b"x", CO_SIMULATION, None)]:
+        n = len(log)
+        assert not lib.fmi2Instantiate(name, kind, guid, None, byref(cb), 0, 0)
+        assert log[n:] and log[n][0] == ERROR and "fmi2Instantiate" in log[n][1], log[n:]
+    c = lib.fmi2Instantiate(b"no callbacks", CO_SIMULATION, md.guid.encode(), None, None, 0, 0)
+    assert c
+    assert lib.fmi2DoStep(c, 0.0, 1.0, 0) == ERROR  # nowhere to log, still an error
+    lib.fmi2FreeInstance(c)
+
+
+# ---------------------------------------------------------------------------
+# The bad-value battery, over the model description
+# ---------------------------------------------------------------------------
+
+
+def battery_values(v) -> List[float]:
+    if v.type == "Boolean":
+        return [0, 1]
+    if v.type == "Enumeration":
+        return [0, 1, 2, 3, 4, -1]
+    lo = float(v.min) if v.min is not None else None
+    hi = float(v.max) if v.max is not None else None
+    xs = [math.nan, math.inf, -math.inf, 0.0, -1.0, 1e300, -1e300, 5e-324]
+    if v.type == "Integer":
+        xs = [0, -1, 65, 2**31 - 1, -(2**31)]
+    for b, direction in ((lo, -1), (hi, 1)):
+        if b is not None:
+            xs.append(b)
+            if v.type == "Real":
+                xs.append(b + direction * max(abs(b), 1.0) * 1e-9)
+            else:
+                xs.append(int(b) + direction)
+    return xs
+
+
+def declared_ok(v, x) -> Optional[bool]:
+    """Inside the XML's range? None at a bound an exclusive rule may refuse (0 < m0)."""
+    if isinstance(x, float) and not math.isfinite(x):
+        return False
+    if v.type == "Enumeration":
+        return 1 <= x <= 3
+    lo = float(v.min) if v.min is not None else -math.inf
+    hi = float(v.max) if v.max is not None else math.inf
+    if x == lo:
+        return None
+    return lo <= x <= hi
+
+
+def fly(h: Host, t: float = 0.0, t_end: float = 1000.0, dt: float = 5.0) -> Tuple[int, float]:
+    while t < t_end:
+        s = h.step(t, dt)
+        if s == OK:
+            t += dt
+            continue
+        return s, (h.last_time()[1] if s == DISCARD else t)
+    return OK, t
+
+
+def test_bad_value_battery(lib, md):
+    tried, outcomes = 0, {}
+    for v in md.modelVariables:
+        if v.causality == "output":
+            continue
+        for x in battery_values(v):
+            tried += 1
+            h = Host(lib, md)
+            try:
+                n = len(h.log)
+                s = h.set(v.name, x)
+                ok = declared_ok(v, x)
+                if ok is False:
+                    assert s == ERROR, f"{v.name} = {x} accepted outside its declared range"
+                if ok is True and v.type != "Enumeration":
+                    assert s == OK, f"{v.name} = {x} refused inside its range: {h.log[n:]}"
+                if s != OK:
+                    msg = " ".join(h.errors_since(n))
+                    assert v.name in msg, f"{v.name} = {x}: the message does not name it: {msg}"
+                    assert ("must satisfy" in msg or "finite" in msg or "is not one of" in msg), msg
+                    outcomes["refused"] = outcomes.get("refused", 0) + 1
+                    continue
+                assert (h.setup(), h.enter()) == (OK, OK)
+                if h.exit() != OK:
+                    msg = " ".join(h.errors_since(n))
+                    assert "must be" in msg, msg
+                    outcomes["refused at exit"] = outcomes.get("refused at exit", 0) + 1
+                    continue
+                status, t = fly(h)
+                if status == ERROR:
+                    msg = " ".join(h.errors_since(n))
+                    assert "fmi2DoStep" in msg and "Error state" in msg, msg
+                    assert not any(math.isnan(y) for y in h.outputs().values())
+                    outcomes["integration failed (logged)"] = outcomes.get("integration failed (logged)", 0) + 1
+                    continue
+                out = h.outputs()
+                bad = {k: y for k, y in out.items() if not math.isfinite(y)}
+                assert not bad, f"{v.name} = {x}: non-finite outputs after the flight: {bad}"
+                key = "flew to impact" if status == DISCARD else "flew to 1000 s"
+                outcomes[key] = outcomes.get(key, 0) + 1
+            finally:
+                h.free()
+    print(f"bad-value battery through ctypes: {tried} values: {outcomes}")
+    assert tried > 1000
+
+
+def test_combinations(lib, md):
+    """m_fuel >= m0, repeated table times, too much thrust (flame-out), m_fuel below burned."""
+    h = Host(lib, md)
+    assert h.set("m_fuel", 40.0) == OK and (h.setup(), h.enter()) == (OK, OK)
+    n = len(h.log)
+    assert h.exit() == ERROR and "m_fuel" in h.errors_since(n)[0] and "m0" in h.errors_since(n)[0]
+    h.free()
+    h = Host(lib, md)
+    for name, x in [("thrust_model", 2), ("table_n", 3), ("table_t[2]", 1.0), ("table_t[3]", 1.0)]:
+        assert h.set(name, x) == OK
+    assert (h.setup(), h.enter()) == (OK, OK)
+    n = len(h.log)
+    assert h.exit() == ERROR and "table_t[3]" in h.errors_since(n)[0]
+    h.free()
+    h = Host(lib, md, logging_on=True)
+    assert h.set("a0", 3 * float(h.vars["a0"].start)) == OK  # three times the propellant
+    h.initialize()
+    assert h.step(0.0, 1.0) == OK
+    n = len(h.log)
+    assert h.set("m_fuel", 1.0) == ERROR and "already burned" in h.errors_since(n)[0]
+    status, t = fly(h, 1.0)
+    assert status == DISCARD
+    out = h.outputs()
+    assert abs(out["fuel_remaining"]) < 1e-9 and out["F"] == 0.0 and all(map(math.isfinite, out.values()))
+    assert any("flame-out" in m for _, _, m in h.log)
+    h.free()
