@@ -25,11 +25,17 @@ use apogee::fmu::{default_path, Flyer, Fmu};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 // The pure model is the `rocket3dof` crate's `model` module. The root package has that crate
-// only as a build-dependency (build.rs packages the FMU from it), so the bench compiles the
-// same source files in directly instead of adding a dev-dependency.
+// only as a build-dependency (build.rs packages the FMU from it; a second, normal build of it
+// in this target directory collides, see Cargo.toml), so the bench compiles the same source
+// files in directly, at the same crate paths as in fmu/src/lib.rs (`crate::model`,
+// `crate::vars`, which the model uses for number formatting). Should the model start using
+// another module of the FMU crate, add it here the same way.
 #[allow(dead_code, unused_imports)]
 #[path = "../fmu/src/model/mod.rs"]
 mod model;
+#[allow(dead_code, unused_imports)]
+#[path = "../fmu/src/vars.rs"]
+mod vars;
 
 use model::{Flight, Params};
 

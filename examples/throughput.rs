@@ -136,7 +136,14 @@ fn main() {
     worker_counts.sort_unstable();
     worker_counts.dedup();
 
-    println!("rel_tol {rtol:e}, {cores} cores, {repeats} runs of {seconds} s per point");
+    // Parallel speed-up needs idle cores: say how busy the machine was.
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    let load: Vec<&str> = load.split_whitespace().take(3).collect();
+    println!(
+        "rel_tol {rtol:e}, {cores} cores, {repeats} runs of {seconds} s per point, \
+         load average {}",
+        load.join(" ")
+    );
     println!(
         "{:<32} {:>7} {:>12} {:>16} {:>16} {:>14} {:>10}",
         "case",
@@ -181,8 +188,12 @@ fn main() {
             rows.push(format!(
                 "{{\"case\": {:?}, \"workers\": {workers}, \"cores\": {cores}, \"rel_tol\": {rtol:e}, \
                  \"apogee_m\": {}, \"t_apogee_s\": {}, \"flights_per_s_median\": {median}, \
-                 \"flights_per_s_best\": {best}, \"runs\": {rates:?}, \"seconds\": {seconds}}}",
-                case.name, summary.apogee_m, summary.t_apogee_s
+                 \"flights_per_s_best\": {best}, \"runs\": {rates:?}, \"seconds\": {seconds}, \
+                 \"load_average\": {:?}}}",
+                case.name,
+                summary.apogee_m,
+                summary.t_apogee_s,
+                load.join(" ")
             ));
         }
     }

@@ -15,7 +15,8 @@ What it measures (docs/benchmarks.md shows the results and how to read them):
   JSBSim reads thrust from the engine file);
 * scipy solve_ivp DOP853 (tests/python/reference.py, event location for the apogee);
 * fixed-step RK4 at dt 1e-3 s (the paper ran ode45 at 1 ms), written here on
-  reference.py's right-hand side, and a dt sweep;
+  reference.py's right-hand side, a dt sweep, and dt 1e-3 with the first 10 ms (the
+  launch transient at V0 = 1 mm/s) in steps of 1e-5 s;
 * RocketPy (PyPI) in its 3-DOF point-mass mode, if it is installed;
 * the in-process FMU (fmi crate) and the pure Rust model: not timed here but read from
   criterion's estimates (``cargo bench --bench flight``, target/criterion/), and the
@@ -65,7 +66,6 @@ CRITERION = REPO / "target" / "criterion"
 
 RTOLS = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12]
 RTOL_DEFAULT = 1e-10  # the FMU's default rel_tol
-RTOL_MM = 1e-7  # loosest rel_tol of the sweep with an apogee error below 1 mm (measured)
 RTOL_REF = 1e-13
 FOURIER = ["a0"] + [f"a[{i}]" for i in range(1, 13)] + [f"b[{i}]" for i in range(1, 13)]
 SUMMARY = ["h_max", "t_apogee", "fuel_used"]
@@ -219,12 +219,10 @@ def jsbsim_flight(dt: float, profile=None) -> dict:
     Returns the apogee (parabola through the last three samples, as jsbsim_rocket.fly) and
     the wall time of the flight loop alone and of load + loop.
     """
-    from pathlib import Path as _P
-
     profile = profile or jr.neutral()
     t0 = time.perf_counter()
     with jr._prepare_root(profile, jr.TABLE1, True) as tmp:
-        fdm = jr._start(_P(tmp), dt, "flat", 0.0, 0.0)
+        fdm = jr._start(Path(tmp), dt, "flat", 0.0, 0.0)
         h_node = fdm.get_property_manager().get_node("position/h-sl-meters")
         t_burn = profile.t_burn
         gc.disable()
@@ -251,13 +249,15 @@ def jsbsim_flight(dt: float, profile=None) -> dict:
     return dict(apogee=float(h_ap), t_apogee=float(t_ap), loop=t2 - t1, total=t3 - t0)
 
 
-def rk4_apogee(rocket: ref.Rocket, dt: float) -> tuple[float, int]:
+def rk4_apogee(rocket: ref.Rocket, dt: float, t_fine: float = 0.0,
+               dt_fine: float = 0.0) -> tuple[float, int]:
     """Fixed-step classical RK4 on reference.py's right-hand side, to apogee.
 
     The burn [0, t_burn] is split into equal steps of about dt that land on t_burn (where
     the thrust stops), then steps of dt. The apogee is located inside the last step by
     Newton iterations on the RK4 step length s with vz(s) = 0, so it carries the method's
-    error, not an interpolation's. Returns (apogee, RHS evaluations).
+    error, not an interpolation's. With t_fine > 0 the first t_fine seconds are flown in
+    steps of dt_fine (the launch transient at V0). Returns (apogee, RHS evaluations).
     """
     rhs = ref.derivatives
     flight = ref.FLIGHT
@@ -276,10 +276,14 @@ def rk4_apogee(rocket: ref.Rocket, dt: float) -> tuple[float, int]:
                   rocket.V0 * math.sin(rocket.gamma0), rocket.m0])
     # The default rocket's thrust is the neutral constant a0 (Fourier series, a = b = 0).
     f_burn = rocket.commanded_thrust(0.0)
-    n_burn = max(1, round(rocket.t_burn / dt))
-    h_burn = rocket.t_burn / n_burn
+    n_fine = round(t_fine / dt_fine) if t_fine > 0.0 else 0
+    for k in range(n_fine):
+        y = step(k * dt_fine, y, dt_fine, f_burn)
+    t0 = n_fine * dt_fine
+    n_burn = max(1, round((rocket.t_burn - t0) / dt))
+    h_burn = (rocket.t_burn - t0) / n_burn
     for k in range(n_burn):
-        y = step(k * h_burn, y, h_burn, f_burn)
+        y = step(t0 + k * h_burn, y, h_burn, f_burn)
     t = rocket.t_burn
     while True:
         y1 = step(t, y, dt, 0.0)
@@ -456,6 +460,15 @@ def main():
 
     # -- FMU through fmpy -----------------------------------------------------------------
     print("FMU through fmpy (FMU2Slave kept alive):", flush=True)
+    # The millimetre target: the loosest rel_tol of the sweep whose apogee error is < 1 mm.
+    errors = {}
+    for rtol in RTOLS:
+        fl = FmpyFlyer(unzipdir, md, {"rel_tol": rtol})
+        errors[rtol] = fl.fly(values)[0] - refs[False]
+        fl.close()
+    rtol_mm = next(r for r in RTOLS if abs(errors[r]) < 1e-3)
+    res["rtol_mm"] = rtol_mm
+    print(f"  loosest rel_tol with an apogee error below 1 mm: {rtol_mm:g}", flush=True)
     fmpy_curve = []
     for rtol in RTOLS:
         fl = FmpyFlyer(unzipdir, md, {"rel_tol": rtol})
@@ -465,7 +478,7 @@ def main():
         tc = timed(lambda: fl.fly_ctypes(values), n_fmpy, rep_fast)
         fmpy_curve.append(dict(rtol=rtol, apogee=h, error=h - refs[False],
                                fmpy=tm, fmpy_ctypes=tc))
-        if rtol in (RTOL_DEFAULT, RTOL_MM):
+        if rtol in (RTOL_DEFAULT, rtol_mm):
             add(f"FMU via fmpy, snapshot, rel_tol {rtol:g}", tm, h, False, rtol=rtol)
             add(f"FMU via fmpy ctypes pointers, snapshot, rel_tol {rtol:g}", tc, h, False,
                 rtol=rtol)
@@ -530,6 +543,11 @@ def main():
         rk4_curve.append(dict(dt=dt, apogee=h, error=h - refs[False], evals=evals, **tm))
         if dt == 1e-3:
             add(f"RK4 dt 1e-3 s ({evals} RHS evaluations)", tm, h, False, evals=evals)
+    # The same with the launch transient resolved: the first 10 ms in steps of 1e-5 s.
+    h, evals = rk4_apogee(rocket, 1e-3, 0.01, 1e-5)
+    tm = timed(lambda: rk4_apogee(rocket, 1e-3, 0.01, 1e-5), 1, rep_slow)
+    rk4_curve.append(dict(dt=1e-3, fine="first 10 ms at 1e-5 s", apogee=h,
+                          error=h - refs[False], evals=evals, **tm))
     res["rk4_curve"] = rk4_curve
     print("  dt sweep: " + ", ".join(
         f"{c['dt']:g}: {fmt_time(c['min'])} ({fmt_err(c['error'])})" for c in rk4_curve),
@@ -599,7 +617,7 @@ def main():
     errs = {c["rtol"]: c["error"] for c in fmpy_curve}
     for kind, label in (("fmu_in_process", "FMU in process (fmi crate, criterion)"),
                         ("rust_model", "Rust model, no FMI (criterion)")):
-        for rtol in (RTOL_DEFAULT, RTOL_MM):
+        for rtol in (RTOL_DEFAULT, rtol_mm):
             if (kind, rtol) in inproc:
                 c = inproc[(kind, rtol)]
                 add(f"{label}, rel_tol {rtol:g}", c, errs[rtol] + refs[False], False,
@@ -674,7 +692,8 @@ def make_tables(res, rows, inproc, refs) -> str:
               "| dt (s) | RHS evaluations | apogee error | time per flight (min / median) |",
               "|---|---|---|---|"]
     for c in res["rk4_curve"]:
-        lines.append(f"| {c['dt']:g} | {c['evals']} | {fmt_err(c['error'])} | "
+        dt = f"{c['dt']:g}" + (f", {c['fine']}" if c.get("fine") else "")
+        lines.append(f"| {dt} | {c['evals']} | {fmt_err(c['error'])} | "
                      f"{fmt_time(c['min'])} / {fmt_time(c['median'])} |")
     lines += ["", "JSBSim (flat planet), error against the FMU at 1e-13 with geopotential=true:",
               "", "| dt (s) | steps | apogee error | flight loop (min / median) | "
@@ -702,7 +721,8 @@ def make_tables(res, rows, inproc, refs) -> str:
     thr = res.get("throughput")
     if thr:
         lines += ["", "### Scaling (examples/throughput.rs, rel_tol "
-                  f"{thr[0]['rel_tol']:g}, one FMU instance per worker thread)", "",
+                  f"{thr[0]['rel_tol']:g}, one FMU instance per worker thread; load average "
+                  f"at its start {thr[0].get('load_average', '?')})", "",
                   "| case | apogee | workers | flights/s (median) | best | per flight and "
                   "worker | speed-up vs 1 worker |", "|---|---|---|---|---|---|---|"]
         single = {}
@@ -753,8 +773,12 @@ def plot(res, inproc, path: Path):
         series(*zip(*pts), "o-", "FMU in process (fmi crate), rel_tol")
     series([c["fmpy"]["min"] for c in fc], [c["error"] for c in fc], [""] * len(fc), "s--",
            "FMU via fmpy (snapshot), rel_tol")
-    series([c["min"] for c in res["rk4_curve"]], [c["error"] for c in res["rk4_curve"]],
-           [f"{c['dt']:g}" for c in res["rk4_curve"]], "^-", "RK4 (Python), dt")
+    rk = [c for c in res["rk4_curve"] if not c.get("fine")]
+    series([c["min"] for c in rk], [c["error"] for c in rk], [f"{c['dt']:g}" for c in rk],
+           "^-", "RK4 (Python), dt")
+    for c in res["rk4_curve"]:
+        if c.get("fine"):
+            series([c["min"]], [c["error"]], ["1e-3"], "^", f"RK4 (Python), {c['fine']}")
     jc = res["jsbsim_curve"]
     series([c["loop"]["min"] for c in jc], [c["error"] for c in jc],
            ["1/120" if abs(c["dt"] - JSBSIM_DEFAULT_DT) < 1e-12 else f"{c['dt']:g}" for c in jc],
