@@ -22,6 +22,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use apogee::fmu::{default_path, Flyer, Fmu};
+use apogee::formulation::{Formulation, Fourier, Vehicle};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 // The pure model is the `rocket3dof` crate's `model` module. The root package has that crate
@@ -71,13 +72,8 @@ fn model_flight(p: &Params, rtol: f64) -> Flight {
 /// The FMU parameters an optimizer sets per candidate (a0, a[1..12], b[1..12]) and their
 /// neutral values (a0 only).
 fn fourier(fmu: &Fmu, a0: f64) -> (Vec<u32>, Vec<f64>) {
-    let mut names = vec!["a0".to_string()];
-    names.extend((1..=12).map(|i| format!("a[{i}]")));
-    names.extend((1..=12).map(|i| format!("b[{i}]")));
-    let vrs = names
-        .iter()
-        .map(|n| fmu.vr(n).expect("Fourier variable"))
-        .collect();
+    let names = Fourier::new(Vehicle::PAPER, 12, false, None).parameter_names();
+    let vrs = fmu.vrs(&names).expect("Fourier variables");
     let mut values = vec![0.0; names.len()];
     values[0] = a0;
     (vrs, values)

@@ -18,6 +18,7 @@ use std::sync::{Arc, Barrier};
 use std::time::{Duration, Instant};
 
 use apogee::fmu::{default_path, Flyer, Fmu};
+use apogee::formulation::{Formulation, Fourier, Vehicle};
 
 struct Case {
     name: &'static str,
@@ -63,13 +64,8 @@ fn cases(rtol: f64) -> Vec<Case> {
 
 /// The Fourier coefficients an optimizer sets per candidate: (a0, a[1..12], b[1..12]).
 fn fourier(fmu: &Fmu, a0: f64) -> (Vec<u32>, Vec<f64>) {
-    let mut names = vec!["a0".to_string()];
-    names.extend((1..=12).map(|i| format!("a[{i}]")));
-    names.extend((1..=12).map(|i| format!("b[{i}]")));
-    let vrs = names
-        .iter()
-        .map(|n| fmu.vr(n).expect("Fourier variable"))
-        .collect();
+    let names = Fourier::new(Vehicle::PAPER, 12, false, None).parameter_names();
+    let vrs = fmu.vrs(&names).expect("Fourier variables");
     let mut values = vec![0.0; names.len()];
     values[0] = a0;
     (vrs, values)

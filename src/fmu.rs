@@ -98,6 +98,11 @@ impl Fmu {
             .ok_or_else(|| Error::UnknownVariable(name.to_string()))
     }
 
+    /// Value references of several variables.
+    pub fn vrs<S: AsRef<str>>(&self, names: &[S]) -> Result<Vec<u32>> {
+        names.iter().map(|n| self.vr(n.as_ref())).collect()
+    }
+
     fn kind(&self, name: &str) -> Result<(u32, Kind)> {
         self.vars
             .get(name)
@@ -163,13 +168,14 @@ const FLIGHT_LIMIT_S: f64 = 1.0e4;
 impl Flyer {
     /// Instantiate with `setup` (fixed and starting parameters, by name), initialize, and
     /// snapshot. The flight ends at apogee (`end_at_apogee`) unless `setup` says otherwise.
-    pub fn new(fmu: &Fmu, setup: &[(&str, f64)]) -> Result<Self> {
+    pub fn new<S: AsRef<str>>(fmu: &Fmu, setup: &[(S, f64)]) -> Result<Self> {
         let mut instance = fmu
             .import
             .instantiate_cs("apogee", false, false)
             .map_err(|e| Error::Load(format!("fmi2Instantiate: {e}")))?;
-        for (name, value) in [("end_at_apogee", 1.0)].iter().chain(setup) {
-            set_any(fmu, &mut instance, name, *value)?;
+        set_any(fmu, &mut instance, "end_at_apogee", 1.0)?;
+        for (name, value) in setup {
+            set_any(fmu, &mut instance, name.as_ref(), *value)?;
         }
         let inst = &mut instance;
         call(
@@ -185,13 +191,12 @@ impl Flyer {
             Common::exit_initialization_mode(inst),
         )?;
         let snapshot = call(|| "fmi2GetFMUstate".into(), inst.get_fmu_state())?;
-        let vr = |names: &[&str]| -> Result<Vec<u32>> { names.iter().map(|n| fmu.vr(n)).collect() };
         Ok(Self {
             instance,
             snapshot,
-            summary_vrs: vr(&SUMMARY)?.try_into().expect("3 names"),
+            summary_vrs: fmu.vrs(&SUMMARY)?.try_into().expect("3 names"),
             negative_impulse_vr: fmu.vr("negative_impulse")?,
-            sample_vrs: vr(&SAMPLE)?.try_into().expect("7 names"),
+            sample_vrs: fmu.vrs(&SAMPLE)?.try_into().expect("7 names"),
             end_at_apogee_vr: fmu.vr("end_at_apogee")?,
         })
     }

@@ -372,13 +372,8 @@ fn trajectory(
     values: &[f64],
     dt: f64,
 ) -> Result<Vec<Sample>, String> {
-    let setup: Vec<(&str, f64)> = setup.iter().map(|(n, v)| (n.as_str(), *v)).collect();
-    let mut flyer = Flyer::new(fmu, &setup).map_err(|e| e.to_string())?;
-    let vrs: Vec<u32> = names
-        .iter()
-        .map(|n| fmu.vr(n))
-        .collect::<Result<_, _>>()
-        .map_err(|e| e.to_string())?;
+    let mut flyer = Flyer::new(fmu, setup).map_err(|e| e.to_string())?;
+    let vrs = fmu.vrs(names).map_err(|e| e.to_string())?;
     flyer
         .trajectory(&vrs, values, dt, false)
         .map_err(|e| e.to_string())
@@ -502,8 +497,7 @@ fn rail_length(flight: &Flight, v: &VehicleArgs) -> Option<f64> {
 
 /// The summary of one flight with everything set up front.
 fn fly(fmu: &Fmu, setup: &[(String, f64)]) -> Result<FlightSummary, String> {
-    let setup: Vec<(&str, f64)> = setup.iter().map(|(n, v)| (n.as_str(), *v)).collect();
-    let mut flyer = Flyer::new(fmu, &setup).map_err(|e| e.to_string())?;
+    let mut flyer = Flyer::new(fmu, setup).map_err(|e| e.to_string())?;
     flyer.fly(&[], &[]).map_err(|e| e.to_string())
 }
 

@@ -27,11 +27,7 @@ impl Pool {
         names: Vec<String>,
         workers: usize,
     ) -> Result<Self, String> {
-        let vrs: Vec<u32> = names
-            .iter()
-            .map(|n| fmu.vr(n))
-            .collect::<Result<_, _>>()
-            .map_err(|e| e.to_string())?;
+        let vrs = fmu.vrs(&names).map_err(|e| e.to_string())?;
         let (answer_tx, answers) = channel::<Answer>();
         let (ready_tx, ready) = channel::<Result<(), String>>();
         let mut jobs = Vec::new();
@@ -42,8 +38,7 @@ impl Pool {
             let (fmu, setup, vrs) = (fmu.clone(), setup.clone(), vrs.clone());
             let (answer_tx, ready_tx) = (answer_tx.clone(), ready_tx.clone());
             handles.push(std::thread::spawn(move || {
-                let pairs: Vec<(&str, f64)> = setup.iter().map(|(n, v)| (n.as_str(), *v)).collect();
-                let mut flyer = match Flyer::new(&fmu, &pairs) {
+                let mut flyer = match Flyer::new(&fmu, &setup) {
                     Ok(f) => {
                         let _ = ready_tx.send(Ok(()));
                         f

@@ -23,14 +23,8 @@ fn optimize(form: &dyn Formulation, starts: usize) -> (Arc<Fmu>, Report) {
 
 /// Fly z again in a fresh instance at the FMU's default tolerance.
 fn refly(fmu: &Fmu, form: &dyn Formulation, z: &[f64]) -> f64 {
-    let setup: Vec<(String, f64)> = form.setup();
-    let setup: Vec<(&str, f64)> = setup.iter().map(|(n, v)| (n.as_str(), *v)).collect();
-    let vrs: Vec<u32> = form
-        .parameter_names()
-        .iter()
-        .map(|n| fmu.vr(n).unwrap())
-        .collect();
-    let mut flyer = Flyer::new(fmu, &setup).unwrap();
+    let vrs = fmu.vrs(&form.parameter_names()).unwrap();
+    let mut flyer = Flyer::new(fmu, &form.setup()).unwrap();
     flyer.fly(&vrs, &form.parameters(z)).unwrap().apogee_m
 }
 
@@ -114,14 +108,8 @@ fn boost_sustain_optimum_sits_near_goddards_singular_arc() {
     let dual = DualThrust { vehicle: v, peak };
     let (fmu, r) = optimize(&dual, 3);
     let best = r.best();
-    let setup = dual.setup();
-    let setup: Vec<(&str, f64)> = setup.iter().map(|(n, x)| (n.as_str(), *x)).collect();
-    let vrs: Vec<u32> = dual
-        .parameter_names()
-        .iter()
-        .map(|n| fmu.vr(n).unwrap())
-        .collect();
-    let mut flyer = Flyer::new(&fmu, &setup).unwrap();
+    let vrs = fmu.vrs(&dual.parameter_names()).unwrap();
+    let mut flyer = Flyer::new(&fmu, &dual.setup()).unwrap();
     let traj = flyer
         .trajectory(&vrs, &dual.parameters(&best.z), 0.01, false)
         .unwrap();

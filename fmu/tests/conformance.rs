@@ -1134,35 +1134,6 @@ fn prepare(st: St) -> Ctx {
     }
 }
 
-/// The state the instance is in, found by calls that change nothing (a call that a state
-/// refuses only logs an error). StepFailed and Terminated answer the same; tell them apart
-/// by fmi2Terminate (allowed in StepFailed only) on a saved copy that is then restored.
-fn probe(fmu: &Fmu) -> St {
-    let c = fmu.c;
-    let get = unsafe { fmi2GetReal(c, null(), 0, null_mut()) } == OK;
-    let set = unsafe { fmi2SetReal(c, null(), 0, null()) } == OK;
-    let status = fmu.last_successful_time().0 == OK;
-    match (get, set, status) {
-        (false, true, false) => St::Instantiated,
-        (true, true, false) => St::InitializationMode,
-        (true, true, true) => St::StepComplete,
-        (true, false, false) => St::Error,
-        (true, false, true) => {
-            let mut saved: FmuStatePtr = null_mut();
-            assert_eq!(unsafe { fmi2GetFMUstate(c, &mut saved) }, OK);
-            let failed = fmu.terminate() == OK;
-            assert_eq!(unsafe { fmi2SetFMUstate(c, saved) }, OK);
-            assert_eq!(unsafe { fmi2FreeFMUstate(c, &mut saved) }, OK);
-            if failed {
-                St::StepFailed
-            } else {
-                St::Terminated
-            }
-        }
-        other => panic!("no state answers {other:?}"),
-    }
-}
-
 #[test]
 fn every_function_in_every_state() {
     let cases = cases();

@@ -266,33 +266,6 @@ fn allowed(op: &Op, st: St) -> bool {
     }
 }
 
-/// The state of an instance, found by calls that change nothing (see conformance.rs).
-fn probe(fmu: &Fmu) -> St {
-    let c = fmu.c;
-    let get = unsafe { fmi2GetReal(c, null(), 0, null_mut()) } == OK;
-    let set = unsafe { fmi2SetReal(c, null(), 0, null()) } == OK;
-    let status = fmu.last_successful_time().0 == OK;
-    match (get, set, status) {
-        (false, true, false) => St::Instantiated,
-        (true, true, false) => St::InitializationMode,
-        (true, true, true) => St::StepComplete,
-        (true, false, false) => St::Error,
-        (true, false, true) => {
-            let mut saved: FmuStatePtr = null_mut();
-            assert_eq!(unsafe { fmi2GetFMUstate(c, &mut saved) }, OK);
-            let failed = fmu.terminate() == OK;
-            assert_eq!(unsafe { fmi2SetFMUstate(c, saved) }, OK);
-            assert_eq!(unsafe { fmi2FreeFMUstate(c, &mut saved) }, OK);
-            if failed {
-                St::StepFailed
-            } else {
-                St::Terminated
-            }
-        }
-        other => panic!("no state answers {other:?}"),
-    }
-}
-
 /// One instance under test, with the host's view: the model state, and the FMU states it
 /// holds (pointer, the state they were taken in, alive).
 struct Host {

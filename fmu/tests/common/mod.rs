@@ -7,6 +7,7 @@
 #![allow(dead_code, unused_imports)]
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ptr::{null, null_mut};
 use std::sync::Mutex;
 
 pub use rocket3dof::fmi2::api::*;
@@ -495,4 +496,33 @@ pub fn assert_finite(what: &str, outputs: &[(String, f64)]) {
 
 pub fn output(outputs: &[(String, f64)], name: &str) -> f64 {
     outputs.iter().find(|(n, _)| n == name).unwrap().1
+}
+
+/// The state the instance is in, found by calls that change nothing (a call that a state
+/// refuses only logs an error). StepFailed and Terminated answer the same; tell them apart
+/// by fmi2Terminate (allowed in StepFailed only) on a saved copy that is then restored.
+pub fn probe(fmu: &Fmu) -> St {
+    let c = fmu.c;
+    let get = unsafe { fmi2GetReal(c, null(), 0, null_mut()) } == OK;
+    let set = unsafe { fmi2SetReal(c, null(), 0, null()) } == OK;
+    let status = fmu.last_successful_time().0 == OK;
+    match (get, set, status) {
+        (false, true, false) => St::Instantiated,
+        (true, true, false) => St::InitializationMode,
+        (true, true, true) => St::StepComplete,
+        (true, false, false) => St::Error,
+        (true, false, true) => {
+            let mut saved: FmuStatePtr = null_mut();
+            assert_eq!(unsafe { fmi2GetFMUstate(c, &mut saved) }, OK);
+            let failed = fmu.terminate() == OK;
+            assert_eq!(unsafe { fmi2SetFMUstate(c, saved) }, OK);
+            assert_eq!(unsafe { fmi2FreeFMUstate(c, &mut saved) }, OK);
+            if failed {
+                St::StepFailed
+            } else {
+                St::Terminated
+            }
+        }
+        other => panic!("no state answers {other:?}"),
+    }
 }
