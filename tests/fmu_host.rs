@@ -155,3 +155,42 @@ fn two_instances_fly_in_parallel_threads() {
         "less thrust, same window: less fuel, lower apogee"
     );
 }
+
+#[test]
+fn the_packaged_library_needs_only_libc_libm_and_libgcc_s() {
+    // Unpack the .so from the .fmu and read its dynamic section (NEEDED entries).
+    let dir = std::env::temp_dir().join(format!("rocket3dof-needed-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let so = dir.join("Rocket3DOF.so");
+    let fmu = std::fs::File::open(default_path()).unwrap();
+    let mut archive = zip::ZipArchive::new(fmu).unwrap();
+    let mut entry = archive.by_name("binaries/linux64/Rocket3DOF.so").unwrap();
+    std::io::copy(&mut entry, &mut std::fs::File::create(&so).unwrap()).unwrap();
+    let out = std::process::Command::new("readelf")
+        .args(["-d", so.to_str().unwrap()])
+        .output()
+        .expect("readelf (binutils)");
+    let text = String::from_utf8_lossy(&out.stdout);
+    let needed: Vec<&str> = text
+        .lines()
+        .filter(|l| l.contains("(NEEDED)"))
+        .filter_map(|l| l.split('[').nth(1)?.split(']').next())
+        .collect();
+    std::fs::remove_dir_all(&dir).ok();
+    assert!(
+        !needed.is_empty(),
+        "readelf found no NEEDED entries: {text}"
+    );
+    for lib in &needed {
+        assert!(
+            [
+                "libc.so.6",
+                "libm.so.6",
+                "libgcc_s.so.1",
+                "ld-linux-x86-64.so.2"
+            ]
+            .contains(lib),
+            "unexpected dependency {lib} (all: {needed:?})"
+        );
+    }
+}
