@@ -198,12 +198,6 @@ pub fn run(
     }
     let (t, f0) = (Instant::now(), objective.pool.flights());
     let local = sqp::minimize(&mut objective, z0, &settings);
-    if std::env::var("APOGEE_DEBUG").is_ok() {
-        eprintln!(
-            "local: f {} iterations {} z {:?}",
-            local.f, local.iterations, local.z
-        );
-    }
     let flights = objective.pool.flights() - f0;
     stages.push(describe(
         form,
@@ -224,15 +218,8 @@ pub fn run(
     let mut best = local;
     for start in form.starts(opts.starts, opts.seed) {
         let cons = form.constraints(&start);
-        let projected = sqp::project(&start, &cons);
-        if std::env::var("APOGEE_DEBUG").is_ok() {
-            eprintln!("start {:?} projected {}", start, projected.is_some());
-        }
-        if let Some(z0) = projected {
+        if let Some(z0) = sqp::project(&start, &cons) {
             let out = sqp::minimize(&mut objective, z0, &quick);
-            if std::env::var("APOGEE_DEBUG").is_ok() {
-                eprintln!("  -> f {} iterations {}", out.f, out.iterations);
-            }
             if out.f < best.f {
                 best = out;
             }
