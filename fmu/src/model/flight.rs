@@ -2,7 +2,7 @@
 //! step (lift-off, rail exit, burn end, flame-out, ISA layer bases, table points, impact),
 //! apogee location, and the outputs. Plain data (`Copy`): an FMU state is a copy of it.
 
-use super::atmosphere::{self, layer_base, layer_of, LAYERS};
+use super::atmosphere::{layer_base, layer_of, LAYERS};
 use super::dynamics::{self, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
 use super::integrator::{self, Step, Tolerance};
 use super::params::Params;
@@ -499,16 +499,6 @@ fn find_root(g: impl Fn(f64) -> f64, g0: f64, g1: f64) -> f64 {
         }
     }
     b
-}
-
-/// Geometric altitude of an ISA layer base under the parameters' altitude convention.
-pub fn layer_base_altitude(p: &Params, layer: usize) -> f64 {
-    let h = layer_base(layer);
-    if p.geopotential {
-        atmosphere::geometric(h)
-    } else {
-        h
-    }
 }
 
 #[cfg(test)]
