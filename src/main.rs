@@ -84,8 +84,11 @@ struct OptimizeArgs {
     #[arg(long)]
     json: Option<PathBuf>,
     /// Write CSV and SVG plots of the thrust curves and trajectories here.
+    #[arg(long, default_value = "target/optimize", conflicts_with = "no_out")]
+    out: PathBuf,
+    /// Write no CSV or plots.
     #[arg(long)]
-    out: Option<PathBuf>,
+    no_out: bool,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -260,8 +263,12 @@ fn optimize(fmu: Arc<Fmu>, args: OptimizeArgs) -> Result<(), String> {
             &serde_json::to_string_pretty(&report::json(&r)).expect("JSON"),
         )?;
     }
-    if let Some(dir) = &args.out {
-        write_optimize_outputs(&fmu, form.as_ref(), &r, dir)?;
+    if !args.no_out {
+        write_optimize_outputs(&fmu, form.as_ref(), &r, &args.out)?;
+        println!(
+            "wrote thrust_curves.{{csv,svg}} and trajectories.{{csv,svg}} to {}",
+            args.out.display()
+        );
     }
     Ok(())
 }
