@@ -136,7 +136,7 @@ pub struct Sample {
     pub d: f64,
 }
 
-const SUMMARY: [&str; 3] = ["h_max", "t_apogee", "fuel_used"];
+const SUMMARY: [&str; 4] = ["h_max", "t_apogee", "fuel_used", "negative_impulse"];
 const SAMPLE: [&str; 7] = ["h", "r", "V", "vz", "m", "F", "D"];
 
 /// A CS instance of the FMU with a snapshot after initialization: `fly` restores it, sets
@@ -144,8 +144,7 @@ const SAMPLE: [&str; 7] = ["h", "r", "V", "vz", "m", "F", "D"];
 pub struct Flyer {
     instance: InstanceCS,
     snapshot: FmuState,
-    summary_vrs: [u32; 3],
-    negative_impulse_vr: u32,
+    summary_vrs: [u32; 4],
     sample_vrs: [u32; 7],
     end_at_apogee_vr: u32,
 }
@@ -194,8 +193,7 @@ impl Flyer {
         Ok(Self {
             instance,
             snapshot,
-            summary_vrs: fmu.vrs(&SUMMARY)?.try_into().expect("3 names"),
-            negative_impulse_vr: fmu.vr("negative_impulse")?,
+            summary_vrs: fmu.vrs(&SUMMARY)?.try_into().expect("4 names"),
             sample_vrs: fmu.vrs(&SAMPLE)?.try_into().expect("7 names"),
             end_at_apogee_vr: fmu.vr("end_at_apogee")?,
         })
@@ -230,12 +228,7 @@ impl Flyer {
             }
         };
         let mut out = [0.0; 4];
-        let vrs = [
-            self.summary_vrs[0],
-            self.summary_vrs[1],
-            self.summary_vrs[2],
-            self.negative_impulse_vr,
-        ];
+        let vrs = self.summary_vrs;
         call(
             || "fmi2GetReal".into(),
             self.instance.get_real(&vrs, &mut out),

@@ -42,6 +42,16 @@ fn error(path: &Path, e: impl std::fmt::Display) -> String {
 
 /// Fig. 7: the thrust curves, F in N against t in s.
 pub fn thrust_curves(path: &Path, title: &str, curves: &[Series]) -> Result<(), String> {
+    thrust_panel(path, title, curves, &[])
+}
+
+/// One panel of thrust against time: curves and, optionally, data points.
+fn thrust_panel(
+    path: &Path,
+    title: &str,
+    curves: &[Series],
+    points: &[(f64, f64)],
+) -> Result<(), String> {
     let root = SVGBackend::new(path, PANEL).into_drawing_area();
     root.fill(&WHITE).map_err(|e| error(path, e))?;
     let axes = Axes {
@@ -49,7 +59,7 @@ pub fn thrust_curves(path: &Path, title: &str, curves: &[Series]) -> Result<(), 
         x: "time, s",
         y: "thrust, N",
     };
-    lines(&root, &axes, curves, &[]).map_err(|e| error(path, e))?;
+    lines(&root, &axes, curves, points).map_err(|e| error(path, e))?;
     root.present().map_err(|e| error(path, e))
 }
 
@@ -114,15 +124,7 @@ fn downrange_matters(runs: &[Run]) -> bool {
 
 /// Fig. 5: the tabulated points and the fitted curve.
 pub fn fit(path: &Path, title: &str, data: &[(f64, f64)], fitted: Series) -> Result<(), String> {
-    let root = SVGBackend::new(path, PANEL).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| error(path, e))?;
-    let axes = Axes {
-        title,
-        x: "time, s",
-        y: "thrust, N",
-    };
-    lines(&root, &axes, &[fitted], data).map_err(|e| error(path, e))?;
-    root.present().map_err(|e| error(path, e))
+    thrust_panel(path, title, &[fitted], data)
 }
 
 /// Title and axis labels of a panel.

@@ -65,17 +65,22 @@ def _run(cmd, timeout):
     return proc, wall
 
 
+def _run_json(cmd, out):
+    """Run a command that writes JSON to `out`; the JSON with the wall time and the table."""
+    proc, wall = _run(cmd, timeout=300)
+    result = json.loads(out.read_text())
+    result["process_wall_s"] = wall
+    result["table"] = proc.stdout
+    return result
+
+
 @pytest.fixture(scope="module")
 def python_result(fmu_path, tmp_path_factory):
     """The example's JSON on the small budget, with the measured wall time and its table."""
     out = tmp_path_factory.mktemp("optimize_fmpy") / "python.json"
     cmd = [sys.executable, str(EXAMPLE), "--harmonics", str(HARMONICS), "--peak-ratio", str(PEAK_RATIO),
            "--starts", "1", "--maxiter", str(MAXITER), "--fmu", fmu_path, "--json", str(out)]
-    proc, wall = _run(cmd, timeout=300)
-    result = json.loads(out.read_text())
-    result["process_wall_s"] = wall
-    result["table"] = proc.stdout
-    return result
+    return _run_json(cmd, out)
 
 
 @pytest.fixture(scope="module")
@@ -86,12 +91,8 @@ def rust_result(fmu_path, tmp_path_factory):
                     pytrace=False)
     out = tmp_path_factory.mktemp("apogee") / "rust.json"
     cmd = [str(RUST_CLI), "optimize", "--quiet", "--harmonics", str(HARMONICS), "--peak-ratio", str(PEAK_RATIO),
-           "--starts", "2", "--fmu", fmu_path, "--json", str(out)]
-    proc, wall = _run(cmd, timeout=300)
-    result = json.loads(out.read_text())
-    result["process_wall_s"] = wall
-    result["table"] = proc.stdout
-    return result
+           "--starts", "2", "--fmu", fmu_path, "--json", str(out), "--no-out"]
+    return _run_json(cmd, out)
 
 
 @pytest.fixture(scope="module")
