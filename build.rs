@@ -1,39 +1,129 @@
-//! Packages the FMU: `target/fmu/Rocket3DOF.fmu` with modelDescription.xml (generated from
-//! the FMU crate's variable table) and `binaries/linux64/Rocket3DOF.so`.
+//! Packages the FMU: `target/fmu/Rocket3DOF.fmu` with `modelDescription.xml` and
+//! `binaries/linux64/Rocket3DOF.so`.
 //!
-//! A build script cannot see its own package's cdylib, but a build-dependency's cdylib is
-//! compiled before the script runs: the FMU crate is listed under [build-dependencies], and
-//! its `librocket3dof.so` sits in `target/<profile>/deps/`, three levels above OUT_DIR.
+//! The FMU crate (`fmu/`) is built by a nested `cargo build -p rocket3dof --profile fmu
+//! --message-format=json` into a target directory of its own under OUT_DIR, and the files
+//! are the ones cargo's messages name: the cdylib of the `compiler-artifact` message, and
+//! the modelDescription.xml that the FMU crate's build script wrote into the OUT_DIR of its
+//! `build-script-executed` message (the XML whose hash the library embeds as its GUID).
+//! Nothing depends on where cargo keeps its files, and the FMU crate is built once per
+//! target directory (no "output filename collision" with a workspace build of it).
 
 use std::fs::{self, File};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::process::Command;
 
-use rocket3dof::model_description::{self, MODEL_IDENTIFIER};
 use zip::write::SimpleFileOptions;
 
 fn main() {
-    println!("cargo:rerun-if-changed=build.rs");
-    let out_dir = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
-    // OUT_DIR = target/<profile>/build/apogee-<hash>/out
-    let profile_dir = out_dir.ancestors().nth(3).expect("target/<profile>");
-    let library = profile_dir.join("deps").join("librocket3dof.so");
-    if !library.exists() {
-        panic!(
-            "the FMU library {} was not built; it is a build-dependency, so cargo builds it first",
-            library.display()
-        );
+    let root = PathBuf::from(env("CARGO_MANIFEST_DIR"));
+    for watched in ["fmu", "Cargo.toml", "Cargo.lock", "build.rs"] {
+        println!("cargo:rerun-if-changed={}", root.join(watched).display());
     }
-    let target_dir = profile_dir.parent().expect("target/");
-    let fmu_dir = target_dir.join("fmu");
+    println!("cargo:rerun-if-env-changed=CARGO_TARGET_DIR");
+    let out_dir = PathBuf::from(env("OUT_DIR"));
+    let built = build_fmu_crate(&root, &out_dir.join("fmu-build"));
+    let xml =
+        fs::read_to_string(&built.xml).unwrap_or_else(|e| panic!("{}: {e}", built.xml.display()));
+    let identifier = model_identifier(&xml);
+    // The packaged FMU goes where users and the Python tests look for it: target/fmu/ (or
+    // under CARGO_TARGET_DIR when that is set).
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .map(|t| if t.is_relative() { root.join(t) } else { t })
+        .unwrap_or_else(|| root.join("target"));
+    let fmu_dir = target.join("fmu");
     fs::create_dir_all(&fmu_dir).expect("create target/fmu");
-    let fmu = fmu_dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
-    package(&fmu, &model_description::xml(), &library).expect("write the .fmu");
+    let fmu = fmu_dir.join(format!("{identifier}.fmu"));
+    package(&fmu, &xml, identifier, &built.library).expect("write the .fmu");
     println!("cargo:rustc-env=ROCKET3DOF_FMU={}", fmu.display());
 }
 
+/// The `modelIdentifier` the XML declares for co-simulation: the library's name in the
+/// archive.
+fn model_identifier(xml: &str) -> &str {
+    let key = "modelIdentifier=\"";
+    let at = xml.find(key).expect("the XML declares a modelIdentifier") + key.len();
+    let len = xml[at..].find('"').expect("a quoted attribute");
+    &xml[at..at + len]
+}
+
+/// Whether a cargo package id is the FMU crate's (`path+file:///...#rocket3dof@0.1.0`, or
+/// `rocket3dof 0.1.0 (path+file://...)` from older cargo).
+fn is_fmu_crate(id: &str) -> bool {
+    id.contains("#rocket3dof@") || id.starts_with("rocket3dof ")
+}
+
+fn env(name: &str) -> String {
+    std::env::var(name).unwrap_or_else(|_| panic!("cargo sets {name}"))
+}
+
+/// What the nested build produced.
+struct Built {
+    library: PathBuf,
+    xml: PathBuf,
+}
+
+/// `cargo build -p rocket3dof --profile fmu` into `target_dir`; the cdylib and the XML as
+/// cargo reports them.
+fn build_fmu_crate(root: &Path, target_dir: &Path) -> Built {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let output = Command::new(cargo)
+        .current_dir(root)
+        .args(["build", "-p", "rocket3dof", "--lib", "--profile", "fmu"])
+        .args(["--message-format", "json-render-diagnostics"])
+        .arg("--manifest-path")
+        .arg(root.join("Cargo.toml"))
+        .arg("--target-dir")
+        .arg(target_dir)
+        // The outer build's flags for build scripts are not the FMU's.
+        .env_remove("CARGO_ENCODED_RUSTFLAGS")
+        .env_remove("RUSTC_WORKSPACE_WRAPPER")
+        .output()
+        .expect("run cargo for the FMU crate");
+    if !output.status.success() {
+        panic!(
+            "building the FMU crate failed:\n{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+    }
+    let mut library = None;
+    let mut xml = None;
+    for line in String::from_utf8_lossy(&output.stdout).lines() {
+        let Ok(message) = serde_json::from_str::<serde_json::Value>(line) else {
+            continue;
+        };
+        // The library target's artifact, or the package's build script run (which has no
+        // target field).
+        let ours = message["package_id"].as_str().is_some_and(is_fmu_crate)
+            && message["target"]["name"].as_str().unwrap_or("rocket3dof") == "rocket3dof";
+        match message["reason"].as_str() {
+            Some("compiler-artifact") if ours => {
+                library = message["filenames"]
+                    .as_array()
+                    .into_iter()
+                    .flatten()
+                    .filter_map(|f| f.as_str())
+                    .find(|f| f.ends_with(".so"))
+                    .map(PathBuf::from);
+            }
+            Some("build-script-executed") if ours => {
+                xml = message["out_dir"]
+                    .as_str()
+                    .map(|d| Path::new(d).join("modelDescription.xml"));
+            }
+            _ => {}
+        }
+    }
+    Built {
+        library: library.expect("cargo reported the FMU's cdylib"),
+        xml: xml.expect("cargo reported the FMU crate's build script"),
+    }
+}
+
 /// Write the archive to a temporary name, then rename: a reader never sees half an FMU.
-fn package(fmu: &Path, xml: &str, library: &Path) -> std::io::Result<()> {
+fn package(fmu: &Path, xml: &str, identifier: &str, library: &Path) -> std::io::Result<()> {
     let partial = fmu.with_extension("fmu.partial");
     let mut zip = zip::ZipWriter::new(File::create(&partial)?);
     let options = SimpleFileOptions::default()
@@ -44,7 +134,7 @@ fn package(fmu: &Path, xml: &str, library: &Path) -> std::io::Result<()> {
     zip.add_directory("binaries/", options)?;
     zip.add_directory("binaries/linux64/", options)?;
     zip.start_file(
-        format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
+        format!("binaries/linux64/{identifier}.so"),
         options.unix_permissions(0o755),
     )?;
     zip.write_all(&fs::read(library)?)?;

@@ -5,7 +5,8 @@
 //!   fmi2SetFMUstate to the snapshot taken after initialization, fmi2SetReal of the 25
 //!   Fourier coefficients, one fmi2DoStep to apogee, fmi2GetReal of the summary), for the
 //!   FMU's `rel_tol` from 1e-4 to 1e-12;
-//! - `single_flight/rust_model/<rtol>`: the same physics without FMI (`rocket3dof::model`);
+//! - `single_flight/rust_model/<rtol>`: the same physics without FMI (the `rocket3dof-model`
+//!   crate, compiled into the bench);
 //! - `long_burn/.../same_fuel`: the same for a burn 10x as long (t_burn 61.6 s) with the same
 //!   propellant (a0 = m_fuel g Isp / t_burn, omega = 2 pi / t_burn), rel_tol 1e-10. The
 //!   thrust (339 N) is then below the lift-off weight (340 N) until 0.57 s of propellant is
@@ -25,20 +26,7 @@ use apogee::fmu::{default_path, Flyer, Fmu};
 use apogee::formulation::{Formulation, Fourier, Vehicle};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
-// The pure model is the `rocket3dof` crate's `model` module. The root package has that crate
-// only as a build-dependency (build.rs packages the FMU from it; a second, normal build of it
-// in this target directory collides, see Cargo.toml), so the bench compiles the same source
-// files in directly, at the same crate paths as in fmu/src/lib.rs (`crate::model`,
-// `crate::vars`, which the model uses for number formatting). Should the model start using
-// another module of the FMU crate, add it here the same way.
-#[allow(dead_code, unused_imports)]
-#[path = "../fmu/src/model/mod.rs"]
-mod model;
-#[allow(dead_code, unused_imports)]
-#[path = "../fmu/src/vars.rs"]
-mod vars;
-
-use model::{Flight, Params};
+use rocket3dof_model::{Flight, Params};
 
 /// Tolerances of the accuracy-versus-cost curve; 1e-10 is the FMU's default.
 const RTOLS: [f64; 9] = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12];

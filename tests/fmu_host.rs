@@ -156,16 +156,23 @@ fn two_instances_fly_in_parallel_threads() {
     );
 }
 
+/// One file of the packaged .fmu.
+fn packaged(name: &str) -> Vec<u8> {
+    let fmu = std::fs::File::open(default_path()).unwrap();
+    let mut archive = zip::ZipArchive::new(fmu).unwrap();
+    let mut entry = archive.by_name(name).unwrap();
+    let mut bytes = Vec::new();
+    std::io::Read::read_to_end(&mut entry, &mut bytes).unwrap();
+    bytes
+}
+
 #[test]
 fn the_packaged_library_needs_only_libc_libm_and_libgcc_s() {
     // Unpack the .so from the .fmu and read its dynamic section (NEEDED entries).
     let dir = std::env::temp_dir().join(format!("rocket3dof-needed-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let so = dir.join("Rocket3DOF.so");
-    let fmu = std::fs::File::open(default_path()).unwrap();
-    let mut archive = zip::ZipArchive::new(fmu).unwrap();
-    let mut entry = archive.by_name("binaries/linux64/Rocket3DOF.so").unwrap();
-    std::io::copy(&mut entry, &mut std::fs::File::create(&so).unwrap()).unwrap();
+    std::fs::write(&so, packaged("binaries/linux64/Rocket3DOF.so")).unwrap();
     let out = std::process::Command::new("readelf")
         .args(["-d", so.to_str().unwrap()])
         .output()
@@ -193,4 +200,35 @@ fn the_packaged_library_needs_only_libc_libm_and_libgcc_s() {
             "unexpected dependency {lib} (all: {needed:?})"
         );
     }
+}
+
+/// The .so embeds the GUID as a constant and carries no XML writer: quick-xml, the crate
+/// that writes modelDescription.xml at build time, leaves no trace in it.
+#[test]
+fn the_packaged_library_embeds_the_guid_and_no_xml_writer() {
+    let so = packaged("binaries/linux64/Rocket3DOF.so");
+    let contains = |needle: &[u8]| so.windows(needle.len()).any(|w| w == needle);
+    for writer in ["quick_xml", "quick-xml", "create_element", "BytesDecl"] {
+        assert!(!contains(writer.as_bytes()), "the .so contains {writer:?}");
+    }
+    let xml = String::from_utf8(packaged("modelDescription.xml")).unwrap();
+    let at = xml.find("guid=\"").unwrap() + 6;
+    let guid = &xml[at..at + 38];
+    assert!(contains(guid.as_bytes()), "the .so does not carry {guid}");
+}
+
+/// What is packaged is the reviewed copy in modelDescription/ (fmu/description keeps that
+/// equal to what its writer generates).
+#[test]
+fn the_packaged_model_description_is_the_reviewed_copy() {
+    let reviewed = std::fs::read(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("modelDescription/modelDescription.xml"),
+    )
+    .unwrap();
+    assert!(
+        packaged("modelDescription.xml") == reviewed,
+        "target/fmu/Rocket3DOF.fmu packages another modelDescription.xml than \
+         modelDescription/modelDescription.xml"
+    );
 }

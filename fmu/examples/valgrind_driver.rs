@@ -18,7 +18,7 @@ use std::ptr::{null, null_mut};
 
 use rocket3dof::fmi2::api::*;
 use rocket3dof::fmi2::types::{CallbackFunctions, Component, FmuStatePtr, Status, CO_SIMULATION};
-use rocket3dof::vars::{self, Causality, Type};
+use rocket3dof_model::vars::{self, Kind, Type};
 
 static mut MESSAGES: usize = 0;
 
@@ -62,7 +62,7 @@ fn callbacks() -> CallbackFunctions {
 
 fn instantiate(cb: &CallbackFunctions, logging: bool) -> Component {
     let name = CString::new("memcheck").unwrap();
-    let guid = CString::new(rocket3dof::model_description::guid()).unwrap();
+    let guid = CString::new(rocket3dof::GUID).unwrap();
     let c = unsafe {
         fmi2Instantiate(
             name.as_ptr(),
@@ -79,7 +79,7 @@ fn instantiate(cb: &CallbackFunctions, logging: bool) -> Component {
 }
 
 fn vr(name: &str) -> u32 {
-    vars::by_name(name).unwrap().value_reference()
+    vars::by_name(name).unwrap().position as u32
 }
 
 fn check(s: Status, want: Status, what: &str) {
@@ -100,11 +100,11 @@ fn init(c: Component) {
 
 fn set(c: Component, name: &str, x: f64) {
     let v = vars::by_name(name).unwrap();
-    let r = v.value_reference();
+    let r = v.position as u32;
     let s = unsafe {
-        match v.ty {
+        match v.var.ty {
             Type::Real => fmi2SetReal(c, &r, 1, &x),
-            Type::Integer | Type::Enumeration => fmi2SetInteger(c, &r, 1, &(x as i32)),
+            Type::Integer | Type::Enumeration(_) => fmi2SetInteger(c, &r, 1, &(x as i32)),
             Type::Boolean => fmi2SetBoolean(c, &r, 1, &((x != 0.0) as i32)),
         }
     };
@@ -113,10 +113,9 @@ fn set(c: Component, name: &str, x: f64) {
 
 /// Every output, read one call per type.
 fn read_outputs(c: Component) -> f64 {
-    let reals: Vec<u32> = vars::variables()
-        .iter()
-        .filter(|v| v.causality == Causality::Output && v.ty == Type::Real)
-        .map(|v| v.value_reference())
+    let reals: Vec<u32> = vars::scalars()
+        .filter(|s| s.var.kind == Kind::Output && s.var.ty == Type::Real)
+        .map(|s| s.position as u32)
         .collect();
     let mut x = vec![0.0; reals.len()];
     unsafe {

@@ -1,14 +1,17 @@
 //! Rocket3DOF: the 3-DOF point-mass sounding rocket of Abdulkerim (2022) as an FMI 2.0
-//! co-simulation FMU.
+//! co-simulation FMU. This crate is the C ABI only; the physics and the table of variables
+//! are `rocket3dof_model`, the declared interface is `rocket3dof_description`.
 //!
-//! - [`model`]: the physics (no FFI).
-//! - [`vars`]: the one table of variables: value references, names, units, start values,
-//!   rules; it drives get/set, the XML and the GUID.
-//! - [`model_description`]: writes modelDescription.xml from the table (build.rs uses it).
-//! - `fmi2`: the C ABI (no physics).
-
-pub mod model;
-pub mod model_description;
-pub mod vars;
+//! `fmi2/api.rs` exports the C functions; each goes through one guarded call
+//! (`fmi2/call.rs`: state check, panic catch, status) into a safe `Instance`
+//! (`fmi2/instance.rs`) that runs the state machine over a plain `Sim` (`fmi2/sim.rs`).
 
 pub mod fmi2;
+
+/// The GUID of this build's modelDescription.xml, computed by build.rs from the XML that
+/// `rocket3dof_description::xml` writes (the library carries the result, not the writer).
+pub const GUID: &str = include_str!(concat!(env!("OUT_DIR"), "/guid.txt"));
+
+/// The modelDescription.xml that goes with this library, as build.rs wrote it (for tests;
+/// an FMU host reads it from the .fmu).
+pub const MODEL_DESCRIPTION_PATH: &str = concat!(env!("OUT_DIR"), "/modelDescription.xml");

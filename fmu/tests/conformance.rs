@@ -1320,7 +1320,7 @@ fn null_component_everywhere() {
 fn instantiate_variants() {
     let log = Log::default();
     let cb = callbacks(&log);
-    let guid = cstr(rocket3dof::model_description::guid());
+    let guid = cstr(rocket3dof::GUID);
     let name = cstr("inst");
     let res = cstr("file:///tmp");
     let inst = |name: *const c_char,

@@ -545,7 +545,7 @@ impl Host {
             }
             Op::Deserialize { blob, damage, into } => {
                 let (mut bytes, st) = if self.blobs.is_empty() {
-                    (b"R3DOFSTA\x01\x00\x00\x00 not a state".to_vec(), St::Error)
+                    ([HEADER.as_slice(), b" not a state"].concat(), St::Error)
                 } else {
                     self.blobs[blob % self.blobs.len()].clone()
                 };
@@ -790,25 +790,37 @@ fn fix_checksum(bytes: &mut [u8]) {
     bytes[n..].copy_from_slice(&h.to_le_bytes());
 }
 
-/// Offsets of the fields of a serialized state (snapshot.rs, version 1): f64 fields and
-/// one-byte fields.
-fn layout(n: usize) -> (Vec<usize>, Vec<usize>) {
-    let params = model_variables()
+/// The header of a serialized state (fmu/src/fmi2/snapshot.rs, version 2).
+const HEADER: &[u8; 12] = b"R3DOFSTA\x02\x00\x00\x00";
+
+/// Byte offset of word `k` of a serialized state: after the 12-byte header, every field is
+/// a little-endian f64.
+fn word(k: usize) -> usize {
+    12 + 8 * k
+}
+
+/// Number of parameters and inputs (the words a state holds for them).
+fn parameter_count() -> usize {
+    model_variables()
         .iter()
         .filter(|v| v.causality != "output")
-        .count();
-    let flight = 12 + 1 + 40 + 1 + 8 * params;
-    assert_eq!(
-        flight + 8 + 48 + 3 + 24 + 1 + 24 + 8,
-        n,
-        "the serialized layout changed"
-    );
-    let mut reals: Vec<usize> = (0..5).map(|k| 13 + 8 * k).collect();
-    reals.extend((0..params).map(|k| 54 + 8 * k));
-    reals.extend((0..7).map(|k| flight + 8 * k)); // t, y[6]
-    reals.extend((0..3).map(|k| flight + 59 + 8 * k)); // h_next, h_max, t_h_max
-    let bytes = vec![12, 53, flight + 56, flight + 57, flight + 58, flight + 83];
-    (reals, bytes)
+        .count()
+}
+
+/// Offsets of the fields of a serialized state (snapshot.rs, version 2): real-valued words
+/// and words that hold a flag, a count or an enumeration.
+fn layout(n: usize) -> (Vec<usize>, Vec<usize>) {
+    let params = parameter_count();
+    let flight = 7 + params; // state, 5 times, ended; the parameters
+    assert_eq!(word(flight + 17) + 8, n, "the serialized layout changed");
+    let mut reals: Vec<usize> = (1..6).map(word).collect();
+    reals.extend((7..flight).map(word));
+    reals.extend((flight..flight + 7).map(word)); // t, y[6]
+    reals.extend((flight + 11..flight + 14).map(word)); // h_next, h_max, t_h_max
+    let mut flags = vec![word(0), word(6)]; // state, ended
+    flags.extend((flight + 7..flight + 11).map(word)); // phase, flamed_out, layer, apogee
+    flags.extend((flight + 14..flight + 17).map(word)); // the work counters
+    (reals, flags)
 }
 
 /// States worth mutating: mid-burn, coasting, landed, on the pad, from a table and from an
@@ -908,7 +920,7 @@ proptest! {
     fn deserialize_a_valid_header_with_random_contents(body in proptest::collection::vec(any::<u8>(), 0..2000)) {
         let fmu = Fmu::new();
         let size = seed_states(&fmu)[0].len();
-        let mut bytes = b"R3DOFSTA\x01\x00\x00\x00".to_vec();
+        let mut bytes = HEADER.to_vec();
         bytes.extend(body.iter().cycle().take(size - 12));
         bytes.resize(size, 0);
         let (s, _) = deserialize(&fmu, &bytes);
@@ -942,7 +954,10 @@ proptest! {
                     let at = reals[i % reals.len()];
                     bytes[at..at + 8].copy_from_slice(&x.to_le_bytes());
                 }
-                Mutation::Flag(i, x) => bytes[flags[i % flags.len()]] = x,
+                Mutation::Flag(i, x) => {
+                    let at = flags[i % flags.len()];
+                    bytes[at..at + 8].copy_from_slice(&(x as f64).to_le_bytes());
+                }
             }
         }
         let changed = bytes != seeds[which];
@@ -991,13 +1006,9 @@ fn regression_a_restored_state_at_a_huge_time_does_not_hang() {
     // no progress and doStep never returned. Now fmi2Error (step size) at once.
     let fmu = Fmu::new();
     let mut bytes = seed_states(&fmu)[1].clone();
-    let (reals, _) = layout(bytes.len());
-    let params = model_variables()
-        .iter()
-        .filter(|v| v.causality != "output")
-        .count();
-    let t_flight = reals[5 + params];
-    for at in [13 + 8 * 3, 13 + 8 * 4, t_flight] {
+    layout(bytes.len());
+    let t_flight = word(7 + parameter_count());
+    for at in [word(4), word(5), t_flight] {
         bytes[at..at + 8].copy_from_slice(&1e18f64.to_le_bytes()); // time, last, flight t
     }
     fix_checksum(&mut bytes);

@@ -1,75 +1,25 @@
 //! The exported FMI 2.0 functions: every common and co-simulation function (fmpy resolves
-//! them all at load). Each one checks its pointers, turns them into slices, and calls the
-//! safe `Instance` inside `catch_unwind`, so no panic crosses the C ABI.
+//! them all at load). Each one names itself with its `Function` token, goes through
+//! `call::guarded` (instance lookup, state check, panic catch, status), turns its pointers
+//! into slices and calls the safe `Instance`.
 
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicUsize, Ordering};
 
-use super::instance::{Call, Instance, Sim, State};
+use rocket3dof_description::MODEL_IDENTIFIER;
+use rocket3dof_model::vars::Value;
+
+use super::call::{guarded, handle, Handle};
+use super::function::Function;
+use super::instance::{CType, Instance};
 use super::logger::{Category, Logger};
+use super::sim::Sim;
+use super::status::{Fmi2Error, Fmi2Result};
 use super::types::*;
-use crate::model_description::{guid, MODEL_IDENTIFIER};
-use crate::vars::{Type, Value};
-
-/// Instances alive in this process, so that the library's unload knows whether a host
-/// thread may still be inside the FMU (a count for that only: no instance state is global).
-static LIVE_INSTANCES: AtomicUsize = AtomicUsize::new(0);
-
-/// Runs when the host unloads the library (dlclose) and at process exit. Rust does not drop
-/// statics, so the variable table built on first use would be lost with every load; it is
-/// freed here unless an instance is still alive (then a thread of the host may still be in
-/// an FMU call, so it is left alone: a host that never frees its instances leaks anyway).
-#[cfg(target_os = "linux")]
-extern "C" fn unload() {
-    if LIVE_INSTANCES.load(Ordering::SeqCst) == 0 {
-        // SAFETY: no instance is alive, so no FMU call holds a reference into the table.
-        unsafe { crate::vars::free_table() };
-    }
-}
-
-#[cfg(target_os = "linux")]
-#[used]
-#[link_section = ".fini_array"]
-static UNLOAD: extern "C" fn() = unload;
-
-/// Marks a live instance; cleared when it is freed, so a stale pointer is refused.
-const MAGIC: u64 = 0x5233_444f_465f_4649; // "R3DOF_FI"
-
-struct Handle {
-    magic: u64,
-    instance: Instance,
-}
-
-/// The instance behind a component pointer, or None for NULL or a freed instance.
-unsafe fn handle<'a>(c: Component) -> Option<&'a mut Handle> {
-    let h = (c as *mut Handle).as_mut()?;
-    (h.magic == MAGIC).then_some(h)
-}
-
-/// Run `f` on the instance; a panic becomes fmi2Error with a log message and the Error state.
-fn guarded(c: Component, function: &str, f: impl FnOnce(&mut Instance) -> Status) -> Status {
-    // SAFETY: the host passes a component from fmi2Instantiate (NULL and freed are refused).
-    let Some(h) = (unsafe { handle(c) }) else {
-        return Status::Error;
-    };
-    let instance = &mut h.instance;
-    match catch_unwind(AssertUnwindSafe(|| f(instance))) {
-        Ok(s) => s,
-        Err(_) => {
-            instance.sim.state = State::Error;
-            instance.log.log(
-                Status::Error,
-                Category::Error,
-                &format!("{function}: internal error (a bug in the FMU); call fmi2Reset"),
-            );
-            Status::Error
-        }
-    }
-}
+use crate::GUID;
 
 /// A C array as a slice: empty when n is 0, None when NULL or absurdly long.
 unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
@@ -92,8 +42,8 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     Some(std::slice::from_raw_parts_mut(p, n))
 }
 
-fn null_argument(instance: &Instance, function: &str, what: &str) -> Status {
-    instance.error(&format!("{function}: {what} is NULL"))
+fn null_argument(instance: &Instance, f: Function, what: &str) -> Fmi2Error {
+    instance.error(&format!("{}: {what} is NULL", f.name()))
 }
 
 // Inquire platform and version ---------------------------------------------------------------
@@ -131,9 +81,6 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: Boolean,
     logging_on: Boolean,
 ) -> Component {
-    // Counted from here: this call reads the variable table (the GUID) before it has an
-    // instance.
-    LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
     let result = catch_unwind(AssertUnwindSafe(|| {
         let name = match instance_name.as_ref() {
             Some(_) => CStr::from_ptr(instance_name).to_string_lossy().into_owned(),
@@ -158,14 +105,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
         } else {
             Some(CStr::from_ptr(fmu_guid).to_string_lossy())
         };
-        if given.as_deref() != Some(guid()) {
+        if given.as_deref() != Some(GUID) {
             log_without_instance(
                 functions,
                 &name,
                 &format!(
-                    "fmi2Instantiate: GUID {given:?} does not match this library's {}: the \
-                     modelDescription.xml belongs to another build",
-                    guid()
+                    "fmi2Instantiate: GUID {given:?} does not match this library's {GUID}: the \
+                     modelDescription.xml belongs to another build"
                 ),
             );
             return std::ptr::null_mut();
@@ -175,27 +121,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
             None => (None, std::ptr::null_mut()),
         };
         let log = Logger::new(logger, environment, &name, logging_on != FALSE);
-        let handle = Box::new(Handle {
-            magic: MAGIC,
-            instance: Instance::new(log),
-        });
-        Box::into_raw(handle) as Component
+        Box::into_raw(Box::new(Handle::new(Instance::new(log)))) as Component
     }));
-    let c = result.unwrap_or(std::ptr::null_mut());
-    if c.is_null() {
-        LIVE_INSTANCES.fetch_sub(1, Ordering::SeqCst);
-    }
-    c
+    result.unwrap_or(std::ptr::null_mut())
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: Component) {
     if let Some(h) = handle(c) {
-        h.magic = 0;
+        h.retire();
         let boxed = Box::from_raw(h as *mut Handle);
         // Dropping frees the FMU states the host did not free; never unwind into C.
         let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
-        LIVE_INSTANCES.fetch_sub(1, Ordering::SeqCst);
     }
 }
 
@@ -206,12 +143,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     n: usize,
     categories: *const FmiString,
 ) -> Status {
-    guarded(c, "fmi2SetDebugLogging", |inst| {
+    let f = Function::SetDebugLogging;
+    guarded(c, f, |inst| {
         let Some(list) = slice(categories, n) else {
-            return null_argument(inst, "fmi2SetDebugLogging", "categories");
+            return Err(null_argument(inst, f, "categories"));
         };
         if list.iter().any(|p| p.is_null()) {
-            return null_argument(inst, "fmi2SetDebugLogging", "a category name");
+            return Err(null_argument(inst, f, "a category name"));
         }
         let names: Vec<&CStr> = list.iter().map(|p| CStr::from_ptr(*p)).collect();
         inst.set_debug_logging(logging_on != FALSE, &names)
@@ -229,7 +167,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_time_defined: Boolean,
     stop_time: Real,
 ) -> Status {
-    guarded(c, "fmi2SetupExperiment", |inst| {
+    guarded(c, Function::SetupExperiment, |inst| {
         inst.setup_experiment(
             (tolerance_defined != FALSE).then_some(tolerance),
             start_time,
@@ -240,26 +178,26 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Component) -> Status {
-    guarded(c, "fmi2EnterInitializationMode", |i| {
+    guarded(c, Function::EnterInitializationMode, |i| {
         i.enter_initialization_mode()
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Component) -> Status {
-    guarded(c, "fmi2ExitInitializationMode", |i| {
+    guarded(c, Function::ExitInitializationMode, |i| {
         i.exit_initialization_mode()
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: Component) -> Status {
-    guarded(c, "fmi2Terminate", |i| i.terminate())
+    guarded(c, Function::Terminate, |i| i.terminate())
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: Component) -> Status {
-    guarded(c, "fmi2Reset", |i| i.reset())
+    guarded(c, Function::Reset, |i| i.reset())
 }
 
 // Getting and setting values ----------------------------------------------------------------
@@ -269,15 +207,15 @@ unsafe fn get_values<T>(
     vr: *const ValueReference,
     n: usize,
     value: *mut T,
-    ty: Type,
-    function: &str,
+    ty: CType,
+    f: Function,
     convert: impl Fn(Value) -> T,
 ) -> Status {
-    guarded(c, function, |inst| {
+    guarded(c, f, |inst| {
         let (Some(vrs), Some(out)) = (slice(vr, n), slice_mut(value, n)) else {
-            return null_argument(inst, function, "vr or value");
+            return Err(null_argument(inst, f, "vr or value"));
         };
-        inst.get(vrs, out, ty, function, convert)
+        inst.get(vrs, out, ty, f, convert)
     })
 }
 
@@ -286,31 +224,23 @@ unsafe fn set_values<T: Copy>(
     vr: *const ValueReference,
     n: usize,
     value: *const T,
-    ty: Type,
-    function: &str,
+    ty: CType,
+    f: Function,
     convert: impl Fn(T) -> Value,
 ) -> Status {
-    guarded(c, function, |inst| {
+    guarded(c, f, |inst| {
         let (Some(vrs), Some(values)) = (slice(vr, n), slice(value, n)) else {
-            return null_argument(inst, function, "vr or value");
+            return Err(null_argument(inst, f, "vr or value"));
         };
         let values: Vec<Value> = values.iter().map(|v| convert(*v)).collect();
-        inst.set(vrs, &values, ty, function)
+        inst.set(vrs, &values, ty, f)
     })
-}
-
-fn real_of(v: Value) -> Real {
-    match v {
-        Value::Real(x) => x,
-        Value::Integer(i) => i as f64,
-        Value::Boolean(b) => b as i32 as f64,
-    }
 }
 
 fn integer_of(v: Value) -> Integer {
     match v {
         Value::Integer(i) => i,
-        other => real_of(other) as Integer,
+        other => other.as_f64() as Integer,
     }
 }
 
@@ -321,7 +251,15 @@ pub unsafe extern "C" fn fmi2GetReal(
     n: usize,
     value: *mut Real,
 ) -> Status {
-    get_values(c, vr, n, value, Type::Real, "fmi2GetReal", real_of)
+    get_values(
+        c,
+        vr,
+        n,
+        value,
+        CType::Real,
+        Function::GetReal,
+        Value::as_f64,
+    )
 }
 
 #[no_mangle]
@@ -331,7 +269,15 @@ pub unsafe extern "C" fn fmi2GetInteger(
     n: usize,
     value: *mut Integer,
 ) -> Status {
-    get_values(c, vr, n, value, Type::Integer, "fmi2GetInteger", integer_of)
+    get_values(
+        c,
+        vr,
+        n,
+        value,
+        CType::Integer,
+        Function::GetInteger,
+        integer_of,
+    )
 }
 
 #[no_mangle]
@@ -341,8 +287,8 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     n: usize,
     value: *mut Boolean,
 ) -> Status {
-    get_values(c, vr, n, value, Type::Boolean, "fmi2GetBoolean", |v| {
-        (real_of(v) != 0.0) as Boolean
+    get_values(c, vr, n, value, CType::Boolean, Function::GetBoolean, |v| {
+        (v.as_f64() != 0.0) as Boolean
     })
 }
 
@@ -353,7 +299,7 @@ pub unsafe extern "C" fn fmi2GetString(
     n: usize,
     value: *mut FmiString,
 ) -> Status {
-    no_strings(c, vr, n, value as *const FmiString, "fmi2GetString")
+    no_strings(c, vr, n, value as *const FmiString, Function::GetString)
 }
 
 #[no_mangle]
@@ -363,7 +309,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     n: usize,
     value: *const Real,
 ) -> Status {
-    set_values(c, vr, n, value, Type::Real, "fmi2SetReal", Value::Real)
+    set_values(c, vr, n, value, CType::Real, Function::SetReal, Value::Real)
 }
 
 #[no_mangle]
@@ -378,8 +324,8 @@ pub unsafe extern "C" fn fmi2SetInteger(
         vr,
         n,
         value,
-        Type::Integer,
-        "fmi2SetInteger",
+        CType::Integer,
+        Function::SetInteger,
         Value::Integer,
     )
 }
@@ -391,7 +337,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     n: usize,
     value: *const Boolean,
 ) -> Status {
-    set_values(c, vr, n, value, Type::Boolean, "fmi2SetBoolean", |b| {
+    set_values(c, vr, n, value, CType::Boolean, Function::SetBoolean, |b| {
         Value::Boolean(b != FALSE)
     })
 }
@@ -403,7 +349,7 @@ pub unsafe extern "C" fn fmi2SetString(
     n: usize,
     value: *const FmiString,
 ) -> Status {
-    no_strings(c, vr, n, value, "fmi2SetString")
+    no_strings(c, vr, n, value, Function::SetString)
 }
 
 /// The FMU has no String variables: an empty call succeeds, any value reference is refused.
@@ -412,61 +358,61 @@ unsafe fn no_strings(
     vr: *const ValueReference,
     n: usize,
     value: *const FmiString,
-    function: &str,
+    f: Function,
 ) -> Status {
-    let call = if function == "fmi2SetString" {
-        Call::SetValues
-    } else {
-        Call::GetValues
-    };
-    guarded(c, function, |inst| {
-        if let Err(s) = inst.check(call, function) {
-            return s;
-        }
+    guarded(c, f, |inst| {
         let (Some(vrs), Some(_)) = (slice(vr, n), slice(value, n)) else {
-            return null_argument(inst, function, "vr or value");
+            return Err(null_argument(inst, f, "vr or value"));
         };
         match vrs.first() {
-            None => Status::Ok,
-            Some(vr) => inst.error(&format!(
-                "{function}: value reference {vr} is not a String (this FMU has no String variables)"
-            )),
+            None => Ok(()),
+            Some(vr) => Err(inst.error(&format!(
+                "{}: value reference {vr} is not a String (this FMU has no String variables)",
+                f.name()
+            ))),
         }
     })
 }
 
 // FMU state ----------------------------------------------------------------------------------
 
+/// Run `body` on the FMU state pointer in `*state` (NULL or one of ours), writing back what
+/// it leaves there.
+unsafe fn with_state_slot(
+    inst: &mut Instance,
+    f: Function,
+    state: *mut FmuStatePtr,
+    body: impl FnOnce(&mut Instance, &mut *mut Sim) -> Fmi2Result,
+) -> Fmi2Result {
+    let Some(slot) = state.as_mut() else {
+        return Err(null_argument(inst, f, "FMUstate"));
+    };
+    let mut p = *slot as *mut Sim;
+    let r = body(inst, &mut p);
+    *slot = p as FmuStatePtr;
+    r
+}
+
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuStatePtr) -> Status {
-    guarded(c, "fmi2GetFMUstate", |inst| match state.as_mut() {
-        None => null_argument(inst, "fmi2GetFMUstate", "FMUstate"),
-        Some(slot) => {
-            let mut p = *slot as *mut Sim;
-            let s = inst.get_fmu_state(&mut p);
-            *slot = p as FmuStatePtr;
-            s
-        }
+    let f = Function::GetFmuState;
+    guarded(c, f, |inst| {
+        with_state_slot(inst, f, state, |i, p| i.get_fmu_state(p))
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuStatePtr) -> Status {
-    guarded(c, "fmi2SetFMUstate", |inst| {
+    guarded(c, Function::SetFmuState, |inst| {
         inst.set_fmu_state(state as *mut Sim)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, state: *mut FmuStatePtr) -> Status {
-    guarded(c, "fmi2FreeFMUstate", |inst| match state.as_mut() {
-        None => null_argument(inst, "fmi2FreeFMUstate", "FMUstate"),
-        Some(slot) => {
-            let mut p = *slot as *mut Sim;
-            let s = inst.free_fmu_state(&mut p);
-            *slot = p as FmuStatePtr;
-            s
-        }
+    let f = Function::FreeFmuState;
+    guarded(c, f, |inst| {
+        with_state_slot(inst, f, state, |i, p| i.free_fmu_state(p))
     })
 }
 
@@ -476,11 +422,10 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: FmuStatePtr,
     size: *mut usize,
 ) -> Status {
-    guarded(c, "fmi2SerializedFMUstateSize", |inst| {
-        match size.as_mut() {
-            None => null_argument(inst, "fmi2SerializedFMUstateSize", "size"),
-            Some(size) => inst.serialized_size(state as *mut Sim, size),
-        }
+    let f = Function::SerializedFmuStateSize;
+    guarded(c, f, |inst| match size.as_mut() {
+        None => Err(null_argument(inst, f, "size")),
+        Some(size) => inst.serialized_size(state as *mut Sim, size),
     })
 }
 
@@ -491,11 +436,10 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut Byte,
     size: usize,
 ) -> Status {
-    guarded(c, "fmi2SerializeFMUstate", |inst| {
-        match slice_mut(bytes as *mut u8, size) {
-            None => null_argument(inst, "fmi2SerializeFMUstate", "serializedState"),
-            Some(buf) => inst.serialize(state as *mut Sim, buf),
-        }
+    let f = Function::SerializeFmuState;
+    guarded(c, f, |inst| match slice_mut(bytes as *mut u8, size) {
+        None => Err(null_argument(inst, f, "serializedState")),
+        Some(buf) => inst.serialize(state as *mut Sim, buf),
     })
 }
 
@@ -506,18 +450,12 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut FmuStatePtr,
 ) -> Status {
-    guarded(c, "fmi2DeSerializeFMUstate", |inst| {
-        let (Some(buf), Some(slot)) = (slice(bytes as *const u8, size), state.as_mut()) else {
-            return null_argument(
-                inst,
-                "fmi2DeSerializeFMUstate",
-                "serializedState or FMUstate",
-            );
+    let f = Function::DeSerializeFmuState;
+    guarded(c, f, |inst| {
+        let (Some(buf), Some(_)) = (slice(bytes as *const u8, size), state.as_ref()) else {
+            return Err(null_argument(inst, f, "serializedState or FMUstate"));
         };
-        let mut p = *slot as *mut Sim;
-        let s = inst.deserialize(buf, &mut p);
-        *slot = p as FmuStatePtr;
-        s
+        with_state_slot(inst, f, state, |i, p| i.deserialize(buf, p))
     })
 }
 
@@ -533,12 +471,9 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dv_known: *const Real,
     _dv_unknown: *mut Real,
 ) -> Status {
-    guarded(c, "fmi2GetDirectionalDerivative", |inst| {
-        inst.unsupported(
-            Call::DirectionalDerivative,
-            "fmi2GetDirectionalDerivative",
-            "providesDirectionalDerivative is false",
-        )
+    let f = Function::GetDirectionalDerivative;
+    guarded(c, f, |inst| {
+        inst.unsupported(f, "providesDirectionalDerivative is false")
     })
 }
 
@@ -550,12 +485,9 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _order: *const Integer,
     _value: *const Real,
 ) -> Status {
-    guarded(c, "fmi2SetRealInputDerivatives", |inst| {
-        inst.unsupported(
-            Call::SetRealInputDerivatives,
-            "fmi2SetRealInputDerivatives",
-            "canInterpolateInputs is false",
-        )
+    let f = Function::SetRealInputDerivatives;
+    guarded(c, f, |inst| {
+        inst.unsupported(f, "canInterpolateInputs is false")
     })
 }
 
@@ -567,12 +499,9 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const Integer,
     _value: *mut Real,
 ) -> Status {
-    guarded(c, "fmi2GetRealOutputDerivatives", |inst| {
-        inst.unsupported(
-            Call::GetRealOutputDerivatives,
-            "fmi2GetRealOutputDerivatives",
-            "maxOutputDerivativeOrder is 0",
-        )
+    let f = Function::GetRealOutputDerivatives;
+    guarded(c, f, |inst| {
+        inst.unsupported(f, "maxOutputDerivativeOrder is 0")
     })
 }
 
@@ -585,36 +514,34 @@ pub unsafe extern "C" fn fmi2DoStep(
     communication_step_size: Real,
     _no_set_fmu_state_prior_to_current_point: Boolean,
 ) -> Status {
-    guarded(c, "fmi2DoStep", |inst| {
+    guarded(c, Function::DoStep, |inst| {
         inst.do_step(current_communication_point, communication_step_size)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: Component) -> Status {
-    guarded(c, "fmi2CancelStep", |inst| {
-        inst.unsupported(
-            Call::CancelStep,
-            "fmi2CancelStep",
-            "doStep never runs asynchronously",
-        )
+    let f = Function::CancelStep;
+    // Never reached past the state check: no state allows it.
+    guarded(c, f, |inst| {
+        inst.unsupported(f, "doStep never runs asynchronously")
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStatus(c: Component, _kind: c_int, _value: *mut Status) -> Status {
-    guarded(c, "fmi2GetStatus", |inst| {
-        inst.no_status(
-            "fmi2GetStatus",
-            "doStep never returns fmi2Pending, so there is no asynchronous status",
-        )
+    guarded(c, Function::GetStatus, |inst| {
+        Err(inst.status_not_available(
+            "fmi2GetStatus: doStep never returns fmi2Pending, so there is no asynchronous status",
+        ))
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: Component, kind: c_int, value: *mut Real) -> Status {
-    guarded(c, "fmi2GetRealStatus", |inst| match value.as_mut() {
-        None => null_argument(inst, "fmi2GetRealStatus", "value"),
+    let f = Function::GetRealStatus;
+    guarded(c, f, |inst| match value.as_mut() {
+        None => Err(null_argument(inst, f, "value")),
         Some(v) => inst.real_status(kind, v),
     })
 }
@@ -625,8 +552,8 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     _kind: c_int,
     _value: *mut Integer,
 ) -> Status {
-    guarded(c, "fmi2GetIntegerStatus", |inst| {
-        inst.no_status("fmi2GetIntegerStatus", "no integer status kinds exist")
+    guarded(c, Function::GetIntegerStatus, |inst| {
+        Err(inst.status_not_available("fmi2GetIntegerStatus: no integer status kinds exist"))
     })
 }
 
@@ -636,8 +563,9 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: c_int,
     value: *mut Boolean,
 ) -> Status {
-    guarded(c, "fmi2GetBooleanStatus", |inst| match value.as_mut() {
-        None => null_argument(inst, "fmi2GetBooleanStatus", "value"),
+    let f = Function::GetBooleanStatus;
+    guarded(c, f, |inst| match value.as_mut() {
+        None => Err(null_argument(inst, f, "value")),
         Some(v) => inst.boolean_status(kind, v),
     })
 }
@@ -648,10 +576,9 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     _kind: c_int,
     _value: *mut FmiString,
 ) -> Status {
-    guarded(c, "fmi2GetStringStatus", |inst| {
-        inst.no_status(
-            "fmi2GetStringStatus",
-            "fmi2PendingStatus is never available: doStep is synchronous",
-        )
+    guarded(c, Function::GetStringStatus, |inst| {
+        Err(inst.status_not_available(
+            "fmi2GetStringStatus: fmi2PendingStatus is never available: doStep is synchronous",
+        ))
     })
 }

@@ -5,7 +5,7 @@
 use std::ffi::CString;
 
 use super::types::{CallbackLogger, ComponentEnvironment, Status};
-use crate::model_description::LOG_CATEGORIES;
+use rocket3dof_description::LOG_CATEGORIES;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
@@ -15,7 +15,7 @@ pub enum Category {
     Calls = 3,
 }
 
-/// In the order of `model_description::LOG_CATEGORIES`, which names and describes them.
+/// In the order of `rocket3dof_description::LOG_CATEGORIES`, which names and describes them.
 const CATEGORIES: [Category; 4] = [
     Category::Error,
     Category::Warning,

@@ -1,8 +1,21 @@
-//! The FMI 2.0 co-simulation C ABI. No physics here: `instance` runs the state machine
-//! over `model::Flight`, `api` exports the C functions, `snapshot` serializes FMU states.
+//! The FMI 2.0 co-simulation C ABI. No physics here.
+//!
+//! - `types`: the C types of the standard's headers.
+//! - `status`: `Fmi2Result`, what every call returns before it becomes a C status.
+//! - `logger`: messages to the host's logger callback.
+//! - `sim`: the plain data of one instance (an FMU state is a copy of it).
+//! - `snapshot`: FMU states as bytes.
+//! - `call`: the FMI functions, each with its name and the states that allow it, and the
+//!   guarded call every export goes through.
+//! - `instance`: the state machine over `Sim`: values, stepping, FMU states.
+//! - `api`: the exported functions.
 
 pub mod api;
+pub mod call;
+pub mod function;
 pub mod instance;
 pub mod logger;
+pub mod sim;
 pub mod snapshot;
+pub mod status;
 pub mod types;

@@ -1,29 +1,25 @@
-//! Serialized FMU states: a versioned, checksummed byte layout of `Sim`, read back with every
-//! value checked (parameters through the variable table's rules), so arbitrary bytes give
-//! an error, never a broken instance.
+//! Serialized FMU states: a versioned, checksummed byte layout of a [`Sim`], read back with
+//! every value checked (the parameters through the model table's rules, the flight by
+//! `Flight::from_words`), so arbitrary bytes give an error, never a broken instance.
+//!
+//! Layout: magic (8 bytes), version (4), then little-endian f64 words: the instance's
+//! [`SIM_WORDS`], every parameter and input of the table in index order, the flight's
+//! `Flight::WORDS`; then an FNV-1a checksum (8) of all that precedes it.
 
-use super::instance::{Sim, State};
-use crate::model::dynamics::Phase;
-use crate::model::flight::Stats;
-use crate::vars::{self, Causality, Type, Value};
+use rocket3dof_model::vars::{self, Kind, Type, Value};
+use rocket3dof_model::Flight;
+
+use super::sim::{Sim, State};
 
 const MAGIC: &[u8; 8] = b"R3DOFSTA";
 /// Bump when the layout changes; older bytes are then refused with a clear message.
-pub const VERSION: u32 = 1;
-
-fn parameters() -> impl Iterator<Item = &'static vars::Variable> {
-    vars::variables()
-        .iter()
-        .filter(|v| v.causality != Causality::Output)
-}
-
+pub const VERSION: u32 = 2;
+/// state, start_time, stop_time, tolerance, time, last_successful_time, ended.
+const SIM_WORDS: usize = 7;
+const HEADER: usize = MAGIC.len() + 4;
+const WORDS: usize = SIM_WORDS + vars::SETTABLE_COUNT + Flight::WORDS;
 /// Bytes of a serialized state.
-pub fn size() -> usize {
-    let header = MAGIC.len() + 4;
-    let sim = 1 + 5 * 8 + 1;
-    let flight = 8 + 6 * 8 + 3 + 3 * 8 + 1 + 3 * 8;
-    header + sim + parameters().count() * 8 + flight + 8
-}
+pub const SIZE: usize = HEADER + 8 * WORDS + 8;
 
 fn checksum(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf29ce484222325, |h, &b| {
@@ -31,190 +27,108 @@ fn checksum(bytes: &[u8]) -> u64 {
     })
 }
 
-struct Writer<'a> {
-    buf: &'a mut [u8],
-    at: usize,
+fn settable() -> impl Iterator<Item = vars::Scalar> {
+    vars::scalars().filter(|s| s.var.kind != Kind::Output)
 }
 
-impl Writer<'_> {
-    fn bytes(&mut self, b: &[u8]) {
-        self.buf[self.at..self.at + b.len()].copy_from_slice(b);
-        self.at += b.len();
-    }
-    fn f64(&mut self, x: f64) {
-        self.bytes(&x.to_le_bytes());
-    }
-    fn u64(&mut self, x: u64) {
-        self.bytes(&x.to_le_bytes());
-    }
-    fn u8(&mut self, x: u8) {
-        self.bytes(&[x]);
-    }
-}
-
-/// Write `sim` into `buf`, which has exactly `size()` bytes.
+/// Write `sim` into `buf`, which has exactly [`SIZE`] bytes.
 pub fn encode(sim: &Sim, buf: &mut [u8]) {
-    let mut w = Writer { buf, at: 0 };
-    w.bytes(MAGIC);
-    w.bytes(&VERSION.to_le_bytes());
-    w.u8(sim.state as u8);
-    for x in [
+    let mut words = Vec::with_capacity(WORDS);
+    words.extend([
+        sim.state as u8 as f64,
         sim.start_time,
         sim.stop_time,
         sim.tolerance,
         sim.time,
         sim.last_successful_time,
-    ] {
-        w.f64(x);
-    }
-    w.u8(sim.ended as u8);
+        sim.ended as u8 as f64,
+    ]);
     let outputs = sim.flight.outputs(&sim.params);
-    for v in parameters() {
-        let x = match vars::get(v.var, &sim.params, &outputs) {
-            Value::Real(x) => x,
-            Value::Integer(i) => i as f64,
-            Value::Boolean(b) => b as i32 as f64,
-        };
-        w.f64(x);
+    words.extend(settable().map(|s| vars::get(s, &sim.params, &outputs).as_f64()));
+    words.extend(sim.flight.to_words());
+    debug_assert_eq!(words.len(), WORDS);
+    buf[..MAGIC.len()].copy_from_slice(MAGIC);
+    buf[MAGIC.len()..HEADER].copy_from_slice(&VERSION.to_le_bytes());
+    for (k, w) in words.iter().enumerate() {
+        buf[HEADER + 8 * k..HEADER + 8 * (k + 1)].copy_from_slice(&w.to_le_bytes());
     }
-    let f = &sim.flight;
-    w.f64(f.t);
-    for x in f.y {
-        w.f64(x);
-    }
-    w.u8(f.phase as u8);
-    w.u8(f.flamed_out as u8);
-    w.u8(f.layer as u8);
-    for x in [f.h_next, f.h_max, f.t_h_max] {
-        w.f64(x);
-    }
-    w.u8(f.apogee_reached as u8);
-    for x in [
-        f.stats.rhs_evaluations,
-        f.stats.accepted_steps,
-        f.stats.rejected_steps,
-    ] {
-        w.u64(x);
-    }
-    let end = w.at;
-    let sum = checksum(&w.buf[..end]);
-    w.u64(sum);
-    debug_assert_eq!(w.at, size());
+    let sum = checksum(&buf[..SIZE - 8]);
+    buf[SIZE - 8..].copy_from_slice(&sum.to_le_bytes());
 }
 
-struct Reader<'a> {
-    buf: &'a [u8],
-    at: usize,
-}
-
-impl Reader<'_> {
-    fn take<const K: usize>(&mut self) -> [u8; K] {
-        let b: [u8; K] = self.buf[self.at..self.at + K]
-            .try_into()
-            .expect("length checked");
-        self.at += K;
-        b
-    }
-    fn f64(&mut self) -> f64 {
-        f64::from_le_bytes(self.take())
-    }
-    fn u64(&mut self) -> u64 {
-        u64::from_le_bytes(self.take())
-    }
-    fn u8(&mut self) -> u8 {
-        self.take::<1>()[0]
-    }
-    fn flag(&mut self, what: &str) -> Result<bool, String> {
-        match self.u8() {
-            0 => Ok(false),
-            1 => Ok(true),
-            b => Err(format!("{what} = {b} is not a Boolean")),
-        }
-    }
-}
-
-/// Read a state written by `encode`; any inconsistency is an error naming what is wrong.
+/// Read a state written by [`encode`]; any inconsistency is an error naming what is wrong.
 pub fn decode(bytes: &[u8]) -> Result<Sim, String> {
-    let n = size();
-    if bytes.len() < MAGIC.len() + 4 || &bytes[..MAGIC.len()] != MAGIC {
+    if bytes.len() < HEADER || &bytes[..MAGIC.len()] != MAGIC {
         return Err("these bytes are not a Rocket3DOF FMU state (wrong magic number)".into());
     }
-    let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
+    let version = u32::from_le_bytes(bytes[MAGIC.len()..HEADER].try_into().expect("4 bytes"));
     if version != VERSION {
         return Err(format!(
             "the serialized state has layout version {version}; this FMU reads version {VERSION}"
         ));
     }
-    if bytes.len() != n {
+    if bytes.len() != SIZE {
         return Err(format!(
-            "the serialized state has {} bytes; version {VERSION} has {n}",
+            "the serialized state has {} bytes; version {VERSION} has {SIZE}",
             bytes.len()
         ));
     }
-    let stored = u64::from_le_bytes(bytes[n - 8..].try_into().expect("8 bytes"));
-    if checksum(&bytes[..n - 8]) != stored {
+    let stored = u64::from_le_bytes(bytes[SIZE - 8..].try_into().expect("8 bytes"));
+    if checksum(&bytes[..SIZE - 8]) != stored {
         return Err("the serialized state is corrupt (checksum mismatch)".into());
     }
-    let mut r = Reader { buf: bytes, at: 12 };
-    let mut sim = Sim {
-        state: State::from_u8(r.u8()).ok_or("unknown instance state")?,
-        ..Sim::default()
-    };
-    let [start, stop, tol, time, last] = [r.f64(), r.f64(), r.f64(), r.f64(), r.f64()];
+    let mut words = bytes[HEADER..SIZE - 8]
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")));
+    let mut next = move || words.next().expect("SIZE holds WORDS words");
+    let state = next();
+    let state = (state.fract() == 0.0 && (0.0..6.0).contains(&state))
+        .then(|| State::from_u8(state as u8))
+        .flatten()
+        .ok_or_else(|| format!("the serialized state holds an unknown instance state {state}"))?;
+    let [start, stop, tol, time, last, ended] = std::array::from_fn(|_| next());
     if !(start.is_finite() && time.is_finite() && last.is_finite() && !stop.is_nan()) {
         return Err("the serialized state holds a non-finite time".into());
     }
     if !(tol == 0.0 || (1e-14..=1e-2).contains(&tol)) {
         return Err(format!("the serialized state holds a tolerance of {tol}"));
     }
-    (sim.start_time, sim.stop_time, sim.tolerance, sim.time) = (start, stop, tol, time);
-    sim.last_successful_time = last;
-    sim.ended = r.flag("ended")?;
-    for v in parameters() {
-        let x = r.f64();
-        let value = match v.ty {
+    if ended != 0.0 && ended != 1.0 {
+        return Err(format!("ended = {ended} is not a Boolean"));
+    }
+    let mut sim = Sim {
+        state,
+        start_time: start,
+        stop_time: stop,
+        tolerance: tol,
+        time,
+        last_successful_time: last,
+        ended: ended == 1.0,
+        ..Sim::default()
+    };
+    for s in settable() {
+        let x = next();
+        let value = match s.var.ty {
             Type::Real => Value::Real(x),
-            Type::Integer | Type::Enumeration if x.fract() == 0.0 => Value::Integer(x as i32),
-            Type::Integer | Type::Enumeration => {
-                return Err(format!("{} = {x} is not an integer", v.name))
+            Type::Integer | Type::Enumeration(_) if x.fract() == 0.0 && x.abs() < 2e9 => {
+                Value::Integer(x as i32)
+            }
+            Type::Integer | Type::Enumeration(_) => {
+                return Err(format!("{} = {x} is not an integer", s.name()))
             }
             Type::Boolean => Value::Boolean(x != 0.0),
         };
-        vars::set(v, &mut sim.params, value)
+        vars::set(s, &mut sim.params, value)
             .map_err(|e| format!("the serialized state holds a bad parameter: {e}"))?;
     }
-    let f = &mut sim.flight;
-    f.t = r.f64();
-    for x in f.y.iter_mut() {
-        *x = r.f64();
-    }
-    f.phase = Phase::from_u8(r.u8()).ok_or("unknown flight phase")?;
-    f.flamed_out = r.flag("flamed_out")?;
-    f.layer = r.u8() as usize;
-    if f.layer >= crate::model::atmosphere::LAYERS {
-        return Err(format!("ISA layer {} does not exist", f.layer));
-    }
-    (f.h_next, f.h_max, f.t_h_max) = (r.f64(), r.f64(), r.f64());
-    f.apogee_reached = r.flag("apogee_reached")?;
-    f.stats = Stats {
-        rhs_evaluations: r.u64(),
-        accepted_steps: r.u64(),
-        rejected_steps: r.u64(),
-    };
-    let finite =
-        f.y.iter()
-            .chain([&f.t, &f.h_next, &f.h_max, &f.t_h_max])
-            .all(|x| x.is_finite());
-    if !finite || f.h_next < 0.0 {
-        return Err("the serialized state holds a non-finite flight state".into());
-    }
+    let flight: [f64; Flight::WORDS] = std::array::from_fn(|_| next());
+    sim.flight = Flight::from_words(&flight).map_err(|e| format!("the serialized state: {e}"))?;
     Ok(sim)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::Flight;
 
     fn flown() -> Sim {
         let mut sim = Sim::default();
@@ -229,7 +143,7 @@ mod tests {
     #[test]
     fn round_trip_is_exact() {
         let sim = flown();
-        let mut buf = vec![0; size()];
+        let mut buf = vec![0; SIZE];
         encode(&sim, &mut buf);
         assert_eq!(decode(&buf).unwrap(), sim);
     }
@@ -237,7 +151,7 @@ mod tests {
     #[test]
     fn restored_state_continues_bit_identically() {
         let sim = flown();
-        let mut buf = vec![0; size()];
+        let mut buf = vec![0; SIZE];
         encode(&sim, &mut buf);
         let mut a: Flight = sim.flight;
         let mut b: Flight = decode(&buf).unwrap().flight;
@@ -248,7 +162,7 @@ mod tests {
 
     #[test]
     fn damaged_bytes_are_refused_with_a_reason() {
-        let mut buf = vec![0; size()];
+        let mut buf = vec![0; SIZE];
         encode(&flown(), &mut buf);
         assert!(decode(&buf[..buf.len() - 1]).unwrap_err().contains("bytes"));
         let mut bad = buf.clone();

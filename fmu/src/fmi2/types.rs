@@ -1,6 +1,6 @@
 //! The FMI 2.0 C types (fmi2TypesPlatform.h, fmi2FunctionTypes.h). Written here rather than
 //! taken from `fmi-sys`, which would add a bindgen/libclang build and a stray exported
-//! symbol to the FMU (DESIGN.md).
+//! symbol to the FMU (docs/fmi-hosts.md).
 
 use std::ffi::{c_char, c_int, c_void};
 

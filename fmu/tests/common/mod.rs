@@ -15,7 +15,7 @@ pub use rocket3dof::fmi2::types::{
     CallbackFunctions, CallbackLogger, Component, FmuStatePtr, Status, CO_SIMULATION,
     DO_STEP_STATUS, LAST_SUCCESSFUL_TIME, PENDING_STATUS, TERMINATED,
 };
-use rocket3dof::model_description::guid;
+use rocket3dof::GUID;
 
 pub const OK: Status = Status::Ok;
 pub const DISCARD: Status = Status::Discard;
@@ -148,7 +148,7 @@ impl Fmu {
     pub fn named(name: &str, logging_on: bool) -> Self {
         let log = Box::<Log>::default();
         let callbacks = Box::new(callbacks(&log));
-        let (name, guid) = (cstr(name), cstr(guid()));
+        let (name, guid) = (cstr(name), cstr(GUID));
         let resources = cstr("file:///nonexistent/resources");
         let c = unsafe {
             fmi2Instantiate(
@@ -411,8 +411,12 @@ pub struct ModelVariable {
 
 /// The ScalarVariables of modelDescription.xml (as written by the FMU crate for build.rs).
 pub fn model_variables() -> &'static [ModelVariable] {
-    static VARS: std::sync::LazyLock<Vec<ModelVariable>> =
-        std::sync::LazyLock::new(|| parse(&rocket3dof::model_description::xml()));
+    static VARS: std::sync::LazyLock<Vec<ModelVariable>> = std::sync::LazyLock::new(|| {
+        parse(
+            &std::fs::read_to_string(rocket3dof::MODEL_DESCRIPTION_PATH)
+                .expect("the XML build.rs wrote"),
+        )
+    });
     &VARS
 }
 

@@ -1,63 +1,36 @@
-//! modelDescription.xml, written with quick-xml from the variable table, and the GUID: a
-//! hash of that same XML (with an empty guid attribute), so any change to the interface
-//! changes the GUID and a stale .fmu cannot be paired with a newer library.
+//! modelDescription.xml, written with quick-xml from the model's table of variables, and the
+//! GUID: a hash of that same XML (with an empty guid attribute), so any change to the
+//! interface changes the GUID and a stale .fmu cannot be paired with a newer library. Both
+//! are pure functions of the source: two builds give the same bytes.
 
 use std::io;
 
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
-
-use crate::vars::{
-    self, Causality, Rule, Type, Value, Variability, Variable, DISPLAY_UNITS, THRUST_MODELS, UNITS,
+use rocket3dof_model::vars::{
+    self, Enumeration, Kind, Rule, Scalar, Type, Value, DISPLAY_UNITS, UNITS, VARIABLES,
 };
+use rocket3dof_model::Params;
 
-/// The FMI model identifier: the name of the shared library in `binaries/linux64/`.
-pub const MODEL_IDENTIFIER: &str = "Rocket3DOF";
+use crate::{CAPABILITIES, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, LOG_CATEGORIES, MODEL_IDENTIFIER};
 
-/// Log categories the FMU knows (fmi2SetDebugLogging).
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    (
-        "logStatusError",
-        "errors: refused calls and values, with the reason",
-    ),
-    ("logStatusWarning", "warnings"),
-    (
-        "logEvents",
-        "flight events: lift-off, rail exit, flame-out, apogee, impact",
-    ),
-    ("logCalls", "every FMI call (verbose)"),
-];
-
-/// Default experiment: the default rocket lands after about 110 s.
-pub const DEFAULT_STOP_TIME: f64 = 150.0;
-pub const DEFAULT_STEP_SIZE: f64 = 0.05;
-
-/// The GUID of this build's interface.
-pub fn guid() -> &'static str {
-    // A fixed-size array, not a String: the statics of a shared library are not dropped
-    // when a host unloads it (dlclose), so a heap GUID was lost with every load (valgrind).
-    static GUID: std::sync::OnceLock<[u8; 38]> = std::sync::OnceLock::new();
-    let bytes = GUID.get_or_init(|| {
-        let xml = write("").expect("writing XML to memory");
-        let hex = format!("{:032x}", fnv1a_128(xml.as_bytes()));
-        let guid = format!(
-            "{{{}-{}-{}-{}-{}}}",
-            &hex[..8],
-            &hex[8..12],
-            &hex[12..16],
-            &hex[16..20],
-            &hex[20..]
-        );
-        guid.as_bytes()
-            .try_into()
-            .expect("a GUID has 38 characters")
-    });
-    std::str::from_utf8(bytes).expect("ASCII")
+/// The GUID of this interface: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+pub fn guid() -> String {
+    let xml = write("").expect("writing XML to memory");
+    let hex = format!("{:032x}", fnv1a_128(xml.as_bytes()));
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..]
+    )
 }
 
 /// The complete modelDescription.xml.
 pub fn xml() -> String {
-    write(guid()).expect("writing XML to memory")
+    write(&guid()).expect("writing XML to memory")
 }
 
 /// FNV-1a, 128 bit: a stable hash with no dependency.
@@ -78,30 +51,29 @@ fn number(x: f64) -> String {
     }
 }
 
-fn causality(v: &Variable) -> &'static str {
-    match v.causality {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
+/// FMI causality, variability and initial of a row's kind and type.
+fn attributes(kind: Kind, ty: Type) -> (&'static str, &'static str, Option<&'static str>) {
+    match kind {
+        Kind::FixedParameter => ("parameter", "fixed", Some("exact")),
+        Kind::TunableParameter => ("parameter", "tunable", Some("exact")),
+        // Inputs take no `initial`.
+        Kind::Input => ("input", "continuous", None),
+        Kind::Output if ty == Type::Real => ("output", "continuous", Some("calculated")),
+        Kind::Output => ("output", "discrete", Some("calculated")),
     }
 }
 
-fn variability(v: &Variable) -> &'static str {
-    match v.variability {
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
+/// The enumeration types of the table, each once, in order of first use.
+fn enumerations() -> Vec<&'static Enumeration> {
+    let mut out: Vec<&'static Enumeration> = Vec::new();
+    for v in VARIABLES {
+        if let Type::Enumeration(e) = v.ty {
+            if !out.iter().any(|o| o.name == e.name) {
+                out.push(e);
+            }
+        }
     }
-}
-
-/// `initial` as FMI 2.0 requires it for each causality (inputs take none).
-fn initial(v: &Variable) -> Option<&'static str> {
-    match v.causality {
-        Causality::Parameter => Some("exact"),
-        Causality::Input => None,
-        Causality::Output => Some("calculated"),
-    }
+    out
 }
 
 fn write(guid: &str) -> io::Result<String> {
@@ -111,7 +83,7 @@ fn write(guid: &str) -> io::Result<String> {
     let tool = format!("rocket3dof {version} (Rust, quick-xml)");
     let stop = number(DEFAULT_STOP_TIME);
     let step = number(DEFAULT_STEP_SIZE);
-    let tolerance = number(crate::model::Params::default().rel_tol);
+    let tolerance = number(Params::default().rel_tol);
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
@@ -129,20 +101,18 @@ fn write(guid: &str) -> io::Result<String> {
             ("numberOfEventIndicators", "0"),
         ])
         .write_inner_content(|w| {
+            let mut co = vec![("modelIdentifier", MODEL_IDENTIFIER)];
+            for (name, flag) in CAPABILITIES {
+                co.push((name, if *flag { "true" } else { "false" }));
+            }
+            // maxOutputDerivativeOrder goes after canInterpolateInputs, as before.
+            let at = co
+                .iter()
+                .position(|(n, _)| *n == "canInterpolateInputs")
+                .map_or(co.len(), |i| i + 1);
+            co.insert(at, ("maxOutputDerivativeOrder", "0"));
             w.create_element("CoSimulation")
-                .with_attributes([
-                    ("modelIdentifier", MODEL_IDENTIFIER),
-                    ("needsExecutionTool", "false"),
-                    ("canHandleVariableCommunicationStepSize", "true"),
-                    ("canInterpolateInputs", "false"),
-                    ("maxOutputDerivativeOrder", "0"),
-                    ("canRunAsynchronuously", "false"),
-                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                    ("canNotUseMemoryManagementFunctions", "true"),
-                    ("canGetAndSetFMUstate", "true"),
-                    ("canSerializeFMUstate", "true"),
-                    ("providesDirectionalDerivative", "false"),
-                ])
+                .with_attributes(co)
                 .write_empty()?;
             write_units(w)?;
             write_types(w)?;
@@ -164,8 +134,8 @@ fn write(guid: &str) -> io::Result<String> {
                 .write_empty()?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
-                    for v in vars::variables() {
-                        write_variable(w, v)?;
+                    for s in vars::scalars() {
+                        write_variable(w, s)?;
                     }
                     Ok(())
                 })?;
@@ -215,57 +185,59 @@ fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
 fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     w.create_element("TypeDefinitions")
         .write_inner_content(|w| {
-            w.create_element("SimpleType")
-                .with_attribute(("name", "ThrustModel"))
-                .write_inner_content(|w| {
-                    w.create_element("Enumeration").write_inner_content(|w| {
-                        for (name, value, description) in THRUST_MODELS {
-                            let value = (*value as i32).to_string();
-                            w.create_element("Item")
-                                .with_attributes([
-                                    ("name", *name),
-                                    ("value", value.as_str()),
-                                    ("description", *description),
-                                ])
-                                .write_empty()?;
-                        }
+            for e in enumerations() {
+                w.create_element("SimpleType")
+                    .with_attribute(("name", e.name))
+                    .write_inner_content(|w| {
+                        w.create_element("Enumeration").write_inner_content(|w| {
+                            for item in e.items {
+                                let value = item.value.to_string();
+                                w.create_element("Item")
+                                    .with_attributes([
+                                        ("name", item.name),
+                                        ("value", value.as_str()),
+                                        ("description", item.description),
+                                    ])
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
                         Ok(())
                     })?;
-                    Ok(())
-                })?;
+            }
             Ok(())
         })?;
     Ok(())
 }
 
-fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
-    let vr = v.value_reference().to_string();
+fn write_variable(w: &mut Writer<Vec<u8>>, s: Scalar) -> io::Result<()> {
+    let v = s.var;
+    let (name, description) = (s.name(), s.description());
+    let vr = s.position.to_string();
+    let (causality, variability, initial) = attributes(v.kind, v.ty);
     let mut attrs = vec![
-        ("name", v.name.as_str()),
+        ("name", name.as_str()),
         ("valueReference", vr.as_str()),
-        ("description", v.description.as_str()),
-        ("causality", causality(v)),
-        ("variability", variability(v)),
+        ("description", description.as_str()),
+        ("causality", causality),
+        ("variability", variability),
     ];
-    if let Some(initial) = initial(v) {
+    if let Some(initial) = initial {
         attrs.push(("initial", initial));
     }
     let (element, mut inner): (&str, Vec<(&str, String)>) = match v.ty {
         Type::Real => ("Real", vec![]),
         Type::Integer => ("Integer", vec![]),
         Type::Boolean => ("Boolean", vec![]),
-        Type::Enumeration => (
-            "Enumeration",
-            vec![("declaredType", "ThrustModel".to_string())],
-        ),
+        Type::Enumeration(e) => ("Enumeration", vec![("declaredType", e.name.to_string())]),
     };
     if let Some(unit) = v.unit {
         inner.push(("unit", unit.to_string()));
     }
-    if let Some(display) = v.display_unit {
+    if let Some((_, display, _)) = DISPLAY_UNITS.iter().find(|(u, _, _)| Some(*u) == v.unit) {
         inner.push(("displayUnit", display.to_string()));
     }
-    if let Some(start) = vars::start(v) {
+    if let Some(start) = vars::start(s) {
         inner.push((
             "start",
             match start {
@@ -275,16 +247,16 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
             },
         ));
     }
-    if let (Rule::Range { min, max, .. }, Type::Real | Type::Integer) = (v.rule, v.ty) {
-        let fmt = |x: f64| {
-            if v.ty == Type::Integer {
-                (x as i64).to_string()
-            } else {
-                number(x)
-            }
-        };
-        inner.push(("min", fmt(min)));
-        inner.push(("max", fmt(max)));
+    match (v.rule, v.ty) {
+        (Rule::Range { min, max, .. }, Type::Real) => {
+            inner.push(("min", number(min)));
+            inner.push(("max", number(max)));
+        }
+        (Rule::Range { min, max, .. }, Type::Integer) => {
+            inner.push(("min", (min as i64).to_string()));
+            inner.push(("max", (max as i64).to_string()));
+        }
+        _ => {}
     }
     w.create_element("ScalarVariable")
         .with_attributes(attrs)
@@ -299,11 +271,9 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
 
 fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     // ModelStructure indices are 1-based positions in ModelVariables.
-    let outputs: Vec<String> = vars::variables()
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, _)| (i + 1).to_string())
+    let outputs: Vec<String> = vars::scalars()
+        .filter(|s| s.var.kind == Kind::Output)
+        .map(|s| (s.position + 1).to_string())
         .collect();
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
@@ -327,19 +297,45 @@ mod tests {
     use super::*;
 
     #[test]
-    fn guid_is_stable_and_embedded() {
+    fn guid_is_a_hash_of_the_xml_and_embedded_in_it() {
         assert_eq!(guid(), guid());
-        assert!(xml().contains(&format!("guid=\"{}\"", guid())));
         assert_eq!(guid().len(), 38);
+        assert!(xml().contains(&format!("guid=\"{}\"", guid())));
     }
 
     #[test]
-    fn every_variable_is_written_once() {
+    fn every_variable_is_written_once_with_its_value_reference() {
         let xml = xml();
-        for v in vars::variables() {
-            let needle = format!("<ScalarVariable name=\"{}\"", v.name);
-            assert_eq!(xml.matches(&needle).count(), 1, "{}", v.name);
+        for s in vars::scalars() {
+            let needle = format!(
+                "<ScalarVariable name=\"{}\" valueReference=\"{}\"",
+                s.name(),
+                s.position
+            );
+            assert_eq!(xml.matches(&needle).count(), 1, "{}", s.name());
         }
+        // The FMI 2.0 schema rejects an empty <Derivatives/>.
         assert!(!xml.contains("<Derivatives"));
+    }
+
+    /// The reviewed copy in modelDescription/ must equal the generated XML. After a
+    /// deliberate interface change: `UPDATE_MODEL_DESCRIPTION=1 cargo test -p
+    /// rocket3dof-description --features xml`.
+    #[test]
+    fn reviewed_copy_equals_the_generated_xml() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../modelDescription/modelDescription.xml");
+        let generated = xml();
+        if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+            std::fs::write(&path, &generated).expect("write the reviewed copy");
+        }
+        let reviewed =
+            std::fs::read_to_string(&path).expect("modelDescription/modelDescription.xml");
+        assert!(
+            reviewed == generated,
+            "modelDescription/modelDescription.xml differs from the generated XML: review \
+             the change, then run UPDATE_MODEL_DESCRIPTION=1 cargo test -p \
+             rocket3dof-description --features xml"
+        );
     }
 }

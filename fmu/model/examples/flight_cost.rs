@@ -1,6 +1,6 @@
 //! Work and time of one flight of the default rocket at several tolerances (pure Rust, no
-//! FMI): `cargo run --release -p rocket3dof --example flight_cost [-- --to-apogee]`.
-use rocket3dof::model::{Flight, Params};
+//! FMI): `cargo run --release -p rocket3dof-model --example flight_cost [-- --to-apogee]`.
+use rocket3dof_model::{Flight, Params};
 use std::time::Instant;
 
 fn main() {

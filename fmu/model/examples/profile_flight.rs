@@ -1,6 +1,6 @@
 //! Many flights of the default rocket to apogee, for profilers:
-//! `perf record cargo run --release -p rocket3dof --example profile_flight`.
-use rocket3dof::model::{Flight, Params};
+//! `perf record cargo run --release -p rocket3dof-model --example profile_flight`.
+use rocket3dof_model::{Flight, Params};
 
 fn main() {
     let p = Params {

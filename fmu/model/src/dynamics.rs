@@ -7,9 +7,9 @@
 //! are the same: thrust at alpha_T to the velocity, drag along -v, lift normal to v (towards
 //! the upper side of the path), weight.
 
-use super::atmosphere::{self, Air};
-use super::params::Params;
-use super::thrust;
+use crate::atmosphere::{self, Air};
+use crate::params::Params;
+use crate::thrust;
 
 /// Length of the state vector.
 pub const N: usize = 6;

@@ -2,11 +2,11 @@
 //! step (lift-off, rail exit, burn end, flame-out, ISA layer bases, table points, impact),
 //! apogee location, and the outputs. Plain data (`Copy`): an FMU state is a copy of it.
 
-use super::atmosphere::{layer_base, layer_of, LAYERS};
-use super::dynamics::{self, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
-use super::integrator::{self, Step, Tolerance};
-use super::params::Params;
-use super::thrust;
+use crate::atmosphere::{layer_base, layer_of, LAYERS};
+use crate::dynamics::{self, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
+use crate::integrator::{self, Step, Tolerance};
+use crate::params::Params;
+use crate::thrust;
 
 /// The largest step the integrator may take, s. The coast is smooth; this only keeps an
 /// event function from changing sign twice inside one step.
@@ -430,6 +430,84 @@ impl Flight {
         }
     }
 
+    /// Mass now, kg.
+    pub fn mass(&self) -> f64 {
+        self.y[M]
+    }
+
+    /// Altitude now, m.
+    pub fn altitude(&self) -> f64 {
+        self.y[Z]
+    }
+
+    /// Propellant burned so far, kg.
+    pub fn burned(&self, p: &Params) -> f64 {
+        p.m0 - self.y[M]
+    }
+
+    /// Number of words of [`Flight::to_words`].
+    pub const WORDS: usize = 1 + N + 4 + 3 + 3;
+
+    /// The flight as numbers (a saved state written to bytes). Counts and flags are exact in
+    /// an f64.
+    pub fn to_words(&self) -> [f64; Self::WORDS] {
+        let mut w = [0.0; Self::WORDS];
+        w[0] = self.t;
+        w[1..1 + N].copy_from_slice(&self.y);
+        let rest = [
+            self.phase as u8 as f64,
+            self.flamed_out as u8 as f64,
+            self.layer as f64,
+            self.apogee_reached as u8 as f64,
+            self.h_next,
+            self.h_max,
+            self.t_h_max,
+            self.stats.rhs_evaluations as f64,
+            self.stats.accepted_steps as f64,
+            self.stats.rejected_steps as f64,
+        ];
+        w[1 + N..].copy_from_slice(&rest);
+        w
+    }
+
+    /// The flight of [`Flight::to_words`]; any value it cannot have is an error that says
+    /// which.
+    pub fn from_words(w: &[f64; Self::WORDS]) -> Result<Self, String> {
+        if !w.iter().all(|x| x.is_finite()) {
+            return Err("the flight state holds a non-finite number".into());
+        }
+        let whole = |x: f64, what: &str, below: f64| {
+            if x.fract() == 0.0 && (0.0..below).contains(&x) {
+                Ok(x)
+            } else {
+                Err(format!("{what} = {x} is not possible"))
+            }
+        };
+        let flag = |x: f64, what: &str| whole(x, what, 2.0).map(|x| x == 1.0);
+        let r = &w[1 + N..];
+        let count = |x: f64, what: &str| whole(x, what, 2f64.powi(53)).map(|x| x as u64);
+        let f = Self {
+            t: w[0],
+            y: w[1..1 + N].try_into().expect("N words"),
+            phase: Phase::from_u8(whole(r[0], "flight phase", 4.0)? as u8).expect("0..4"),
+            flamed_out: flag(r[1], "flamed_out")?,
+            layer: whole(r[2], "ISA layer", LAYERS as f64)? as usize,
+            apogee_reached: flag(r[3], "apogee_reached")?,
+            h_next: r[4],
+            h_max: r[5],
+            t_h_max: r[6],
+            stats: Stats {
+                rhs_evaluations: count(r[7], "RHS evaluations")?,
+                accepted_steps: count(r[8], "accepted steps")?,
+                rejected_steps: count(r[9], "rejected steps")?,
+            },
+        };
+        if f.h_next < 0.0 {
+            return Err(format!("the next step size {} s is negative", f.h_next));
+        }
+        Ok(f)
+    }
+
     /// The outputs at the current time.
     pub fn outputs(&self, p: &Params) -> Outputs {
         let mode = self.mode(p);
@@ -561,6 +639,20 @@ mod tests {
     }
 
     #[test]
+    fn words_round_trip_and_refuse_what_cannot_be() {
+        let p = Params::default();
+        let mut fl = Flight::new(&p);
+        fl.advance(&p, 1e-10, 20.0).unwrap();
+        let w = fl.to_words();
+        assert_eq!(Flight::from_words(&w).unwrap(), fl);
+        for (k, bad) in [(1 + N, 4.0), (2 + N, 0.5), (3 + N, 8.0), (0, f64::NAN)] {
+            let mut v = w;
+            v[k] = bad;
+            assert!(Flight::from_words(&v).is_err(), "word {k} = {bad}");
+        }
+    }
+
+    #[test]
     fn heavy_vehicle_stays_on_the_pad() {
         let p = Params {
             a0: 100.0,
@@ -578,7 +670,7 @@ mod tests {
         // A table that ramps from 0 at t = 0 to 1000 N at t = 1 s: lift-off when
         // F = m g sin(gamma0), i.e. at F ~ 340 N, t ~ 0.34 s.
         let mut p = Params {
-            thrust_model: crate::model::params::ThrustModel::Table,
+            thrust_model: crate::params::ThrustModel::Table,
             table_n: 3,
             ..Params::default()
         };

@@ -1,7 +1,7 @@
 //! The thrust command F(t) of each thrust model, before the burn window and the fuel
 //! supply are applied (that happens in the dynamics).
 
-use super::params::{Params, ThrustModel, HARMONICS};
+use crate::params::{Params, ThrustModel, HARMONICS};
 
 /// The commanded thrust at time `t` since ignition, N. The Fourier series may be negative;
 /// a motor cannot push backwards, so the flight uses `max(0, command)` and integrates the

@@ -1,0 +1,46 @@
+//! What the Rocket3DOF FMU declares about itself: its identifier, capability flags, log
+//! categories and default experiment. The FMU library uses these constants at run time.
+//!
+//! With the `xml` feature, [`xml`] writes the whole modelDescription.xml from them and from
+//! the model's table of variables (`rocket3dof_model::vars`), and [`guid`] hashes it. Build
+//! scripts use that (fmu/build.rs embeds the GUID in the library; the root build.rs packages
+//! the XML); the library itself carries no XML writer.
+
+#[cfg(feature = "xml")]
+mod xml;
+#[cfg(feature = "xml")]
+pub use xml::{guid, xml};
+
+/// The FMI model identifier: the name of the shared library in `binaries/linux64/`.
+pub const MODEL_IDENTIFIER: &str = "Rocket3DOF";
+
+/// Log categories (fmi2SetDebugLogging), in the order of the FMU's `Category` enum.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logStatusError",
+        "errors: refused calls and values, with the reason",
+    ),
+    ("logStatusWarning", "warnings"),
+    (
+        "logEvents",
+        "flight events: lift-off, rail exit, flame-out, apogee, impact",
+    ),
+    ("logCalls", "every FMI call (verbose)"),
+];
+
+/// Default experiment: the default rocket lands after about 110 s.
+pub const DEFAULT_STOP_TIME: f64 = 150.0;
+pub const DEFAULT_STEP_SIZE: f64 = 0.05;
+
+/// The co-simulation capability flags, as declared.
+pub const CAPABILITIES: &[(&str, bool)] = &[
+    ("needsExecutionTool", false),
+    ("canHandleVariableCommunicationStepSize", true),
+    ("canInterpolateInputs", false),
+    ("canRunAsynchronuously", false),
+    ("canBeInstantiatedOnlyOncePerProcess", false),
+    ("canNotUseMemoryManagementFunctions", true),
+    ("canGetAndSetFMUstate", true),
+    ("canSerializeFMUstate", true),
+    ("providesDirectionalDerivative", false),
+];

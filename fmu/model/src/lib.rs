@@ -1,0 +1,24 @@
+//! The rocket's physics, free of FFI: a 3-DOF point mass over a flat, non-rotating Earth
+//! with constant gravity and the ISA 1976 atmosphere (Abdulkerim 2022).
+//!
+//! - [`params`]: everything a flight depends on, with the paper's Table 1 as the default.
+//! - [`atmosphere`], [`thrust`], [`dynamics`]: the air, the thrust command, the equations of
+//!   motion.
+//! - [`integrator`], [`flight`]: the Runge-Kutta pair and the flight loop with its events.
+//! - [`vars`]: the one table of the model's variables (names, types, units, rules, access),
+//!   from which a host interface (the FMU in `fmu/src`) and its description are built.
+//! - [`text`]: number formatting for messages.
+//!
+//! Unit-testable on its own and usable as a Rust library.
+
+pub mod atmosphere;
+pub mod dynamics;
+pub mod flight;
+pub mod integrator;
+pub mod params;
+pub mod text;
+pub mod thrust;
+pub mod vars;
+
+pub use flight::{Flight, FlightError, Outcome, Outputs, Stats};
+pub use params::{Params, ThrustModel};

@@ -1,0 +1,550 @@
+//! The one table of the model's variables. Every name a host sees, its type, unit, rule,
+//! description and the field it reads or writes are declared once, in [`VARIABLES`]; the
+//! rest follows from it:
+//!
+//! - the flat list of scalars ([`scalars`]): an array row `a` of length 12 is the scalars
+//!   `a[1]` .. `a[12]`, and a scalar's position in that list is its index (the FMU's value
+//!   reference);
+//! - reading and writing by index ([`get`], [`set`]), with the rule checked on every write;
+//! - the start values (the default [`Params`]) and the description a host interface writes.
+//!
+//! The table is a constant: nothing is allocated to build it, and it costs nothing to load.
+
+use std::f64::consts::PI;
+
+use crate::params::{Params, ThrustModel, HARMONICS, TABLE_POINTS};
+use crate::text::num;
+use crate::Outputs;
+
+/// The type of a variable's values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Type {
+    Real,
+    Integer,
+    Boolean,
+    /// An integer that takes the values of the named items (read and written as an integer).
+    Enumeration(&'static Enumeration),
+}
+
+/// A set of named integer values.
+#[derive(Debug, PartialEq)]
+pub struct Enumeration {
+    /// The type's name in a model description.
+    pub name: &'static str,
+    pub items: &'static [Item],
+}
+
+#[derive(Debug, PartialEq)]
+pub struct Item {
+    pub name: &'static str,
+    pub value: i32,
+    pub description: &'static str,
+}
+
+impl Enumeration {
+    pub fn item(&self, value: i32) -> Option<&'static Item> {
+        self.items.iter().find(|i| i.value == value)
+    }
+}
+
+/// What a variable is to the flight.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Set before the flight starts, then constant.
+    FixedParameter,
+    /// May also change during the flight; takes effect from the time it is set.
+    TunableParameter,
+    /// A value another model supplies during the flight.
+    Input,
+    /// A result of the flight.
+    Output,
+}
+
+/// What a value must satisfy. Real and Integer rows also declare it as their min/max.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Rule {
+    /// Any value (Booleans, enumerations, outputs).
+    None,
+    /// min <= value <= max; with `above_min`, min < value.
+    Range { min: f64, max: f64, above_min: bool },
+}
+
+const fn range(min: f64, max: f64) -> Rule {
+    Rule::Range {
+        min,
+        max,
+        above_min: false,
+    }
+}
+
+const fn positive(max: f64) -> Rule {
+    Rule::Range {
+        min: 0.0,
+        max,
+        above_min: true,
+    }
+}
+
+/// A value of any type.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+impl Value {
+    pub fn as_f64(self) -> f64 {
+        match self {
+            Value::Real(v) => v,
+            Value::Integer(v) => v as f64,
+            Value::Boolean(v) => v as i32 as f64,
+        }
+    }
+}
+
+/// A field of [`Params`] or [`Outputs`] as a [`Value`].
+pub trait Field: Sized {
+    fn value(&self) -> Value;
+    /// The field's value for `v`; an error says why when it is not one (an enumeration value
+    /// that is no item).
+    fn from_value(v: Value) -> Result<Self, String>;
+}
+
+impl Field for f64 {
+    fn value(&self) -> Value {
+        Value::Real(*self)
+    }
+    fn from_value(v: Value) -> Result<Self, String> {
+        Ok(v.as_f64())
+    }
+}
+
+impl Field for i32 {
+    fn value(&self) -> Value {
+        Value::Integer(*self)
+    }
+    fn from_value(v: Value) -> Result<Self, String> {
+        Ok(v.as_f64() as i32)
+    }
+}
+
+impl Field for bool {
+    fn value(&self) -> Value {
+        Value::Boolean(*self)
+    }
+    fn from_value(v: Value) -> Result<Self, String> {
+        Ok(v.as_f64() != 0.0)
+    }
+}
+
+/// A Rust enum that a table row declares as an [`Enumeration`].
+pub trait Enumerated: Copy + Sized + 'static {
+    const TYPE: &'static Enumeration;
+    fn from_i32(v: i32) -> Option<Self>;
+    fn to_i32(self) -> i32;
+}
+
+/// The access functions of a row: the field behind each of its scalars (`usize` is the
+/// index within an array row, 0 for a scalar row).
+#[derive(Clone, Copy)]
+pub enum Access {
+    Param {
+        get: fn(&Params, usize) -> Value,
+        set: fn(&mut Params, usize, Value) -> Result<(), String>,
+    },
+    Output(fn(&Outputs, usize) -> Value),
+}
+
+/// One row of the table: a scalar (`len` 1) or an array `name[1..len]`.
+pub struct Variable {
+    pub name: &'static str,
+    pub len: usize,
+    pub ty: Type,
+    pub kind: Kind,
+    pub unit: Option<&'static str>,
+    pub rule: Rule,
+    /// For an array row, `{}` stands for the 1-based index.
+    pub description: &'static str,
+    pub access: Access,
+}
+
+impl std::fmt::Debug for Variable {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "Variable({}[{}])", self.name, self.len)
+    }
+}
+
+/// The units the table uses, with their SI base-unit exponents (kg, m, s, rad).
+pub const UNITS: &[(&str, [i32; 4])] = &[
+    ("kg", [1, 0, 0, 0]),
+    ("m", [0, 1, 0, 0]),
+    ("m2", [0, 2, 0, 0]),
+    ("s", [0, 0, 1, 0]),
+    ("m/s", [0, 1, -1, 0]),
+    ("m/s2", [0, 1, -2, 0]),
+    ("N", [1, 1, -2, 0]),
+    ("N.s", [1, 1, -1, 0]),
+    ("Pa", [1, -1, -2, 0]),
+    ("kg/m3", [1, -3, 0, 0]),
+    ("rad", [0, 0, 0, 1]),
+    ("rad/s", [0, 0, -1, 1]),
+];
+
+/// Display units: (unit, display unit, factor from unit to display unit).
+pub const DISPLAY_UNITS: &[(&str, &str, f64)] = &[("rad", "deg", 180.0 / PI)];
+
+/// Access to a field of `Params`: `param!(m0)` for a scalar, `param!(a[])` for an array.
+macro_rules! param {
+    ($field:ident) => {
+        Access::Param {
+            get: |p, _| Field::value(&p.$field),
+            set: |p, _, v| {
+                p.$field = Field::from_value(v)?;
+                Ok(())
+            },
+        }
+    };
+    ($field:ident[]) => {
+        Access::Param {
+            get: |p, i| Field::value(&p.$field[i]),
+            set: |p, i, v| {
+                p.$field[i] = Field::from_value(v)?;
+                Ok(())
+            },
+        }
+    };
+}
+
+/// Access to a field of `Outputs`.
+macro_rules! output {
+    ($field:ident) => {
+        Access::Output(|o, _| Field::value(&o.$field))
+    };
+}
+
+/// The table's rows, in index order.
+macro_rules! row {
+    ($name:literal, $len:expr, $ty:expr, $kind:ident, $unit:expr, $rule:expr, $access:expr, $description:literal) => {
+        Variable {
+            name: $name,
+            len: $len,
+            ty: $ty,
+            kind: Kind::$kind,
+            unit: $unit,
+            rule: $rule,
+            description: $description,
+            access: $access,
+        }
+    };
+}
+
+const KG: Option<&str> = Some("kg");
+const M: Option<&str> = Some("m");
+const S: Option<&str> = Some("s");
+const N: Option<&str> = Some("N");
+const RAD: Option<&str> = Some("rad");
+const MPS: Option<&str> = Some("m/s");
+/// Bound of the thrust coefficients, N: far beyond any motor, far below overflow.
+const BIG: f64 = 1e9;
+
+use Type::{Boolean, Integer, Real};
+
+/// Every variable, in index order: parameters, the input, then the outputs. One row per
+/// line: name, length, type, kind, unit, rule, field, description.
+#[rustfmt::skip]
+pub const VARIABLES: &[Variable] = &[
+    row!("m0", 1, Real, FixedParameter, KG, positive(1e7), param!(m0), "lift-off mass (with propellant)"),
+    row!("m_fuel", 1, Real, TunableParameter, KG, range(0.0, 1e7), param!(m_fuel), "propellant mass; must be less than m0"),
+    row!("Isp", 1, Real, TunableParameter, S, positive(1e5), param!(isp), "specific impulse; mdot = F / (g Isp)"),
+    row!("t_burn", 1, Real, TunableParameter, S, positive(1e5), param!(t_burn), "burn window: thrust acts for 0 <= t < t_burn while propellant remains"),
+    row!("S_ref", 1, Real, TunableParameter, Some("m2"), range(0.0, 1e3), param!(s_ref), "aerodynamic reference area"),
+    row!("d", 1, Real, TunableParameter, M, positive(1e3), param!(d), "body diameter (skin-friction wetted area pi d L)"),
+    row!("L", 1, Real, TunableParameter, M, positive(1e3), param!(l), "body length (skin-friction Reynolds number)"),
+    row!("CD", 1, Real, TunableParameter, None, range(0.0, 1e3), param!(cd), "drag coefficient, D = q S_ref CD"),
+    row!("CL", 1, Real, TunableParameter, None, range(-1e3, 1e3), param!(cl), "lift coefficient, L = q S_ref CL"),
+    row!("alpha_T", 1, Real, TunableParameter, RAD, range(-PI / 2.0, PI / 2.0), param!(alpha_t), "thrust angle to the velocity vector"),
+    row!("g", 1, Real, TunableParameter, Some("m/s2"), positive(1e3), param!(g), "gravity (constant), also in mdot = F / (g Isp)"),
+    row!("gamma0", 1, Real, FixedParameter, RAD, range(0.0, PI), param!(gamma0), "launch flight-path angle"),
+    row!("V0", 1, Real, FixedParameter, MPS, range(0.0, 1e4), param!(v0), "speed at lift-off (the paper's small start value)"),
+    row!("rail_length", 1, Real, FixedParameter, M, range(0.0, 1e4), param!(rail_length), "launch rail length; 0 for none"),
+    row!("skin_friction", 1, Boolean, TunableParameter, None, Rule::None, param!(skin_friction), "add skin-friction drag (paper eq. 2.8 to 2.10)"),
+    row!("geopotential", 1, Boolean, TunableParameter, None, Rule::None, param!(geopotential), "convert geometric altitude to geopotential before the ISA (as JSBSim); false: altitude enters the ISA as geopotential (as MATLAB atmosisa)"),
+    row!("end_at_apogee", 1, Boolean, TunableParameter, None, Rule::None, param!(end_at_apogee), "end the flight at apogee (doStep returns fmi2Discard and fmi2Terminated is true, as at ground impact)"),
+    row!("rel_tol", 1, Real, TunableParameter, None, range(1e-14, 1e-2), param!(rel_tol), "integrator relative tolerance when fmi2SetupExperiment defines none"),
+    row!("thrust_model", 1, Type::Enumeration(ThrustModel::TYPE), FixedParameter, None, Rule::None, param!(thrust_model), "how the thrust is given"),
+    row!("a0", 1, Real, TunableParameter, N, range(-BIG, BIG), param!(a0), "Fourier constant term (default: the neutral thrust m_fuel g Isp / t_burn of Table 1)"),
+    row!("a", HARMONICS, Real, TunableParameter, N, range(-BIG, BIG), param!(a[]), "Fourier cosine coefficient of harmonic {}"),
+    row!("b", HARMONICS, Real, TunableParameter, N, range(-BIG, BIG), param!(b[]), "Fourier sine coefficient of harmonic {}"),
+    row!("omega", 1, Real, TunableParameter, Some("rad/s"), range(0.0, 1e6), param!(omega), "Fourier fundamental frequency (default 2 pi / t_burn of Table 1)"),
+    row!("table_n", 1, Integer, TunableParameter, None, range(2.0, TABLE_POINTS as f64), param!(table_n), "number of thrust table points in use"),
+    row!("table_t", TABLE_POINTS, Real, TunableParameter, S, range(0.0, 1e5), param!(table_t[]), "thrust table time {}; increasing over the first table_n points"),
+    row!("table_F", TABLE_POINTS, Real, TunableParameter, N, range(0.0, BIG), param!(table_f[]), "thrust table value {}"),
+    row!("F_in", 1, Real, Input, N, range(-BIG, BIG), param!(f_in), "thrust input for thrust_model = input; negative values deliver no thrust"),
+    row!("h", 1, Real, Output, M, Rule::None, output!(h), "altitude"),
+    row!("r", 1, Real, Output, M, Rule::None, output!(r), "downrange distance"),
+    row!("V", 1, Real, Output, MPS, Rule::None, output!(v), "speed"),
+    row!("gamma", 1, Real, Output, RAD, Rule::None, output!(gamma), "flight-path angle"),
+    row!("vx", 1, Real, Output, MPS, Rule::None, output!(vx), "horizontal velocity"),
+    row!("vz", 1, Real, Output, MPS, Rule::None, output!(vz), "vertical velocity"),
+    row!("m", 1, Real, Output, KG, Rule::None, output!(m), "mass"),
+    row!("F", 1, Real, Output, N, Rule::None, output!(f), "delivered thrust"),
+    row!("D", 1, Real, Output, N, Rule::None, output!(d), "drag"),
+    row!("q", 1, Real, Output, Some("Pa"), Rule::None, output!(q), "dynamic pressure"),
+    row!("rho", 1, Real, Output, Some("kg/m3"), Rule::None, output!(rho), "air density"),
+    row!("mach", 1, Real, Output, None, Rule::None, output!(mach), "Mach number"),
+    row!("accel", 1, Real, Output, Some("m/s2"), Rule::None, output!(accel), "rate of change of speed dV/dt"),
+    row!("h_max", 1, Real, Output, M, Rule::None, output!(h_max), "highest altitude so far (apogee once apogee_reached), located by root finding"),
+    row!("t_apogee", 1, Real, Output, S, Rule::None, output!(t_apogee), "time of h_max"),
+    row!("apogee_reached", 1, Boolean, Output, None, Rule::None, output!(apogee_reached), "the vertical velocity has crossed zero downwards"),
+    row!("fuel_used", 1, Real, Output, KG, Rule::None, output!(fuel_used), "propellant burned"),
+    row!("fuel_remaining", 1, Real, Output, KG, Rule::None, output!(fuel_remaining), "propellant left"),
+    row!("impulse", 1, Real, Output, Some("N.s"), Rule::None, output!(impulse), "total impulse delivered"),
+    row!("negative_impulse", 1, Real, Output, Some("N.s"), Rule::None, output!(negative_impulse), "integral of the negative part of the thrust command over the burn (not delivered)"),
+];
+
+/// Index of the first scalar of each row, and (last) the number of scalars.
+const STARTS: [usize; ROWS + 1] = starts();
+const ROWS: usize = VARIABLES.len();
+
+const fn starts() -> [usize; ROWS + 1] {
+    let mut out = [0; ROWS + 1];
+    let mut i = 0;
+    while i < ROWS {
+        out[i + 1] = out[i] + VARIABLES[i].len;
+        i += 1;
+    }
+    out
+}
+
+/// Number of scalars.
+pub const COUNT: usize = STARTS[ROWS];
+
+/// Number of scalars that are not outputs (parameters and inputs): what a saved state of
+/// the parameters holds.
+pub const SETTABLE_COUNT: usize = settable_count();
+
+const fn settable_count() -> usize {
+    let (mut n, mut i) = (0, 0);
+    while i < ROWS {
+        if !matches!(VARIABLES[i].kind, Kind::Output) {
+            n += VARIABLES[i].len;
+        }
+        i += 1;
+    }
+    n
+}
+
+/// One scalar: row `var`, element `index` (0 for a scalar row).
+#[derive(Clone, Copy, Debug)]
+pub struct Scalar {
+    pub var: &'static Variable,
+    pub index: usize,
+    /// Position in the flat list.
+    pub position: usize,
+}
+
+impl Scalar {
+    /// The name: `m0`, or `a[3]` for element 2 of row `a`.
+    pub fn name(&self) -> String {
+        if self.var.len == 1 {
+            self.var.name.to_string()
+        } else {
+            format!("{}[{}]", self.var.name, self.index + 1)
+        }
+    }
+
+    pub fn description(&self) -> String {
+        self.var
+            .description
+            .replace("{}", &(self.index + 1).to_string())
+    }
+}
+
+/// The scalar at a position of the flat list.
+pub fn by_position(position: usize) -> Option<Scalar> {
+    if position >= COUNT {
+        return None;
+    }
+    let row = STARTS.partition_point(|&s| s <= position) - 1;
+    Some(Scalar {
+        var: &VARIABLES[row],
+        index: position - STARTS[row],
+        position,
+    })
+}
+
+/// The scalar of a name (`m0`, `a[3]`).
+pub fn by_name(name: &str) -> Option<Scalar> {
+    let (base, index) = match name.strip_suffix(']').and_then(|n| n.split_once('[')) {
+        Some((base, k)) => {
+            let k: usize = k.parse().ok()?;
+            // `a[03]` and `a[+3]` are not names of the table.
+            if k == 0 || k.to_string().len() != name.len() - base.len() - 2 {
+                return None;
+            }
+            (base, Some(k - 1))
+        }
+        None => (name, None),
+    };
+    let row = VARIABLES.iter().position(|v| v.name == base)?;
+    let var = &VARIABLES[row];
+    let index = match (index, var.len) {
+        (None, 1) => 0,
+        (Some(i), len) if len > 1 && i < len => i,
+        _ => return None,
+    };
+    Some(Scalar {
+        var,
+        index,
+        position: STARTS[row] + index,
+    })
+}
+
+/// Every scalar, in position order.
+pub fn scalars() -> impl Iterator<Item = Scalar> {
+    (0..COUNT).map(|k| by_position(k).expect("in range"))
+}
+
+/// The value of a scalar.
+pub fn get(s: Scalar, p: &Params, out: &Outputs) -> Value {
+    match s.var.access {
+        Access::Param { get, .. } => get(p, s.index),
+        Access::Output(get) => get(out, s.index),
+    }
+}
+
+/// The start value of a scalar: the default parameters' (outputs have none).
+pub fn start(s: Scalar) -> Option<Value> {
+    match s.var.access {
+        Access::Param { get, .. } => Some(get(&Params::default(), s.index)),
+        Access::Output(_) => None,
+    }
+}
+
+/// Check a value against the scalar's rule; the message names the variable and the rule.
+pub fn check(s: Scalar, value: Value) -> Result<(), String> {
+    let x = value.as_f64();
+    let name = s.name();
+    if !x.is_finite() {
+        return Err(format!(
+            "{name} = {x} is not allowed: it must be a finite number"
+        ));
+    }
+    if let Type::Enumeration(e) = s.var.ty {
+        if x.fract() != 0.0 || e.item(x as i32).is_none() {
+            let items: Vec<String> = e
+                .items
+                .iter()
+                .map(|i| format!("{} ({})", i.value, i.name))
+                .collect();
+            return Err(format!(
+                "{name} = {} is not one of {}",
+                num(x),
+                items.join(", ")
+            ));
+        }
+    }
+    if let Rule::Range {
+        min,
+        max,
+        above_min,
+    } = s.var.rule
+    {
+        let low_ok = if above_min { x > min } else { x >= min };
+        if !low_ok || x > max {
+            let lower = if above_min { "<" } else { "<=" };
+            let unit = s.var.unit.map(|u| format!(" {u}")).unwrap_or_default();
+            return Err(format!(
+                "{name} = {}{unit} is out of range: it must satisfy {min} {lower} {name} <= {max}",
+                num(x),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Set a parameter or input after checking its rule. Outputs cannot be set.
+pub fn set(s: Scalar, p: &mut Params, value: Value) -> Result<(), String> {
+    check(s, value)?;
+    match s.var.access {
+        Access::Param { set, .. } => set(p, s.index, value),
+        Access::Output(_) => Err(format!("{} is an output and cannot be set", s.name())),
+    }
+}
+
+impl<T: Enumerated> Field for T {
+    fn value(&self) -> Value {
+        Value::Integer(self.to_i32())
+    }
+    fn from_value(v: Value) -> Result<Self, String> {
+        let x = v.as_f64() as i32;
+        T::from_i32(x).ok_or_else(|| format!("{x} is not an item of {}", T::TYPE.name))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_unique_and_found_again() {
+        let names: Vec<String> = scalars().map(|s| s.name()).collect();
+        for (i, n) in names.iter().enumerate() {
+            assert!(!names[..i].contains(n), "{n} twice");
+            assert_eq!(by_name(n).unwrap().position, i, "{n}");
+        }
+        assert_eq!(by_name("a[12]").unwrap().name(), "a[12]");
+        assert_eq!(by_name("table_F[64]").unwrap().index, 63);
+        for bad in [
+            "a[0]", "a[13]", "a", "m0[1]", "a[03]", "a[+3]", "nope", "a[x]",
+        ] {
+            assert!(by_name(bad).is_none(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn every_start_value_obeys_its_own_rule() {
+        for s in scalars() {
+            if let Some(value) = start(s) {
+                check(s, value).unwrap_or_else(|e| panic!("start of {}: {e}", s.name()));
+            }
+        }
+    }
+
+    #[test]
+    fn set_then_get_round_trips_for_every_parameter() {
+        let out = {
+            let p = Params::default();
+            crate::Flight::new(&p).outputs(&p)
+        };
+        for s in scalars().filter(|s| s.var.kind != Kind::Output) {
+            let mut p = Params::default();
+            let value = match s.var.ty {
+                Type::Real => Value::Real(match s.var.rule {
+                    Rule::Range { min, max, .. } => 0.5 * (min + max.min(min + 2.0)),
+                    Rule::None => 1.5,
+                }),
+                Type::Integer => Value::Integer(2),
+                Type::Enumeration(e) => Value::Integer(e.items[1].value),
+                Type::Boolean => Value::Boolean(true),
+            };
+            set(s, &mut p, value).unwrap();
+            assert_eq!(get(s, &p, &out), value, "{}", s.name());
+        }
+    }
+
+    #[test]
+    fn bad_values_are_refused_with_the_name_and_the_rule() {
+        let mut p = Params::default();
+        let e = set(by_name("Isp").unwrap(), &mut p, Value::Real(0.0)).unwrap_err();
+        assert!(e.contains("Isp") && e.contains("0 < Isp"), "{e}");
+        let e = set(by_name("m0").unwrap(), &mut p, Value::Real(f64::NAN)).unwrap_err();
+        assert!(e.contains("m0") && e.contains("finite"), "{e}");
+        let e = set(by_name("table_n").unwrap(), &mut p, Value::Integer(65)).unwrap_err();
+        assert!(e.contains("table_n") && e.contains("64"), "{e}");
+        let e = set(by_name("thrust_model").unwrap(), &mut p, Value::Integer(4)).unwrap_err();
+        assert!(e.contains("thrust_model") && e.contains("3 (input)"), "{e}");
+        assert_eq!(p, Params::default(), "a refused value changes nothing");
+    }
+}
