@@ -1315,7 +1315,7 @@ fn null_component_everywhere() {
 }
 
 /// fmi2Instantiate refuses what it cannot serve with NULL and a logged reason, and accepts
-/// what real hosts pass (DESIGN.md: fmusim's NULL memory functions and resource location).
+/// what real hosts pass (docs/fmi-hosts.md: fmusim's NULL memory functions and resource location).
 #[test]
 fn instantiate_variants() {
     let log = Log::default();

@@ -2,7 +2,7 @@
 //! bit-identical trajectories (every output after every communication step) to the same
 //! flights flown one by one, while a 17th instance is driven into the Error state and kept
 //! busy there with refused calls, resets and new failures. Instances share nothing mutable
-//! (DESIGN.md: no global mutable state), so nothing one does can show in another.
+//! (docs/fmi-hosts.md: no global mutable state), so nothing one does can show in another.
 
 mod common;
 

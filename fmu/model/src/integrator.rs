@@ -3,9 +3,10 @@
 //! extension for event location, on fixed-size arrays.
 //!
 //! Hand-written rather than taken from a crate because the hot path of the optimizer is one
-//! flight per candidate: DESIGN.md measured `ode_solvers`' Dop853 at 26-33 us per flight and
-//! `differential-equations` at 38-49 us, both allocating per call and neither stopping a step
-//! at a state event, against 14-17 us for an allocation-free hand-written pair. This file is
+//! flight per candidate: docs/integrator.md records `ode_solvers`' Dop853 at 26-33 us per
+//! flight and `differential-equations` at 38-49 us, both allocating per call and neither
+//! stopping a step at a state event, against 14-17 us for an allocation-free hand-written
+//! pair (measured on this project's machine). This file is
 //! the whole integrator: one step with error estimate and dense output, and the step-size
 //! controller. The flight (`flight.rs`) decides where steps must end.
 
