@@ -72,15 +72,15 @@ impl<const N: usize> Tolerance<N> {
         }
     }
 
-    /// The magnitude each component's relative tolerance applies to.
+    /// The magnitude each component's relative tolerance applies to: the Euclidean norm
+    /// of its group (groups are numbered below N), summed once per group.
+    #[inline]
     fn magnitudes(&self, y: &[f64; N]) -> [f64; N] {
-        std::array::from_fn(|i| {
-            (0..N)
-                .filter(|&j| self.group[j] == self.group[i])
-                .map(|j| y[j] * y[j])
-                .sum::<f64>()
-                .sqrt()
-        })
+        let mut squares = [0.0; N];
+        for i in 0..N {
+            squares[self.group[i] as usize % N] += y[i] * y[i];
+        }
+        std::array::from_fn(|i| squares[self.group[i] as usize % N].sqrt())
     }
 }
 
