@@ -1,8 +1,6 @@
 //! The vehicle, launch, thrust and solver data of one flight, with the paper's Table 1 as the
 //! default. Plain data: a saved state of a flight is a copy of it.
 
-use crate::vars::{Enumerated, Enumeration, Item};
-
 /// Highest harmonic of the Fourier thrust series.
 pub const HARMONICS: usize = 12;
 /// Most points of the thrust table (the paper's original curve had 63).
@@ -19,36 +17,11 @@ pub enum ThrustModel {
     Input = 3,
 }
 
-impl Enumerated for ThrustModel {
-    const TYPE: &'static Enumeration = &Enumeration {
-        name: "ThrustModel",
-        items: &[
-            Item {
-                name: "fourier",
-                value: 1,
-                description: "Fourier series a0 + sum a[i] cos(i omega t) + b[i] sin(i omega t) (paper eq. 2.1)",
-            },
-            Item {
-                name: "table",
-                value: 2,
-                description: "linear interpolation of table_t, table_F; zero outside the table",
-            },
-            Item {
-                name: "input",
-                value: 3,
-                description: "the input F_in",
-            },
-        ],
-    };
-
-    fn from_i32(v: i32) -> Option<Self> {
+impl ThrustModel {
+    pub fn from_i32(v: i32) -> Option<Self> {
         [Self::Fourier, Self::Table, Self::Input]
             .into_iter()
             .find(|m| *m as i32 == v)
-    }
-
-    fn to_i32(self) -> i32 {
-        self as i32
     }
 }
 

@@ -145,6 +145,38 @@ pub trait Enumerated: Copy + Sized + 'static {
     fn to_i32(self) -> i32;
 }
 
+/// `thrust_model`.
+impl Enumerated for ThrustModel {
+    const TYPE: &'static Enumeration = &Enumeration {
+        name: "ThrustModel",
+        items: &[
+            Item {
+                name: "fourier",
+                value: 1,
+                description: "Fourier series a0 + sum a[i] cos(i omega t) + b[i] sin(i omega t) (paper eq. 2.1)",
+            },
+            Item {
+                name: "table",
+                value: 2,
+                description: "linear interpolation of table_t, table_F; zero outside the table",
+            },
+            Item {
+                name: "input",
+                value: 3,
+                description: "the input F_in",
+            },
+        ],
+    };
+
+    fn from_i32(v: i32) -> Option<Self> {
+        ThrustModel::from_i32(v)
+    }
+
+    fn to_i32(self) -> i32 {
+        self as i32
+    }
+}
+
 /// The access functions of a row: the field behind each of its scalars (`usize` is the
 /// index within an array row, 0 for a scalar row).
 #[derive(Clone, Copy)]
