@@ -9,3 +9,4 @@ pub mod plot;
 pub mod pool;
 pub mod report;
 pub mod sqp;
+pub mod variables;
