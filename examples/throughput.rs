@@ -21,20 +21,16 @@ use apogee::fmu::{default_path, Flyer, Fmu};
 use apogee::formulation::{Formulation, Fourier, Vehicle};
 
 struct Case {
-    name: &'static str,
+    name: String,
     setup: Vec<(&'static str, f64)>,
     a0: f64,
 }
 
-const G: f64 = 9.81;
-const ISP: f64 = 196.5;
-const M0: f64 = 34.68;
-const M_FUEL: f64 = 10.84;
-
-fn cases(rtol: f64) -> Vec<Case> {
+/// The cases for the FMU's default vehicle `v` (the paper's).
+fn cases(rtol: f64, v: &Vehicle) -> Vec<Case> {
     let two_pi = 2.0 * std::f64::consts::PI;
-    let neutral = |m_fuel: f64, t_burn: f64| m_fuel * G * ISP / t_burn;
-    let case = |name, m0: f64, m_fuel: f64, t_burn: f64| {
+    let neutral = |m_fuel: f64, t_burn: f64| m_fuel * v.g * v.isp / t_burn;
+    let case = |name: String, m0: f64, m_fuel: f64, t_burn: f64| {
         let a0 = neutral(m_fuel, t_burn);
         Case {
             name,
@@ -49,22 +45,35 @@ fn cases(rtol: f64) -> Vec<Case> {
             a0,
         }
     };
+    let long = 10.0 * v.t_burn;
     vec![
-        case("default (t_burn 6.16 s)", M0, M_FUEL, 6.16),
-        case("t_burn 61.6 s, same propellant", M0, M_FUEL, 61.6),
-        // Same dry mass (23.84 kg), 10x the propellant.
         case(
-            "t_burn 61.6 s, 10x propellant",
-            M0 + 9.0 * M_FUEL,
-            10.0 * M_FUEL,
-            61.6,
+            format!("default (t_burn {} s)", v.t_burn),
+            v.m0,
+            v.m_fuel,
+            v.t_burn,
+        ),
+        case(
+            format!("t_burn {long} s, same propellant"),
+            v.m0,
+            v.m_fuel,
+            long,
+        ),
+        // Same dry mass, 10x the propellant.
+        case(
+            format!("t_burn {long} s, 10x propellant"),
+            v.m0 + 9.0 * v.m_fuel,
+            10.0 * v.m_fuel,
+            long,
         ),
     ]
 }
 
-/// The Fourier coefficients an optimizer sets per candidate: (a0, a[1..12], b[1..12]).
+/// The Fourier coefficients an optimizer sets per candidate: a0 and every a[i], b[i] the
+/// FMU holds.
 fn fourier(fmu: &Fmu, a0: f64) -> (Vec<u32>, Vec<f64>) {
-    let names = Fourier::new(Vehicle::PAPER, 12, false, None).parameter_names();
+    let vehicle = Vehicle::from_defaults(fmu.variables()).expect("the FMU's default vehicle");
+    let names = Fourier::new(vehicle, fmu.sizes().harmonics, false, None).parameter_names();
     let vrs = fmu.vrs(&names).expect("Fourier variables");
     let mut values = vec![0.0; names.len()];
     values[0] = a0;
@@ -151,7 +160,8 @@ fn main() {
         "speedup"
     );
     let mut rows = Vec::new();
-    for case in cases(rtol) {
+    let vehicle = Vehicle::from_defaults(fmu.variables()).expect("the FMU's default vehicle");
+    for case in cases(rtol, &vehicle) {
         let (vrs, values) = fourier(&fmu, case.a0);
         let summary = Flyer::new(&fmu, &case.setup)
             .and_then(|mut f| f.fly(&vrs, &values))

@@ -1,15 +1,10 @@
 //! Thrust curves from files and what the CLI does with them: parsing a table (CSV) or a RASP
-//! `.eng` motor file, the impulse, thinning a long curve to the FMU's 64-point table, and the
+//! `.eng` motor file, the impulse, thinning a long curve to the FMU's table size, and the
 //! least-squares Fourier fit of the paper's Fig. 5.
 
 use std::path::Path;
 
 use nalgebra::{DMatrix, DVector};
-
-/// Points the FMU's thrust table holds (`table_t[1..64]`, `table_F[1..64]`).
-pub const TABLE_POINTS: usize = 64;
-/// Harmonics the FMU's Fourier series holds (`a[1..12]`, `b[1..12]`).
-pub const FMU_HARMONICS: usize = 12;
 
 /// The header line of a RASP `.eng` motor.
 #[derive(Clone, Debug, PartialEq)]

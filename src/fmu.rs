@@ -2,14 +2,14 @@
 //! up by name in its modelDescription.xml (the host never links the FMU's own code), and one
 //! flight per candidate restored from a snapshot taken after initialization.
 
-use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
-use fmi::fmi2::schema::ScalarVariableElement;
 use fmi::fmi2::Fmi2Error;
 use fmi::traits::FmiImport;
+
+use crate::variables::{Typed, Value, Variables};
 
 pub type Result<T> = std::result::Result<T, Error>;
 
@@ -17,6 +17,8 @@ pub type Result<T> = std::result::Result<T, Error>;
 pub enum Error {
     Load(String),
     UnknownVariable(String),
+    /// A value that does not fit its variable's declaration.
+    Value(String),
     /// An FMI call failed; `what` says which, with the values involved.
     Call {
         what: String,
@@ -29,6 +31,7 @@ impl std::fmt::Display for Error {
         match self {
             Error::Load(e) => write!(f, "cannot load the FMU: {e}"),
             Error::UnknownVariable(n) => write!(f, "the FMU has no variable named {n:?}"),
+            Error::Value(e) => write!(f, "{e}"),
             Error::Call { what, error } => write!(f, "{what} failed: fmi2{error}"),
         }
     }
@@ -48,17 +51,10 @@ pub fn default_path() -> PathBuf {
     PathBuf::from(env!("ROCKET3DOF_FMU"))
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Kind {
-    Real,
-    Integer,
-    Boolean,
-}
-
 /// An unpacked FMU and its variables by name. Shared by all worker threads.
 pub struct Fmu {
     import: Fmi2Import,
-    vars: HashMap<String, (u32, Kind)>,
+    variables: Variables,
 }
 
 // SAFETY: `Fmi2Import` is an unpacked directory and a parsed model description; it is only
@@ -68,46 +64,52 @@ unsafe impl Send for Fmu {}
 
 impl Fmu {
     pub fn load(path: &Path) -> Result<Self> {
-        let import: Fmi2Import = fmi::import::from_path(path)
-            .map_err(|e| Error::Load(format!("{}: {e}", path.display())))?;
-        let vars = import
-            .model_description()
-            .model_variables
-            .variables
-            .iter()
-            .filter_map(|v| {
-                let kind = match v.elem {
-                    ScalarVariableElement::Real { .. } => Kind::Real,
-                    ScalarVariableElement::Integer { .. } | ScalarVariableElement::Enumeration => {
-                        Kind::Integer
-                    }
-                    ScalarVariableElement::Boolean { .. } => Kind::Boolean,
-                    ScalarVariableElement::String => return None,
-                };
-                Some((v.name.clone(), (v.value_reference, kind)))
-            })
-            .collect();
-        Ok(Self { import, vars })
+        let load = |e: &dyn std::fmt::Display| Error::Load(format!("{}: {e}", path.display()));
+        let import: Fmi2Import = fmi::import::from_path(path).map_err(|e| load(&e))?;
+        let xml = std::fs::read_to_string(import.archive_path().join("modelDescription.xml"))
+            .map_err(|e| load(&e))?;
+        let variables = Variables::new(import.model_description(), &xml).map_err(|e| load(&e))?;
+        Ok(Self { import, variables })
+    }
+
+    /// The variables of the model description: types, start values, enumeration items.
+    pub fn variables(&self) -> &Variables {
+        &self.variables
+    }
+
+    /// What the FMU's thrust models hold, as its variables say.
+    pub fn sizes(&self) -> Sizes {
+        Sizes::of(&self.variables)
     }
 
     /// Value reference of a variable.
     pub fn vr(&self, name: &str) -> Result<u32> {
-        self.vars
+        self.variables
             .get(name)
-            .map(|(vr, _)| *vr)
-            .ok_or_else(|| Error::UnknownVariable(name.to_string()))
+            .map(|v| v.vr)
+            .map_err(|_| Error::UnknownVariable(name.to_string()))
     }
 
     /// Value references of several variables.
     pub fn vrs<S: AsRef<str>>(&self, names: &[S]) -> Result<Vec<u32>> {
         names.iter().map(|n| self.vr(n.as_ref())).collect()
     }
+}
 
-    fn kind(&self, name: &str) -> Result<(u32, Kind)> {
-        self.vars
-            .get(name)
-            .copied()
-            .ok_or_else(|| Error::UnknownVariable(name.to_string()))
+/// How much thrust curve the FMU holds: the points of its table (the highest k of
+/// `table_t[k]`) and the harmonics of its Fourier series (the highest i of `a[i]`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Sizes {
+    pub table_points: usize,
+    pub harmonics: usize,
+}
+
+impl Sizes {
+    pub fn of(variables: &Variables) -> Self {
+        Self {
+            table_points: variables.array_len("table_t"),
+            harmonics: variables.array_len("a"),
+        }
     }
 }
 
@@ -149,14 +151,14 @@ pub struct Flyer {
     end_at_apogee_vr: u32,
 }
 
-/// Set a parameter of any type by name, as the model description declares it.
-fn set_any(fmu: &Fmu, inst: &mut InstanceCS, name: &str, value: f64) -> Result<()> {
-    let (vr, kind) = fmu.kind(name)?;
+/// Set a parameter by name with a value of its declared type (an Enumeration by item name).
+fn set(fmu: &Fmu, inst: &mut InstanceCS, name: &str, value: &Value) -> Result<()> {
+    let (vr, typed) = fmu.variables.resolve(name, value).map_err(Error::Value)?;
     let what = || format!("setting {name} = {value}");
-    match kind {
-        Kind::Real => call(what, inst.set_real(&[vr], &[value]))?,
-        Kind::Integer => call(what, inst.set_integer(&[vr], &[value as i32]))?,
-        Kind::Boolean => call(what, inst.set_boolean(&[vr], &[(value != 0.0) as i32]))?,
+    match typed {
+        Typed::Real(x) => call(what, inst.set_real(&[vr], &[x]))?,
+        Typed::Integer(x) => call(what, inst.set_integer(&[vr], &[x]))?,
+        Typed::Boolean(x) => call(what, inst.set_boolean(&[vr], &[x as i32]))?,
     };
     Ok(())
 }
@@ -167,14 +169,14 @@ const FLIGHT_LIMIT_S: f64 = 1.0e4;
 impl Flyer {
     /// Instantiate with `setup` (fixed and starting parameters, by name), initialize, and
     /// snapshot. The flight ends at apogee (`end_at_apogee`) unless `setup` says otherwise.
-    pub fn new<S: AsRef<str>>(fmu: &Fmu, setup: &[(S, f64)]) -> Result<Self> {
+    pub fn new<S: AsRef<str>, V: Clone + Into<Value>>(fmu: &Fmu, setup: &[(S, V)]) -> Result<Self> {
         let mut instance = fmu
             .import
             .instantiate_cs("apogee", false, false)
             .map_err(|e| Error::Load(format!("fmi2Instantiate: {e}")))?;
-        set_any(fmu, &mut instance, "end_at_apogee", 1.0)?;
+        set(fmu, &mut instance, "end_at_apogee", &Value::Boolean(true))?;
         for (name, value) in setup {
-            set_any(fmu, &mut instance, name.as_ref(), *value)?;
+            set(fmu, &mut instance, name.as_ref(), &value.clone().into())?;
         }
         let inst = &mut instance;
         call(
@@ -301,5 +303,56 @@ impl Flyer {
             f: v[5],
             d: v[6],
         })
+    }
+}
+
+/// The summary of one flight with everything set up front.
+pub fn fly<S: AsRef<str>, V: Clone + Into<Value>>(
+    fmu: &Fmu,
+    setup: &[(S, V)],
+) -> Result<FlightSummary> {
+    Flyer::new(fmu, setup)?.fly(&[], &[])
+}
+
+/// One flight to apogee sampled every `dt`: `setup`, then the Real parameters `names` set
+/// to `values`.
+pub fn trajectory<S: AsRef<str>, V: Clone + Into<Value>>(
+    fmu: &Fmu,
+    setup: &[(S, V)],
+    names: &[String],
+    values: &[f64],
+    dt: f64,
+) -> Result<Vec<Sample>> {
+    let mut flyer = Flyer::new(fmu, setup)?;
+    let vrs = fmu.vrs(names)?;
+    flyer.trajectory(&vrs, values, dt, false)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_are_the_highest_indices_of_table_t_and_a() {
+        let var = |name: &str, vr: usize| {
+            format!(
+                r#"<ScalarVariable name="{name}" valueReference="{vr}"><Real start="0"/></ScalarVariable>"#
+            )
+        };
+        let mut vars: Vec<String> = (1..=5).map(|k| var(&format!("table_t[{k}]"), k)).collect();
+        vars.extend((1..=2).map(|i| var(&format!("a[{i}]"), 10 + i)));
+        vars.push(var("table_F[9]", 20)); // not what sizes the table
+        let xml = format!(
+            r#"<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{{0}}"><ModelVariables>{}</ModelVariables></fmiModelDescription>"#,
+            vars.concat()
+        );
+        let sizes = Sizes::of(&Variables::from_xml(&xml).unwrap());
+        assert_eq!(
+            sizes,
+            Sizes {
+                table_points: 5,
+                harmonics: 2
+            }
+        );
     }
 }

@@ -3,11 +3,16 @@
 //! boost-sustain motor. Each maps scaled design variables z to FMU parameters and states its
 //! linear constraints; the SQP does the rest.
 
+use crate::curves::{self, Fit, FourierSeries};
 use crate::sqp::Constraints;
+use crate::variables::{Value, Variables};
 
-/// The vehicle data the formulations need (the FMU's defaults are the paper's Table 1).
-#[derive(Clone, Copy, Debug)]
+/// The vehicle data the host needs: lift-off mass, propellant, specific impulse, gravity and
+/// burn window. The FMU's start values of `m0`, `m_fuel`, `Isp`, `g`, `t_burn` give the
+/// paper's vehicle (Table 1): `Vehicle::from_defaults`.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Vehicle {
+    pub m0: f64,
     pub m_fuel: f64,
     pub isp: f64,
     pub g: f64,
@@ -15,12 +20,28 @@ pub struct Vehicle {
 }
 
 impl Vehicle {
+    /// The paper's Table 1, for code without the FMU at hand (benches/flight.rs takes
+    /// parameter names from a formulation built with it). The host reads the same values
+    /// from the FMU (`from_defaults`); tests/simulate.rs checks that they agree.
     pub const PAPER: Vehicle = Vehicle {
+        m0: 34.68,
         m_fuel: 10.84,
         isp: 196.5,
         g: 9.81,
         t_burn: 6.16,
     };
+
+    /// The vehicle of the FMU's start values.
+    pub fn from_defaults(variables: &Variables) -> Result<Self, String> {
+        let start = |name| variables.start_real(name);
+        Ok(Self {
+            m0: start("m0")?,
+            m_fuel: start("m_fuel")?,
+            isp: start("Isp")?,
+            g: start("g")?,
+            t_burn: start("t_burn")?,
+        })
+    }
 
     /// Total impulse of the propellant, N s.
     pub fn impulse(&self) -> f64 {
@@ -42,7 +63,7 @@ pub const COEFFICIENT_BOUND: f64 = 1e5;
 pub trait Formulation {
     fn name(&self) -> &'static str;
     /// Fixed FMU parameters of every flight (thrust model, table layout, ...).
-    fn setup(&self) -> Vec<(String, f64)>;
+    fn setup(&self) -> Vec<(String, Value)>;
     /// The Real parameters set per candidate.
     fn parameter_names(&self) -> Vec<String>;
     fn parameters(&self, z: &[f64]) -> Vec<f64>;
@@ -106,6 +127,25 @@ impl Fourier {
         self.vehicle.neutral_thrust()
     }
 
+    /// The least-squares fit of a tabulated curve at this formulation's omega (the paper's
+    /// Fig. 5 step) in the scaled variables, with the fit.
+    pub fn fit(&self, points: &[(f64, f64)]) -> Result<(Vec<f64>, Fit), String> {
+        let (n, w) = (self.harmonics, self.omega);
+        let fit = curves::fit_fourier(points, n, (w, w), f64::INFINITY)?;
+        Ok((self.variables_of(&fit.series), fit))
+    }
+
+    /// A series (at this formulation's omega) in the scaled variables: its first
+    /// `harmonics` harmonics, those it lacks zero.
+    pub fn variables_of(&self, series: &FourierSeries) -> Vec<f64> {
+        let (n, s) = (self.harmonics, self.scale());
+        let coefficient = |c: &[f64], i: usize| c.get(i).copied().unwrap_or(0.0) / s;
+        let mut z = vec![series.a0 / s];
+        z.extend((0..n).map(|i| coefficient(&series.a, i)));
+        z.extend((0..n).map(|i| coefficient(&series.b, i)));
+        z
+    }
+
     /// d F / d z at time t: the basis functions times the scale.
     fn basis(&self, t: f64) -> Vec<f64> {
         let n = self.harmonics;
@@ -157,11 +197,11 @@ impl Formulation for Fourier {
         "fourier"
     }
 
-    fn setup(&self) -> Vec<(String, f64)> {
+    fn setup(&self) -> Vec<(String, Value)> {
         vec![
-            ("thrust_model".into(), 1.0),
-            ("omega".into(), self.omega),
-            ("t_burn".into(), self.vehicle.t_burn),
+            ("thrust_model".into(), Value::item("fourier")),
+            ("omega".into(), self.omega.into()),
+            ("t_burn".into(), self.vehicle.t_burn.into()),
         ]
     }
 
@@ -239,6 +279,14 @@ impl Formulation for Fourier {
     }
 }
 
+/// The FMU set-up of a thrust table of `points` points: the thrust model and the length.
+pub fn table_model(points: usize) -> Vec<(String, Value)> {
+    vec![
+        ("thrust_model".into(), Value::item("table")),
+        ("table_n".into(), Value::Integer(points as i32)),
+    ]
+}
+
 // Free thrust table (Goddard) --------------------------------------------------------------------
 
 /// Thrust at K equally spaced nodes over a window longer than t_burn, linear in between:
@@ -263,14 +311,11 @@ impl Formulation for FreeTable {
         "free"
     }
 
-    fn setup(&self) -> Vec<(String, f64)> {
-        let mut s = vec![
-            ("thrust_model".into(), 2.0),
-            ("table_n".into(), self.nodes as f64),
-            ("t_burn".into(), self.window),
-        ];
+    fn setup(&self) -> Vec<(String, Value)> {
+        let mut s = table_model(self.nodes);
+        s.push(("t_burn".into(), self.window.into()));
         for (k, t) in self.times().iter().enumerate() {
-            s.push((format!("table_t[{}]", k + 1), *t));
+            s.push((format!("table_t[{}]", k + 1), (*t).into()));
         }
         s
     }
@@ -371,14 +416,11 @@ impl Formulation for DualThrust {
         "dual-thrust"
     }
 
-    fn setup(&self) -> Vec<(String, f64)> {
-        // A valid table to initialize with; every flight then sets its own.
-        let mut s = vec![("thrust_model".into(), 2.0), ("table_n".into(), 4.0)];
-        s.extend(
-            self.parameter_names()
-                .into_iter()
-                .zip(self.parameters(&self.neutral())),
-        );
+    fn setup(&self) -> Vec<(String, Value)> {
+        // A valid table to initialize with; every flight then sets its own (t_burn too).
+        let (names, values) = (self.parameter_names(), self.parameters(&self.neutral()));
+        let mut s = table_model(4);
+        s.extend(names.into_iter().zip(values.into_iter().map(Value::Real)));
         s
     }
 
@@ -480,7 +522,94 @@ mod tests {
         let f = Fourier::new(Vehicle::PAPER, 2, false, None);
         let z = vec![1.0, 0.5, 0.0, 0.0, 0.0]; // 1 + 0.5 cos(w t): min at t_b / 2
         let ex = f.extremes(&z);
-        assert!(ex.iter().any(|t| (t - 3.08).abs() < 1e-6), "{ex:?}");
+        let half = 0.5 * Vehicle::PAPER.t_burn;
+        assert!(ex.iter().any(|t| (t - half).abs() < 1e-6), "{ex:?}");
+    }
+
+    #[test]
+    fn a_series_in_fourier_variables_is_the_same_curve() {
+        let f = Fourier::new(Vehicle::PAPER, 3, true, None);
+        // Two harmonics given of three: the third is zero.
+        let series = FourierSeries {
+            a0: 3000.0,
+            a: vec![400.0, -250.0],
+            b: vec![-800.0, 300.0],
+            omega: f.omega,
+        };
+        let z = f.variables_of(&series);
+        assert_eq!(z.len(), 7);
+        assert_eq!((z[3], z[6]), (0.0, 0.0));
+        for k in 0..=20 {
+            let t = 6.0 * k as f64 / 20.0;
+            assert!((f.thrust(&z, t) - series.eval(t)).abs() < 1e-9);
+        }
+        // Fitted from its samples, the series comes back.
+        let points: Vec<(f64, f64)> = (0..50)
+            .map(|k| (0.1 * k as f64, series.eval(0.1 * k as f64)))
+            .collect();
+        let (fitted, fit) = f.fit(&points).unwrap();
+        assert!(fit.rms < 1e-9, "{}", fit.rms);
+        assert!(
+            fitted.iter().zip(&z).all(|(a, b)| (a - b).abs() < 1e-9),
+            "{fitted:?}"
+        );
+    }
+
+    #[test]
+    fn vehicle_defaults_are_the_model_descriptions_start_values() {
+        let xml = r#"<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{0}">
+          <ModelVariables>
+            <ScalarVariable name="m0" valueReference="0"><Real start="40"/></ScalarVariable>
+            <ScalarVariable name="m_fuel" valueReference="1"><Real start="12"/></ScalarVariable>
+            <ScalarVariable name="Isp" valueReference="2"><Real start="210"/></ScalarVariable>
+            <ScalarVariable name="g" valueReference="3"><Real start="9.8"/></ScalarVariable>
+            <ScalarVariable name="t_burn" valueReference="4"><Real start="5"/></ScalarVariable>
+          </ModelVariables>
+        </fmiModelDescription>"#;
+        let v = Vehicle::from_defaults(&Variables::from_xml(xml).unwrap()).unwrap();
+        let want = Vehicle {
+            m0: 40.0,
+            m_fuel: 12.0,
+            isp: 210.0,
+            g: 9.8,
+            t_burn: 5.0,
+        };
+        assert_eq!(v, want);
+        let without_g = xml.replace("name=\"g\"", "name=\"gravity\"");
+        let e = Vehicle::from_defaults(&Variables::from_xml(&without_g).unwrap()).unwrap_err();
+        assert!(e.contains("\"g\""), "{e}");
+    }
+
+    #[test]
+    fn setups_name_the_thrust_model_by_item() {
+        let v = Vehicle::PAPER;
+        let free = FreeTable {
+            vehicle: v,
+            nodes: 5,
+            window: 10.0,
+            peak: 7000.0,
+        };
+        let dual = DualThrust {
+            vehicle: v,
+            peak: 7000.0,
+        };
+        let fourier = Fourier::new(v, 2, false, None);
+        for (setup, model, n) in [
+            (free.setup(), "table", Some(5)),
+            (dual.setup(), "table", Some(4)),
+            (fourier.setup(), "fourier", None),
+        ] {
+            let get = |name: &str| setup.iter().find(|p| p.0 == name).map(|p| p.1.clone());
+            assert_eq!(get("thrust_model"), Some(Value::item(model)));
+            assert_eq!(get("table_n"), n.map(Value::Integer));
+        }
+        // The free table's times span its window.
+        let t5 = free
+            .setup()
+            .into_iter()
+            .find(|p| p.0 == "table_t[5]")
+            .map(|p| p.1);
+        assert_eq!(t5, Some(Value::Real(10.0)));
     }
 
     #[test]

@@ -1,12 +1,16 @@
 //! apogee: thrust-profile optimization of a sounding rocket through the Rocket3DOF FMU.
 
 pub mod curves;
+pub mod fit;
 pub mod fmu;
 pub mod formulation;
 pub mod goddard;
+pub mod impulse;
 pub mod optimize;
+pub mod output;
 pub mod plot;
 pub mod pool;
 pub mod report;
+pub mod simulate;
 pub mod sqp;
 pub mod variables;

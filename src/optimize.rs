@@ -152,14 +152,14 @@ pub fn run(
 ) -> Result<Report, String> {
     let started = Instant::now();
     let mut setup = form.setup();
-    setup.push(("rel_tol".into(), FLIGHT_RTOL));
+    setup.push(("rel_tol".into(), FLIGHT_RTOL.into()));
     let mut pool = Pool::new(fmu.clone(), setup, form.parameter_names(), opts.workers)?;
     let mut stages = Vec::new();
 
     // The neutral curve, always flown as the one-term Fourier series.
     let neutral_form = Fourier::new(vehicle, 1, false, None);
     let mut neutral_setup = neutral_form.setup();
-    neutral_setup.push(("rel_tol".into(), FLIGHT_RTOL));
+    neutral_setup.push(("rel_tol".into(), FLIGHT_RTOL.into()));
     let mut neutral_pool = Pool::new(fmu, neutral_setup, neutral_form.parameter_names(), 1)?;
     let t = Instant::now();
     let neutral = describe(

@@ -7,6 +7,7 @@ use std::sync::Arc;
 use std::thread::JoinHandle;
 
 use crate::fmu::{FlightSummary, Flyer, Fmu};
+use crate::variables::Value;
 
 type Job = (usize, Vec<f64>);
 type Answer = (usize, Result<FlightSummary, String>);
@@ -23,7 +24,7 @@ impl Pool {
     /// setting the Real parameters `names`.
     pub fn new(
         fmu: Arc<Fmu>,
-        setup: Vec<(String, f64)>,
+        setup: Vec<(String, Value)>,
         names: Vec<String>,
         workers: usize,
     ) -> Result<Self, String> {

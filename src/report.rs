@@ -1,9 +1,14 @@
-//! The optimizer's outputs: the table on standard output, JSON, CSV.
+//! The optimizer's outputs: the table on standard output, JSON, and with `--out` the CSV and
+//! plots of the stages' thrust curves and trajectories (the paper's Fig. 7 and 8).
 
 use std::fmt::Write as _;
 use std::path::Path;
 
+use crate::fmu::{self, Fmu};
+use crate::formulation::{Formulation, Fourier};
 use crate::optimize::Report;
+use crate::output::{self, create_dir, curves_csv, trajectories_csv, with_cutoff};
+use crate::plot::{self, Run, Series};
 
 /// The stage table.
 pub fn table(r: &Report) -> String {
@@ -97,12 +102,152 @@ pub fn json(r: &Report) -> serde_json::Value {
 }
 
 /// thrust_curves.csv: t and F of every stage on the common fine grid of each.
-pub fn write_curves_csv(r: &Report, dir: &Path) -> std::io::Result<()> {
-    let mut s = String::from("stage,t_s,F_N\n");
-    for st in &r.stages {
-        for [t, f] in sampled(&st.curve, 10) {
-            let _ = writeln!(s, "{},{t},{f}", st.name);
+fn stage_curves_csv(r: &Report) -> String {
+    let curves: Vec<Series> = r
+        .stages
+        .iter()
+        .map(|st| Series {
+            label: &st.name,
+            points: sampled(&st.curve, 10)
+                .into_iter()
+                .map(|[t, f]| (t, f))
+                .collect(),
+        })
+        .collect();
+    curves_csv(&curves)
+}
+
+/// Sampling interval of the trajectories written, s.
+const TRAJECTORY_DT: f64 = 0.05;
+
+/// thrust_curves.{csv,svg} and trajectories.{csv,svg} of every stage in `dir`.
+pub fn write_outputs(
+    fmu: &Fmu,
+    form: &dyn Formulation,
+    r: &Report,
+    dir: &Path,
+) -> Result<(), String> {
+    create_dir(dir)?;
+    output::write(&dir.join("thrust_curves.csv"), &stage_curves_csv(r))?;
+    // The first stage (optimize::run's neutral curve) is a one-term Fourier series; the
+    // others are in the formulation's variables.
+    let neutral = Fourier::new(r.vehicle, 1, false, None);
+    let mut runs = Vec::new();
+    for (k, st) in r.stages.iter().enumerate() {
+        let (f, z): (&dyn Formulation, _) = if k == 0 {
+            (&neutral, neutral.neutral())
+        } else {
+            (form, st.z.clone())
+        };
+        let samples = fmu::trajectory(
+            fmu,
+            &f.setup(),
+            &f.parameter_names(),
+            &f.parameters(&z),
+            TRAJECTORY_DT,
+        );
+        runs.push(samples.map_err(|e| e.to_string())?);
+    }
+    let labeled: Vec<Run> = r
+        .stages
+        .iter()
+        .zip(&runs)
+        .map(|(st, s)| Run {
+            label: &st.name,
+            samples: s,
+        })
+        .collect();
+    output::write(&dir.join("trajectories.csv"), &trajectories_csv(&labeled))?;
+    let curves: Vec<Series> = r
+        .stages
+        .iter()
+        .map(|st| Series {
+            label: &st.name,
+            points: with_cutoff(&st.curve),
+        })
+        .collect();
+    let what = format!("{} formulation", r.formulation);
+    plot::thrust_curves(
+        &dir.join("thrust_curves.svg"),
+        &format!("thrust curves, {what}"),
+        &curves,
+    )?;
+    plot::trajectories(
+        &dir.join("trajectories.svg"),
+        &format!("trajectories, {what}"),
+        &labeled,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmu::FlightSummary;
+    use crate::formulation::Vehicle;
+    use crate::optimize::Stage;
+
+    fn stage(name: &str, apogee_m: f64, points: usize) -> Stage {
+        Stage {
+            name: name.into(),
+            z: vec![1.0],
+            flight: FlightSummary {
+                apogee_m,
+                ..FlightSummary::default()
+            },
+            peak_thrust_n: 0.0,
+            min_thrust_n: 0.0,
+            burnout_s: 0.0,
+            flights: 0,
+            wall_s: 0.0,
+            curve: (0..points).map(|k| (k as f64, 100.0 * k as f64)).collect(),
         }
     }
-    std::fs::write(dir.join("thrust_curves.csv"), s)
+
+    fn report() -> Report {
+        Report {
+            formulation: "fourier",
+            vehicle: Vehicle::PAPER,
+            neutral_apogee_m: 10_000.0,
+            stages: vec![
+                stage("neutral", 10_000.0, 25),
+                stage("stage 1", 10_250.0, 21),
+            ],
+            total_flights: 7,
+            wall_s: 1.0,
+        }
+    }
+
+    #[test]
+    fn curves_are_thinned_but_keep_their_last_point() {
+        let csv = stage_curves_csv(&report());
+        let rows: Vec<&str> = csv.lines().skip(1).collect();
+        // Every 10th of 25 points and the last; every 10th of 21 ends on the last already.
+        let neutral: Vec<&str> = rows
+            .iter()
+            .filter(|r| r.starts_with("neutral,"))
+            .copied()
+            .collect();
+        assert_eq!(
+            neutral,
+            [
+                "neutral,0,0",
+                "neutral,10,1000",
+                "neutral,20,2000",
+                "neutral,24,2400"
+            ]
+        );
+        assert_eq!(rows.iter().filter(|r| r.starts_with("stage 1,")).count(), 3);
+    }
+
+    #[test]
+    fn json_reports_the_best_stage_against_the_neutral_one() {
+        let j = json(&report());
+        assert_eq!(j["apogee_m"], 10_250.0);
+        assert!((j["improvement_pct"].as_f64().unwrap() - 2.5).abs() < 1e-12);
+        assert_eq!(j["stages"].as_array().unwrap().len(), 2);
+        let curve = j["thrust_curve"].as_array().unwrap();
+        assert_eq!(curve.last().unwrap(), &serde_json::json!([20.0, 2000.0]));
+        let table = table(&report());
+        assert!(table.contains("| 7 FMU flights |"), "{table}");
+    }
 }

@@ -8,6 +8,12 @@ use apogee::fmu::{default_path, Flyer, Fmu};
 use apogee::formulation::{DualThrust, Formulation, Fourier, FreeTable, Vehicle};
 use apogee::optimize::{run, Options, Report};
 
+/// The paper's vehicle: the packaged FMU's defaults.
+fn paper() -> Vehicle {
+    let fmu = Fmu::load(&default_path()).unwrap();
+    Vehicle::from_defaults(fmu.variables()).unwrap()
+}
+
 fn optimize(form: &dyn Formulation, starts: usize) -> (Arc<Fmu>, Report) {
     let fmu = Arc::new(Fmu::load(&default_path()).unwrap());
     let opts = Options {
@@ -17,7 +23,7 @@ fn optimize(form: &dyn Formulation, starts: usize) -> (Arc<Fmu>, Report) {
         original: None,
         quiet: true,
     };
-    let report = run(fmu.clone(), form, Vehicle::PAPER, &opts).unwrap();
+    let report = run(fmu.clone(), form, paper(), &opts).unwrap();
     (fmu, report)
 }
 
@@ -30,7 +36,7 @@ fn refly(fmu: &Fmu, form: &dyn Formulation, z: &[f64]) -> f64 {
 
 #[test]
 fn paper_case_reproduces_the_v_and_its_gain() {
-    let v = Vehicle::PAPER;
+    let v = paper();
     let neutral = v.neutral_thrust();
     let form = Fourier::new(v, 6, false, Some(2.0 * neutral));
     let (fmu, r) = optimize(&form, 3);
@@ -71,7 +77,7 @@ fn paper_case_reproduces_the_v_and_its_gain() {
 
 #[test]
 fn free_timing_and_boost_sustain_beat_the_fourier_v() {
-    let v = Vehicle::PAPER;
+    let v = paper();
     let peak = 2.0 * v.neutral_thrust();
     let free = FreeTable {
         vehicle: v,
@@ -103,7 +109,7 @@ fn free_timing_and_boost_sustain_beat_the_fourier_v() {
 /// can only follow the singular arc on average).
 #[test]
 fn boost_sustain_optimum_sits_near_goddards_singular_arc() {
-    let v = Vehicle::PAPER;
+    let v = paper();
     let peak = 2.0 * v.neutral_thrust();
     let dual = DualThrust { vehicle: v, peak };
     let (fmu, r) = optimize(&dual, 3);

@@ -1,0 +1,167 @@
+//! The command line of `apogee` (compiled into the binary only: `mod cli` in src/main.rs).
+
+use std::path::PathBuf;
+
+use apogee::formulation::COEFFICIENT_BOUND;
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+#[derive(Parser)]
+#[command(version, about)]
+pub struct Cli {
+    /// The FMU to drive (default: the one this build packaged).
+    #[arg(long, global = true)]
+    pub fmu: Option<PathBuf>,
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Form {
+    Fourier,
+    Free,
+    DualThrust,
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Maximize apogee with the fuel mass fixed (the paper's section 2.4, and beyond).
+    Optimize(OptimizeArgs),
+    /// Fly one thrust curve: Fourier coefficients, a table (CSV) or a RASP .eng motor.
+    Simulate(SimulateArgs),
+    /// Fit a Fourier series to a tabulated curve by nonlinear least squares (the paper's Fig. 5).
+    Fit(FitArgs),
+}
+
+#[derive(Args)]
+pub struct OptimizeArgs {
+    #[arg(long, value_enum, default_value = "fourier")]
+    pub formulation: Form,
+    /// Harmonics of the Fourier series.
+    #[arg(long, default_value_t = 6)]
+    pub harmonics: usize,
+    /// Fourier fundamental pi / t_burn instead of 2 pi / t_burn.
+    #[arg(long)]
+    pub half_period: bool,
+    /// Peak thrust bound as a multiple of the neutral thrust (the paper's case: 2).
+    #[arg(long, default_value_t = 2.0, conflicts_with_all = ["peak_thrust", "no_peak"])]
+    pub peak_ratio: f64,
+    /// Peak thrust bound, N.
+    #[arg(long)]
+    pub peak_thrust: Option<f64>,
+    /// No peak bound beyond the coefficient bounds (+-1e5 N).
+    #[arg(long)]
+    pub no_peak: bool,
+    /// Nodes of the free thrust table.
+    #[arg(long, default_value_t = 61)]
+    pub nodes: usize,
+    /// Window of the free thrust table, as a multiple of t_burn.
+    #[arg(long, default_value_t = 5.0)]
+    pub window: f64,
+    /// Starting points of the global stage.
+    #[arg(long, default_value_t = 6)]
+    pub starts: usize,
+    /// The original thrust curve (CSV table or RASP .eng), fitted by the Fourier series at
+    /// the formulation's omega; stage 1 starts from it (default: the neutral curve).
+    #[arg(long)]
+    pub original: Option<PathBuf>,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worker threads, each with its own FMU instance (default: all cores).
+    #[arg(long)]
+    pub workers: Option<usize>,
+    /// Write the results as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Write CSV and SVG plots of the thrust curves and trajectories here.
+    #[arg(long, default_value = "target/optimize", conflicts_with = "no_out")]
+    pub out: PathBuf,
+    /// Write no CSV or plots.
+    #[arg(long)]
+    pub no_out: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// Thrust curve file: a table (`t, F` per line, header optional) or a RASP `.eng` motor
+    /// (by its extension). Without it the Fourier series of --a0, --a, --b is flown.
+    #[arg(conflicts_with_all = ["a0", "a", "b", "omega"])]
+    pub curve: Option<PathBuf>,
+    /// Fourier constant term, N (default: the neutral thrust m_fuel g Isp / t_burn).
+    #[arg(long, allow_hyphen_values = true)]
+    pub a0: Option<f64>,
+    /// Fourier cosine coefficients a[1], a[2], ..., N (comma separated).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub a: Vec<f64>,
+    /// Fourier sine coefficients b[1], b[2], ..., N (comma separated).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub b: Vec<f64>,
+    /// Fourier fundamental, rad/s (default 2 pi / t_burn).
+    #[arg(long)]
+    pub omega: Option<f64>,
+    /// Burn window, s: thrust acts for t < t_burn (default: the paper's 6.16 s for a series,
+    /// the last time of a table).
+    #[arg(long)]
+    pub t_burn: Option<f64>,
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
+    /// Trajectory sampling interval for the CSV and plot, s.
+    #[arg(long, default_value_t = 0.05)]
+    pub dt: f64,
+    /// Write the flight summary as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Write CSV and SVG plots of the thrust curve and trajectory here.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// Overrides of the paper's vehicle (Table 1).
+#[derive(Args)]
+pub struct VehicleArgs {
+    /// Propellant mass, kg (default 10.84).
+    #[arg(long)]
+    pub m_fuel: Option<f64>,
+    /// Lift-off mass, kg (default 34.68).
+    #[arg(long)]
+    pub m0: Option<f64>,
+    /// Specific impulse, s (default 196.5).
+    #[arg(long)]
+    pub isp: Option<f64>,
+    /// Launch rail length, m (default: none, or 1 m when the thrust at ignition does not
+    /// exceed the weight: such a curve lifts off at thrust = weight at the tiny launch speed
+    /// and, without a rail, tips over at once).
+    #[arg(long)]
+    pub rail_length: Option<f64>,
+}
+
+#[derive(Args)]
+pub struct FitArgs {
+    /// The curve: a table (`t, F` per line, header optional) or a RASP `.eng` motor.
+    pub file: PathBuf,
+    /// Harmonics (7 gives the paper's 15 coefficients).
+    #[arg(long, default_value_t = 7)]
+    pub harmonics: usize,
+    /// Fix omega, rad/s, instead of fitting it.
+    #[arg(long, conflicts_with_all = ["omega_min", "omega_max"])]
+    pub omega: Option<f64>,
+    /// Lower end of the omega search, rad/s (default pi / T, T the curve's last time).
+    #[arg(long)]
+    pub omega_min: Option<f64>,
+    /// Upper end of the omega search, rad/s (default 4 pi / T).
+    #[arg(long)]
+    pub omega_max: Option<f64>,
+    /// Bound on every coefficient, N (the paper's). As omega falls the residual keeps
+    /// falling while the coefficients grow and cancel; the bound stops that.
+    #[arg(long, default_value_t = COEFFICIENT_BOUND)]
+    pub max_coefficient: f64,
+    /// Fit to this many evenly spaced samples of the interpolated curve instead of the
+    /// file's points (which may be unevenly spaced).
+    #[arg(long)]
+    pub uniform: Option<usize>,
+    /// Write a plot of the data and the fit (fit.svg) and fit.csv here.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
