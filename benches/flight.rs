@@ -60,7 +60,8 @@ fn model_flight(p: &Params, rtol: f64) -> Flight {
 /// The FMU parameters an optimizer sets per candidate (a0, a[1..12], b[1..12]) and their
 /// neutral values (a0 only).
 fn fourier(fmu: &Fmu, a0: f64) -> (Vec<u32>, Vec<f64>) {
-    let names = Fourier::new(Vehicle::PAPER, 12, false, None).parameter_names();
+    let vehicle = Vehicle::from_defaults(fmu.variables()).expect("the FMU's defaults");
+    let names = Fourier::new(vehicle, 12, false, None).parameter_names();
     let vrs = fmu.vrs(&names).expect("Fourier variables");
     let mut values = vec![0.0; names.len()];
     values[0] = a0;

@@ -20,9 +20,9 @@ pub struct Vehicle {
 }
 
 impl Vehicle {
-    /// The paper's Table 1, for code without the FMU at hand (benches/flight.rs takes
-    /// parameter names from a formulation built with it). The host reads the same values
-    /// from the FMU (`from_defaults`); tests/simulate.rs checks that they agree.
+    /// The paper's Table 1: a fixture for unit tests without an FMU at hand. The host
+    /// reads the vehicle from the FMU (`from_defaults`).
+    #[cfg(test)]
     pub const PAPER: Vehicle = Vehicle {
         m0: 34.68,
         m_fuel: 10.84,

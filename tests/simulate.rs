@@ -32,8 +32,6 @@ fn the_host_reads_the_paper_vehicle_from_the_fmu() {
         (m0, m_fuel, t_burn)
     );
     assert_eq!(from_fmu.g * from_fmu.isp, c);
-    // The constant kept for code without an FMU (benches/flight.rs) says the same.
-    assert_eq!(Vehicle::PAPER, from_fmu);
     let sizes = fmu.sizes();
     let xml = packaged_xml();
     assert_eq!(sizes.table_points, array_len(&xml, "table_t"));
