@@ -48,17 +48,15 @@ import os
 import platform
 import statistics
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "tests" / "python"))
+from rocket_harness import jsbsim_rocket as jr
+from rocket_harness import reference as ref
 
-import jsbsim_rocket as jr  # noqa: E402
-import reference as ref  # noqa: E402
+REPO = Path(__file__).resolve().parents[1]
 
 OUT = REPO / "target" / "bench"
 FMU_PATH = Path(os.environ.get("ROCKET_FMU", REPO / "target" / "fmu" / "Rocket3DOF.fmu"))
@@ -221,8 +219,8 @@ def jsbsim_flight(dt: float, profile=None) -> dict:
     """
     profile = profile or jr.neutral()
     t0 = time.perf_counter()
-    with jr._prepare_root(profile, jr.TABLE1, True) as tmp:
-        fdm = jr._start(Path(tmp), dt, "flat", 0.0, 0.0)
+    with jr.prepare_root(profile, jr.TABLE1, True) as tmp:
+        fdm = jr.load_fdm(Path(tmp), dt, "flat", 0.0, 0.0)
         h_node = fdm.get_property_manager().get_node("position/h-sl-meters")
         t_burn = profile.t_burn
         gc.disable()

@@ -1,64 +1,53 @@
 """Shared pytest fixtures for the Python tests of the Rocket3DOF FMU.
 
-The FMU under test is ``$ROCKET_FMU`` if set, else
-``<repo>/target/fmu/Rocket3DOF.fmu`` (built by ``cargo build``).  A missing
-FMU is a test *failure*, not a skip: in CI a skipped harness would hide a
-broken build.
+The FMU under test is ``$ROCKET_FMU`` if set, else ``<repo>/target/fmu/Rocket3DOF.fmu``
+(built by ``cargo build``; see rocket_harness.paths). A missing FMU is a test *failure*,
+not a skip: in CI a skipped harness would hide a broken build.
+
+The harness itself is the package ``rocket_harness`` beside this file, installed into the
+venv by ``scripts/setup-tests`` (``pip install -e tests/python``).
 """
 
 from __future__ import annotations
 
-import os
-import sys
-from pathlib import Path
-
 import pytest
 
-HERE = Path(__file__).resolve().parent
-REPO = HERE.parents[1]
-DEFAULT_FMU = REPO / "target" / "fmu" / "Rocket3DOF.fmu"
-
-# Make `import reference` work however pytest is invoked.
-if str(HERE) not in sys.path:
-    sys.path.insert(0, str(HERE))
-
-
-def _fmu_path() -> Path:
-    env = os.environ.get("ROCKET_FMU")
-    return Path(env).expanduser().resolve() if env else DEFAULT_FMU
+try:
+    from rocket_harness.fmu import RocketFMU
+    from rocket_harness.paths import require_fmu
+except ImportError as e:  # pragma: no cover - the message is the point
+    raise ImportError(f"{e}: the test harness package is not installed in this Python "
+                      f"(run scripts/setup-tests, which does `pip install -e tests/python`)") from e
 
 
 @pytest.fixture(scope="session")
 def fmu_path() -> str:
     """Path of the FMU under test (str, as fmpy wants); fails if it does not exist."""
-    path = _fmu_path()
-    if not path.is_file():
-        source = "ROCKET_FMU" if os.environ.get("ROCKET_FMU") else "the default location"
-        pytest.fail(
-            f"FMU not found at {path} (from {source}). Build it with `cargo build --release` "
-            f"(it packages target/fmu/Rocket3DOF.fmu) or set ROCKET_FMU=/path/to/Rocket3DOF.fmu.",
-            pytrace=False,
-        )
-    return str(path)
+    try:
+        return str(require_fmu())
+    except FileNotFoundError as e:
+        pytest.fail(str(e), pytrace=False)
 
 
 @pytest.fixture(scope="session")
-def model_description(fmu_path):
-    """fmpy ModelDescription of the FMU (read once per session)."""
-    from fmpy import read_model_description
-
-    return read_model_description(fmu_path)
+def rocket_fmu(fmu_path, tmp_path_factory) -> RocketFMU:
+    """The FMU read and extracted once per session (into a temporary directory)."""
+    return RocketFMU(fmu_path, unzipdir=str(tmp_path_factory.mktemp("Rocket3DOF")))
 
 
 @pytest.fixture(scope="session")
-def unzipdir(fmu_path, tmp_path_factory) -> str:
-    """The FMU extracted once per session into a temporary directory."""
-    from fmpy import extract
-
-    return str(extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp("Rocket3DOF"))))
+def model_description(rocket_fmu):
+    """fmpy ModelDescription of the FMU."""
+    return rocket_fmu.md
 
 
 @pytest.fixture(scope="session")
-def variables(model_description):
+def unzipdir(rocket_fmu) -> str:
+    """The directory the FMU is extracted to."""
+    return rocket_fmu.unzipdir
+
+
+@pytest.fixture(scope="session")
+def variables(rocket_fmu):
     """{variable name: fmpy ScalarVariable}."""
-    return {v.name: v for v in model_description.modelVariables}
+    return rocket_fmu.variables

@@ -24,16 +24,15 @@ from __future__ import annotations
 
 import ctypes
 import math
-import os
-from ctypes import (CFUNCTYPE, POINTER, byref, c_char, c_char_p, c_double, c_int, c_size_t,
-                    c_uint, c_void_p)
-from typing import Callable, Dict, List, Optional, Tuple
+from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_void_p
+from typing import Dict, List, Optional, Tuple
 
 import pytest
 
-OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
-LAST_SUCCESSFUL_TIME, TERMINATED_KIND, DO_STEP_STATUS, PENDING_STATUS = 2, 3, 0, 1
-CO_SIMULATION = 1
+from rocket_harness import capi
+from rocket_harness.capi import (CO_SIMULATION, DISCARD, DO_STEP_STATUS, ERROR, LAST_SUCCESSFUL_TIME,
+                                 LOGGER, OK, PENDING_STATUS, TERMINATED_KIND, Callbacks, buf, doubles,
+                                 ints, uints)
 
 # States of the FMI 2.0 co-simulation state machine reachable by a synchronous slave.
 INST, INIT, STEP, FAIL, TERM, ERR = "Instantiated", "InitMode", "StepComplete", "StepFailed", "Terminated", "Error"
@@ -74,83 +73,15 @@ ALLOWED: Dict[str, set] = {
     "fmi2GetStringStatus": {STEP, FAIL, TERM},
 }
 
-LOGGER = CFUNCTYPE(None, c_void_p, c_char_p, c_int, c_char_p, c_char_p, c_char_p)
-
-
-class Callbacks(ctypes.Structure):
-    _fields_ = [("logger", LOGGER), ("allocateMemory", c_void_p), ("freeMemory", c_void_p),
-                ("stepFinished", c_void_p), ("componentEnvironment", c_void_p)]
-
-
-P = c_void_p
-VRS = POINTER(c_uint)
-SIGNATURES = {
-    "fmi2GetTypesPlatform": (c_char_p, []),
-    "fmi2GetVersion": (c_char_p, []),
-    "fmi2Instantiate": (P, [c_char_p, c_int, c_char_p, c_char_p, POINTER(Callbacks), c_int, c_int]),
-    "fmi2FreeInstance": (None, [P]),
-    "fmi2SetDebugLogging": (c_int, [P, c_int, c_size_t, POINTER(c_char_p)]),
-    "fmi2SetupExperiment": (c_int, [P, c_int, c_double, c_double, c_int, c_double]),
-    "fmi2EnterInitializationMode": (c_int, [P]),
-    "fmi2ExitInitializationMode": (c_int, [P]),
-    "fmi2Terminate": (c_int, [P]),
-    "fmi2Reset": (c_int, [P]),
-    "fmi2GetReal": (c_int, [P, VRS, c_size_t, POINTER(c_double)]),
-    "fmi2GetInteger": (c_int, [P, VRS, c_size_t, POINTER(c_int)]),
-    "fmi2GetBoolean": (c_int, [P, VRS, c_size_t, POINTER(c_int)]),
-    "fmi2GetString": (c_int, [P, VRS, c_size_t, POINTER(c_char_p)]),
-    "fmi2SetReal": (c_int, [P, VRS, c_size_t, POINTER(c_double)]),
-    "fmi2SetInteger": (c_int, [P, VRS, c_size_t, POINTER(c_int)]),
-    "fmi2SetBoolean": (c_int, [P, VRS, c_size_t, POINTER(c_int)]),
-    "fmi2SetString": (c_int, [P, VRS, c_size_t, POINTER(c_char_p)]),
-    "fmi2GetFMUstate": (c_int, [P, POINTER(P)]),
-    "fmi2SetFMUstate": (c_int, [P, P]),
-    "fmi2FreeFMUstate": (c_int, [P, POINTER(P)]),
-    "fmi2SerializedFMUstateSize": (c_int, [P, P, POINTER(c_size_t)]),
-    "fmi2SerializeFMUstate": (c_int, [P, P, POINTER(c_char), c_size_t]),
-    "fmi2DeSerializeFMUstate": (c_int, [P, POINTER(c_char), c_size_t, POINTER(P)]),
-    "fmi2GetDirectionalDerivative": (c_int, [P, VRS, c_size_t, VRS, c_size_t, POINTER(c_double), POINTER(c_double)]),
-    "fmi2SetRealInputDerivatives": (c_int, [P, VRS, c_size_t, POINTER(c_int), POINTER(c_double)]),
-    "fmi2GetRealOutputDerivatives": (c_int, [P, VRS, c_size_t, POINTER(c_int), POINTER(c_double)]),
-    "fmi2DoStep": (c_int, [P, c_double, c_double, c_int]),
-    "fmi2CancelStep": (c_int, [P]),
-    "fmi2GetStatus": (c_int, [P, c_int, POINTER(c_int)]),
-    "fmi2GetRealStatus": (c_int, [P, c_int, POINTER(c_double)]),
-    "fmi2GetIntegerStatus": (c_int, [P, c_int, POINTER(c_int)]),
-    "fmi2GetBooleanStatus": (c_int, [P, c_int, POINTER(c_int)]),
-    "fmi2GetStringStatus": (c_int, [P, c_int, POINTER(c_char_p)]),
-}
-
-
-def buf(b: bytes) -> ctypes.Array:
-    return ctypes.create_string_buffer(b, len(b))
-
-
-def uints(values) -> ctypes.Array:
-    return (c_uint * len(values))(*values)
-
-
-def doubles(values) -> ctypes.Array:
-    return (c_double * len(values))(*values)
-
-
-def ints(values) -> ctypes.Array:
-    return (c_int * len(values))(*values)
-
-
 # ---------------------------------------------------------------------------
 # Fixtures: the library and the model description
 # ---------------------------------------------------------------------------
 
 
 @pytest.fixture(scope="module")
-def lib(unzipdir, model_description):
-    path = os.path.join(unzipdir, "binaries", "linux64", model_description.coSimulation.modelIdentifier + ".so")
-    dll = ctypes.CDLL(path)
-    for name, (restype, argtypes) in SIGNATURES.items():
-        f = getattr(dll, name)  # every function is exported (AttributeError otherwise)
-        f.restype, f.argtypes = restype, argtypes
-    return dll
+def lib(rocket_fmu):
+    """The extracted library, every FMI 2.0 function typed (AttributeError if one is not exported)."""
+    return capi.load(rocket_fmu.library)
 
 
 @pytest.fixture(scope="module")

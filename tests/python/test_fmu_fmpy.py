@@ -7,7 +7,7 @@ What is checked, and against what:
 * the FMU runs under fmpy's simulate_fmu and under a hand-written FMU2Slave
   loop, and stops cleanly at ground impact (fmi2Discard + fmi2Terminated);
 * apogee (h_max, t_apogee) and the trajectory h(t), V(t), r(t), m(t) agree
-  with the independent scipy reference (reference.py) for a set of vehicles
+  with the independent scipy reference (rocket_harness/reference.py) for a set of vehicles
   and thrust profiles;
 * h_max does not depend on the communication step (it is root-found inside
   the FMU);
@@ -17,39 +17,28 @@ What is checked, and against what:
 
 Tolerances: the reference is converged to ~1e-5 m in apogee (see
 reference.RTOL/ATOL and test_reference_is_converged), so the 0.05 m apogee
-tolerance is almost entirely the FMU's integration budget (at rel_tol 1e-8
-DOP853 has ~1 mm apogee error on this model; DESIGN.md).  t_apogee: near the
+tolerance is almost entirely the FMU's integration budget, of which it uses
+little: at its default rel_tol 1e-10 its apogee is within 1 um of the one at
+rel_tol 1e-13 (docs/benchmarks.md, the rel_tol sweep).  t_apogee: near the
 apogee vz' ~ -g, so a 1e-3 s tolerance allows ~1 cm/s of vz error.
 """
 
 from __future__ import annotations
 
 import math
-from ctypes import byref
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import Dict, List, Optional, Sequence
+from typing import Dict, Optional
 
 import pytest
 from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    fmi2Discard,
-    fmi2Error,
-    fmi2LastSuccessfulTime,
-    fmi2Terminated,
-)
-from fmpy import calloc, free
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Slave, fmi2Error, fmi2Terminated
 from fmpy.validation import validate_fmu
 
-import reference as ref
-from reference import INPUT, TABLE, Rocket
+from rocket_harness import reference as ref
+from rocket_harness.fmu import UNATTRIBUTED, Instance, callbacks
+from rocket_harness.reference import INPUT, TABLE, Rocket
 
 # ---------------------------------------------------------------------------
 # Tolerances (see module docstring)
@@ -130,130 +119,6 @@ def stop_after_apogee(traj: ref.Trajectory) -> float:
     return round(traj.t_apogee + 0.25 * (traj.t_impact - traj.t_apogee), 1)
 
 
-# ---------------------------------------------------------------------------
-# Logger capture and a small FMU2Slave wrapper
-# ---------------------------------------------------------------------------
-
-
-@dataclass
-class LogRecord:
-    instance_name: str
-    status: int
-    category: str
-    message: str
-
-
-LOG: List[LogRecord] = []
-
-
-def _log_message(env, instance_name, status, category, message):
-    """fmi2CallbackLogger: called (through fmpy's native printf proxy) with the formatted message."""
-    dec = lambda b: b.decode("utf-8", "replace") if b else ""
-    LOG.append(LogRecord(dec(instance_name), int(status), dec(category), dec(message)))
-
-
-# One callbacks struct for all instances.  fmpy's addLoggerProxy keeps the
-# Python logger in a single C global, so per-instance loggers would overwrite
-# each other anyway; records are attributed by instance name / position.
-_LOGGER = fmi2CallbackLoggerTYPE(_log_message)
-CALLBACKS = fmi2CallbackFunctions()
-CALLBACKS.logger = _LOGGER
-CALLBACKS.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-CALLBACKS.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-CALLBACKS.componentEnvironment = None
-addLoggerProxy(byref(CALLBACKS))
-
-_instance_counter = [0]
-
-
-class RocketInstance:
-    """One FMU2Slave instance with name-based get/set and log capture.
-
-    Use as a context manager; the instance is freed on exit.
-    """
-
-    def __init__(self, model_description, unzipdir: str, logging_on: bool = False):
-        _instance_counter[0] += 1
-        self.name = f"rocket{_instance_counter[0]}"
-        self.md = model_description
-        self.vars = {v.name: v for v in model_description.modelVariables}
-        self.log_start = len(LOG)
-        self.time = 0.0
-        self.fmu = FMU2Slave(guid=model_description.guid, unzipDirectory=unzipdir,
-                             modelIdentifier=model_description.coSimulation.modelIdentifier,
-                             instanceName=self.name)
-        self.fmu.instantiate(callbacks=CALLBACKS, loggingOn=logging_on)
-
-    # -- context manager ----------------------------------------------------
-    def __enter__(self) -> "RocketInstance":
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.fmu.freeInstance()
-
-    # -- log -----------------------------------------------------------------
-    def log(self) -> List[LogRecord]:
-        """Messages logged since this instance was created."""
-        return LOG[self.log_start:]
-
-    def log_text(self) -> str:
-        return "\n".join(f"[{r.status}] {r.instance_name}: {r.message}" for r in self.log()) or "(no messages)"
-
-    # -- values --------------------------------------------------------------
-    def vr(self, name: str) -> int:
-        return self.vars[name].valueReference
-
-    def set(self, name: str, value) -> None:
-        var = self.vars[name]
-        if var.type == "Real":
-            self.fmu.setReal([var.valueReference], [float(value)])
-        elif var.type in ("Integer", "Enumeration"):
-            self.fmu.setInteger([var.valueReference], [int(value)])
-        elif var.type == "Boolean":
-            self.fmu.setBoolean([var.valueReference], [bool(value)])
-        else:
-            raise TypeError(f"{name}: unsupported type {var.type}")
-
-    def get(self, name: str):
-        var = self.vars[name]
-        if var.type == "Real":
-            return self.fmu.getReal([var.valueReference])[0]
-        if var.type in ("Integer", "Enumeration"):
-            return self.fmu.getInteger([var.valueReference])[0]
-        if var.type == "Boolean":
-            return bool(self.fmu.getBoolean([var.valueReference])[0])
-        raise TypeError(f"{name}: unsupported type {var.type}")
-
-    def get_many(self, names: Sequence[str]) -> Dict[str, object]:
-        return {n: self.get(n) for n in names}
-
-    # -- lifecycle -----------------------------------------------------------
-    def initialize(self, start_values: Dict[str, object], stop_time: Optional[float] = None) -> None:
-        """setupExperiment, set start values, enter/exit initialization mode."""
-        self.fmu.setupExperiment(startTime=0.0, stopTime=stop_time)
-        for name, value in start_values.items():
-            self.set(name, value)
-        self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
-        self.time = 0.0
-
-    def step_to(self, t: float) -> bool:
-        """One doStep from the current time to t.  False if the FMU discarded (ground impact)."""
-        try:
-            self.fmu.doStep(currentCommunicationPoint=self.time, communicationStepSize=t - self.time)
-        except FMICallException as e:
-            if e.status != fmi2Discard:
-                raise
-            self.time = self.fmu.getRealStatus(fmi2LastSuccessfulTime)
-            return False
-        self.time = t
-        return True
-
-
-def new_instance(model_description, unzipdir, **kw) -> RocketInstance:
-    return RocketInstance(model_description, unzipdir, **kw)
-
-
 TRAJ_OUTPUTS = ("h", "r", "V", "m", "vx", "vz")
 FINAL_OUTPUTS = ("h", "h_max", "t_apogee", "apogee_reached")
 
@@ -268,14 +133,14 @@ class Flight:
 _flight_cache: Dict[str, Flight] = {}
 
 
-def fly_case(name: str, model_description, unzipdir) -> Flight:
+def fly_case(name: str, rocket_fmu) -> Flight:
     """Fly a case with FMU2Slave: steps to each SAMPLE_TIME, then one step to past the apogee."""
     if name in _flight_cache:
         return _flight_cache[name]
     traj = reference_flight(name)
     t_stop = stop_after_apogee(traj)
     flight = Flight(t_stop=t_stop)
-    with new_instance(model_description, unzipdir) as inst:
+    with rocket_fmu.instance() as inst:
         inst.initialize(case_start_values(name), stop_time=t_stop)
         for t in SAMPLE_TIMES:
             if t < traj.t_apogee:
@@ -293,7 +158,8 @@ def fly_case(name: str, model_description, unzipdir) -> Flight:
 
 
 def test_reference_default_apogee_is_about_12_7_km():
-    """DESIGN.md: neutral thrust with Table 1 data gives ~12.7 km (not the paper's 9.35 km)."""
+    """Neutral thrust with the paper's Table 1 data and its stated assumptions gives ~12.7 km,
+    not the paper's published 9.35 km (with skin friction on the FMU gives 9352 m)."""
     h_max, t_ap = ref.apogee(Rocket())
     assert 12600.0 < h_max < 12800.0, h_max
     assert 45.0 < t_ap < 55.0, t_ap
@@ -445,7 +311,7 @@ def test_fmu2slave_manual_loop(model_description, unzipdir):
     fmu = FMU2Slave(guid=model_description.guid, unzipDirectory=unzipdir,
                     modelIdentifier=model_description.coSimulation.modelIdentifier,
                     instanceName="manual")
-    fmu.instantiate(callbacks=CALLBACKS)
+    fmu.instantiate(callbacks=callbacks())
     try:
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
@@ -463,16 +329,28 @@ def test_fmu2slave_manual_loop(model_description, unzipdir):
     assert m == pytest.approx(expect["m"], abs=M_TOL_KG)
 
 
+def test_enumeration_by_item_name(rocket_fmu):
+    """thrust_model set by its item name: "input" is the reference's INPUT; with F_in = 0 the
+    rocket stays on the pad. An item the XML does not declare is refused by the harness."""
+    with rocket_fmu.instance() as inst:
+        inst.initialize({"thrust_model": "input", "F_in": 0.0})
+        assert inst.get("thrust_model") == INPUT
+        assert inst.step_to(1.0)
+        assert inst.get("F") == 0.0 and inst.get("h") == 0.0
+        with pytest.raises(ValueError, match="is not one of"):
+            inst.set("thrust_model", "solid")
+
+
 # ---------------------------------------------------------------------------
 # 3. Agreement with the reference
 # ---------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize("name", list(CASES))
-def test_apogee_matches_reference(name, model_description, unzipdir):
+def test_apogee_matches_reference(name, rocket_fmu):
     """h_max within 0.05 m and t_apogee within 1e-3 s of the reference; apogee_reached set."""
     traj = reference_flight(name)
-    got = fly_case(name, model_description, unzipdir).final
+    got = fly_case(name, rocket_fmu).final
     assert got["apogee_reached"], got
     dh = got["h_max"] - traj.h_max
     dt = got["t_apogee"] - traj.t_apogee
@@ -483,14 +361,14 @@ def test_apogee_matches_reference(name, model_description, unzipdir):
 
 
 @pytest.mark.parametrize("name", list(CASES))
-def test_trajectory_matches_reference(name, model_description, unzipdir):
+def test_trajectory_matches_reference(name, rocket_fmu):
     """h, r (0.05 m), V (5e-3 m/s), m (1e-6 kg) at the sample times before the apogee.
 
     r is the sensitive one (see R_TOL_M): a failure in r alone with h and V
     fine points at the integrator's absolute tolerance on vx at launch.
     """
     traj = reference_flight(name)
-    flight = fly_case(name, model_description, unzipdir)
+    flight = fly_case(name, rocket_fmu)
     tol = {"h": H_TOL_M, "r": R_TOL_M, "V": V_TOL, "m": M_TOL_KG}
     problems = []
     for t, got in flight.samples.items():
@@ -502,7 +380,7 @@ def test_trajectory_matches_reference(name, model_description, unzipdir):
     assert not problems, f"{name}:\n" + "\n".join(problems)
 
 
-def test_output_consistency(model_description, unzipdir):
+def test_output_consistency(rocket_fmu):
     """Algebraic relations between outputs at t = 3 s (burning) and 20 s (coasting).
 
     V = |v|, gamma = atan2(vz, vx), rho and mach from the ISA at h,
@@ -514,7 +392,7 @@ def test_output_consistency(model_description, unzipdir):
     """
     r = Rocket()
     names = OUTPUTS_REAL
-    with new_instance(model_description, unzipdir) as inst:
+    with rocket_fmu.instance() as inst:
         inst.initialize({})
         inst.step_to(3.0)
         burn = inst.get_many(names)
@@ -547,8 +425,8 @@ def test_output_consistency(model_description, unzipdir):
 # ---------------------------------------------------------------------------
 
 
-def _apogee_with_step(model_description, unzipdir, t_stop: float, dt: Optional[float]):
-    with new_instance(model_description, unzipdir) as inst:
+def _apogee_with_step(rocket_fmu, t_stop: float, dt: Optional[float]):
+    with rocket_fmu.instance() as inst:
         inst.initialize({}, stop_time=t_stop)
         if dt is None:
             assert inst.step_to(t_stop)
@@ -559,15 +437,15 @@ def _apogee_with_step(model_description, unzipdir, t_stop: float, dt: Optional[f
         return inst.get("h_max"), inst.get("t_apogee")
 
 
-def test_apogee_independent_of_communication_step(model_description, unzipdir):
+def test_apogee_independent_of_communication_step(rocket_fmu):
     """h_max (1e-4 m) and t_apogee (1e-5 s): comm step 0.01 s vs one single doStep.
 
     The apogee is root-found inside doStep, so the communication grid must not
     matter beyond the integrator's restart noise.
     """
     t_stop = stop_after_apogee(reference_flight("default"))
-    h_one, t_one = _apogee_with_step(model_description, unzipdir, t_stop, None)
-    h_fine, t_fine = _apogee_with_step(model_description, unzipdir, t_stop, 0.01)
+    h_one, t_one = _apogee_with_step(rocket_fmu, t_stop, None)
+    h_fine, t_fine = _apogee_with_step(rocket_fmu, t_stop, 0.01)
     assert abs(h_one - h_fine) < STEP_INDEPENDENCE_TOL_M, (h_one, h_fine, h_one - h_fine)
     assert abs(t_one - t_fine) < STEP_INDEPENDENCE_TOL_S, (t_one, t_fine, t_one - t_fine)
 
@@ -593,7 +471,7 @@ BAD_INPUTS = {
 }
 
 
-def _run_until_error(inst: RocketInstance, start_values: Dict[str, object]):
+def _run_until_error(inst: Instance, start_values: Dict[str, object]):
     """Set values, initialize, step; return (stage, FMICallException) of the first failure."""
     stages = [(f"set {n}", lambda n=n, v=v: inst.set(n, v)) for n, v in start_values.items()]
     stages = [("setupExperiment", lambda: inst.fmu.setupExperiment(startTime=0.0))] + stages + [
@@ -609,9 +487,9 @@ def _run_until_error(inst: RocketInstance, start_values: Dict[str, object]):
     return None, None
 
 
-def _assert_fresh_instance_flies(model_description, unzipdir):
+def _assert_fresh_instance_flies(rocket_fmu):
     """A new instance in the same process flies the default rocket to 10 s correctly."""
-    with new_instance(model_description, unzipdir) as inst:
+    with rocket_fmu.instance() as inst:
         inst.initialize({})
         assert inst.step_to(10.0)
         h = inst.get("h")
@@ -619,12 +497,12 @@ def _assert_fresh_instance_flies(model_description, unzipdir):
 
 
 @pytest.mark.parametrize("case", list(BAD_INPUTS))
-def test_bad_input_is_refused(case, model_description, unzipdir):
+def test_bad_input_is_refused(case, rocket_fmu):
     """The setter, exitInitializationMode or doStep returns fmi2Error (not Fatal, no crash);
     the logger (loggingOn=False) gets an error message naming the variable; a fresh
     instance then flies normally."""
     values, var_name = BAD_INPUTS[case]
-    with new_instance(model_description, unzipdir, logging_on=False) as inst:
+    with rocket_fmu.instance(logging_on=False) as inst:
         stage, exc = _run_until_error(inst, values)
         log = inst.log_text()
         named = [r for r in inst.log() if var_name in r.message]
@@ -632,13 +510,13 @@ def test_bad_input_is_refused(case, model_description, unzipdir):
     assert exc.status == fmi2Error, f"{case}: {stage} returned status {exc.status}, expected 3"
     assert named, f"{case}: refused at {stage} but no log message names {var_name!r}\nlog:\n{log}"
     assert any(r.status == fmi2Error for r in named), f"{case}: message not logged as fmi2Error\n{log}"
-    _assert_fresh_instance_flies(model_description, unzipdir)
+    _assert_fresh_instance_flies(rocket_fmu)
 
 
 @pytest.mark.parametrize("setter", ["Real", "Integer", "Boolean"])
-def test_invalid_value_reference_is_refused(setter, model_description, unzipdir):
+def test_invalid_value_reference_is_refused(setter, rocket_fmu):
     """fmi2Set<T>/fmi2Get<T> with an unknown value reference -> fmi2Error, logged with the number."""
-    with new_instance(model_description, unzipdir) as inst:
+    with rocket_fmu.instance() as inst:
         inst.fmu.setupExperiment(startTime=0.0)
         call = {"Real": lambda: inst.fmu.setReal([INVALID_VR], [1.0]),
                 "Integer": lambda: inst.fmu.setInteger([INVALID_VR], [1]),
@@ -652,23 +530,27 @@ def test_invalid_value_reference_is_refused(setter, model_description, unzipdir)
         named = [r for r in inst.log() if str(INVALID_VR) in r.message]
     assert info.value.status == fmi2Error and info_get.value.status == fmi2Error
     assert named, f"no log message names value reference {INVALID_VR}\nlog:\n{log}"
-    _assert_fresh_instance_flies(model_description, unzipdir)
+    _assert_fresh_instance_flies(rocket_fmu)
 
 
-def test_logger_receives_instance_name(model_description, unzipdir):
-    """The FMU passes its own instanceName to the logger (FMI 2.0, 2.1.5)."""
-    with new_instance(model_description, unzipdir) as inst:
+def test_logger_receives_instance_name(rocket_fmu):
+    """The FMU passes its own instanceName to the logger (FMI 2.0, 2.1.5).
+
+    The harness files each message under the instance name it arrives with; one with a
+    name no live instance has lands in UNATTRIBUTED.
+    """
+    stray = len(UNATTRIBUTED)
+    with rocket_fmu.instance() as inst:
         _run_until_error(inst, {"Isp": 0.0})
         records = inst.log()
-        name = inst.name
-    assert records, "nothing logged"
-    assert all(r.instance_name == name for r in records), [(r.instance_name, r.message) for r in records]
+    assert records, f"nothing logged under the instance's name; unattributed: {UNATTRIBUTED[stray:]}"
+    assert not UNATTRIBUTED[stray:], UNATTRIBUTED[stray:]
 
 
-def test_ground_impact_status(model_description, unzipdir):
+def test_ground_impact_status(rocket_fmu):
     """One doStep past impact: fmi2Discard, fmi2Terminated true, lastSuccessfulTime ~ impact time."""
     traj = reference_flight("default")
-    with new_instance(model_description, unzipdir) as inst:
+    with rocket_fmu.instance() as inst:
         inst.initialize({})
         assert not inst.step_to(200.0), "doStep past ground impact did not return fmi2Discard"
         terminated = inst.fmu.getBooleanStatus(fmi2Terminated)

@@ -6,7 +6,7 @@ geopotential altitude before the ISA table) flies the same rocket. Three thrust 
 that JSBSim's solid rocket can represent: the neutral curve and +-50 % linear ramps
 (regressive, progressive), all with the paper's 10.84 kg of propellant.
 
-Where the tolerances come from (measured with ``python jsbsim_rocket.py`` and the
+Where the tolerances come from (measured with ``python -m rocket_harness.jsbsim_rocket`` and the
 dt sweeps recorded in jsbsim/README.md):
 
 * JSBSim integrates with a fixed step and explicit Adams-Bashforth (AB2 velocity, AB3
@@ -41,7 +41,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import jsbsim_rocket as jr
+from rocket_harness import jsbsim_fig6, reference
+from rocket_harness import jsbsim_rocket as jr
 
 DT = 2e-4  # s: JSBSim step; 1.0 s of CPU per flight, apogee within a metre (see bounds)
 PROFILES = {"neutral": jr.neutral(), "regressive": jr.linear(0.5),
@@ -50,7 +51,7 @@ PROFILES = {"neutral": jr.neutral(), "regressive": jr.linear(0.5),
 K_APOGEE = 51.0  # m of apogee per m/s of burnout speed (measured, see module docstring)
 H_FLOOR = 0.15  # m: twice the measured dt -> 0 residual of JSBSim vs the reference
 V_FLOOR = 0.015  # m/s: five times the measured dt -> 0 residual
-FMU_H_TOL = 0.05  # m: the FMU's adaptive DOP853 is good to mm (DESIGN.md); output grid
+FMU_H_TOL = 0.05  # m: the FMU's apogee is good to 1 um (docs/benchmarks.md); output grid
 FMU_V_TOL = 0.01  # m/s
 
 
@@ -131,8 +132,8 @@ def test_flat_planet_is_loaded():
     import jsbsim
 
     def start(planet):
-        with jr._prepare_root(jr.neutral(), jr.TABLE1, True) as tmp:
-            fdm = jr._start(Path(tmp), DT, planet, 0.0, 0.0)
+        with jr.prepare_root(jr.neutral(), jr.TABLE1, True) as tmp:
+            fdm = jr.load_fdm(Path(tmp), DT, planet, 0.0, 0.0)
             return (fdm["accelerations/gravity-ft_sec2"] * jr.FT,
                     fdm["inertial/sea-level-radius_ft"] * jr.FT)
 
@@ -179,14 +180,13 @@ def test_jsbsim_matches_the_reference(name):
 
 
 def test_reference_agrees_with_reference_py():
-    """Our scipy reference vs the project's tests/python/reference.py, if present (to 1 mm)."""
-    ref_mod = pytest.importorskip("reference")
+    """jsbsim_rocket's own scipy reference vs rocket_harness.reference (to 1 mm)."""
     for name, prof in PROFILES.items():
-        rocket = ref_mod.Rocket(geopotential=True)
+        rocket = reference.Rocket(geopotential=True)
         if name != "neutral":
-            rocket = rocket.replace(thrust_model=ref_mod.TABLE, table_t=list(prof.t),
+            rocket = rocket.replace(thrust_model=reference.TABLE, table_t=list(prof.t),
                                     table_F=list(prof.F))
-        h_max, t_ap = ref_mod.apogee(rocket)
+        h_max, t_ap = reference.apogee(rocket)
         assert h_max == pytest.approx(reference_flight(name).apogee, abs=1e-3)
         assert t_ap == pytest.approx(reference_flight(name).t_apogee, abs=1e-4)
 
@@ -254,7 +254,5 @@ def test_fmu_matches_the_reference(fmu_flights, name):
 
 def test_fig6_png(fmu_path):
     """Writes target/verification/jsbsim_fig6.png (h and V vs t, FMU vs JSBSim)."""
-    import jsbsim_fig6
-
     out = jsbsim_fig6.write_fig6(fmu_path, dt=DT)
     assert out.is_file() and out.stat().st_size > 10_000

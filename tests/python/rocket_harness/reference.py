@@ -1,15 +1,18 @@
 """Independent reference model of the Rocket3DOF FMU (plain numpy + scipy).
 
 This module re-implements, from the written specification only (no code shared
-with the Rust FMU), the 3-DOF point-mass sounding-rocket model of the paper
-(/work/shared/paper.md): flat non-rotating Earth, constant g, ISA 1976
-atmosphere, thrust from a Fourier series, a table or a constant input, mass
+with the Rust FMU, and nothing imported from the FMU side of this package: it
+needs numpy and scipy only), the 3-DOF point-mass sounding-rocket model of the
+paper (Abdulkerim 2022, Simulating Rocket Trajectory Using JSBSim and Optimal
+Thrust Profile for Maximizing Altitude of a Sounding Rocket): flat
+non-rotating Earth, constant g, ISA 1976 atmosphere, thrust from a Fourier series, a table or a constant input, mass
 flow F/(g*Isp), optional skin friction and geopotential altitude conversion.
 It is integrated with scipy's DOP853 (rtol=1e-10, atol=1e-13 by default; see
 RTOL/ATOL for why atol is tighter than 1e-10) with event location for the
 apogee, ground impact, flame-out and lift-off.
 
-Public API (used by test_fmu_fmpy.py and by the JSBSim comparison tests):
+Public API (used by test_fmu_fmpy.py, the JSBSim comparison tests and
+scripts/bench.py):
 
     Rocket                 dataclass of all FMU parameters (FMU names, SI units),
                            defaults = paper Table 1 with neutral thrust.
@@ -552,7 +555,7 @@ def apogee(rocket: Rocket, rtol: float = RTOL, atol: float = ATOL) -> Tuple[floa
     return traj.h_max, traj.t_apogee
 
 
-if __name__ == "__main__":  # quick look: python reference.py
+if __name__ == "__main__":  # quick look: python -m rocket_harness.reference
     tr = simulate(Rocket())
     print(f"default rocket: h_max = {tr.h_max:.4f} m at t = {tr.t_apogee:.6f} s, "
           f"impact at {tr.t_impact:.4f} s")

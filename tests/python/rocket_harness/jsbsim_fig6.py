@@ -1,6 +1,6 @@
 """Fig. 6 of the paper, redone: altitude and speed vs time, FMU vs JSBSim.
 
-    python tests/python/jsbsim_fig6.py [--fmu PATH] [--dt 2e-4] [--out PNG]
+    .venv/bin/python -m rocket_harness.jsbsim_fig6 [--fmu PATH] [--dt 2e-4] [--out PNG]
 
 Writes ``target/verification/jsbsim_fig6.png`` (created if needed). Top panels: h(t)
 and V(t) to apogee for the neutral thrust curve, FMU (geopotential ISA) against JSBSim
@@ -18,11 +18,10 @@ from pathlib import Path
 
 import numpy as np
 
-import jsbsim_rocket as jr
+from . import jsbsim_rocket as jr
+from . import paths
 
-REPO = Path(__file__).resolve().parents[2]
-DEFAULT_FMU = REPO / "target" / "fmu" / "Rocket3DOF.fmu"
-DEFAULT_OUT = REPO / "target" / "verification" / "jsbsim_fig6.png"
+DEFAULT_OUT = paths.REPO / "target" / "verification" / "jsbsim_fig6.png"
 
 
 def _difference(other: jr.Flight, base: jr.Flight, key: str):
@@ -82,7 +81,7 @@ def write_fig6(fmu_path: str | os.PathLike | None = None, out: Path = DEFAULT_OU
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--fmu", default=os.environ.get("ROCKET_FMU", str(DEFAULT_FMU)))
+    parser.add_argument("--fmu", default=str(paths.fmu_path()), help="default $ROCKET_FMU, else target/fmu/Rocket3DOF.fmu")
     parser.add_argument("--dt", type=float, default=2e-4)
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
     args = parser.parse_args()

@@ -3,8 +3,8 @@
 The paper (section 2.3.2 and its appendix) verified its MATLAB 3-DOF code against JSBSim
 with four XML files: the vehicle (metrics, mass balance, drag from CD alone), the solid
 rocket engine (Isp and a thrust table over burned propellant), the nozzle (exit area 0)
-and the initial conditions (at rest, pitch 89.99 deg). They live in ``jsbsim/`` beside
-this file, plus a fifth one the paper did not need to write down but JSBSim does: a
+and the initial conditions (at rest, pitch 89.99 deg). They live in tests/python/jsbsim/,
+plus a fifth one the paper did not need to write down but JSBSim does: a
 flat, non-rotating planet with g = 9.81 (``jsbsim/planet/flat_earth.xml``).
 
 Public functions
@@ -14,7 +14,7 @@ Public functions
 * ``reference(profile)`` integrates the paper's equations (2.4)-(2.7) with scipy's DOP853
   (rtol 1e-11), in the same units and with the same ISA 1976 atmosphere, to the same
   ``Flight`` shape. It is independent of both JSBSim and the FMU (and agrees with the
-  project's tests/python/reference.py to 3 um).
+  harness's rocket_harness/reference.py to 3 um).
 * ``fly_fmu(fmu_path, profile)`` flies the FMU through fmpy to the same shape.
 * ``neutral()``, ``linear(ratio)`` build thrust-time profiles with the paper's fuel mass.
 
@@ -30,7 +30,7 @@ Three JSBSim conventions need handling, each documented where it is handled:
 3. JSBSim's motor keeps the table thrust for one step after the tank runs dry; the
    table therefore ends with a zero-thrust row (``burned_table``, ``cutoff``).
 
-Run ``python jsbsim_rocket.py`` for the measurement table (apogee vs dt and planet).
+Run ``python -m rocket_harness.jsbsim_rocket`` for the measurement table (apogee vs dt and planet).
 """
 
 from __future__ import annotations
@@ -45,8 +45,9 @@ from pathlib import Path
 import numpy as np
 from scipy.integrate import solve_ivp
 
-HERE = Path(__file__).resolve().parent
-MODEL_DIR = HERE / "jsbsim"
+from .paths import JSBSIM_MODEL
+
+MODEL_DIR = JSBSIM_MODEL  # tests/python/jsbsim
 AIRCRAFT = "Rocket3DOF"
 FLAT_PLANET = MODEL_DIR / "planet" / "flat_earth.xml"
 
@@ -244,7 +245,7 @@ def parabola_vertex(t3, h3):
     return t3[1] + tv, np.polyval(c, tv)
 
 
-def _prepare_root(profile: Profile, p, cutoff: bool) -> tempfile.TemporaryDirectory:
+def prepare_root(profile: Profile, p, cutoff: bool) -> tempfile.TemporaryDirectory:
     """A temporary JSBSim root: the committed aircraft and nozzle plus the profile's engine."""
     tmp = tempfile.TemporaryDirectory(prefix="jsbsim_rocket_")
     root = Path(tmp.name)
@@ -255,7 +256,7 @@ def _prepare_root(profile: Profile, p, cutoff: bool) -> tempfile.TemporaryDirect
     return tmp
 
 
-def _start(root: Path, dt: float, planet: str, latitude: float, heading: float):
+def load_fdm(root: Path, dt: float, planet: str, latitude: float, heading: float):
     """Load the rocket, the planet and the launch conditions; return the ready FGFDMExec."""
     import jsbsim
 
@@ -310,8 +311,8 @@ def fly(
     """
     profile = profile or neutral(p)
     start = time.perf_counter()
-    with _prepare_root(profile, p, cutoff) as tmp:
-        fdm = _start(Path(tmp), dt, planet, latitude, heading)
+    with prepare_root(profile, p, cutoff) as tmp:
+        fdm = load_fdm(Path(tmp), dt, planet, latitude, heading)
         nodes = {
             k: (fdm.get_property_manager().get_node(name), scale)
             for k, (name, scale) in _PROPS.items()
