@@ -3,7 +3,7 @@ fmi-sim`) flies the packaged FMU from the command line; its apogee and impact ti
 equal fmpy's for the same parameters.
 
 fmi-sim is found as $FMI_SIM, else on PATH, else in <repo>/.tools/bin (where
-scripts/setup installs it). A missing binary fails the test: CI installs it.
+scripts/setup-tests installs it). A missing binary fails the test: CI installs it.
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ def fmi_sim() -> str:
     for candidate in (os.environ.get("FMI_SIM"), shutil.which("fmi-sim"), REPO / ".tools/bin/fmi-sim"):
         if candidate and Path(candidate).is_file():
             return str(candidate)
-    pytest.fail("fmi-sim not found: run scripts/setup (cargo install fmi-sim --root .tools)")
+    pytest.fail("fmi-sim not found: run scripts/setup-tests (cargo install fmi-sim --root .tools)")
 
 
 def fly_fmi_sim(fmu: str, tmp_path: Path, start: dict[str, float]) -> dict[str, float]:
