@@ -3,17 +3,19 @@
 
 What it measures (docs/benchmarks.md shows the results and how to read them):
 
-* the FMU through fmpy as an optimizer drives it: one FMU2Slave kept alive; per flight
-  fmi2SetFMUstate to a snapshot taken after initialization, fmi2SetReal of the 25 Fourier
-  coefficients, one fmi2DoStep to apogee (end_at_apogee: fmi2Discard), fmi2GetReal of
-  h_max, t_apogee, fuel_used. Three ways: fmpy's FMU2Slave methods; the same C functions
-  through the ctypes pointers fmpy loaded (prebuilt arrays, no per-call wrappers); and
-  fmi2Reset + setup + initialization per flight instead of the snapshot;
+* the FMU through fmpy as an optimizer drives it (rocket_harness.fmu): one FMU2Slave kept
+  alive; per flight fmi2SetFMUstate to a snapshot taken after initialization, fmi2SetReal
+  of the 25 Fourier coefficients, one fmi2DoStep to apogee (end_at_apogee: fmi2Discard),
+  fmi2GetReal of h_max, t_apogee, fuel_used. Three ways: fmpy's FMU2Slave methods; the
+  same four C functions on fmpy's instance, called through the harness's own ctypes
+  binding of the library (rocket_harness.capi: prebuilt arrays, no per-call wrappers);
+  and fmi2Reset + setup + initialization per flight instead of the snapshot;
 * JSBSim (the project's model in tests/python/jsbsim, flat non-rotating planet) through its
   Python API, at dt 1/120 s (its default) and 1e-3 s and a dt sweep: the flight loop alone
   (model loaded, run_ic done) and load + flight (what a new thrust profile costs, since
   JSBSim reads thrust from the engine file);
-* scipy solve_ivp DOP853 (tests/python/reference.py, event location for the apogee);
+* scipy solve_ivp DOP853 (tests/python/rocket_harness/reference.py, event location for
+  the apogee);
 * fixed-step RK4 at dt 1e-3 s (the paper ran ode45 at 1 ms), written here on
   reference.py's right-hand side, a dt sweep, and dt 1e-3 with the first 10 ms (the
   launch transient at V0 = 1 mm/s) in steps of 1e-5 s;
@@ -21,7 +23,9 @@ What it measures (docs/benchmarks.md shows the results and how to read them):
 * the in-process FMU (fmi crate) and the pure Rust model: not timed here but read from
   criterion's estimates (``cargo bench --bench flight``, target/criterion/), and the
   parallel throughput from ``cargo run --release --example throughput -- --json
-  target/bench/throughput.json``. ``scripts/bench`` runs all of it in order.
+  target/bench/throughput.json``. ``scripts/bench`` runs all of it in order; without those
+  results (target/criterion/, target/bench/throughput.json) the tables say so and leave
+  their rows out.
 
 Apogee errors are against a converged reference: the FMU at rel_tol 1e-13 with the same ISA
 convention as the candidate (geopotential=false, the paper's, for the FMU, the Rust model,
@@ -33,7 +37,9 @@ Every timing is repeated; tables show the minimum and the median of the repeats 
 machine may be shared). Outputs in target/bench/: results.json, tables.md,
 accuracy_vs_cost.png.
 
-    /tmp/venv/bin/python scripts/bench.py [--quick] [--no-rocketpy]
+    .venv/bin/python scripts/bench.py [--quick] [--no-rocketpy]
+
+Needs the harness package rocket_harness in the venv (scripts/setup-tests installs it).
 """
 
 from __future__ import annotations
@@ -48,18 +54,25 @@ import os
 import platform
 import statistics
 import subprocess
+import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-from rocket_harness import jsbsim_rocket as jr
-from rocket_harness import reference as ref
+try:
+    from rocket_harness import capi
+    from rocket_harness import jsbsim_rocket as jr
+    from rocket_harness import reference as ref
+    from rocket_harness.fmu import FLIGHT_LIMIT_S, Instance, RocketFMU
+    from rocket_harness.paths import require_fmu
+except ImportError as e:
+    sys.exit(f"scripts/bench.py: {e}: the harness package rocket_harness is not installed in "
+             f"{sys.executable}; run scripts/setup-tests (it does `pip install -e tests/python`)")
 
 REPO = Path(__file__).resolve().parents[1]
 
 OUT = REPO / "target" / "bench"
-FMU_PATH = Path(os.environ.get("ROCKET_FMU", REPO / "target" / "fmu" / "Rocket3DOF.fmu"))
 CRITERION = REPO / "target" / "criterion"
 
 RTOLS = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12]
@@ -68,6 +81,12 @@ RTOL_REF = 1e-13
 FOURIER = ["a0"] + [f"a[{i}]" for i in range(1, 13)] + [f"b[{i}]" for i in range(1, 13)]
 SUMMARY = ["h_max", "t_apogee", "fuel_used"]
 JSBSIM_DEFAULT_DT = 1.0 / 120.0
+NO_CRITERION = ("no criterion results in target/criterion/ (step 2 of scripts/bench, `cargo bench "
+                "--bench flight`, writes them): the rows of the FMU in process and of the Rust "
+                "model, the ratio column and the long-burn timings are left out")
+NO_THROUGHPUT = ("no target/bench/throughput.json (step 3 of scripts/bench, `cargo run --release "
+                 "--example throughput -- --json target/bench/throughput.json`, writes it): the "
+                 "scaling table is left out")
 
 
 # --------------------------------------------------------------------------------------
@@ -116,94 +135,62 @@ def fmt_err(e: float | None) -> str:
 # --------------------------------------------------------------------------------------
 
 
-class FmpyFlyer:
-    """One FMU2Slave, initialized with ``setup`` and snapshotted, as an optimizer keeps it."""
+class Flyer:
+    """One instance initialized with ``setup`` and snapshotted, as an optimizer keeps it, and
+    its flight three ways: the same FMI calls, the same apogee.
 
-    def __init__(self, unzipdir: str, md, setup: dict):
-        from fmpy.fmi2 import FMU2Slave
+    ``fly``: fmpy's FMU2Slave methods (rocket_harness.fmu's flight: restore, set, one
+    doStep, get). ``fly_ctypes``: the same four calls without fmpy (CtypesFlight).
+    ``fly_reset``: fmi2Reset, the setup parameters and the initialization instead of
+    restoring the snapshot.
+    """
 
-        self.vars = {v.name: v for v in md.modelVariables}
+    def __init__(self, model: RocketFMU, setup: dict):
         self.setup = {"end_at_apogee": True, **setup}
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
-                             modelIdentifier=md.coSimulation.modelIdentifier,
-                             instanceName="bench")
-        self.fmu.instantiate()
-        self._initialize()
-        self.snapshot = self.fmu.getFMUstate()
-        self.vrs = [self.vars[n].valueReference for n in FOURIER]
-        self.out_vrs = [self.vars[n].valueReference for n in SUMMARY]
-        # ctypes path: the C functions fmpy resolved, with prebuilt argument arrays.
-        f = self.fmu._functions
-        self._set_state, self._set_real = f["fmi2SetFMUstate"], f["fmi2SetReal"]
-        self._do_step, self._get_real = f["fmi2DoStep"], f["fmi2GetReal"]
-        n = len(self.vrs)
-        self._vr_arr = (ctypes.c_uint * n)(*self.vrs)
-        self._val_arr = (ctypes.c_double * n)()
-        self._out_vr_arr = (ctypes.c_uint * 3)(*self.out_vrs)
-        self._out_arr = (ctypes.c_double * 3)()
+        self.inst = model.instance()
+        self.inst.initialize(self.setup)
+        self.inst.snapshot()
+        self.fly = self.inst.flight(FOURIER, SUMMARY)
+        self.fly_ctypes = CtypesFlight(model, self.inst)
+        self.fly_reset = self.inst.flight(FOURIER, SUMMARY, start=self._reinitialize)
 
-    def _set(self, name: str, value):
-        v = self.vars[name]
-        vr = [v.valueReference]
-        if v.type == "Real":
-            self.fmu.setReal(vr, [float(value)])
-        elif v.type == "Boolean":
-            self.fmu.setBoolean(vr, [bool(value)])
-        else:
-            self.fmu.setInteger(vr, [int(value)])
-
-    def _initialize(self):
-        for name, value in self.setup.items():
-            self._set(name, value)
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
-
-    def _step(self):
-        from fmpy.fmi1 import FMICallException
-        from fmpy.fmi2 import fmi2Discard
-
-        try:
-            self.fmu.doStep(0.0, 1e4)
-        except FMICallException as e:  # fmi2Discard: the flight ended at apogee
-            if e.status != fmi2Discard:
-                raise
-
-    def fly(self, values) -> list:
-        """fmpy's API: restore, set, one doStep, read (h_max, t_apogee, fuel_used)."""
-        self.fmu.setFMUstate(self.snapshot)
-        self.fmu.setReal(self.vrs, values)
-        self._step()
-        return self.fmu.getReal(self.out_vrs)
-
-    def fly_ctypes(self, values) -> list:
-        """The same four FMI calls through fmpy's ctypes function pointers."""
-        comp = self.fmu.component
-        self._val_arr[:] = values
-        self._set_state(comp, self.snapshot)
-        self._set_real(comp, self._vr_arr, len(self.vrs), self._val_arr)
-        status = self._do_step(comp, 0.0, 1e4, 1)
-        if status not in (0, 2):  # fmi2OK or fmi2Discard (apogee)
-            raise RuntimeError(f"fmi2DoStep returned {status}")
-        self._get_real(comp, self._out_vr_arr, 3, self._out_arr)
-        return list(self._out_arr)
-
-    def fly_reset(self, values) -> list:
-        """fmi2Reset, setup parameters, initialization, candidate, one doStep, read."""
-        self.fmu.reset()
-        self._initialize()
-        self.fmu.setReal(self.vrs, values)
-        self._step()
-        return self.fmu.getReal(self.out_vrs)
+    def _reinitialize(self):
+        self.inst.reset()
+        self.inst.initialize(self.setup)
 
     def close(self):
-        self.fmu.freeFMUstate(self.snapshot)
-        self.fmu.freeInstance()
+        self.inst.free()
 
 
-def neutral_values(md) -> list:
-    a0 = next(float(v.start) for v in md.modelVariables if v.name == "a0")
-    return [a0] + [0.0] * (len(FOURIER) - 1)
+class CtypesFlight:
+    """The snapshot flight's four C calls on fmpy's instance, through the harness's own ctypes
+    binding of the same loaded library (rocket_harness.capi), with prebuilt arrays: the
+    library's cost without fmpy's per-call wrappers."""
+
+    def __init__(self, model: RocketFMU, inst: Instance):
+        lib = capi.load(model.library)
+        self._set_state, self._set_real = lib.fmi2SetFMUstate, lib.fmi2SetReal
+        self._do_step, self._get_real = lib.fmi2DoStep, lib.fmi2GetReal
+        self._component, self._state = inst.fmu.component, inst.state
+        self._vrs = capi.uints(inst.real_vrs(FOURIER))
+        self._values = (ctypes.c_double * len(FOURIER))()
+        self._out_vrs = capi.uints(inst.real_vrs(SUMMARY))
+        self._out = (ctypes.c_double * len(SUMMARY))()
+
+    def __call__(self, values) -> list:
+        c = self._component
+        self._values[:] = values
+        self._set_state(c, self._state)
+        self._set_real(c, self._vrs, len(self._vrs), self._values)
+        status = self._do_step(c, 0.0, FLIGHT_LIMIT_S, 1)
+        if status not in (capi.OK, capi.DISCARD):  # fmi2Discard: the flight ended at apogee
+            raise RuntimeError(f"fmi2DoStep returned {status}")
+        self._get_real(c, self._out_vrs, len(self._out_vrs), self._out)
+        return list(self._out)
+
+
+def neutral_values(model: RocketFMU) -> list:
+    return [model.start("a0")] + [0.0] * (len(FOURIER) - 1)
 
 
 # --------------------------------------------------------------------------------------
@@ -411,23 +398,27 @@ def main():
     ap.add_argument("--quick", action="store_true", help="fewer repeats and sweep points")
     ap.add_argument("--no-rocketpy", action="store_true")
     args = ap.parse_args()
-    from fmpy import extract, read_model_description
+    try:
+        path = require_fmu(REPO)
+    except FileNotFoundError as e:
+        sys.exit(f"scripts/bench.py: {e}")
+    with RocketFMU(path) as model:  # read and extracted once, for every instance below
+        run(args, model)
 
+
+def run(args, model: RocketFMU):
     OUT.mkdir(parents=True, exist_ok=True)
     rep_fast, rep_slow = (3, 2) if args.quick else (7, 3)
     n_fmpy = 300 if args.quick else 1000
-    res = dict(machine=machine(), fmu=str(FMU_PATH))
+    res = dict(machine=machine(), fmu=model.path)
     print(f"{res['machine']['date']}  {res['machine']['cpu']}, {res['machine']['cores']} cores, "
           f"load {res['machine']['load_average']}", flush=True)
-
-    md = read_model_description(str(FMU_PATH))
-    unzipdir = extract(str(FMU_PATH))
-    values = neutral_values(md)
+    values = neutral_values(model)
 
     # -- converged references -----------------------------------------------------------
     refs = {}
     for geo in (False, True):
-        fl = FmpyFlyer(unzipdir, md, {"rel_tol": RTOL_REF, "geopotential": geo})
+        fl = Flyer(model, {"rel_tol": RTOL_REF, "geopotential": geo})
         refs[geo] = fl.fly(values)[0]
         fl.close()
     t = time.perf_counter()
@@ -461,7 +452,7 @@ def main():
     # The millimetre target: the loosest rel_tol of the sweep whose apogee error is < 1 mm.
     errors = {}
     for rtol in RTOLS:
-        fl = FmpyFlyer(unzipdir, md, {"rel_tol": rtol})
+        fl = Flyer(model, {"rel_tol": rtol})
         errors[rtol] = fl.fly(values)[0] - refs[False]
         fl.close()
     rtol_mm = next(r for r in RTOLS if abs(errors[r]) < 1e-3)
@@ -469,16 +460,16 @@ def main():
     print(f"  loosest rel_tol with an apogee error below 1 mm: {rtol_mm:g}", flush=True)
     fmpy_curve = []
     for rtol in RTOLS:
-        fl = FmpyFlyer(unzipdir, md, {"rel_tol": rtol})
+        fl = Flyer(model, {"rel_tol": rtol})
         h = fl.fly(values)[0]
         assert abs(fl.fly_ctypes(values)[0] - h) == 0.0
         tm = timed(lambda: fl.fly(values), n_fmpy, rep_fast)
         tc = timed(lambda: fl.fly_ctypes(values), n_fmpy, rep_fast)
         fmpy_curve.append(dict(rtol=rtol, apogee=h, error=h - refs[False],
-                               fmpy=tm, fmpy_ctypes=tc))
+                               fmpy=tm, ctypes=tc))
         if rtol in (RTOL_DEFAULT, rtol_mm):
             add(f"FMU via fmpy, snapshot, rel_tol {rtol:g}", tm, h, False, rtol=rtol)
-            add(f"FMU via fmpy ctypes pointers, snapshot, rel_tol {rtol:g}", tc, h, False,
+            add(f"FMU via ctypes on fmpy's instance, snapshot, rel_tol {rtol:g}", tc, h, False,
                 rtol=rtol)
         if rtol == RTOL_DEFAULT:
             assert abs(fl.fly_reset(values)[0] - h) == 0.0
@@ -520,7 +511,7 @@ def main():
         for c in jsb_curve), flush=True)
 
     # -- scipy solve_ivp ------------------------------------------------------------------
-    print("scipy solve_ivp DOP853 (tests/python/reference.py):", flush=True)
+    print("scipy solve_ivp DOP853 (rocket_harness/reference.py):", flush=True)
     rocket = ref.Rocket()
     scipy_curve = []
     for rtol in ([1e-6, 1e-8, 1e-10] if args.quick else [1e-4, 1e-6, 1e-8, 1e-10, 1e-12]):
@@ -585,7 +576,7 @@ def main():
         vals = [a0] + [0.0] * (len(FOURIER) - 1)
         out = {}
         for rtol in (RTOL_DEFAULT, RTOL_REF):
-            fl = FmpyFlyer(unzipdir, md, {"rel_tol": rtol, **setup})
+            fl = Flyer(model, {"rel_tol": rtol, **setup})
             out[rtol] = fl.fly(vals)
             fl.close()
         rk = ref.Rocket(m0=m0, m_fuel=m_fuel, t_burn=61.6, a0=a0, omega=2 * math.pi / 61.6)
@@ -610,8 +601,6 @@ def main():
             k = f"single_flight/{kind}/{rtol:.0e}".replace("e-0", "e-")
             if k in crit:
                 inproc[(kind, rtol)] = crit[k]
-    if not inproc:
-        print("no criterion results: run `cargo bench --bench flight` first", flush=True)
     errs = {c["rtol"]: c["error"] for c in fmpy_curve}
     for kind, label in (("fmu_in_process", "FMU in process (fmi crate, criterion)"),
                         ("rust_model", "Rust model, no FMI (criterion)")):
@@ -622,6 +611,9 @@ def main():
                     rtol=rtol, kind=kind)
     thr_path = OUT / "throughput.json"
     res["throughput"] = json.loads(thr_path.read_text()) if thr_path.is_file() else None
+    res["missing"] = ([NO_CRITERION] if not inproc else []) + ([NO_THROUGHPUT] if res["throughput"] is None else [])
+    for note in res["missing"]:
+        print(f"note: {note}", flush=True)
 
     (OUT / "results.json").write_text(json.dumps(res, indent=1, default=str))
     tables = make_tables(res, rows, inproc, refs)
@@ -642,6 +634,7 @@ def make_tables(res, rows, inproc, refs) -> str:
     lines = [f"Run {m['date']} on {m['cpu']} ({m['cores']} cores, load average at start "
              f"{', '.join(f'{x:.2f}' for x in m['load_average'])}); "
              + ", ".join(f"{k} {v}" for k, v in m["versions"].items()) + ".", ""]
+    lines += [f"Note: {note}." for note in res["missing"]] + ([""] if res["missing"] else [])
     r = res["references"]
     lines += [
         "Converged references: FMU at rel_tol 1e-13, "
@@ -659,7 +652,7 @@ def make_tables(res, rows, inproc, refs) -> str:
         "| apogee error | against |",
         "|---|---|---|---|---|---|",
     ]
-    order = ["FMU in process", "Rust model", "FMU via fmpy", "scipy", "RK4", "JSBSim",
+    order = ["FMU in process", "Rust model", "FMU via", "scipy", "RK4", "JSBSim",
              "RocketPy"]
     rows = sorted(rows, key=lambda x: (next(i for i, o in enumerate(order)
                                             if x["name"].startswith(o)), x["min"]))
@@ -676,7 +669,7 @@ def make_tables(res, rows, inproc, refs) -> str:
               "FMU `rel_tol` sweep (error against rel_tol 1e-13; same apogee in process and "
               "through fmpy):", "",
               "| rel_tol | apogee error | FMU in process (min / median) | Rust model (min) | "
-              "fmpy (min) | fmpy ctypes (min) |", "|---|---|---|---|---|---|"]
+              "fmpy (min) | ctypes on fmpy's instance (min) |", "|---|---|---|---|---|---|"]
     for c in res["fmpy_curve"]:
         fi = inproc.get(("fmu_in_process", c["rtol"]))
         rm = inproc.get(("rust_model", c["rtol"]))
@@ -684,7 +677,7 @@ def make_tables(res, rows, inproc, refs) -> str:
             f"| {c['rtol']:g} | {fmt_err(c['error'])} | "
             f"{fmt_time(fi['min']) + ' / ' + fmt_time(fi['median']) if fi else '-'} | "
             f"{fmt_time(rm['min']) if rm else '-'} | {fmt_time(c['fmpy']['min'])} | "
-            f"{fmt_time(c['fmpy_ctypes']['min'])} |")
+            f"{fmt_time(c['ctypes']['min'])} |")
     lines += ["", "Fixed-step RK4 on reference.py's right-hand side (Python), error against the "
               "FMU at 1e-13 (paper ISA):", "",
               "| dt (s) | RHS evaluations | apogee error | time per flight (min / median) |",
