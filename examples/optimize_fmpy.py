@@ -154,8 +154,7 @@ class Rocket:
 
     OUTPUTS = ("h_max", "t_apogee", "fuel_used", "negative_impulse")
 
-    def __init__(self, fmu_path: Path, form_names: List[str], fixed: Dict[str, float]):
-        md = read_model_description(str(fmu_path))
+    def __init__(self, fmu_path: Path, md, form_names: List[str], fixed: Dict[str, float]):
         self.variables = {v.name: v for v in md.modelVariables}
         self._unzipdir = extract(str(fmu_path))
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=self._unzipdir,
@@ -170,9 +169,6 @@ class Rocket:
         self.coefficient_vrs = [self.variables[n].valueReference for n in form_names]
         self.output_vrs = [self.variables[n].valueReference for n in self.OUTPUTS]
         self.flights = 0
-
-    def start_value(self, name: str) -> float:
-        return float(self.variables[name].start)
 
     def _set(self, name: str, value) -> None:
         var = self.variables[name]
@@ -206,9 +202,9 @@ class Rocket:
         shutil.rmtree(self._unzipdir, ignore_errors=True)
 
 
-def vehicle_of(fmu_path: Path) -> Vehicle:
+def vehicle_of(md) -> Vehicle:
     """The vehicle's propulsion data: the FMU's default parameter values (the paper's Table 1)."""
-    start = {v.name: v.start for v in read_model_description(str(fmu_path)).modelVariables}
+    start = {v.name: v.start for v in md.modelVariables}
     return Vehicle(m_fuel=float(start["m_fuel"]), isp=float(start["Isp"]),
                    g=float(start["g"]), t_burn=float(start["t_burn"]))
 
@@ -231,8 +227,12 @@ class Objective:
     def __init__(self, rocket: Rocket, form: Fourier, fd_step: float):
         self.rocket, self.form, self.fd_step = rocket, form, fd_step
 
+    def flight(self, z) -> Dict[str, float]:
+        """The FMU's outputs at the end of the flight of z."""
+        return self.rocket.fly(np.asarray(z) * self.form.scale)
+
     def apogee(self, z) -> float:
-        return self.rocket.fly(np.asarray(z) * self.form.scale)["h_max"]
+        return self.flight(z)["h_max"]
 
     def __call__(self, z) -> float:
         return -self.apogee(z) / APOGEE_UNIT
@@ -349,10 +349,15 @@ class Row:
 
 def describe(name: str, z, objective: Objective, form: Fourier, flights: int, wall_s: float) -> Row:
     """Re-fly z and measure its thrust extremes on a fine grid."""
-    flight = objective.rocket.fly(np.asarray(z) * form.scale)
+    flight = objective.flight(z)
     f = form.thrust(z, np.linspace(0.0, form.vehicle.t_burn, FINE_GRID))
     return Row(name=name, z=np.asarray(z), flight=flight, fuel_kg=flight["fuel_used"],
                peak_n=float(f.max()), min_n=float(f.min()), flights=flights, wall_s=wall_s)
+
+
+def gain_pct(apogee: float, neutral_apogee: float) -> float:
+    """The apogee's gain over the neutral curve's, %."""
+    return 100.0 * (apogee / neutral_apogee - 1.0)
 
 
 def print_table(rows: List[Row], neutral_apogee: float, header: str) -> None:
@@ -360,7 +365,7 @@ def print_table(rows: List[Row], neutral_apogee: float, header: str) -> None:
     print(f"{'stage':<28} {'apogee_m':>10} {'gain_%':>8} {'fuel_kg':>10} {'peak_N':>10} {'min_N':>10}"
           f" {'apogee_s':>9} {'flights':>8} {'wall_s':>8}")
     for r in rows:
-        gain = 100.0 * (r.flight["h_max"] / neutral_apogee - 1.0)
+        gain = gain_pct(r.flight["h_max"], neutral_apogee)
         print(f"{r.name:<28} {r.flight['h_max']:>10.3f} {gain:>+8.3f} {r.fuel_kg:>10.6f} {r.peak_n:>10.1f}"
               f" {r.min_n:>10.4f} {r.flight['t_apogee']:>9.3f} {r.flights:>8d} {r.wall_s:>8.3f}")
 
@@ -377,7 +382,7 @@ def report_json(best: Row, neutral: Row, runs: List[Run], form: Fourier, args, f
         "peak_bound_n": form.peak,
         "apogee_m": best.flight["h_max"],
         "neutral_apogee_m": neutral.flight["h_max"],
-        "improvement_pct": 100.0 * (best.flight["h_max"] / neutral.flight["h_max"] - 1.0),
+        "improvement_pct": gain_pct(best.flight["h_max"], neutral.flight["h_max"]),
         "fuel_kg": best.fuel_kg,
         "fuel_analytic_kg": float(form.impulse_row() @ best.z / (form.vehicle.g * form.vehicle.isp)),
         "m_fuel_kg": form.vehicle.m_fuel,
@@ -429,12 +434,13 @@ def parse_args(argv: Optional[List[str]] = None) -> argparse.Namespace:
 def main(argv: Optional[List[str]] = None) -> int:
     args = parse_args(argv)
     started = time.perf_counter()
-    vehicle = vehicle_of(args.fmu)
+    md = read_model_description(str(args.fmu))
+    vehicle = vehicle_of(md)
     period = (2.0 if args.half_period else 1.0) * vehicle.t_burn
     form = Fourier(vehicle, args.harmonics, 2.0 * math.pi / period, args.peak_ratio * vehicle.neutral_thrust)
     grid = np.linspace(0.0, vehicle.t_burn, args.grid or 40 * args.harmonics + 1)
 
-    with Rocket(args.fmu, form.names(), fixed_parameters(form)) as rocket:
+    with Rocket(args.fmu, md, form.names(), fixed_parameters(form)) as rocket:
         objective = Objective(rocket, form, args.fd_step)
         neutral = describe("neutral", form.neutral(), objective, form, 0, 0.0)
 
