@@ -299,6 +299,8 @@ class Instance:
 
     def restore(self) -> None:
         """fmi2SetFMUstate to the snapshot."""
+        if self.state is None:
+            raise RuntimeError(f"{self.name}: no snapshot to restore (call snapshot() first)")
         self.fmu.setFMUstate(self.state)
         self._time = self._state_time
 
