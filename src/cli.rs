@@ -30,6 +30,44 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// Fit a Fourier series to a tabulated curve by nonlinear least squares (the paper's Fig. 5).
     Fit(FitArgs),
+    /// Monte Carlo dispersion campaign: fly the vehicle many times, some Real parameters drawn
+    /// from their uncertainties (or given in a CSV), each flight to ground impact.
+    Dispersion(DispersionArgs),
+}
+
+#[derive(Args)]
+pub struct DispersionArgs {
+    /// Flights to draw.
+    #[arg(long, default_value_t = 1000, conflicts_with = "from_csv")]
+    pub samples: usize,
+    /// Seed of the draws (the same seed gives the same samples, whatever --workers).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// A normal one-sigma on a Real FMU parameter, in its unit: NAME=VALUE (repeatable).
+    #[arg(long, value_name = "NAME=VALUE")]
+    pub sigma: Vec<String>,
+    /// A uniform range of a Real FMU parameter: NAME=LO,HI (repeatable).
+    #[arg(long, value_name = "NAME=LO,HI")]
+    pub uniform: Vec<String>,
+    /// Fly the samples of this CSV instead (a header of FMU parameter names, an optional
+    /// `sample` column; a campaign's own CSV can be flown again).
+    #[arg(long, conflicts_with_all = ["sigma", "uniform"])]
+    pub from_csv: Option<PathBuf>,
+    /// Worker threads, each with its own FMU instance (default: all cores).
+    #[arg(long)]
+    pub workers: Option<usize>,
+    /// The statistics as JSON (default: OUT/dispersion.json).
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// One row per sample (default: OUT/dispersion.csv).
+    #[arg(long)]
+    pub csv: Option<PathBuf>,
+    /// Plots (apogee_histogram.svg, impact_points.svg), and the CSV and JSON by default.
+    #[arg(long, default_value = "target/dispersion")]
+    pub out: PathBuf,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 #[derive(Args)]

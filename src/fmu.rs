@@ -39,7 +39,11 @@ impl std::fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
-fn call<T>(what: impl FnOnce() -> String, r: std::result::Result<T, Fmi2Error>) -> Result<T> {
+/// An FMI call's result, with `what` said on failure.
+pub(crate) fn call<T>(
+    what: impl FnOnce() -> String,
+    r: std::result::Result<T, Fmi2Error>,
+) -> Result<T> {
     r.map_err(|error| Error::Call {
         what: what(),
         error,
@@ -73,6 +77,13 @@ impl Fmu {
     }
 
     /// The variables of the model description: types, start values, enumeration items.
+    /// A new co-simulation instance (not yet initialized).
+    pub fn instance(&self, name: &str) -> Result<InstanceCS> {
+        self.import
+            .instantiate_cs(name, false, false)
+            .map_err(|e| Error::Load(format!("fmi2Instantiate: {e}")))
+    }
+
     pub fn variables(&self) -> &Variables {
         &self.variables
     }
@@ -152,7 +163,7 @@ pub struct Flyer {
 }
 
 /// Set a parameter by name with a value of its declared type (an Enumeration by item name).
-fn set(fmu: &Fmu, inst: &mut InstanceCS, name: &str, value: &Value) -> Result<()> {
+pub(crate) fn set(fmu: &Fmu, inst: &mut InstanceCS, name: &str, value: &Value) -> Result<()> {
     let (vr, typed) = fmu.variables.resolve(name, value).map_err(Error::Value)?;
     let what = || format!("setting {name} = {value}");
     match typed {

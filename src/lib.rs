@@ -1,6 +1,7 @@
 //! apogee: thrust-profile optimization of a sounding rocket through the Rocket3DOF FMU.
 
 pub mod curves;
+pub mod dispersion;
 pub mod fit;
 pub mod fmu;
 pub mod formulation;
@@ -13,4 +14,5 @@ pub mod pool;
 pub mod report;
 pub mod simulate;
 pub mod sqp;
+pub mod stats;
 pub mod variables;

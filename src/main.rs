@@ -11,9 +11,9 @@ use apogee::formulation::{
 };
 use apogee::optimize::{self, Options};
 use apogee::simulate::{self, SeriesRequest};
-use apogee::{curves, fit, output::write_json, report};
+use apogee::{curves, dispersion, fit, output::write_json, report};
 use clap::Parser;
-use cli::{Cli, Command, FitArgs, Form, OptimizeArgs, SimulateArgs};
+use cli::{Cli, Command, DispersionArgs, FitArgs, Form, OptimizeArgs, SimulateArgs};
 
 fn main() {
     if let Err(e) = run(Cli::parse()) {
@@ -30,6 +30,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Optimize(args) => optimize(fmu, defaults, args),
         Command::Simulate(args) => simulate(&fmu, defaults, &args),
         Command::Fit(args) => fit(&fmu, &args),
+        Command::Dispersion(args) => dispersion(&fmu, args),
     }
 }
 
@@ -154,5 +155,26 @@ fn fit(fmu: &Fmu, args: &FitArgs) -> Result<(), String> {
     if let Some(dir) = &args.out {
         fit::write_outputs(&curve, &outcome, dir)?;
     }
+    Ok(())
+}
+
+fn dispersion(fmu: &Arc<Fmu>, args: DispersionArgs) -> Result<(), String> {
+    let cores = || std::thread::available_parallelism().map_or(1, |n| n.get());
+    let plan = dispersion::Plan {
+        base: Vec::new(),
+        sigma: args.sigma,
+        uniform: args.uniform,
+        samples: args.samples,
+        seed: args.seed,
+        from_csv: args.from_csv,
+    };
+    let out = dispersion::Files {
+        csv: args.csv.unwrap_or_else(|| args.out.join("dispersion.csv")),
+        json: args.json.unwrap_or_else(|| args.out.join("dispersion.json")),
+        plots: args.out,
+    };
+    let quiet = args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let summary = dispersion::campaign(fmu, &plan, args.workers.unwrap_or_else(cores), quiet, &out)?;
+    print!("{summary}");
     Ok(())
 }

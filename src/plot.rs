@@ -1,5 +1,6 @@
 //! SVG plots like the paper's figures: thrust curves compared (Fig. 7), trajectories compared
-//! (Fig. 8), and a Fourier fit over its data (Fig. 5). Drawn with plotters' SVG backend;
+//! (Fig. 8), and a Fourier fit over its data (Fig. 5); and a campaign's apogee histogram and
+//! impact points. Drawn with plotters' SVG backend;
 //! text is left to the SVG viewer's fonts.
 
 use std::path::Path;
@@ -125,6 +126,127 @@ fn downrange_matters(runs: &[Run]) -> bool {
 /// Fig. 5: the tabulated points and the fitted curve.
 pub fn fit(path: &Path, title: &str, data: &[(f64, f64)], fitted: Series) -> Result<(), String> {
     thrust_panel(path, title, &[fitted], data)
+}
+
+/// Bins of a campaign's histogram.
+const BINS: usize = 50;
+
+/// A histogram of `values` (a campaign's apogees) with the nominal value marked by a
+/// vertical red line.
+pub fn histogram(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    values: &[f64],
+    nominal: f64,
+) -> Result<(), String> {
+    let root = SVGBackend::new(path, PANEL).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| error(path, e))?;
+    let (x0, x1) = padded(values.iter().copied().chain([nominal]), 0.02);
+    let width = (x1 - x0) / BINS as f64;
+    let mut counts = [0usize; BINS];
+    for v in values.iter().filter(|v| v.is_finite()) {
+        counts[(((v - x0) / width) as usize).min(BINS - 1)] += 1;
+    }
+    let top = counts.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.08;
+    let draw = || -> DrawResult {
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x0..x1, 0.0..top)?;
+        let fx = tick_format(x1 - x0);
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .y_desc("flights")
+            .x_label_formatter(&fx)
+            .light_line_style(WHITE.mix(0.0))
+            .draw()?;
+        let bar = ShapeStyle {
+            color: PALETTE[1].mix(0.6),
+            filled: true,
+            stroke_width: 0,
+        };
+        chart.draw_series(counts.iter().enumerate().map(|(k, &c)| {
+            let left = x0 + k as f64 * width;
+            Rectangle::new([(left, 0.0), (left + width, c as f64)], bar)
+        }))?;
+        chart
+            .draw_series(LineSeries::new(
+                [(nominal, 0.0), (nominal, top)],
+                line_style(2),
+            ))?
+            .label("nominal flight")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], line_style(2)));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+        root.present()
+    };
+    draw().map_err(|e| error(path, e))
+}
+
+/// Points (a campaign's impact points against their apogees), the nominal one marked.
+pub fn scatter(
+    path: &Path,
+    title: &str,
+    (x_label, y_label): (&str, &str),
+    points: &[(f64, f64)],
+    nominal: (f64, f64),
+) -> Result<(), String> {
+    let root = SVGBackend::new(path, PANEL).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| error(path, e))?;
+    let all = || points.iter().chain([&nominal]);
+    let (x0, x1) = padded(all().map(|p| p.0), 0.03);
+    let (y0, y1) = padded(all().map(|p| p.1), 0.05);
+    // An SVG of a million circles is useless: draw an even subset of at most 20,000.
+    let stride = points.len().div_ceil(20_000).max(1);
+    let draw = || -> DrawResult {
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(70)
+            .build_cartesian_2d(x0..x1, y0..y1)?;
+        let (fx, fy) = (tick_format(x1 - x0), tick_format(y1 - y0));
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .y_desc(y_label)
+            .x_label_formatter(&fx)
+            .y_label_formatter(&fy)
+            .light_line_style(WHITE.mix(0.0))
+            .draw()?;
+        let dot = ShapeStyle {
+            color: PALETTE[1].mix(0.5),
+            filled: true,
+            stroke_width: 0,
+        };
+        chart
+            .draw_series(points.iter().step_by(stride).map(|&p| Circle::new(p, 2, dot)))?
+            .label(format!("flights (every {stride})"))
+            .legend(move |(x, y)| Circle::new((x + 12, y), 2, dot));
+        let mark = ShapeStyle {
+            color: PALETTE[2].to_rgba(),
+            filled: true,
+            stroke_width: 1,
+        };
+        chart
+            .draw_series([Cross::new(nominal, 8, mark)])?
+            .label("nominal flight")
+            .legend(move |(x, y)| Cross::new((x + 12, y), 6, mark));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+        root.present()
+    };
+    draw().map_err(|e| error(path, e))
 }
 
 /// Title and axis labels of a panel.

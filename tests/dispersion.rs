@@ -1,0 +1,196 @@
+//! `apogee dispersion` end to end through the built binary and the packaged FMU: the
+//! statistics in the JSON recomputed here from the CSV, the same rows whatever the number of
+//! workers, a CSV campaign flown again from its own file, failing samples reported with the
+//! FMU's reason while the campaign goes on, and the errors of bad options. (The scipy
+//! reference re-flies samples in tests/python/test_dispersion.py.)
+
+mod common;
+
+use std::path::Path;
+
+use common::{apogee, json, num, ok, scratch};
+
+/// The rows of a campaign's CSV: header and fields.
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| {
+            // The error column (last) may be quoted and hold commas.
+            let (head, error) = match l.find(",\"") {
+                Some(at) => (&l[..at], l[at + 1..].trim_matches('"').to_string()),
+                None => (l, String::new()),
+            };
+            let mut fields: Vec<String> = head.split(',').map(String::from).collect();
+            if !error.is_empty() {
+                fields.push(error);
+            }
+            fields
+        })
+        .collect();
+    (header, rows)
+}
+
+fn column(header: &[String], rows: &[Vec<String>], name: &str) -> Vec<f64> {
+    let c = header.iter().position(|h| h == name).unwrap();
+    rows.iter()
+        .filter(|r| !r[c].is_empty())
+        .map(|r| r[c].parse().unwrap())
+        .collect()
+}
+
+/// Mean, sample standard deviation and the linear-interpolation percentile, written here
+/// from their definitions.
+fn mean_std(v: &[f64]) -> (f64, f64) {
+    let n = v.len() as f64;
+    let mean = v.iter().sum::<f64>() / n;
+    let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0);
+    (mean, var.sqrt())
+}
+
+fn percentile(v: &[f64], p: f64) -> f64 {
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    let rank = (s.len() - 1) as f64 * p / 100.0;
+    let (lo, hi) = (rank.floor() as usize, rank.ceil() as usize);
+    s[lo] + (rank - lo as f64) * (s[hi] - s[lo])
+}
+
+fn campaign(dir: &Path, extra: &str) -> (serde_json::Value, Vec<String>, Vec<Vec<String>>) {
+    let line = format!(
+        "dispersion --quiet --samples 400 --seed 11 --sigma CD=0.012 --sigma Isp=2 \
+         --uniform m0=34.2,35.2 --out {} {extra}",
+        dir.display()
+    );
+    ok(&common::words(&line));
+    let (header, rows) = read_csv(&dir.join("dispersion.csv"));
+    (json(&dir.join("dispersion.json")), header, rows)
+}
+
+#[test]
+fn the_statistics_are_those_of_the_csv() {
+    let dir = scratch("dispersion-stats");
+    let (j, header, rows) = campaign(&dir, "");
+    assert_eq!(
+        header,
+        [
+            "sample", "CD", "Isp", "m0", "h_max", "t_apogee", "r_impact", "t_impact",
+            "g_load_max", "q_max", "error"
+        ]
+    );
+    assert_eq!(rows.len(), 400);
+    assert_eq!(num(&j, "samples"), 400.0);
+    assert_eq!(num(&j, "failed"), 0.0);
+    assert!(num(&j, "flights_per_s") > 0.0 && num(&j, "wall_s") > 0.0);
+    for key in ["h_max", "r_impact"] {
+        let v = column(&header, &rows, key);
+        let (mean, std) = mean_std(&v);
+        let s = &j[key];
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1.0);
+        assert!(close(num(s, "mean"), mean), "{key} mean");
+        assert!(close(num(s, "std"), std), "{key} std");
+        for (p, name) in [(1.0, "p01"), (5.0, "p05"), (50.0, "p50"), (95.0, "p95"), (99.0, "p99")]
+        {
+            assert!(close(num(s, name), percentile(&v, p)), "{key} {name}");
+        }
+        let (lo, hi) = v.iter().fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
+        assert_eq!((num(s, "min"), num(s, "max")), (lo, hi));
+    }
+    // The draws have the asked spread: sigma 0.012 on CD around the paper's 0.24059
+    // (within sampling error for 400 draws), m0 inside its range.
+    let (cd_mean, cd_std) = mean_std(&column(&header, &rows, "CD"));
+    assert!((cd_mean - 0.24059).abs() < 0.003, "{cd_mean}");
+    assert!((cd_std - 0.012).abs() < 0.0015, "{cd_std}");
+    assert!(column(&header, &rows, "m0")
+        .iter()
+        .all(|m| (34.2..=35.2).contains(m)));
+    // More drag, lower apogee: the correlation over the campaign is clearly negative.
+    let (cd, h) = (column(&header, &rows, "CD"), column(&header, &rows, "h_max"));
+    let (mc, mh) = (mean_std(&cd).0, mean_std(&h).0);
+    let cov: f64 = cd.iter().zip(&h).map(|(a, b)| (a - mc) * (b - mh)).sum();
+    assert!(cov < 0.0);
+    for plot in ["apogee_histogram.svg", "impact_points.svg"] {
+        let svg = std::fs::read_to_string(dir.join(plot)).unwrap();
+        assert!(svg.contains("nominal flight"), "{plot}");
+    }
+}
+
+#[test]
+fn the_rows_do_not_depend_on_the_number_of_workers() {
+    let (one, two) = (scratch("dispersion-1w"), scratch("dispersion-2w"));
+    campaign(&one, "--workers 1");
+    campaign(&two, "--workers 2");
+    let read = |d: &Path| std::fs::read_to_string(d.join("dispersion.csv")).unwrap();
+    assert_eq!(read(&one), read(&two));
+    // Another seed, other rows.
+    let other = scratch("dispersion-seed");
+    ok(&common::words(&format!(
+        "dispersion --quiet --samples 400 --seed 12 --sigma CD=0.012 --sigma Isp=2 \
+         --uniform m0=34.2,35.2 --out {}",
+        other.display()
+    )));
+    assert_ne!(read(&one), read(&other));
+}
+
+#[test]
+fn a_campaign_csv_flies_again_to_the_same_results() {
+    let dir = scratch("dispersion-again");
+    campaign(&dir, "");
+    let again = scratch("dispersion-again-2");
+    ok(&common::words(&format!(
+        "dispersion --quiet --from-csv {} --out {}",
+        dir.join("dispersion.csv").display(),
+        again.display()
+    )));
+    let read = |d: &Path| std::fs::read_to_string(d.join("dispersion.csv")).unwrap();
+    assert_eq!(read(&dir), read(&again));
+}
+
+#[test]
+fn failing_samples_are_reported_and_the_campaign_goes_on() {
+    let dir = scratch("dispersion-fail");
+    // m_fuel around m0 = 34.68 kg: about half the draws are at or above it.
+    let line = format!(
+        "dispersion --quiet --samples 200 --uniform m_fuel=30,40 --out {}",
+        dir.display()
+    );
+    ok(&common::words(&line));
+    let j = json(&dir.join("dispersion.json"));
+    let (header, rows) = read_csv(&dir.join("dispersion.csv"));
+    let fuel = column(&header, &rows, "m_fuel");
+    let expected_failures = fuel.iter().filter(|m| **m >= 34.68).count();
+    assert!(expected_failures > 50 && expected_failures < 150);
+    assert_eq!(num(&j, "failed") as usize, expected_failures);
+    let e = header.iter().position(|h| h == "error").unwrap();
+    for (row, m) in rows.iter().zip(&fuel) {
+        let failed = row.len() > e && !row[e].is_empty();
+        assert_eq!(failed, *m >= 34.68, "m_fuel {m}: {row:?}");
+        if failed {
+            assert!(row[e].contains("m_fuel"), "the FMU's reason: {:?}", row[e]);
+        }
+    }
+    assert_eq!(
+        j["h_max"]["mean"].is_number(),
+        true,
+        "statistics of the samples that flew"
+    );
+}
+
+#[test]
+fn bad_options_are_errors_that_say_why() {
+    let dir = scratch("dispersion-bad");
+    let out = dir.display().to_string();
+    for (args, needle) in [
+        ("--sigma nope=1", "nope"),
+        ("--sigma CD", "NAME=VALUE"),
+        ("--sigma CD=-1", ">= 0"),
+        ("--uniform CD=1,0", "LO <= HI"),
+        ("--sigma skin_friction=1", "not a Real parameter"),
+        ("--samples 10", "nothing is dispersed"),
+    ] {
+        let r = apogee(&common::words(&format!("dispersion --quiet {args} --out {out}")));
+        assert_ne!(r.status, 0, "{args}");
+        assert!(r.stderr.contains(needle), "{args}: {}", r.stderr);
+    }
+}
