@@ -1,0 +1,209 @@
+#!/usr/bin/env python3
+"""A dispersion campaign through fmpy on Dask distributed: the Rust CLI's `apogee dispersion`
+for a cluster.
+
+    python examples/dispersion_dask.py SAMPLES_CSV --out OUT_CSV [--scheduler ADDRESS | --workers N]
+        [--fmu PATH] [--batch ROWS]
+
+SAMPLES_CSV has a header of FMU parameter names (Real parameters; an optional `sample` column
+numbers the rows) and one sample per line: for example the CSV `apogee dispersion` wrote (its
+result columns are ignored), or a design from a Latin hypercube or a DOE tool. Every other
+parameter keeps the FMU's default (the paper's rocket). Each sample is flown to ground impact.
+
+The rows are split into batches of `--batch` rows, one Dask task per batch (a flight takes
+tens of microseconds: one task per flight would be all overhead). Each worker extracts the
+FMU once, keeps one fmpy instance, and flies its batches with fmi2Reset, the sample's values,
+initialization and one fmi2DoStep to the impact. OUT_CSV has the columns of the Rust CLI's
+CSV: `sample`, the parameters, then `h_max`, `t_apogee`, `r_impact`, `t_impact`,
+`g_load_max`, `q_max`, `error` (a sample the FMU refuses has empty results and the FMU's
+reason). The FMU is the same library the CLI drives, so for the same samples `h_max` agrees
+to rounding.
+
+`--workers N` starts a LocalCluster of N single-threaded worker processes on this machine;
+`--scheduler tcp://host:8786` uses a running cluster. On a cluster, every worker needs Python
+with fmpy and dask[distributed] (`pip install fmpy "dask[distributed]"`) on Linux x86-64 (the
+FMU's binary is linux64). The FMU itself needs no shared file system: this script reads the
+.fmu once and broadcasts its bytes to the workers (`Client.scatter`), and each worker writes
+and extracts it once into a temporary directory of its own.
+
+Needs: fmpy, dask[distributed] (and numpy through fmpy).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import os
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Dict, List, Sequence
+
+REPO = Path(__file__).resolve().parents[1]
+DEFAULT_FMU = REPO / "target" / "fmu" / "Rocket3DOF.fmu"
+RESULTS = ["h_max", "t_apogee", "r_impact", "t_impact", "g_load_max", "q_max", "error"]
+FLIGHT_LIMIT_S = 1e5  # one doStep this long: the FMU ends it at ground impact long before
+
+
+def read_samples(path: Path) -> tuple[List[str], List[tuple[int, List[float]]]]:
+    """The parameter columns and (sample number, values) rows of SAMPLES_CSV."""
+    with open(path, newline="") as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    header = [h.strip() for h in rows[0]]
+    names = [h for h in header if h != "sample" and h not in RESULTS]
+    at = {h: i for i, h in enumerate(header)}
+    samples = []
+    for k, row in enumerate(rows[1:], start=1):
+        number = int(row[at["sample"]]) if "sample" in at else k
+        samples.append((number, [float(row[at[n]]) for n in names]))
+    return names, samples
+
+
+class Worker:
+    """One fmpy instance on one Dask worker, kept between batches."""
+
+    def __init__(self, fmu_bytes: bytes, names: Sequence[str]):
+        from fmpy import extract, read_model_description
+        from fmpy.fmi2 import FMU2Slave
+
+        self.dir = tempfile.mkdtemp(prefix="rocket3dof-")
+        fmu = os.path.join(self.dir, "Rocket3DOF.fmu")
+        with open(fmu, "wb") as f:
+            f.write(fmu_bytes)
+        md = read_model_description(fmu)
+        self.vars = {v.name: v for v in md.modelVariables}
+        for n in names:
+            if n not in self.vars or self.vars[n].type != "Real" or self.vars[n].causality != "parameter":
+                raise ValueError(f"{n} is not a Real parameter of the FMU")
+        self.messages: List[str] = []
+        self.slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu, unzipdir=self.dir + "/fmu"),
+                               modelIdentifier=md.coSimulation.modelIdentifier,
+                               instanceName="dask")
+        self.slave.instantiate(loggingOn=False, callbacks=self._callbacks())
+        self.inputs = [self.vars[n].valueReference for n in names]
+        self.outputs = [self.vars[n].valueReference for n in ("h_max", "t_apogee", "r", "g_load_max", "q_max")]
+        self.end_at_apogee = self.vars["end_at_apogee"].valueReference
+
+    def _callbacks(self):
+        """A logger that keeps the FMU's messages: a refused sample is reported with them."""
+        from ctypes import byref
+        from fmpy import calloc, free
+        from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+        from fmpy.logging import addLoggerProxy
+
+        def log(env, name, status, category, message):
+            self.messages.append(message.decode("utf-8", "replace") if message else "")
+
+        cb = fmi2CallbackFunctions()
+        self._logger = fmi2CallbackLoggerTYPE(log)  # kept alive with the instance
+        cb.logger = self._logger
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(cb))
+        self._cb = cb
+        return cb
+
+    def fly(self, values: Sequence[float]) -> Dict[str, object]:
+        from fmpy.fmi1 import FMICallException
+        from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime
+
+        s = self.slave
+        self.messages.clear()
+        try:
+            s.reset()
+            s.setBoolean([self.end_at_apogee], [False])
+            s.setReal(self.inputs, list(values))
+            s.setupExperiment(startTime=0.0)
+            s.enterInitializationMode()
+            s.exitInitializationMode()
+            try:
+                s.doStep(currentCommunicationPoint=0.0, communicationStepSize=FLIGHT_LIMIT_S)
+                return {"error": f"no ground impact within {FLIGHT_LIMIT_S} s of flight"}
+            except FMICallException as e:
+                if e.status != fmi2Discard:
+                    raise
+            t_impact = s.getRealStatus(fmi2LastSuccessfulTime)
+            h_max, t_apogee, r, g, q = s.getReal(self.outputs)
+            return {"h_max": h_max, "t_apogee": t_apogee, "r_impact": r, "t_impact": t_impact,
+                    "g_load_max": g, "q_max": q, "error": ""}
+        except FMICallException as e:
+            reason = "; ".join(m for m in self.messages if m) or str(e)
+            return {"error": reason}
+
+
+def fly_batch(fmu_bytes: bytes, names: Sequence[str], batch: Sequence[tuple[int, List[float]]]):
+    """A Dask task: one batch of rows on this worker's instance, made at its first batch and
+    kept on the Dask worker object (a module global would be pickled with the task)."""
+    from dask.distributed import get_worker
+
+    host = get_worker()
+    key = "rocket3dof:" + ",".join(names)
+    worker = getattr(host, "_rocket3dof", {}).get(key)
+    if worker is None:
+        worker = Worker(fmu_bytes, names)
+        host._rocket3dof = {**getattr(host, "_rocket3dof", {}), key: worker}
+    return [(k, values, worker.fly(values)) for k, values in batch]
+
+
+def number(x) -> str:
+    """A number as Python's shortest round-trip repr (it reads back to the same float)."""
+    return repr(x) if isinstance(x, float) else str(x)
+
+
+def write_csv(path: Path, names: Sequence[str], rows) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(["sample", *names, *RESULTS])
+        for k, values, result in rows:
+            res = [number(result[c]) if c in result else "" for c in RESULTS[:-1]]
+            w.writerow([k, *[number(v) for v in values], *res, result.get("error", "")])
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("samples", type=Path, help="SAMPLES_CSV")
+    ap.add_argument("--out", type=Path, required=True, help="OUT_CSV")
+    where = ap.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", help="address of a running Dask scheduler")
+    where.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes")
+    ap.add_argument("--fmu", type=Path, default=DEFAULT_FMU)
+    ap.add_argument("--batch", type=int, default=2000, help="rows per Dask task")
+    args = ap.parse_args(argv)
+
+    from dask.distributed import Client, LocalCluster
+
+    names, samples = read_samples(args.samples)
+    fmu_bytes = args.fmu.read_bytes()
+    cluster = None
+    if args.scheduler:
+        client = Client(args.scheduler)
+    else:
+        cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None)
+        client = Client(cluster)
+    try:
+        started = time.perf_counter()
+        fmu_future = client.scatter(fmu_bytes, broadcast=True)
+        batches = [samples[i:i + args.batch] for i in range(0, len(samples), args.batch)]
+        futures = client.map(fly_batch, [fmu_future] * len(batches), [names] * len(batches),
+                             batches, pure=False)
+        rows = [row for batch in client.gather(futures) for row in batch]
+        wall = time.perf_counter() - started
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    rows.sort(key=lambda r: r[0])
+    write_csv(args.out, names, rows)
+    failed = sum(1 for _, _, r in rows if r.get("error"))
+    print(f"{len(rows)} flights ({failed} failed) in {wall:.2f} s: "
+          f"{len(rows) / wall:.0f} flights/s; wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
