@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{28725b93-b8d8-7bdb-6e4f-4fa9c0e9ace6}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{7648b28b-51b5-70a7-cb56-a303919cbc6c}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -46,6 +46,18 @@
         <Item name="fourier" value="1" description="Fourier series a0 + sum a[i] cos(i omega t) + b[i] sin(i omega t) (paper eq. 2.1)"/>
         <Item name="table" value="2" description="linear interpolation of table_t, table_F; zero outside the table"/>
         <Item name="input" value="3" description="the input F_in"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="DragModel">
+      <Enumeration>
+        <Item name="constant" value="1" description="the constant CD"/>
+        <Item name="mach_table" value="2" description="CD interpolated linearly in the Mach number over cd_table_mach, cd_table_cd; constant beyond the ends"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AfterImpact">
+      <Enumeration>
+        <Item name="end" value="1" description="the flight ends: doStep returns fmi2Discard, fmi2Terminated is true"/>
+        <Item name="rest" value="2" description="the vehicle rests at its impact point: later doSteps return fmi2OK and advance the time, outputs stay those of the impact, landed is true"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -579,114 +591,447 @@
     <ScalarVariable name="table_F[64]" valueReference="173" description="thrust table value 64" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0" min="0" max="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="F_in" valueReference="174" description="thrust input for thrust_model = input; negative values deliver no thrust" causality="input" variability="continuous">
+    <ScalarVariable name="drag_model" valueReference="174" description="how the drag coefficient is given" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="DragModel" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_n" valueReference="175" description="number of CD(Mach) table points in use for drag_model = mach_table" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="2" min="2" max="32"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[1]" valueReference="176" description="CD table Mach number 1 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[2]" valueReference="177" description="CD table Mach number 2 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[3]" valueReference="178" description="CD table Mach number 3 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[4]" valueReference="179" description="CD table Mach number 4 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[5]" valueReference="180" description="CD table Mach number 5 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[6]" valueReference="181" description="CD table Mach number 6 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[7]" valueReference="182" description="CD table Mach number 7 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[8]" valueReference="183" description="CD table Mach number 8 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[9]" valueReference="184" description="CD table Mach number 9 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[10]" valueReference="185" description="CD table Mach number 10 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[11]" valueReference="186" description="CD table Mach number 11 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[12]" valueReference="187" description="CD table Mach number 12 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[13]" valueReference="188" description="CD table Mach number 13 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[14]" valueReference="189" description="CD table Mach number 14 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[15]" valueReference="190" description="CD table Mach number 15 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[16]" valueReference="191" description="CD table Mach number 16 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[17]" valueReference="192" description="CD table Mach number 17 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[18]" valueReference="193" description="CD table Mach number 18 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[19]" valueReference="194" description="CD table Mach number 19 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[20]" valueReference="195" description="CD table Mach number 20 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[21]" valueReference="196" description="CD table Mach number 21 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[22]" valueReference="197" description="CD table Mach number 22 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[23]" valueReference="198" description="CD table Mach number 23 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[24]" valueReference="199" description="CD table Mach number 24 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[25]" valueReference="200" description="CD table Mach number 25 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[26]" valueReference="201" description="CD table Mach number 26 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[27]" valueReference="202" description="CD table Mach number 27 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[28]" valueReference="203" description="CD table Mach number 28 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[29]" valueReference="204" description="CD table Mach number 29 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[30]" valueReference="205" description="CD table Mach number 30 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[31]" valueReference="206" description="CD table Mach number 31 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_mach[32]" valueReference="207" description="CD table Mach number 32 (of the air-relative speed); strictly increasing over the first cd_table_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[1]" valueReference="208" description="CD table drag coefficient 1; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.24059" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[2]" valueReference="209" description="CD table drag coefficient 2; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0.24059" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[3]" valueReference="210" description="CD table drag coefficient 3; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[4]" valueReference="211" description="CD table drag coefficient 4; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[5]" valueReference="212" description="CD table drag coefficient 5; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[6]" valueReference="213" description="CD table drag coefficient 6; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[7]" valueReference="214" description="CD table drag coefficient 7; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[8]" valueReference="215" description="CD table drag coefficient 8; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[9]" valueReference="216" description="CD table drag coefficient 9; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[10]" valueReference="217" description="CD table drag coefficient 10; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[11]" valueReference="218" description="CD table drag coefficient 11; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[12]" valueReference="219" description="CD table drag coefficient 12; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[13]" valueReference="220" description="CD table drag coefficient 13; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[14]" valueReference="221" description="CD table drag coefficient 14; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[15]" valueReference="222" description="CD table drag coefficient 15; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[16]" valueReference="223" description="CD table drag coefficient 16; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[17]" valueReference="224" description="CD table drag coefficient 17; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[18]" valueReference="225" description="CD table drag coefficient 18; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[19]" valueReference="226" description="CD table drag coefficient 19; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[20]" valueReference="227" description="CD table drag coefficient 20; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[21]" valueReference="228" description="CD table drag coefficient 21; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[22]" valueReference="229" description="CD table drag coefficient 22; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[23]" valueReference="230" description="CD table drag coefficient 23; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[24]" valueReference="231" description="CD table drag coefficient 24; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[25]" valueReference="232" description="CD table drag coefficient 25; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[26]" valueReference="233" description="CD table drag coefficient 26; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[27]" valueReference="234" description="CD table drag coefficient 27; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[28]" valueReference="235" description="CD table drag coefficient 28; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[29]" valueReference="236" description="CD table drag coefficient 29; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[30]" valueReference="237" description="CD table drag coefficient 30; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[31]" valueReference="238" description="CD table drag coefficient 31; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cd_table_cd[32]" valueReference="239" description="CD table drag coefficient 32; linear between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="h0" valueReference="240" description="launch-site elevation above sea level; the ISA is evaluated at h0 + h (within the ISA 1976 range from -5 km; at most 30 km, a balloon launch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0" min="-5000" max="30000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_n" valueReference="241" description="number of wind profile points in use; 0: calm air" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="0" min="0" max="16"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[1]" valueReference="242" description="wind profile height 1 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[2]" valueReference="243" description="wind profile height 2 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="1000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[3]" valueReference="244" description="wind profile height 3 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="2000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[4]" valueReference="245" description="wind profile height 4 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="3000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[5]" valueReference="246" description="wind profile height 5 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="4000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[6]" valueReference="247" description="wind profile height 6 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="5000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[7]" valueReference="248" description="wind profile height 7 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="6000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[8]" valueReference="249" description="wind profile height 8 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="7000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[9]" valueReference="250" description="wind profile height 9 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="8000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[10]" valueReference="251" description="wind profile height 10 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="9000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[11]" valueReference="252" description="wind profile height 11 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="10000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[12]" valueReference="253" description="wind profile height 12 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="11000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[13]" valueReference="254" description="wind profile height 13 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="12000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[14]" valueReference="255" description="wind profile height 14 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="13000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[15]" valueReference="256" description="wind profile height 15 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="14000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_h[16]" valueReference="257" description="wind profile height 16 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="15000" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[1]" valueReference="258" description="horizontal wind at profile point 1, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[2]" valueReference="259" description="horizontal wind at profile point 2, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[3]" valueReference="260" description="horizontal wind at profile point 3, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[4]" valueReference="261" description="horizontal wind at profile point 4, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[5]" valueReference="262" description="horizontal wind at profile point 5, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[6]" valueReference="263" description="horizontal wind at profile point 6, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[7]" valueReference="264" description="horizontal wind at profile point 7, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[8]" valueReference="265" description="horizontal wind at profile point 8, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[9]" valueReference="266" description="horizontal wind at profile point 9, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[10]" valueReference="267" description="horizontal wind at profile point 10, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[11]" valueReference="268" description="horizontal wind at profile point 11, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[12]" valueReference="269" description="horizontal wind at profile point 12, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[13]" valueReference="270" description="horizontal wind at profile point 13, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[14]" valueReference="271" description="horizontal wind at profile point 14, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[15]" valueReference="272" description="horizontal wind at profile point 15, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_speed[16]" valueReference="273" description="horizontal wind at profile point 16, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" start="0" min="-200" max="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="after_impact" valueReference="274" description="what happens at ground impact" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="AfterImpact" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_in" valueReference="275" description="thrust input for thrust_model = input; negative values deliver no thrust" causality="input" variability="continuous">
       <Real unit="N" start="0" min="-1e9" max="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="h" valueReference="175" description="altitude" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h" valueReference="276" description="height above the launch pad" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r" valueReference="176" description="downrange distance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r" valueReference="277" description="downrange distance" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="V" valueReference="177" description="speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="V" valueReference="278" description="speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma" valueReference="178" description="flight-path angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gamma" valueReference="279" description="flight-path angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="vx" valueReference="179" description="horizontal velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vx" valueReference="280" description="horizontal velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="vz" valueReference="180" description="vertical velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vz" valueReference="281" description="vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="m" valueReference="181" description="mass" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m" valueReference="282" description="mass" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="F" valueReference="182" description="delivered thrust" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F" valueReference="283" description="delivered thrust" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="D" valueReference="183" description="drag" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="D" valueReference="284" description="drag" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="q" valueReference="184" description="dynamic pressure" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q" valueReference="285" description="dynamic pressure of the air-relative speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="185" description="air density" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rho" valueReference="286" description="air density" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <ScalarVariable name="mach" valueReference="186" description="Mach number" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach" valueReference="287" description="Mach number of the air-relative speed" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="accel" valueReference="187" description="rate of change of speed dV/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="accel" valueReference="288" description="rate of change of speed dV/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="h_max" valueReference="188" description="highest altitude so far (apogee once apogee_reached), located by root finding" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h_max" valueReference="289" description="highest altitude so far (apogee once apogee_reached), located by root finding" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="t_apogee" valueReference="189" description="time of h_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="t_apogee" valueReference="290" description="time of h_max" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="apogee_reached" valueReference="190" description="the vertical velocity has crossed zero downwards" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="apogee_reached" valueReference="291" description="the vertical velocity has crossed zero downwards" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="fuel_used" valueReference="191" description="propellant burned" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fuel_used" valueReference="292" description="propellant burned" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="fuel_remaining" valueReference="192" description="propellant left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fuel_remaining" valueReference="293" description="propellant left" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="impulse" valueReference="193" description="total impulse delivered" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="impulse" valueReference="294" description="total impulse delivered" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <ScalarVariable name="negative_impulse" valueReference="194" description="integral of the negative part of the thrust command over the burn (not delivered)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="negative_impulse" valueReference="295" description="integral of the negative part of the thrust command over the burn (not delivered)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="altitude" valueReference="296" description="altitude above sea level, h0 + h" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_max" valueReference="297" description="largest dynamic pressure so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="mach_max" valueReference="298" description="largest Mach number so far" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="g_load_max" valueReference="299" description="largest |thrust + aerodynamic force| / (m * 9.80665) so far: what an accelerometer in the payload reads, rail and pad reactions excluded" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="v_rail" valueReference="300" description="speed at rail exit (without a rail: at lift-off); 0 before" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="landed" valueReference="301" description="the vehicle has hit the ground (with after_impact = rest it stays there)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="176"/>
-      <Unknown index="177"/>
-      <Unknown index="178"/>
-      <Unknown index="179"/>
-      <Unknown index="180"/>
-      <Unknown index="181"/>
-      <Unknown index="182"/>
-      <Unknown index="183"/>
-      <Unknown index="184"/>
-      <Unknown index="185"/>
-      <Unknown index="186"/>
-      <Unknown index="187"/>
-      <Unknown index="188"/>
-      <Unknown index="189"/>
-      <Unknown index="190"/>
-      <Unknown index="191"/>
-      <Unknown index="192"/>
-      <Unknown index="193"/>
-      <Unknown index="194"/>
-      <Unknown index="195"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="176"/>
-      <Unknown index="177"/>
-      <Unknown index="178"/>
-      <Unknown index="179"/>
-      <Unknown index="180"/>
-      <Unknown index="181"/>
-      <Unknown index="182"/>
-      <Unknown index="183"/>
-      <Unknown index="184"/>
-      <Unknown index="185"/>
-      <Unknown index="186"/>
-      <Unknown index="187"/>
-      <Unknown index="188"/>
-      <Unknown index="189"/>
-      <Unknown index="190"/>
-      <Unknown index="191"/>
-      <Unknown index="192"/>
-      <Unknown index="193"/>
-      <Unknown index="194"/>
-      <Unknown index="195"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

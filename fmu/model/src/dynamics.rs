@@ -6,10 +6,15 @@
 //! regular everywhere: gamma = atan2(vz, vx) and V = |v| are reported as outputs. The forces
 //! are the same: thrust at alpha_T to the velocity, drag along -v, lift normal to v (towards
 //! the upper side of the path), weight.
+//!
+//! With wind (`wind.rs`) the aerodynamic forces, q and the Mach number follow the
+//! air-relative velocity v - w, and in free flight so does the thrust (a stable rocket
+//! weathercocks into the wind); on the rail the thrust acts along the rail and only the force
+//! components along the rail move the vehicle. In calm air v - w is v, bit for bit.
 
 use crate::atmosphere::{self, Air};
-use crate::params::Params;
-use crate::thrust;
+use crate::params::{DragModel, Params};
+use crate::{aero, thrust, wind};
 
 /// Length of the state vector.
 pub const N: usize = 6;
@@ -98,35 +103,45 @@ pub struct Forces {
     /// Drag, pressure plus (when on) skin friction, N.
     pub drag: f64,
     pub lift: f64,
-    /// Dynamic pressure, Pa.
+    /// Dynamic pressure of the air-relative speed, Pa.
     pub q: f64,
-    pub speed: f64,
+    /// Horizontal wind, m/s (positive towards +r).
+    pub wind: f64,
+    /// Air-relative velocity v - w, m/s.
+    pub air_vx: f64,
+    pub air_vz: f64,
+    /// Air-relative speed |v - w|, m/s.
+    pub airspeed: f64,
     pub air: Air,
 }
 
-/// Altitude as it enters the ISA.
-#[inline]
-pub fn isa_altitude(p: &Params, z: f64) -> f64 {
-    if p.geopotential {
-        atmosphere::geopotential(z)
-    } else {
-        z
+impl Forces {
+    /// Mach number of the air-relative speed.
+    pub fn mach(&self) -> f64 {
+        self.airspeed / self.air.speed_of_sound()
+    }
+
+    /// Unit vector of the air-relative velocity; `fallback` when the vehicle moves with
+    /// the air.
+    #[inline]
+    fn air_direction(&self, fallback: (f64, f64)) -> (f64, f64) {
+        if self.airspeed > 0.0 {
+            (self.air_vx / self.airspeed, self.air_vz / self.airspeed)
+        } else {
+            fallback
+        }
     }
 }
 
-/// Skin-friction drag of eq. 2.8 to 2.10 on the wetted body pi d L: Blasius below the
-/// transition Reynolds number 5e5, Prandtl's one-seventh-power law above it.
-fn skin_friction_drag(p: &Params, air: &Air, speed: f64, q: f64) -> f64 {
-    let re = air.density * speed * p.l / air.viscosity();
-    if re <= 0.0 {
-        return 0.0;
-    }
-    let cf = if re < 5e5 {
-        0.664 / re.sqrt()
+/// Altitude as it enters the ISA: the launch-site elevation h0 plus the height `z` above
+/// the pad, converted to geopotential when `geopotential` is set.
+#[inline]
+pub fn isa_altitude(p: &Params, z: f64) -> f64 {
+    if p.geopotential {
+        atmosphere::geopotential(p.h0 + z)
     } else {
-        0.027 / re.powf(1.0 / 7.0)
-    };
-    cf * q * std::f64::consts::PI * p.d * p.l
+        p.h0 + z
+    }
 }
 
 /// Forces at time `t` (since ignition) in state `y`.
@@ -137,12 +152,18 @@ pub fn forces(p: &Params, mode: Mode, t: f64, y: &State) -> Forces {
     } else {
         0.0
     };
-    let speed = (y[VX] * y[VX] + y[VZ] * y[VZ]).sqrt();
+    let wind = wind::speed_at(p, y[Z]);
+    let (air_vx, air_vz) = (y[VX] - wind, y[VZ]);
+    let airspeed = (air_vx * air_vx + air_vz * air_vz).sqrt();
     let air = atmosphere::isa_in_layer(isa_altitude(p, y[Z]), mode.layer);
-    let q = 0.5 * air.density * speed * speed;
-    let mut drag = q * p.s_ref * p.cd;
+    let q = 0.5 * air.density * airspeed * airspeed;
+    let cd = match p.drag_model {
+        DragModel::Constant => p.cd,
+        DragModel::MachTable => aero::drag_coefficient(p, airspeed / air.speed_of_sound()),
+    };
+    let mut drag = q * p.s_ref * cd;
     if p.skin_friction {
-        drag += skin_friction_drag(p, &air, speed, q);
+        drag += aero::skin_friction_drag(p, &air, airspeed, q);
     }
     Forces {
         thrust: command.max(0.0),
@@ -150,9 +171,44 @@ pub fn forces(p: &Params, mode: Mode, t: f64, y: &State) -> Forces {
         drag,
         lift: q * p.s_ref * p.cl,
         q,
-        speed,
+        wind,
+        air_vx,
+        air_vz,
+        airspeed,
         air,
     }
+}
+
+/// The magnitude of thrust plus aerodynamic force per unit mass, m/s2: what an
+/// accelerometer in the payload reads, without the rail's and the pad's reactions. Zero once
+/// the flight has ended.
+pub fn specific_force(mode: &Mode, f: &Forces, m: f64) -> f64 {
+    let Angles {
+        sin_gamma0: sg0,
+        cos_gamma0: cg0,
+        sin_alpha: sa,
+        cos_alpha: ca,
+    } = mode.angles;
+    let (ux, uz) = f.air_direction((cg0, sg0));
+    let (nx, nz) = (-uz, ux);
+    let (ax, az) = match mode.phase {
+        Phase::Ended => return 0.0,
+        Phase::Free => {
+            let along = f.thrust * ca - f.drag;
+            let normal = f.thrust * sa + f.lift;
+            (along * ux + normal * nx, along * uz + normal * nz)
+        }
+        Phase::Pad | Phase::Rail => {
+            // Thrust along the launch direction (rotated by alpha_T), air forces along the
+            // air-relative velocity.
+            let (tx, tz) = (ca * cg0 - sa * sg0, ca * sg0 + sa * cg0);
+            (
+                f.thrust * tx - f.drag * ux + f.lift * nx,
+                f.thrust * tz - f.drag * uz + f.lift * nz,
+            )
+        }
+    };
+    (ax * ax + az * az).sqrt() / m
 }
 
 /// Net acceleration along the launch direction while the vehicle rests on the pad; lift-off
@@ -165,7 +221,19 @@ pub fn liftoff_margin(p: &Params, mode: &Mode, f: &Forces, m: f64) -> f64 {
 /// The right-hand side dy/dt, and the rate of change of speed dV/dt (the `accel` output).
 #[inline]
 pub fn rhs(p: &Params, mode: Mode, t: f64, y: &State, dy: &mut State) -> f64 {
+    rhs_and_forces(p, mode, t, y, dy).0
+}
+
+/// [`rhs`], with the forces it used.
+#[inline(always)]
+pub fn rhs_and_forces(p: &Params, mode: Mode, t: f64, y: &State, dy: &mut State) -> (f64, Forces) {
     let f = forces(p, mode, t, y);
+    (motion(p, mode, &f, y, dy), f)
+}
+
+/// dy/dt from the forces; returns dV/dt.
+#[inline(always)]
+fn motion(p: &Params, mode: Mode, f: &Forces, y: &State, dy: &mut State) -> f64 {
     let m = y[M];
     dy[M] = -f.thrust / p.exhaust_velocity();
     dy[NEG_IMPULSE] = (-f.command).max(0.0);
@@ -184,10 +252,18 @@ pub fn rhs(p: &Params, mode: Mode, t: f64, y: &State, dy: &mut State) -> f64 {
             0.0
         }
         Phase::Rail => {
-            // One-dimensional motion along the rail; the rail takes the normal forces.
+            // One-dimensional motion along the rail; the rail takes the normal forces. The
+            // air forces' components along the rail: drag along -(v - w), lift normal to it.
             let s = y[X] * cg0 + y[Z] * sg0;
             let v = y[VX] * cg0 + y[VZ] * sg0;
-            let mut a = (f.thrust * ca - f.drag * v.signum()) / m - p.g * sg0;
+            let aero = if f.airspeed > 0.0 {
+                (-f.drag * (f.air_vx * cg0 + f.air_vz * sg0)
+                    + f.lift * (f.air_vx * sg0 - f.air_vz * cg0))
+                    / f.airspeed
+            } else {
+                0.0
+            };
+            let mut a = (f.thrust * ca + aero) / m - p.g * sg0;
             if s <= 0.0 && v <= 0.0 && a < 0.0 {
                 a = 0.0; // resting against the rail's foot
             }
@@ -198,11 +274,9 @@ pub fn rhs(p: &Params, mode: Mode, t: f64, y: &State, dy: &mut State) -> f64 {
             a
         }
         Phase::Free => {
-            let (ux, uz) = if f.speed > 0.0 {
-                (y[VX] / f.speed, y[VZ] / f.speed)
-            } else {
-                (cg0, sg0) // at rest: the launch direction
-            };
+            // Along and normal to the air-relative velocity; at rest in the air: the launch
+            // direction.
+            let (ux, uz) = f.air_direction((cg0, sg0));
             let (nx, nz) = (-uz, ux);
             let along = (f.thrust * ca - f.drag) / m;
             let normal = (f.thrust * sa + f.lift) / m;
@@ -210,7 +284,17 @@ pub fn rhs(p: &Params, mode: Mode, t: f64, y: &State, dy: &mut State) -> f64 {
             dy[Z] = y[VZ];
             dy[VX] = along * ux + normal * nx;
             dy[VZ] = along * uz + normal * nz - p.g;
-            along - p.g * uz
+            if f.wind == 0.0 {
+                along - p.g * uz
+            } else {
+                // The ground speed's rate of change.
+                let speed = (y[VX] * y[VX] + y[VZ] * y[VZ]).sqrt();
+                if speed > 0.0 {
+                    (dy[VX] * y[VX] + dy[VZ] * y[VZ]) / speed
+                } else {
+                    0.0
+                }
+            }
         }
     }
 }
@@ -278,6 +362,7 @@ mod tests {
         let y = [0.0, 0.0, 0.0, 200.0, 30.0, 0.0];
         let with = forces(&p, free(&p), 0.0, &y);
         let without = forces(&Params::default(), free(&p), 0.0, &y);
+        assert_eq!(with.airspeed, 200.0);
         // Re = 1.225 * 200 * 3 / 1.79e-5 = 4.1e7, turbulent: Cf = 0.027 / Re^(1/7) = 2.2e-3.
         let re: f64 = 1.225 * 200.0 * 3.0 / 1.7894e-5;
         let expect = 0.027 / re.powf(1.0 / 7.0) * with.q * std::f64::consts::PI * 0.131 * 3.0;

@@ -2,10 +2,13 @@
 //! step (lift-off, rail exit, burn end, flame-out, ISA layer bases, table points, impact),
 //! apogee location, and the outputs. Plain data (`Copy`): an FMU state is a copy of it.
 
+use std::cell::Cell;
+
 use crate::atmosphere::{layer_base, layer_of, LAYERS};
-use crate::dynamics::{self, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
+use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
 use crate::integrator::{self, Step, Tolerance};
-use crate::params::Params;
+use crate::params::{AfterImpact, Params};
+use crate::peaks::{self, Peaks};
 use crate::thrust;
 
 /// The largest step the integrator may take, s. The coast is smooth; this only keeps an
@@ -31,8 +34,8 @@ pub struct Stats {
 pub enum Outcome {
     /// The requested time was reached.
     Reached,
-    /// The flight ended at `Flight::t`, before the requested time: ground impact, or apogee
-    /// with `end_at_apogee`.
+    /// The flight ended at `Flight::t`, before the requested time: ground impact (with
+    /// `after_impact = end`), or apogee with `end_at_apogee`.
     Ended,
 }
 
@@ -77,6 +80,7 @@ impl std::fmt::Display for FlightError {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outputs {
     pub h: f64,
+    pub altitude: f64,
     pub r: f64,
     pub v: f64,
     pub gamma: f64,
@@ -96,6 +100,11 @@ pub struct Outputs {
     pub fuel_remaining: f64,
     pub impulse: f64,
     pub negative_impulse: f64,
+    pub q_max: f64,
+    pub mach_max: f64,
+    pub g_load_max: f64,
+    pub v_rail: f64,
+    pub landed: bool,
 }
 
 /// A state event: something changes where its function crosses zero.
@@ -128,6 +137,12 @@ pub struct Flight {
     /// The vertical velocity has crossed zero downwards in free flight.
     pub apogee_reached: bool,
     pub stats: Stats,
+    /// Largest q, Mach number and g-load so far.
+    pub peaks: Peaks,
+    /// Speed at rail exit (without a rail: at lift-off), m/s; 0 before.
+    pub v_rail: f64,
+    /// The vehicle has hit the ground.
+    pub landed: bool,
 }
 
 impl Flight {
@@ -145,6 +160,9 @@ impl Flight {
             t_h_max: 0.0,
             apogee_reached: false,
             stats: Stats::default(),
+            peaks: Peaks::default(),
+            v_rail: 0.0,
+            landed: false,
         }
     }
 
@@ -200,11 +218,19 @@ impl Flight {
         self.phase = if p.rail_length > 0.0 {
             Phase::Rail
         } else {
+            self.v_rail = self.ground_speed();
             Phase::Free
         };
     }
 
+    fn ground_speed(&self) -> f64 {
+        (self.y[VX] * self.y[VX] + self.y[VZ] * self.y[VZ]).sqrt()
+    }
+
     /// Integrate to `t_end` (time since ignition), or to ground impact if that comes first.
+    /// After ground impact with `after_impact = rest` the flight stays at the impact (its
+    /// time too, so the outputs are those of the impact) and every later `advance` has
+    /// reached its time.
     pub fn advance(&mut self, p: &Params, rtol: f64, t_end: f64) -> Result<Outcome, FlightError> {
         // Absolute floors per component (m, m, m/s, m/s, kg, N s). The velocity floor is
         // scaled by the launch speed: just after lift-off vx is V0 cos(gamma0) ~ 1.7e-7 m/s
@@ -225,8 +251,16 @@ impl Flight {
         let mut k1_valid = false;
         let mut rejected = false;
         let mut steps = 0u64;
+        // The forces of the last right-hand-side evaluation: after a step, those at its end
+        // (the FSAL stage); they give the maxima's values at the step ends without another
+        // evaluation (peaks.rs).
+        let last = Cell::new(None::<Forces>);
+        let mut start = [0.0; 3];
         loop {
             if self.phase == Phase::Ended {
+                if self.landed && p.after_impact == AfterImpact::Rest {
+                    return Ok(Outcome::Reached);
+                }
                 return Ok(Outcome::Ended);
             }
             if t_end - self.t <= 1e-12 * (1.0 + self.t.abs()) {
@@ -258,12 +292,21 @@ impl Flight {
                 return Err(FlightError::TooManySteps { t: self.t, t_end });
             }
             let mut f = |t: f64, y: &State, dy: &mut State| {
-                dynamics::rhs(p, mode, t, y, dy);
+                last.set(Some(dynamics::rhs_and_forces(p, mode, t, y, dy).1));
+            };
+            let quantities = |y: &State| {
+                let forces = last.get().expect("set by the last evaluation");
+                peaks::quantities(&mode, &forces, y)
             };
             if !k1_valid {
                 f(self.t, &self.y, &mut k1);
                 self.stats.rhs_evaluations += 1;
                 k1_valid = true;
+                // After an event: the value on the event's far side.
+                start = quantities(&self.y);
+                if mode.phase != Phase::Ended {
+                    self.peaks.note(start);
+                }
             }
             if self.h_next <= 0.0 {
                 self.h_next =
@@ -300,6 +343,8 @@ impl Flight {
                 let h_event = theta * h;
                 let s_event = integrator::step(&mut f, self.t, &self.y, &k1, h_event, &tol);
                 self.stats.rhs_evaluations += 6;
+                let end = quantities(&s_event.y_new);
+                self.peaks.over_step(p, &mode, &s_event, start, end);
                 self.accept(mode, &s_event, self.t + h_event)?;
                 self.apply(p, event);
                 k1_valid = false;
@@ -312,6 +357,9 @@ impl Flight {
                 } else {
                     h_proposed
                 };
+                let end = quantities(&s.y_new);
+                self.peaks.over_step(p, &mode, &s, start, end);
+                start = end;
                 self.accept(mode, &s, if to_limit { t_limit } else { self.t + h })?;
                 k1 = s.k_new;
                 if to_limit && t_limit < t_end {
@@ -413,11 +461,15 @@ impl Flight {
     fn apply(&mut self, p: &Params, event: Event) {
         match event {
             Event::Liftoff => self.lift_off(p),
-            Event::RailExit => self.phase = Phase::Free,
+            Event::RailExit => {
+                self.phase = Phase::Free;
+                self.v_rail = self.ground_speed();
+            }
             Event::FlameOut => self.flamed_out = true,
             Event::Layer(i) => self.layer = i,
             Event::Impact => {
                 self.phase = Phase::Ended;
+                self.landed = true;
                 self.y[Z] = 0.0;
             }
             Event::Apogee => {
@@ -446,7 +498,7 @@ impl Flight {
     }
 
     /// Number of words of [`Flight::to_words`].
-    pub const WORDS: usize = 1 + N + 4 + 3 + 3;
+    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 5;
 
     /// The flight as numbers (a saved state written to bytes). Counts and flags are exact in
     /// an f64.
@@ -465,6 +517,11 @@ impl Flight {
             self.stats.rhs_evaluations as f64,
             self.stats.accepted_steps as f64,
             self.stats.rejected_steps as f64,
+            self.peaks.q_max,
+            self.peaks.mach_max,
+            self.peaks.g_load_max,
+            self.v_rail,
+            self.landed as u8 as f64,
         ];
         w[1 + N..].copy_from_slice(&rest);
         w
@@ -473,8 +530,11 @@ impl Flight {
     /// The flight of [`Flight::to_words`]; any value it cannot have is an error that says
     /// which.
     pub fn from_words(w: &[f64; Self::WORDS]) -> Result<Self, String> {
-        if !w.iter().all(|x| x.is_finite()) {
-            return Err("the flight state holds a non-finite number".into());
+        if let Some(k) = w.iter().position(|x| !x.is_finite()) {
+            return Err(format!(
+                "the flight state holds a non-finite number ({} in word {k})",
+                w[k]
+            ));
         }
         let whole = |x: f64, what: &str, below: f64| {
             if x.fract() == 0.0 && (0.0..below).contains(&x) {
@@ -501,9 +561,26 @@ impl Flight {
                 accepted_steps: count(r[8], "accepted steps")?,
                 rejected_steps: count(r[9], "rejected steps")?,
             },
+            peaks: Peaks {
+                q_max: r[10],
+                mach_max: r[11],
+                g_load_max: r[12],
+            },
+            v_rail: r[13],
+            landed: flag(r[14], "landed")?,
         };
         if f.h_next < 0.0 {
             return Err(format!("the next step size {} s is negative", f.h_next));
+        }
+        for (what, x) in [
+            ("q_max", r[10]),
+            ("mach_max", r[11]),
+            ("g_load_max", r[12]),
+            ("v_rail", r[13]),
+        ] {
+            if x < 0.0 {
+                return Err(format!("{what} = {x} is negative"));
+            }
         }
         Ok(f)
     }
@@ -517,8 +594,9 @@ impl Flight {
         let fuel_used = p.m0 - self.y[M];
         Outputs {
             h: self.y[Z],
+            altitude: p.h0 + self.y[Z],
             r: self.y[X],
-            v: f.speed,
+            v: self.ground_speed(),
             gamma: self.y[VZ].atan2(self.y[VX]),
             vx: self.y[VX],
             vz: self.y[VZ],
@@ -527,7 +605,7 @@ impl Flight {
             d: f.drag,
             q: f.q,
             rho: f.air.density,
-            mach: f.speed / f.air.speed_of_sound(),
+            mach: f.mach(),
             accel,
             h_max: self.h_max,
             t_apogee: self.t_h_max,
@@ -536,6 +614,11 @@ impl Flight {
             fuel_remaining: self.y[M] - p.dry_mass(),
             impulse: fuel_used * p.exhaust_velocity(),
             negative_impulse: self.y[NEG_IMPULSE],
+            q_max: self.peaks.q_max,
+            mach_max: self.peaks.mach_max,
+            g_load_max: self.peaks.g_load_max,
+            v_rail: self.v_rail,
+            landed: self.landed,
         }
     }
 }

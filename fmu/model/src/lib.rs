@@ -2,8 +2,9 @@
 //! with constant gravity and the ISA 1976 atmosphere (Abdulkerim 2022).
 //!
 //! - [`params`]: everything a flight depends on, with the paper's Table 1 as the default.
-//! - [`atmosphere`], [`thrust`], [`dynamics`]: the air, the thrust command, the equations of
-//!   motion.
+//! - [`atmosphere`], [`wind`], [`thrust`], [`aero`], [`dynamics`]: the air and its wind, the
+//!   thrust command, the drag coefficient and skin friction, the equations of motion.
+//! - [`peaks`]: the maxima of q, Mach number and g-load, located inside steps.
 //! - [`integrator`], [`flight`]: the Runge-Kutta pair and the flight loop with its events.
 //! - [`vars`]: the one table of the model's variables (names, types, units, rules, access),
 //!   from which a host interface (the FMU in `fmu/src`) and its description are built.
@@ -11,14 +12,17 @@
 //!
 //! Unit-testable on its own and usable as a Rust library.
 
+pub mod aero;
 pub mod atmosphere;
 pub mod dynamics;
 pub mod flight;
 pub mod integrator;
 pub mod params;
+pub mod peaks;
 pub mod text;
 pub mod thrust;
 pub mod vars;
+pub mod wind;
 
 pub use flight::{Flight, FlightError, Outcome, Outputs, Stats};
-pub use params::{Params, ThrustModel};
+pub use params::{AfterImpact, DragModel, Params, ThrustModel};

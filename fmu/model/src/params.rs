@@ -7,6 +7,10 @@ use crate::vars::{Enumerated, Enumeration, Item};
 pub const HARMONICS: usize = 12;
 /// Most points of the thrust table (the paper's original curve had 63).
 pub const TABLE_POINTS: usize = 64;
+/// Most points of the drag-coefficient table CD(Mach).
+pub const CD_TABLE_POINTS: usize = 32;
+/// Most points of the wind profile.
+pub const WIND_POINTS: usize = 16;
 
 /// How the thrust is given.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,6 +49,80 @@ impl Enumerated for ThrustModel {
         [Self::Fourier, Self::Table, Self::Input]
             .into_iter()
             .find(|m| *m as i32 == v)
+    }
+
+    fn to_i32(self) -> i32 {
+        self as i32
+    }
+}
+
+/// How the drag coefficient is given.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DragModel {
+    /// The constant `CD` (the paper's).
+    Constant = 1,
+    /// Linear interpolation of `cd_table_cd` over `cd_table_mach` in the Mach number of the
+    /// air-relative speed, constant beyond the table's ends.
+    MachTable = 2,
+}
+
+impl Enumerated for DragModel {
+    const TYPE: &'static Enumeration = &Enumeration {
+        name: "DragModel",
+        items: &[
+            Item {
+                name: "constant",
+                value: 1,
+                description: "the constant CD",
+            },
+            Item {
+                name: "mach_table",
+                value: 2,
+                description: "CD interpolated linearly in the Mach number over cd_table_mach, cd_table_cd; constant beyond the ends",
+            },
+        ],
+    };
+
+    fn from_i32(v: i32) -> Option<Self> {
+        [Self::Constant, Self::MachTable]
+            .into_iter()
+            .find(|m| *m as i32 == v)
+    }
+
+    fn to_i32(self) -> i32 {
+        self as i32
+    }
+}
+
+/// What happens at ground impact.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AfterImpact {
+    /// The flight ends: doStep returns fmi2Discard and fmi2Terminated is true.
+    End = 1,
+    /// The vehicle rests at its impact point: later doSteps return fmi2OK, the outputs stay
+    /// those of the impact, `landed` is true.
+    Rest = 2,
+}
+
+impl Enumerated for AfterImpact {
+    const TYPE: &'static Enumeration = &Enumeration {
+        name: "AfterImpact",
+        items: &[
+            Item {
+                name: "end",
+                value: 1,
+                description: "the flight ends: doStep returns fmi2Discard, fmi2Terminated is true",
+            },
+            Item {
+                name: "rest",
+                value: 2,
+                description: "the vehicle rests at its impact point: later doSteps return fmi2OK and advance the time, outputs stay those of the impact, landed is true",
+            },
+        ],
+    };
+
+    fn from_i32(v: i32) -> Option<Self> {
+        [Self::End, Self::Rest].into_iter().find(|m| *m as i32 == v)
     }
 
     fn to_i32(self) -> i32 {
@@ -103,6 +181,20 @@ pub struct Params {
     pub table_f: [f64; TABLE_POINTS],
     /// Thrust input for the `Input` model, N.
     pub f_in: f64,
+    pub drag_model: DragModel,
+    /// Points in use in the CD(Mach) table.
+    pub cd_table_n: i32,
+    pub cd_table_mach: [f64; CD_TABLE_POINTS],
+    pub cd_table_cd: [f64; CD_TABLE_POINTS],
+    /// Launch-site elevation above sea level, m: the ISA is evaluated at h0 + h.
+    pub h0: f64,
+    /// Points in use in the wind profile; 0 for calm air.
+    pub wind_n: i32,
+    /// Heights above the pad of the wind profile's points, m.
+    pub wind_h: [f64; WIND_POINTS],
+    /// Horizontal wind speed at each point, m/s, positive blowing towards +r.
+    pub wind_speed: [f64; WIND_POINTS],
+    pub after_impact: AfterImpact,
 }
 
 /// Table 1 of the paper.
@@ -125,6 +217,12 @@ impl Default for Params {
         table_t[1] = PAPER_T_BURN;
         table_f[0] = neutral;
         table_f[1] = neutral;
+        let cd = 0.24059;
+        let mut cd_table_mach = [0.0; CD_TABLE_POINTS];
+        let mut cd_table_cd = [0.0; CD_TABLE_POINTS];
+        cd_table_mach[1] = 1.0;
+        cd_table_cd[0] = cd;
+        cd_table_cd[1] = cd;
         Self {
             m0: PAPER_M0,
             m_fuel: PAPER_M_FUEL,
@@ -133,7 +231,7 @@ impl Default for Params {
             s_ref: 0.01348,
             d: 0.131,
             l: 3.0,
-            cd: 0.24059,
+            cd,
             cl: 0.0,
             alpha_t: 0.0,
             g: PAPER_G,
@@ -153,6 +251,15 @@ impl Default for Params {
             table_t,
             table_f,
             f_in: 0.0,
+            drag_model: DragModel::Constant,
+            cd_table_n: 2,
+            cd_table_mach,
+            cd_table_cd,
+            h0: 0.0,
+            wind_n: 0,
+            wind_h: std::array::from_fn(|k| 1000.0 * k as f64),
+            wind_speed: [0.0; WIND_POINTS],
+            after_impact: AfterImpact::End,
         }
     }
 }
@@ -179,23 +286,44 @@ impl Params {
             ));
         }
         if self.thrust_model == ThrustModel::Table {
-            let n = self.table_n as usize;
-            for k in 1..n {
-                if self.table_t[k] <= self.table_t[k - 1] {
-                    return Err(format!(
-                        "table_t[{}] = {} s must be greater than table_t[{}] = {} s \
-                         (table times must increase over the first table_n = {} points)",
-                        k + 1,
-                        self.table_t[k],
-                        k,
-                        self.table_t[k - 1],
-                        n
-                    ));
-                }
-            }
+            increasing("table_t", "s", &self.table_t, "table_n", self.table_n)?;
         }
+        if self.drag_model == DragModel::MachTable {
+            increasing(
+                "cd_table_mach",
+                "",
+                &self.cd_table_mach,
+                "cd_table_n",
+                self.cd_table_n,
+            )?;
+        }
+        increasing("wind_h", "m", &self.wind_h, "wind_n", self.wind_n)?;
         Ok(())
     }
+}
+
+/// The first `n` values of table `name` must increase strictly; the message names the
+/// points and the rule.
+fn increasing(name: &str, unit: &str, xs: &[f64], count: &str, n: i32) -> Result<(), String> {
+    let n = (n.max(0) as usize).min(xs.len());
+    let unit = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    for k in 1..n {
+        if xs[k] <= xs[k - 1] {
+            return Err(format!(
+                "{name}[{}] = {}{unit} must be greater than {name}[{}] = {}{unit} \
+                 ({name} must increase over the first {count} = {n} points)",
+                k + 1,
+                xs[k],
+                k,
+                xs[k - 1],
+            ));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -226,5 +354,23 @@ mod tests {
         p.table_t[1] = 0.0;
         let err = p.check_consistency().unwrap_err();
         assert!(err.contains("table_t[2]"), "{err}");
+        p.table_t[1] = 6.0;
+        p.drag_model = DragModel::MachTable;
+        p.cd_table_n = 3; // the default third point, Mach 0, is below the second
+        let err = p.check_consistency().unwrap_err();
+        assert!(
+            err.contains("cd_table_mach[3]") && err.contains("cd_table_n = 3"),
+            "{err}"
+        );
+        p.cd_table_n = 2;
+        p.wind_n = 3;
+        p.wind_h[2] = 500.0;
+        let err = p.check_consistency().unwrap_err();
+        assert!(
+            err.contains("wind_h[3] = 500 m") && err.contains("wind_n = 3"),
+            "{err}"
+        );
+        p.wind_h[2] = 2500.0;
+        assert!(p.check_consistency().is_ok());
     }
 }

@@ -12,7 +12,10 @@
 
 use std::f64::consts::PI;
 
-use crate::params::{Params, ThrustModel, HARMONICS, TABLE_POINTS};
+use crate::params::{
+    AfterImpact, DragModel, Params, ThrustModel, CD_TABLE_POINTS, HARMONICS, TABLE_POINTS,
+    WIND_POINTS,
+};
 use crate::text::num;
 use crate::Outputs;
 
@@ -280,8 +283,17 @@ pub const VARIABLES: &[Variable] = &[
     row!("table_n", 1, Integer, TunableParameter, None, range(2.0, TABLE_POINTS as f64), param!(table_n), "number of thrust table points in use"),
     row!("table_t", TABLE_POINTS, Real, TunableParameter, S, range(0.0, 1e5), param!(table_t[]), "thrust table time {}; increasing over the first table_n points"),
     row!("table_F", TABLE_POINTS, Real, TunableParameter, N, range(0.0, BIG), param!(table_f[]), "thrust table value {}"),
+    row!("drag_model", 1, Type::Enumeration(DragModel::TYPE), FixedParameter, None, Rule::None, param!(drag_model), "how the drag coefficient is given"),
+    row!("cd_table_n", 1, Integer, TunableParameter, None, range(2.0, CD_TABLE_POINTS as f64), param!(cd_table_n), "number of CD(Mach) table points in use for drag_model = mach_table"),
+    row!("cd_table_mach", CD_TABLE_POINTS, Real, TunableParameter, None, range(0.0, 100.0), param!(cd_table_mach[]), "CD table Mach number {} (of the air-relative speed); strictly increasing over the first cd_table_n points"),
+    row!("cd_table_cd", CD_TABLE_POINTS, Real, TunableParameter, None, range(0.0, 1e3), param!(cd_table_cd[]), "CD table drag coefficient {}; linear between points, constant beyond the ends"),
+    row!("h0", 1, Real, FixedParameter, M, range(-5e3, 3e4), param!(h0), "launch-site elevation above sea level; the ISA is evaluated at h0 + h (within the ISA 1976 range from -5 km; at most 30 km, a balloon launch)"),
+    row!("wind_n", 1, Integer, TunableParameter, None, range(0.0, WIND_POINTS as f64), param!(wind_n), "number of wind profile points in use; 0: calm air"),
+    row!("wind_h", WIND_POINTS, Real, TunableParameter, M, range(0.0, 1e5), param!(wind_h[]), "wind profile height {} above the pad; strictly increasing over the first wind_n points"),
+    row!("wind_speed", WIND_POINTS, Real, TunableParameter, MPS, range(-200.0, 200.0), param!(wind_speed[]), "horizontal wind at profile point {}, positive blowing towards +r; linear in height between points, constant beyond the ends"),
+    row!("after_impact", 1, Type::Enumeration(AfterImpact::TYPE), FixedParameter, None, Rule::None, param!(after_impact), "what happens at ground impact"),
     row!("F_in", 1, Real, Input, N, range(-BIG, BIG), param!(f_in), "thrust input for thrust_model = input; negative values deliver no thrust"),
-    row!("h", 1, Real, Output, M, Rule::None, output!(h), "altitude"),
+    row!("h", 1, Real, Output, M, Rule::None, output!(h), "height above the launch pad"),
     row!("r", 1, Real, Output, M, Rule::None, output!(r), "downrange distance"),
     row!("V", 1, Real, Output, MPS, Rule::None, output!(v), "speed"),
     row!("gamma", 1, Real, Output, RAD, Rule::None, output!(gamma), "flight-path angle"),
@@ -290,9 +302,9 @@ pub const VARIABLES: &[Variable] = &[
     row!("m", 1, Real, Output, KG, Rule::None, output!(m), "mass"),
     row!("F", 1, Real, Output, N, Rule::None, output!(f), "delivered thrust"),
     row!("D", 1, Real, Output, N, Rule::None, output!(d), "drag"),
-    row!("q", 1, Real, Output, Some("Pa"), Rule::None, output!(q), "dynamic pressure"),
+    row!("q", 1, Real, Output, Some("Pa"), Rule::None, output!(q), "dynamic pressure of the air-relative speed"),
     row!("rho", 1, Real, Output, Some("kg/m3"), Rule::None, output!(rho), "air density"),
-    row!("mach", 1, Real, Output, None, Rule::None, output!(mach), "Mach number"),
+    row!("mach", 1, Real, Output, None, Rule::None, output!(mach), "Mach number of the air-relative speed"),
     row!("accel", 1, Real, Output, Some("m/s2"), Rule::None, output!(accel), "rate of change of speed dV/dt"),
     row!("h_max", 1, Real, Output, M, Rule::None, output!(h_max), "highest altitude so far (apogee once apogee_reached), located by root finding"),
     row!("t_apogee", 1, Real, Output, S, Rule::None, output!(t_apogee), "time of h_max"),
@@ -301,6 +313,12 @@ pub const VARIABLES: &[Variable] = &[
     row!("fuel_remaining", 1, Real, Output, KG, Rule::None, output!(fuel_remaining), "propellant left"),
     row!("impulse", 1, Real, Output, Some("N.s"), Rule::None, output!(impulse), "total impulse delivered"),
     row!("negative_impulse", 1, Real, Output, Some("N.s"), Rule::None, output!(negative_impulse), "integral of the negative part of the thrust command over the burn (not delivered)"),
+    row!("altitude", 1, Real, Output, M, Rule::None, output!(altitude), "altitude above sea level, h0 + h"),
+    row!("q_max", 1, Real, Output, Some("Pa"), Rule::None, output!(q_max), "largest dynamic pressure so far"),
+    row!("mach_max", 1, Real, Output, None, Rule::None, output!(mach_max), "largest Mach number so far"),
+    row!("g_load_max", 1, Real, Output, None, Rule::None, output!(g_load_max), "largest |thrust + aerodynamic force| / (m * 9.80665) so far: what an accelerometer in the payload reads, rail and pad reactions excluded"),
+    row!("v_rail", 1, Real, Output, MPS, Rule::None, output!(v_rail), "speed at rail exit (without a rail: at lift-off); 0 before"),
+    row!("landed", 1, Boolean, Output, None, Rule::None, output!(landed), "the vehicle has hit the ground (with after_impact = rest it stays there)"),
 ];
 
 /// Index of the first scalar of each row, and (last) the number of scalars.

@@ -8,7 +8,7 @@ use std::ffi::CStr;
 
 use rocket3dof_model::text::num;
 use rocket3dof_model::vars::{self, Kind, Scalar, Type, Value};
-use rocket3dof_model::{Flight, FlightError, Outcome, Outputs};
+use rocket3dof_model::{AfterImpact, Flight, FlightError, Outcome, Outputs};
 
 use super::function::Function;
 use super::logger::{Category, Logger};
@@ -396,6 +396,16 @@ impl Instance {
                     "apogee h_max = {} m at t = {} s",
                     after.h_max,
                     t0 + after.t_h_max
+                ),
+            );
+        }
+        if !before.landed && after.landed && self.sim.params.after_impact == AfterImpact::Rest {
+            self.log.log(
+                Status::Ok,
+                Category::Events,
+                &format!(
+                    "ground impact at t = {} s: the vehicle rests there (after_impact = rest)",
+                    t0 + after.t
                 ),
             );
         }
