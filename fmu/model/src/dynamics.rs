@@ -91,6 +91,10 @@ pub struct Mode {
     pub angles: Angles,
     /// Highest Fourier harmonic with a nonzero coefficient (the series stops there).
     pub harmonics: usize,
+    /// The wind profile's segment whose line gives the wind (see `wind::speed_in_segment`).
+    pub wind_segment: usize,
+    /// The CD table's segment whose line gives CD (see `aero::drag_coefficient_in_segment`).
+    pub cd_segment: usize,
 }
 
 /// Forces and air data at one instant.
@@ -152,14 +156,16 @@ pub fn forces(p: &Params, mode: Mode, t: f64, y: &State) -> Forces {
     } else {
         0.0
     };
-    let wind = wind::speed_at(p, y[Z]);
+    let wind = wind::speed_in_segment(p, y[Z], mode.wind_segment);
     let (air_vx, air_vz) = (y[VX] - wind, y[VZ]);
     let airspeed = (air_vx * air_vx + air_vz * air_vz).sqrt();
     let air = atmosphere::isa_in_layer(isa_altitude(p, y[Z]), mode.layer);
     let q = 0.5 * air.density * airspeed * airspeed;
     let cd = match p.drag_model {
         DragModel::Constant => p.cd,
-        DragModel::MachTable => aero::drag_coefficient(p, airspeed / air.speed_of_sound()),
+        DragModel::MachTable => {
+            aero::drag_coefficient_in_segment(p, airspeed / air.speed_of_sound(), mode.cd_segment)
+        }
     };
     let mut drag = q * p.s_ref * cd;
     if p.skin_friction {
@@ -310,6 +316,8 @@ mod tests {
             layer: 0,
             angles: Angles::of(p),
             harmonics: thrust::harmonics_in_use(p),
+            wind_segment: 0,
+            cd_segment: 0,
         }
     }
 

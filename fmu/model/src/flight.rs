@@ -1,5 +1,6 @@
 //! One flight from ignition to ground impact: the integrator loop, the events that end a
-//! step (lift-off, rail exit, burn end, flame-out, ISA layer bases, table points, impact),
+//! step (lift-off, rail exit, burn end, flame-out, ISA layer bases, wind profile points, CD
+//! table Mach numbers, thrust table points, impact),
 //! apogee location, and the outputs. Plain data (`Copy`): an FMU state is a copy of it.
 
 use std::cell::Cell;
@@ -7,9 +8,9 @@ use std::cell::Cell;
 use crate::atmosphere::{layer_base, layer_of, LAYERS};
 use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
 use crate::integrator::{self, Step, Tolerance};
-use crate::params::{AfterImpact, Params};
+use crate::params::{AfterImpact, DragModel, Params, CD_TABLE_POINTS, WIND_POINTS};
 use crate::peaks::{self, Peaks};
-use crate::thrust;
+use crate::{aero, thrust, wind};
 
 /// The largest step the integrator may take, s. The coast is smooth; this only keeps an
 /// event function from changing sign twice inside one step.
@@ -115,6 +116,10 @@ enum Event {
     FlameOut,
     /// Crossing into ISA layer `0`.
     Layer(usize),
+    /// Crossing into wind profile segment `0`.
+    Wind(usize),
+    /// Crossing into CD table segment `0`.
+    Mach(usize),
     Impact,
     /// Only with `end_at_apogee`: elsewhere the apogee is located without ending a step.
     Apogee,
@@ -143,6 +148,9 @@ pub struct Flight {
     pub v_rail: f64,
     /// The vehicle has hit the ground.
     pub landed: bool,
+    /// Wind profile segment and CD table segment the wind and CD formulas are held to.
+    pub wind_segment: usize,
+    pub cd_segment: usize,
 }
 
 impl Flight {
@@ -163,7 +171,16 @@ impl Flight {
             peaks: Peaks::default(),
             v_rail: 0.0,
             landed: false,
+            wind_segment: wind::segment_of(p, 0.0),
+            cd_segment: 0,
         }
+        .with_cd_segment(p)
+    }
+
+    fn with_cd_segment(mut self, p: &Params) -> Self {
+        let f = dynamics::forces(p, self.mode(p), self.t, &self.y);
+        self.cd_segment = aero::segment_of(p, f.mach());
+        self
     }
 
     /// What is switched on from now until the next event.
@@ -174,6 +191,8 @@ impl Flight {
             layer: self.layer,
             angles: dynamics::Angles::of(p),
             harmonics: thrust::harmonics_in_use(p),
+            wind_segment: self.wind_segment,
+            cd_segment: self.cd_segment,
         }
     }
 
@@ -209,6 +228,39 @@ impl Flight {
         let actual = layer_of(h);
         if actual != self.layer && (h - layer_base(actual.max(self.layer))).abs() > 1e-3 {
             self.layer = actual;
+            return true;
+        }
+        false
+    }
+
+    /// The same for the wind profile's segment (1 mm), and for a profile the host has
+    /// shortened.
+    fn resync_wind(&mut self, p: &Params) -> bool {
+        let z = self.y[Z];
+        let actual = wind::segment_of(p, z);
+        let held = self.wind_segment;
+        if actual != held
+            && (held > wind::points(p)
+                || (z - wind::segment_base(p, actual.max(held))).abs() > 1e-3)
+        {
+            self.wind_segment = actual;
+            return true;
+        }
+        false
+    }
+
+    /// The same for the CD table's segment, from the Mach number now (1e-9).
+    fn resync_cd(&mut self, p: &Params, mach: f64) -> bool {
+        if p.drag_model != DragModel::MachTable {
+            return false;
+        }
+        let actual = aero::segment_of(p, mach);
+        let held = self.cd_segment;
+        if actual != held
+            && (held > aero::points(p)
+                || (mach - aero::segment_base(p, actual.max(held))).abs() > 1e-9)
+        {
+            self.cd_segment = actual;
             return true;
         }
         false
@@ -274,7 +326,7 @@ impl Flight {
             }
             let phase_before = self.phase;
             self.check_liftoff_now(p);
-            if self.resync_layer(p) {
+            if self.resync_layer(p) | self.resync_wind(p) {
                 k1_valid = false;
             }
             if self.phase != phase_before {
@@ -302,11 +354,18 @@ impl Flight {
                 f(self.t, &self.y, &mut k1);
                 self.stats.rhs_evaluations += 1;
                 k1_valid = true;
-                // After an event: the value on the event's far side.
                 start = quantities(&self.y);
+                if self.resync_cd(p, start[1]) {
+                    k1_valid = false;
+                    continue;
+                }
+                // After an event: the value on the event's far side.
                 if mode.phase != Phase::Ended {
                     self.peaks.note(start);
                 }
+            } else if self.resync_cd(p, start[1]) {
+                k1_valid = false;
+                continue;
             }
             if self.h_next <= 0.0 {
                 self.h_next =
@@ -337,7 +396,8 @@ impl Flight {
                 }
                 continue;
             }
-            if let Some((theta, event)) = self.first_event(p, mode, &s) {
+            let end = quantities(&s.y_new);
+            if let Some((theta, event)) = self.first_event(p, mode, &s, (start[1], end[1])) {
                 // Take the step again, exactly to the event, so the state there has the
                 // method's full order; keep the controller's proposal for after it.
                 let h_event = theta * h;
@@ -357,7 +417,6 @@ impl Flight {
                 } else {
                     h_proposed
                 };
-                let end = quantities(&s.y_new);
                 self.peaks.over_step(p, &mode, &s, start, end);
                 start = end;
                 self.accept(mode, &s, if to_limit { t_limit } else { self.t + h })?;
@@ -394,25 +453,37 @@ impl Flight {
         Ok(())
     }
 
-    /// The earliest state event inside the step, as a fraction of the step.
-    fn first_event(&self, p: &Params, mode: Mode, s: &Step<N>) -> Option<(f64, Event)> {
+    /// The earliest state event inside the step, as a fraction of the step; `mach` is the
+    /// Mach number at the step's ends.
+    fn first_event(
+        &self,
+        p: &Params,
+        mode: Mode,
+        s: &Step<N>,
+        mach: (f64, f64),
+    ) -> Option<(f64, Event)> {
         let mut best: Option<(f64, Event)> = None;
         // Directional crossings only: an event whose function starts on the far side of
-        // zero (where the step before it ended) is not found again.
-        let mut consider = |g: &dyn Fn(f64) -> f64, rising: bool, event: Event| {
-            let (g0, g1) = (g(0.0), g(1.0));
-            let crosses = if rising {
-                g0 <= 0.0 && g1 > 0.0
-            } else {
-                g0 >= 0.0 && g1 < 0.0
+        // zero (where the step before it ended) is not found again. `ends`: g(0) and g(1)
+        // when known.
+        let mut consider_with =
+            |g: &dyn Fn(f64) -> f64, ends: Option<(f64, f64)>, rising: bool, event: Event| {
+                let (g0, g1) = ends.unwrap_or_else(|| (g(0.0), g(1.0)));
+                let crosses = if rising {
+                    g0 <= 0.0 && g1 > 0.0
+                } else {
+                    g0 >= 0.0 && g1 < 0.0
+                };
+                if !crosses {
+                    return;
+                }
+                let theta = find_root(g, g0, g1);
+                if best.is_none_or(|(b, _)| theta < b) {
+                    best = Some((theta, event));
+                }
             };
-            if !crosses {
-                return;
-            }
-            let theta = find_root(g, g0, g1);
-            if best.is_none_or(|(b, _)| theta < b) {
-                best = Some((theta, event));
-            }
+        let mut consider = |g: &dyn Fn(f64) -> f64, rising: bool, event: Event| {
+            consider_with(g, None, rising, event)
         };
         let margin = |th: f64| {
             let y = s.at(th);
@@ -454,6 +525,34 @@ impl Flight {
                     Event::Layer(mode.layer - 1),
                 );
             }
+            let k = mode.wind_segment;
+            if wind::points(p) >= 2 {
+                if k < wind::points(p) {
+                    let top = wind::segment_base(p, k + 1);
+                    consider(&|th| s.at(th)[Z] - top, true, Event::Wind(k + 1));
+                }
+                if k > 0 {
+                    let bottom = wind::segment_base(p, k);
+                    consider(&|th| s.at(th)[Z] - bottom, false, Event::Wind(k - 1));
+                }
+            }
+            let k = mode.cd_segment;
+            if p.drag_model == DragModel::MachTable {
+                let mach_at = |th: f64| {
+                    let y = s.at(th);
+                    dynamics::forces(p, mode, s.t + th * s.h, &y).mach()
+                };
+                if k < aero::points(p) {
+                    let top = aero::segment_base(p, k + 1);
+                    let ends = Some((mach.0 - top, mach.1 - top));
+                    consider_with(&|th| mach_at(th) - top, ends, true, Event::Mach(k + 1));
+                }
+                if k > 0 {
+                    let bottom = aero::segment_base(p, k);
+                    let ends = Some((mach.0 - bottom, mach.1 - bottom));
+                    consider_with(&|th| mach_at(th) - bottom, ends, false, Event::Mach(k - 1));
+                }
+            }
         }
         best
     }
@@ -467,6 +566,8 @@ impl Flight {
             }
             Event::FlameOut => self.flamed_out = true,
             Event::Layer(i) => self.layer = i,
+            Event::Wind(k) => self.wind_segment = k,
+            Event::Mach(k) => self.cd_segment = k,
             Event::Impact => {
                 self.phase = Phase::Ended;
                 self.landed = true;
@@ -498,7 +599,7 @@ impl Flight {
     }
 
     /// Number of words of [`Flight::to_words`].
-    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 5;
+    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 7;
 
     /// The flight as numbers (a saved state written to bytes). Counts and flags are exact in
     /// an f64.
@@ -522,6 +623,8 @@ impl Flight {
             self.peaks.g_load_max,
             self.v_rail,
             self.landed as u8 as f64,
+            self.wind_segment as f64,
+            self.cd_segment as f64,
         ];
         w[1 + N..].copy_from_slice(&rest);
         w
@@ -568,6 +671,8 @@ impl Flight {
             },
             v_rail: r[13],
             landed: flag(r[14], "landed")?,
+            wind_segment: whole(r[15], "wind segment", (WIND_POINTS + 1) as f64)? as usize,
+            cd_segment: whole(r[16], "CD table segment", (CD_TABLE_POINTS + 1) as f64)? as usize,
         };
         if f.h_next < 0.0 {
             return Err(format!("the next step size {} s is negative", f.h_next));

@@ -17,7 +17,8 @@
 //! (58 to 86 us per flight before, 48 to 94 after, on this project's shared 2-core machine)
 //! are too noisy to tell the difference. Counted by `valgrind --tool=cachegrind` over 1000
 //! such flights: 450k instructions per flight before, 474k with the wind and drag-model
-//! terms of the right-hand side, 543k with the maxima: +21 % in all, +15 % for the maxima.
+//! terms of the right-hand side, 543k with the maxima (+15 % for them), 552k with the wind
+//! and CD-table segments held between events (flight.rs): +23 % in all.
 
 use crate::atmosphere::G0;
 use crate::dynamics::{self, Forces, Mode, Phase, State, M, N};

@@ -4,33 +4,52 @@
 
 use crate::params::Params;
 
+/// Number of profile points in use.
+#[inline]
+pub fn points(p: &Params) -> usize {
+    (p.wind_n.max(0) as usize).min(p.wind_h.len())
+}
+
 /// Wind speed at height `z` above the pad, m/s.
 #[inline]
 pub fn speed_at(p: &Params, z: f64) -> f64 {
-    let n = (p.wind_n.max(0) as usize).min(p.wind_h.len());
+    speed_in_segment(p, z, segment_of(p, z))
+}
+
+/// Wind speed at height `z` by the formula of segment `k` (see [`segment_of`]), continued
+/// past the segment's ends: the flight holds the segment fixed between two crossings of a
+/// profile point (a state event), so the wind it sees is smooth within every step.
+#[inline]
+pub fn speed_in_segment(p: &Params, z: f64, k: usize) -> f64 {
+    let n = points(p);
     if n == 0 {
         return 0.0;
     }
     let (hs, ws) = (&p.wind_h[..n], &p.wind_speed[..n]);
-    if z <= hs[0] {
-        return ws[0];
+    match k.min(n) {
+        0 => ws[0],
+        k if k == n => ws[n - 1],
+        k => {
+            let w = (z - hs[k - 1]) / (hs[k] - hs[k - 1]);
+            ws[k - 1] + w * (ws[k] - ws[k - 1])
+        }
     }
-    if z >= hs[n - 1] {
-        return ws[n - 1];
-    }
-    // First point above z; the profile is short, a linear scan is as fast as bisection.
-    let k = hs.iter().position(|&hk| hk > z).unwrap_or(n - 1);
-    let w = (z - hs[k - 1]) / (hs[k] - hs[k - 1]);
-    ws[k - 1] + w * (ws[k] - ws[k - 1])
 }
 
 /// Index of the profile segment that holds height `z`: 0 below the first point, `wind_n`
-/// above the last, k between points k and k + 1 (1-based). Only the points' heights matter,
-/// so two heights in the same segment see a wind linear in the height.
+/// at or above the last, k from point k to point k + 1 (1-based).
 #[inline]
 pub fn segment_of(p: &Params, z: f64) -> usize {
-    let n = (p.wind_n.max(0) as usize).min(p.wind_h.len());
-    p.wind_h[..n].iter().take_while(|&&hk| z >= hk).count()
+    p.wind_h[..points(p)]
+        .iter()
+        .take_while(|&&hk| z >= hk)
+        .count()
+}
+
+/// Height of the lower end of segment `k` >= 1, m.
+#[inline]
+pub fn segment_base(p: &Params, k: usize) -> f64 {
+    p.wind_h[k - 1]
 }
 
 #[cfg(test)]
@@ -70,6 +89,9 @@ mod tests {
             [0.0, 100.0, 600.0, 1100.0, 4000.0].map(|z| segment_of(&p, z)),
             [0, 1, 1, 2, 3]
         );
+        // Held to a segment, its line continues past the segment's ends.
+        assert!((speed_in_segment(&p, 0.0, 1) - 1.0).abs() < 1e-12);
+        assert_eq!(speed_in_segment(&p, 0.0, 3), -8.0);
         // One point: a uniform wind.
         let p = profile(&[(500.0, 7.5)]);
         assert_eq!([0.0, 500.0, 9e4].map(|z| speed_at(&p, z)), [7.5; 3]);

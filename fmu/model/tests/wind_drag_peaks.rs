@@ -361,3 +361,49 @@ fn rest_after_impact_keeps_the_impact() {
     assert_eq!(fl.outputs(&p), at_impact);
     assert_eq!(at_impact.h, 0.0);
 }
+
+/// The wind profile's points and the CD table's Mach numbers are kinks: the flight ends
+/// steps there (state events), so the error control is not fooled by them. Measured while
+/// adding the events (rtol 1e-10, to apogee): the table flight below took 59 rejected steps
+/// and 1372 right-hand-side evaluations without them, 12 and 906 with them; the apogee at
+/// rtol 1e-8 was 1.3e-2 m off the 1e-10 one without, 2e-5 m with.
+#[test]
+fn kinks_end_steps() {
+    let end = Params {
+        end_at_apogee: true,
+        ..Params::default()
+    };
+    let windy = with_wind(
+        Params {
+            rail_length: 5.0,
+            ..end
+        },
+        &[
+            (0.0, 3.0),
+            (500.0, 8.0),
+            (2000.0, 15.0),
+            (5000.0, 30.0),
+            (9000.0, 45.0),
+            (12000.0, 20.0),
+        ],
+    );
+    let mut table = Params {
+        drag_model: DragModel::MachTable,
+        cd_table_n: 6,
+        ..end
+    };
+    table.cd_table_mach[..6].copy_from_slice(&[0.0, 0.6, 0.9, 1.05, 1.3, 3.0]);
+    table.cd_table_cd[..6].copy_from_slice(&[0.24, 0.24, 0.35, 0.5, 0.42, 0.3]);
+    for (what, p) in [("wind", windy), ("CD table", table)] {
+        let fine = fly(&p, 1e-12);
+        let coarse = fly(&p, 1e-8);
+        assert!(
+            (coarse.h_max - fine.h_max).abs() < 1e-3,
+            "{what}: {} vs {}",
+            coarse.h_max,
+            fine.h_max
+        );
+        let f = fly(&p, 1e-10);
+        assert!(f.stats.rejected_steps < 20, "{what}: {:?}", f.stats);
+    }
+}
