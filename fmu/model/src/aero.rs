@@ -3,6 +3,7 @@
 
 use crate::atmosphere::Air;
 use crate::params::{DragModel, Params};
+use crate::piecewise;
 
 /// The drag coefficient at Mach number `mach`: `CD`, or the first `cd_table_n` points of the
 /// table interpolated linearly, constant beyond the table's ends.
@@ -11,48 +12,29 @@ pub fn drag_coefficient(p: &Params, mach: f64) -> f64 {
     drag_coefficient_in_segment(p, mach, segment_of(p, mach))
 }
 
-/// Number of table points in use.
+/// The table's Mach numbers and drag coefficients in use.
 #[inline]
-pub fn points(p: &Params) -> usize {
-    (p.cd_table_n.max(1) as usize).min(p.cd_table_mach.len())
+pub fn table(p: &Params) -> (&[f64], &[f64]) {
+    let n = (p.cd_table_n.max(1) as usize).min(p.cd_table_mach.len());
+    (&p.cd_table_mach[..n], &p.cd_table_cd[..n])
 }
 
-/// The drag coefficient by the formula of table segment `k` (see [`segment_of`]), continued
-/// past the segment's ends: the flight holds the segment fixed between two crossings of a
-/// table Mach number (a state event), so the drag it sees is smooth within every step.
+/// The drag coefficient by the formula of table segment `k` (`piecewise::in_segment`).
 #[inline]
 pub fn drag_coefficient_in_segment(p: &Params, mach: f64, k: usize) -> f64 {
     match p.drag_model {
         DragModel::Constant => p.cd,
         DragModel::MachTable => {
-            let n = points(p);
-            let (ms, cds) = (&p.cd_table_mach[..n], &p.cd_table_cd[..n]);
-            match k.min(n) {
-                0 => cds[0],
-                k if k == n => cds[n - 1],
-                k => {
-                    let w = (mach - ms[k - 1]) / (ms[k] - ms[k - 1]);
-                    cds[k - 1] + w * (cds[k] - cds[k - 1])
-                }
-            }
+            let (ms, cds) = table(p);
+            piecewise::in_segment(ms, cds, mach, k)
         }
     }
 }
 
-/// Index of the table segment that holds Mach number `mach`: 0 below the first point,
-/// `cd_table_n` at or above the last, k from point k to point k + 1 (1-based).
+/// Index of the table segment that holds Mach number `mach` (`piecewise::segment_of`).
 #[inline]
 pub fn segment_of(p: &Params, mach: f64) -> usize {
-    p.cd_table_mach[..points(p)]
-        .iter()
-        .take_while(|&&mk| mach >= mk)
-        .count()
-}
-
-/// Mach number of the lower end of segment `k` >= 1.
-#[inline]
-pub fn segment_base(p: &Params, k: usize) -> f64 {
-    p.cd_table_mach[k - 1]
+    piecewise::segment_of(table(p).0, mach)
 }
 
 /// Skin-friction drag of eq. 2.8 to 2.10 on the wetted body pi d L at air-relative speed

@@ -189,32 +189,22 @@ pub fn forces(p: &Params, mode: Mode, t: f64, y: &State) -> Forces {
 /// accelerometer in the payload reads, without the rail's and the pad's reactions. Zero once
 /// the flight has ended.
 pub fn specific_force(mode: &Mode, f: &Forces, m: f64) -> f64 {
-    let Angles {
-        sin_gamma0: sg0,
-        cos_gamma0: cg0,
-        sin_alpha: sa,
-        cos_alpha: ca,
-    } = mode.angles;
-    let (ux, uz) = f.air_direction((cg0, sg0));
-    let (nx, nz) = (-uz, ux);
-    let (ax, az) = match mode.phase {
-        Phase::Ended => return 0.0,
-        Phase::Free => {
-            let along = f.thrust * ca - f.drag;
-            let normal = f.thrust * sa + f.lift;
-            (along * ux + normal * nx, along * uz + normal * nz)
-        }
+    let a = &mode.angles;
+    match mode.phase {
+        Phase::Ended => 0.0,
+        // Thrust, drag and lift along and normal to the air-relative velocity.
+        Phase::Free => (f.thrust * a.cos_alpha - f.drag).hypot(f.thrust * a.sin_alpha + f.lift) / m,
         Phase::Pad | Phase::Rail => {
-            // Thrust along the launch direction (rotated by alpha_T), air forces along the
-            // air-relative velocity.
-            let (tx, tz) = (ca * cg0 - sa * sg0, ca * sg0 + sa * cg0);
-            (
-                f.thrust * tx - f.drag * ux + f.lift * nx,
-                f.thrust * tz - f.drag * uz + f.lift * nz,
-            )
+            // Thrust along the launch direction (rotated by alpha_T), drag and lift along
+            // and normal to the air-relative velocity.
+            let (ux, uz) = f.air_direction((a.cos_gamma0, a.sin_gamma0));
+            let tx = a.cos_alpha * a.cos_gamma0 - a.sin_alpha * a.sin_gamma0;
+            let tz = a.cos_alpha * a.sin_gamma0 + a.sin_alpha * a.cos_gamma0;
+            let ax = f.thrust * tx - f.drag * ux - f.lift * uz;
+            let az = f.thrust * tz - f.drag * uz + f.lift * ux;
+            ax.hypot(az) / m
         }
-    };
-    (ax * ax + az * az).sqrt() / m
+    }
 }
 
 /// Net acceleration along the launch direction while the vehicle rests on the pad; lift-off

@@ -10,7 +10,7 @@ use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, NEG_IMPULSE, VX, V
 use crate::integrator::{self, Step, Tolerance};
 use crate::params::{AfterImpact, DragModel, Params, CD_TABLE_POINTS, WIND_POINTS};
 use crate::peaks::{self, Peaks};
-use crate::{aero, thrust, wind};
+use crate::{aero, piecewise, thrust, wind};
 
 /// The largest step the integrator may take, s. The coast is smooth; this only keeps an
 /// event function from changing sign twice inside one step.
@@ -233,20 +233,10 @@ impl Flight {
         false
     }
 
-    /// The same for the wind profile's segment (1 mm), and for a profile the host has
-    /// shortened.
+    /// The same for the wind profile's segment (1 mm, `piecewise::resync`).
     fn resync_wind(&mut self, p: &Params) -> bool {
-        let z = self.y[Z];
-        let actual = wind::segment_of(p, z);
-        let held = self.wind_segment;
-        if actual != held
-            && (held > wind::points(p)
-                || (z - wind::segment_base(p, actual.max(held))).abs() > 1e-3)
-        {
-            self.wind_segment = actual;
-            return true;
-        }
-        false
+        let fresh = piecewise::resync(wind::table(p).0, self.y[Z], self.wind_segment, 1e-3);
+        fresh.map(|k| self.wind_segment = k).is_some()
     }
 
     /// The same for the CD table's segment, from the Mach number now (1e-9).
@@ -254,16 +244,8 @@ impl Flight {
         if p.drag_model != DragModel::MachTable {
             return false;
         }
-        let actual = aero::segment_of(p, mach);
-        let held = self.cd_segment;
-        if actual != held
-            && (held > aero::points(p)
-                || (mach - aero::segment_base(p, actual.max(held))).abs() > 1e-9)
-        {
-            self.cd_segment = actual;
-            return true;
-        }
-        false
+        let fresh = piecewise::resync(aero::table(p).0, mach, self.cd_segment, 1e-9);
+        fresh.map(|k| self.cd_segment = k).is_some()
     }
 
     fn lift_off(&mut self, p: &Params) {
@@ -525,30 +507,27 @@ impl Flight {
                     Event::Layer(mode.layer - 1),
                 );
             }
-            let k = mode.wind_segment;
-            if wind::points(p) >= 2 {
-                if k < wind::points(p) {
-                    let top = wind::segment_base(p, k + 1);
+            // The wind's and CD's kinks: the points above and below the held segment.
+            let (hs, k) = (wind::table(p).0, mode.wind_segment);
+            if hs.len() >= 2 {
+                if let Some(&top) = hs.get(k) {
                     consider(&|th| s.at(th)[Z] - top, true, Event::Wind(k + 1));
                 }
-                if k > 0 {
-                    let bottom = wind::segment_base(p, k);
+                if let Some(&bottom) = k.checked_sub(1).and_then(|i| hs.get(i)) {
                     consider(&|th| s.at(th)[Z] - bottom, false, Event::Wind(k - 1));
                 }
             }
-            let k = mode.cd_segment;
+            let (ms, k) = (aero::table(p).0, mode.cd_segment);
             if p.drag_model == DragModel::MachTable {
                 let mach_at = |th: f64| {
                     let y = s.at(th);
                     dynamics::forces(p, mode, s.t + th * s.h, &y).mach()
                 };
-                if k < aero::points(p) {
-                    let top = aero::segment_base(p, k + 1);
+                if let Some(&top) = ms.get(k) {
                     let ends = Some((mach.0 - top, mach.1 - top));
                     consider_with(&|th| mach_at(th) - top, ends, true, Event::Mach(k + 1));
                 }
-                if k > 0 {
-                    let bottom = aero::segment_base(p, k);
+                if let Some(&bottom) = k.checked_sub(1).and_then(|i| ms.get(i)) {
                     let ends = Some((mach.0 - bottom, mach.1 - bottom));
                     consider_with(&|th| mach_at(th) - bottom, ends, false, Event::Mach(k - 1));
                 }

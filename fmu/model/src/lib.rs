@@ -4,6 +4,7 @@
 //! - [`params`]: everything a flight depends on, with the paper's Table 1 as the default.
 //! - [`atmosphere`], [`wind`], [`thrust`], [`aero`], [`dynamics`]: the air and its wind, the
 //!   thrust command, the drag coefficient and skin friction, the equations of motion.
+//! - [`piecewise`]: the linear tables (wind, CD) held to a segment between events.
 //! - [`peaks`]: the maxima of q, Mach number and g-load, located inside steps.
 //! - [`integrator`], [`flight`]: the Runge-Kutta pair and the flight loop with its events.
 //! - [`vars`]: the one table of the model's variables (names, types, units, rules, access),
@@ -19,6 +20,7 @@ pub mod flight;
 pub mod integrator;
 pub mod params;
 pub mod peaks;
+pub mod piecewise;
 pub mod text;
 pub mod thrust;
 pub mod vars;

@@ -12,121 +12,71 @@ pub const CD_TABLE_POINTS: usize = 32;
 /// Most points of the wind profile.
 pub const WIND_POINTS: usize = 16;
 
-/// How the thrust is given.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ThrustModel {
-    /// The paper's eq. 2.1: a0 + sum a_i cos(i omega t) + b_i sin(i omega t).
-    Fourier = 1,
-    /// Linear interpolation of (t, F) points, zero outside the table.
-    Table = 2,
-    /// The input `F_in`, for example from another FMU.
-    Input = 3,
-}
+/// A Rust enum with its [`Enumeration`] (the items' names, values and descriptions a host
+/// sees) and its [`Enumerated`] conversions, from one list of variants.
+macro_rules! enumerated {
+    (
+        $(#[$meta:meta])* $ty:ident as $type_name:literal {
+            $($(#[$vmeta:meta])* $variant:ident = $value:literal, $item:literal, $desc:literal;)+
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub enum $ty {
+            $($(#[$vmeta])* $variant = $value,)+
+        }
 
-impl Enumerated for ThrustModel {
-    const TYPE: &'static Enumeration = &Enumeration {
-        name: "ThrustModel",
-        items: &[
-            Item {
-                name: "fourier",
-                value: 1,
-                description: "Fourier series a0 + sum a[i] cos(i omega t) + b[i] sin(i omega t) (paper eq. 2.1)",
-            },
-            Item {
-                name: "table",
-                value: 2,
-                description: "linear interpolation of table_t, table_F; zero outside the table",
-            },
-            Item {
-                name: "input",
-                value: 3,
-                description: "the input F_in",
-            },
-        ],
+        impl Enumerated for $ty {
+            const TYPE: &'static Enumeration = &Enumeration {
+                name: $type_name,
+                items: &[$(Item { name: $item, value: $value, description: $desc },)+],
+            };
+
+            fn from_i32(v: i32) -> Option<Self> {
+                [$(Self::$variant),+].into_iter().find(|m| *m as i32 == v)
+            }
+
+            fn to_i32(self) -> i32 {
+                self as i32
+            }
+        }
     };
+}
 
-    fn from_i32(v: i32) -> Option<Self> {
-        [Self::Fourier, Self::Table, Self::Input]
-            .into_iter()
-            .find(|m| *m as i32 == v)
-    }
-
-    fn to_i32(self) -> i32 {
-        self as i32
+enumerated! {
+    /// How the thrust is given.
+    ThrustModel as "ThrustModel" {
+        /// The paper's eq. 2.1: a0 + sum a_i cos(i omega t) + b_i sin(i omega t).
+        Fourier = 1, "fourier",
+            "Fourier series a0 + sum a[i] cos(i omega t) + b[i] sin(i omega t) (paper eq. 2.1)";
+        /// Linear interpolation of (t, F) points, zero outside the table.
+        Table = 2, "table", "linear interpolation of table_t, table_F; zero outside the table";
+        /// The input `F_in`, for example from another FMU.
+        Input = 3, "input", "the input F_in";
     }
 }
 
-/// How the drag coefficient is given.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum DragModel {
-    /// The constant `CD` (the paper's).
-    Constant = 1,
-    /// Linear interpolation of `cd_table_cd` over `cd_table_mach` in the Mach number of the
-    /// air-relative speed, constant beyond the table's ends.
-    MachTable = 2,
-}
-
-impl Enumerated for DragModel {
-    const TYPE: &'static Enumeration = &Enumeration {
-        name: "DragModel",
-        items: &[
-            Item {
-                name: "constant",
-                value: 1,
-                description: "the constant CD",
-            },
-            Item {
-                name: "mach_table",
-                value: 2,
-                description: "CD interpolated linearly in the Mach number over cd_table_mach, cd_table_cd; constant beyond the ends",
-            },
-        ],
-    };
-
-    fn from_i32(v: i32) -> Option<Self> {
-        [Self::Constant, Self::MachTable]
-            .into_iter()
-            .find(|m| *m as i32 == v)
-    }
-
-    fn to_i32(self) -> i32 {
-        self as i32
+enumerated! {
+    /// How the drag coefficient is given.
+    DragModel as "DragModel" {
+        /// The constant `CD` (the paper's).
+        Constant = 1, "constant", "the constant CD";
+        /// Linear interpolation of `cd_table_cd` over `cd_table_mach` in the Mach number of
+        /// the air-relative speed, constant beyond the table's ends.
+        MachTable = 2, "mach_table",
+            "CD interpolated linearly in the Mach number over cd_table_mach, cd_table_cd; constant beyond the ends";
     }
 }
 
-/// What happens at ground impact.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum AfterImpact {
-    /// The flight ends: doStep returns fmi2Discard and fmi2Terminated is true.
-    End = 1,
-    /// The vehicle rests at its impact point: later doSteps return fmi2OK, the outputs stay
-    /// those of the impact, `landed` is true.
-    Rest = 2,
-}
-
-impl Enumerated for AfterImpact {
-    const TYPE: &'static Enumeration = &Enumeration {
-        name: "AfterImpact",
-        items: &[
-            Item {
-                name: "end",
-                value: 1,
-                description: "the flight ends: doStep returns fmi2Discard, fmi2Terminated is true",
-            },
-            Item {
-                name: "rest",
-                value: 2,
-                description: "the vehicle rests at its impact point: later doSteps return fmi2OK and advance the time, outputs stay those of the impact, landed is true",
-            },
-        ],
-    };
-
-    fn from_i32(v: i32) -> Option<Self> {
-        [Self::End, Self::Rest].into_iter().find(|m| *m as i32 == v)
-    }
-
-    fn to_i32(self) -> i32 {
-        self as i32
+enumerated! {
+    /// What happens at ground impact.
+    AfterImpact as "AfterImpact" {
+        /// The flight ends: doStep returns fmi2Discard and fmi2Terminated is true.
+        End = 1, "end", "the flight ends: doStep returns fmi2Discard, fmi2Terminated is true";
+        /// The vehicle rests at its impact point: later doSteps return fmi2OK, the outputs
+        /// stay those of the impact, `landed` is true.
+        Rest = 2, "rest",
+            "the vehicle rests at its impact point: later doSteps return fmi2OK and advance the time, outputs stay those of the impact, landed is true";
     }
 }
 
