@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{7648b28b-51b5-70a7-cb56-a303919cbc6c}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{23c0843b-4367-c691-9118-6175e8be9c1f}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -57,7 +57,7 @@
     <SimpleType name="AfterImpact">
       <Enumeration>
         <Item name="end" value="1" description="the flight ends: doStep returns fmi2Discard, fmi2Terminated is true"/>
-        <Item name="rest" value="2" description="the vehicle rests at its impact point: later doSteps return fmi2OK and advance the time, outputs stay those of the impact, landed is true"/>
+        <Item name="rest" value="2" description="the vehicle rests at its impact point: later doSteps return fmi2OK and advance the time, outputs stay those of the impact, landed is true (end_at_apogee still ends the flight at apogee with fmi2Discard)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>

@@ -76,7 +76,7 @@ enumerated! {
         /// The vehicle rests at its impact point: later doSteps return fmi2OK, the outputs
         /// stay those of the impact, `landed` is true.
         Rest = 2, "rest",
-            "the vehicle rests at its impact point: later doSteps return fmi2OK and advance the time, outputs stay those of the impact, landed is true";
+            "the vehicle rests at its impact point: later doSteps return fmi2OK and advance the time, outputs stay those of the impact, landed is true (end_at_apogee still ends the flight at apogee with fmi2Discard)";
     }
 }
 
