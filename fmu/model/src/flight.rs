@@ -341,10 +341,8 @@ impl Flight {
                     k1_valid = false;
                     continue;
                 }
-                // After an event: the value on the event's far side.
-                if mode.phase != Phase::Ended {
-                    self.peaks.note(start);
-                }
+                // The values at the step's start; after an event, on its far side.
+                self.peaks.note(start);
             } else if self.resync_cd(p, start[1]) {
                 k1_valid = false;
                 continue;
