@@ -154,7 +154,9 @@ pub fn from_csv(text: &str, fmu: &Fmu) -> Result<Samples, String> {
         .lines()
         .enumerate()
         .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let (_, header) = lines.next().ok_or("the CSV is empty: it needs a header line")?;
+    let (_, header) = lines
+        .next()
+        .ok_or("the CSV is empty: it needs a header line")?;
     let columns: Vec<&str> = header.split(',').map(str::trim).collect();
     let mut names = Vec::new();
     let mut used = Vec::new(); // (column, is the sample number)
@@ -284,8 +286,11 @@ impl<'a> ImpactFlyer<'a> {
             fmu::set(self.fmu, inst, name, value).map_err(|e| e.to_string())?;
         }
         for ((vr, x), name) in self.vrs.iter().zip(values).zip(&self.names) {
-            fmu::call(|| format!("setting {name} = {x}"), inst.set_real(&[*vr], &[*x]))
-                .map_err(|e| e.to_string())?;
+            fmu::call(
+                || format!("setting {name} = {x}"),
+                inst.set_real(&[*vr], &[*x]),
+            )
+            .map_err(|e| e.to_string())?;
         }
         let inst = &mut self.instance;
         fmu::call(
@@ -306,11 +311,10 @@ impl<'a> ImpactFlyer<'a> {
         })
         .map_err(|e| e.to_string())?;
         let t_impact = match inst.do_step(0.0, FLIGHT_LIMIT_S, true) {
-            Err(Fmi2Error::Discard) => fmu::call(
-                || "fmi2GetRealStatus".into(),
-                inst.last_successful_time(),
-            )
-            .map_err(|e| e.to_string())?,
+            Err(Fmi2Error::Discard) => {
+                fmu::call(|| "fmi2GetRealStatus".into(), inst.last_successful_time())
+                    .map_err(|e| e.to_string())?
+            }
             Ok(_) => {
                 return Err(format!(
                     "no ground impact within {FLIGHT_LIMIT_S} s of flight"
@@ -319,8 +323,11 @@ impl<'a> ImpactFlyer<'a> {
             Err(e) => return Err(format!("fmi2DoStep failed: fmi2{e}")),
         };
         let mut out = [0.0; 5];
-        fmu::call(|| "fmi2GetReal".into(), inst.get_real(&self.outputs, &mut out))
-            .map_err(|e| e.to_string())?;
+        fmu::call(
+            || "fmi2GetReal".into(),
+            inst.get_real(&self.outputs, &mut out),
+        )
+        .map_err(|e| e.to_string())?;
         Ok(Outcome {
             h_max: out[0],
             t_apogee: out[1],
@@ -417,7 +424,14 @@ pub fn csv(names: &[String], flown: &[Flown]) -> String {
         }
         match &f.result {
             Ok(o) => {
-                for v in [o.h_max, o.t_apogee, o.r_impact, o.t_impact, o.g_load_max, o.q_max] {
+                for v in [
+                    o.h_max,
+                    o.t_apogee,
+                    o.r_impact,
+                    o.t_impact,
+                    o.g_load_max,
+                    o.q_max,
+                ] {
                     out.push(',');
                     out.push_str(&v.to_string());
                 }
@@ -442,7 +456,10 @@ pub struct Report {
 }
 
 pub fn report(flown: &[Flown]) -> Report {
-    let ok: Vec<&Outcome> = flown.iter().filter_map(|f| f.result.as_ref().ok()).collect();
+    let ok: Vec<&Outcome> = flown
+        .iter()
+        .filter_map(|f| f.result.as_ref().ok())
+        .collect();
     Report {
         samples: flown.len(),
         failed: flown.len() - ok.len(),
@@ -496,7 +513,10 @@ pub fn json(
 /// The apogee histogram and the impact points (downrange against apogee), the nominal
 /// flight marked, as SVG in `dir`.
 pub fn plots(dir: &Path, flown: &[Flown], nominal: &Outcome) -> Result<(), String> {
-    let ok: Vec<&Outcome> = flown.iter().filter_map(|f| f.result.as_ref().ok()).collect();
+    let ok: Vec<&Outcome> = flown
+        .iter()
+        .filter_map(|f| f.result.as_ref().ok())
+        .collect();
     let apogees: Vec<f64> = ok.iter().map(|o| o.h_max).collect();
     crate::plot::histogram(
         &dir.join("apogee_histogram.svg"),
@@ -559,16 +579,21 @@ pub fn campaign(
         }
         None => {
             if dispersed.is_empty() {
-                return Err("nothing is dispersed: give --sigma NAME=VALUE or --uniform \
+                return Err(
+                    "nothing is dispersed: give --sigma NAME=VALUE or --uniform \
                             NAME=LO,HI (or --from-csv FILE)"
-                    .into());
+                        .into(),
+                );
             }
             if plan.samples == 0 {
                 return Err("--samples must be at least 1".into());
             }
             let names: Vec<String> = dispersed.iter().map(|d| d.name.clone()).collect();
             let x0 = nominal(fmu, &plan.base, &names)?;
-            (draw(&dispersed, &x0, plan.samples, plan.seed), Some(plan.seed))
+            (
+                draw(&dispersed, &x0, plan.samples, plan.seed),
+                Some(plan.seed),
+            )
         }
     };
     let nominal_flight = ImpactFlyer::new(fmu, &plan.base, &[])?
@@ -580,10 +605,14 @@ pub fn campaign(
     let wall_s = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
     let r = report(&flown);
-    for dir in [files.csv.parent(), files.json.parent(), Some(files.plots.as_path())]
-        .into_iter()
-        .flatten()
-        .filter(|d| !d.as_os_str().is_empty())
+    for dir in [
+        files.csv.parent(),
+        files.json.parent(),
+        Some(files.plots.as_path()),
+    ]
+    .into_iter()
+    .flatten()
+    .filter(|d| !d.as_os_str().is_empty())
     {
         crate::output::create_dir(dir)?;
     }
@@ -609,7 +638,13 @@ fn progress(total: u64, quiet: bool) -> indicatif::ProgressBar {
     bar
 }
 
-fn summary_text(r: &Report, wall_s: f64, workers: usize, nominal: &Outcome, files: &Files) -> String {
+fn summary_text(
+    r: &Report,
+    wall_s: f64,
+    workers: usize,
+    nominal: &Outcome,
+    files: &Files,
+) -> String {
     use std::fmt::Write as _;
     let mut s = String::new();
     let _ = writeln!(
@@ -624,7 +659,10 @@ fn summary_text(r: &Report, wall_s: f64, workers: usize, nominal: &Outcome, file
         "nominal: apogee {:.3} m, impact at {:.3} m downrange",
         nominal.h_max, nominal.r_impact
     );
-    for (what, stats) in [("apogee h_max, m", &r.h_max), ("impact r_impact, m", &r.r_impact)] {
+    for (what, stats) in [
+        ("apogee h_max, m", &r.h_max),
+        ("impact r_impact, m", &r.r_impact),
+    ] {
         if let Some(x) = stats {
             let _ = writeln!(
                 s,
@@ -672,7 +710,10 @@ mod tests {
         assert!((normal.mean - 3.0).abs() < 0.01, "{normal:?}");
         assert!((normal.std - 0.5).abs() < 0.01, "{normal:?}");
         // 1.96 sigma holds 95 % of a normal.
-        assert!((normal.p95 - (3.0 + 1.6449 * 0.5)).abs() < 0.01, "{normal:?}");
+        assert!(
+            (normal.p95 - (3.0 + 1.6449 * 0.5)).abs() < 0.01,
+            "{normal:?}"
+        );
         let uniform = summarize(col(1)).unwrap();
         assert!(uniform.min >= 10.0 && uniform.max <= 20.0);
         assert!((uniform.mean - 15.0).abs() < 0.05);

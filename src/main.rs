@@ -170,11 +170,14 @@ fn dispersion(fmu: &Arc<Fmu>, args: DispersionArgs) -> Result<(), String> {
     };
     let out = dispersion::Files {
         csv: args.csv.unwrap_or_else(|| args.out.join("dispersion.csv")),
-        json: args.json.unwrap_or_else(|| args.out.join("dispersion.json")),
+        json: args
+            .json
+            .unwrap_or_else(|| args.out.join("dispersion.json")),
         plots: args.out,
     };
     let quiet = args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr());
-    let summary = dispersion::campaign(fmu, &plan, args.workers.unwrap_or_else(cores), quiet, &out)?;
+    let summary =
+        dispersion::campaign(fmu, &plan, args.workers.unwrap_or_else(cores), quiet, &out)?;
     print!("{summary}");
     Ok(())
 }

@@ -227,7 +227,12 @@ pub fn scatter(
             stroke_width: 0,
         };
         chart
-            .draw_series(points.iter().step_by(stride).map(|&p| Circle::new(p, 2, dot)))?
+            .draw_series(
+                points
+                    .iter()
+                    .step_by(stride)
+                    .map(|&p| Circle::new(p, 2, dot)),
+            )?
             .label(format!("flights (every {stride})"))
             .legend(move |(x, y)| Circle::new((x + 12, y), 2, dot));
         let mark = ShapeStyle {

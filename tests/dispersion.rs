@@ -75,8 +75,17 @@ fn the_statistics_are_those_of_the_csv() {
     assert_eq!(
         header,
         [
-            "sample", "CD", "Isp", "m0", "h_max", "t_apogee", "r_impact", "t_impact",
-            "g_load_max", "q_max", "error"
+            "sample",
+            "CD",
+            "Isp",
+            "m0",
+            "h_max",
+            "t_apogee",
+            "r_impact",
+            "t_impact",
+            "g_load_max",
+            "q_max",
+            "error"
         ]
     );
     assert_eq!(rows.len(), 400);
@@ -90,11 +99,18 @@ fn the_statistics_are_those_of_the_csv() {
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1.0);
         assert!(close(num(s, "mean"), mean), "{key} mean");
         assert!(close(num(s, "std"), std), "{key} std");
-        for (p, name) in [(1.0, "p01"), (5.0, "p05"), (50.0, "p50"), (95.0, "p95"), (99.0, "p99")]
-        {
+        for (p, name) in [
+            (1.0, "p01"),
+            (5.0, "p05"),
+            (50.0, "p50"),
+            (95.0, "p95"),
+            (99.0, "p99"),
+        ] {
             assert!(close(num(s, name), percentile(&v, p)), "{key} {name}");
         }
-        let (lo, hi) = v.iter().fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
+        let (lo, hi) = v
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
         assert_eq!((num(s, "min"), num(s, "max")), (lo, hi));
     }
     // The draws have the asked spread: sigma 0.012 on CD around the paper's 0.24059
@@ -106,7 +122,10 @@ fn the_statistics_are_those_of_the_csv() {
         .iter()
         .all(|m| (34.2..=35.2).contains(m)));
     // More drag, lower apogee: the correlation over the campaign is clearly negative.
-    let (cd, h) = (column(&header, &rows, "CD"), column(&header, &rows, "h_max"));
+    let (cd, h) = (
+        column(&header, &rows, "CD"),
+        column(&header, &rows, "h_max"),
+    );
     let (mc, mh) = (mean_std(&cd).0, mean_std(&h).0);
     let cov: f64 = cd.iter().zip(&h).map(|(a, b)| (a - mc) * (b - mh)).sum();
     assert!(cov < 0.0);
@@ -189,7 +208,9 @@ fn bad_options_are_errors_that_say_why() {
         ("--sigma skin_friction=1", "not a Real parameter"),
         ("--samples 10", "nothing is dispersed"),
     ] {
-        let r = apogee(&common::words(&format!("dispersion --quiet {args} --out {out}")));
+        let r = apogee(&common::words(&format!(
+            "dispersion --quiet {args} --out {out}"
+        )));
         assert_ne!(r.status, 0, "{args}");
         assert!(r.stderr.contains(needle), "{args}: {}", r.stderr);
     }

@@ -1,12 +1,16 @@
 //! One flight from ignition to ground impact: the integrator loop, the events that end a
-//! step (lift-off, rail exit, burn end, flame-out, ISA layer bases, table points, impact),
+//! step (lift-off, rail exit, burn end, flame-out, ISA layer bases, wind profile points, CD
+//! table Mach numbers, thrust table points, impact),
 //! apogee location, and the outputs. Plain data (`Copy`): an FMU state is a copy of it.
 
+use std::cell::Cell;
+
 use crate::atmosphere::{layer_base, layer_of, LAYERS};
-use crate::dynamics::{self, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
+use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
 use crate::integrator::{self, Step, Tolerance};
-use crate::params::Params;
-use crate::thrust;
+use crate::params::{AfterImpact, DragModel, Params, CD_TABLE_POINTS, WIND_POINTS};
+use crate::peaks::{self, Peaks};
+use crate::{aero, piecewise, thrust, wind};
 
 /// The largest step the integrator may take, s. The coast is smooth; this only keeps an
 /// event function from changing sign twice inside one step.
@@ -31,8 +35,8 @@ pub struct Stats {
 pub enum Outcome {
     /// The requested time was reached.
     Reached,
-    /// The flight ended at `Flight::t`, before the requested time: ground impact, or apogee
-    /// with `end_at_apogee`.
+    /// The flight ended at `Flight::t`, before the requested time: ground impact (with
+    /// `after_impact = end`), or apogee with `end_at_apogee`.
     Ended,
 }
 
@@ -77,6 +81,7 @@ impl std::fmt::Display for FlightError {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outputs {
     pub h: f64,
+    pub altitude: f64,
     pub r: f64,
     pub v: f64,
     pub gamma: f64,
@@ -96,6 +101,11 @@ pub struct Outputs {
     pub fuel_remaining: f64,
     pub impulse: f64,
     pub negative_impulse: f64,
+    pub q_max: f64,
+    pub mach_max: f64,
+    pub g_load_max: f64,
+    pub v_rail: f64,
+    pub landed: bool,
 }
 
 /// A state event: something changes where its function crosses zero.
@@ -106,6 +116,10 @@ enum Event {
     FlameOut,
     /// Crossing into ISA layer `0`.
     Layer(usize),
+    /// Crossing into wind profile segment `0`.
+    Wind(usize),
+    /// Crossing into CD table segment `0`.
+    Mach(usize),
     Impact,
     /// Only with `end_at_apogee`: elsewhere the apogee is located without ending a step.
     Apogee,
@@ -128,6 +142,15 @@ pub struct Flight {
     /// The vertical velocity has crossed zero downwards in free flight.
     pub apogee_reached: bool,
     pub stats: Stats,
+    /// Largest q, Mach number and g-load so far.
+    pub peaks: Peaks,
+    /// Speed at rail exit (without a rail: at lift-off), m/s; 0 before.
+    pub v_rail: f64,
+    /// The vehicle has hit the ground.
+    pub landed: bool,
+    /// Wind profile segment and CD table segment the wind and CD formulas are held to.
+    pub wind_segment: usize,
+    pub cd_segment: usize,
 }
 
 impl Flight {
@@ -145,7 +168,19 @@ impl Flight {
             t_h_max: 0.0,
             apogee_reached: false,
             stats: Stats::default(),
+            peaks: Peaks::default(),
+            v_rail: 0.0,
+            landed: false,
+            wind_segment: wind::segment_of(p, 0.0),
+            cd_segment: 0,
         }
+        .with_cd_segment(p)
+    }
+
+    fn with_cd_segment(mut self, p: &Params) -> Self {
+        let f = dynamics::forces(p, self.mode(p), self.t, &self.y);
+        self.cd_segment = aero::segment_of(p, f.mach());
+        self
     }
 
     /// What is switched on from now until the next event.
@@ -156,6 +191,8 @@ impl Flight {
             layer: self.layer,
             angles: dynamics::Angles::of(p),
             harmonics: thrust::harmonics_in_use(p),
+            wind_segment: self.wind_segment,
+            cd_segment: self.cd_segment,
         }
     }
 
@@ -196,15 +233,38 @@ impl Flight {
         false
     }
 
+    /// The same for the wind profile's segment (1 mm, `piecewise::resync`).
+    fn resync_wind(&mut self, p: &Params) -> bool {
+        let fresh = piecewise::resync(wind::table(p).0, self.y[Z], self.wind_segment, 1e-3);
+        fresh.map(|k| self.wind_segment = k).is_some()
+    }
+
+    /// The same for the CD table's segment, from the Mach number now (1e-9).
+    fn resync_cd(&mut self, p: &Params, mach: f64) -> bool {
+        if p.drag_model != DragModel::MachTable {
+            return false;
+        }
+        let fresh = piecewise::resync(aero::table(p).0, mach, self.cd_segment, 1e-9);
+        fresh.map(|k| self.cd_segment = k).is_some()
+    }
+
     fn lift_off(&mut self, p: &Params) {
         self.phase = if p.rail_length > 0.0 {
             Phase::Rail
         } else {
+            self.v_rail = self.ground_speed();
             Phase::Free
         };
     }
 
+    fn ground_speed(&self) -> f64 {
+        (self.y[VX] * self.y[VX] + self.y[VZ] * self.y[VZ]).sqrt()
+    }
+
     /// Integrate to `t_end` (time since ignition), or to ground impact if that comes first.
+    /// After ground impact with `after_impact = rest` the flight stays at the impact (its
+    /// time too, so the outputs are those of the impact) and every later `advance` has
+    /// reached its time.
     pub fn advance(&mut self, p: &Params, rtol: f64, t_end: f64) -> Result<Outcome, FlightError> {
         // Absolute floors per component (m, m, m/s, m/s, kg, N s). The velocity floor is
         // scaled by the launch speed: just after lift-off vx is V0 cos(gamma0) ~ 1.7e-7 m/s
@@ -225,8 +285,16 @@ impl Flight {
         let mut k1_valid = false;
         let mut rejected = false;
         let mut steps = 0u64;
+        // The forces of the last right-hand-side evaluation: after a step, those at its end
+        // (the FSAL stage); they give the maxima's values at the step ends without another
+        // evaluation (peaks.rs).
+        let last = Cell::new(None::<Forces>);
+        let mut start = [0.0; 3];
         loop {
             if self.phase == Phase::Ended {
+                if self.landed && p.after_impact == AfterImpact::Rest {
+                    return Ok(Outcome::Reached);
+                }
                 return Ok(Outcome::Ended);
             }
             if t_end - self.t <= 1e-12 * (1.0 + self.t.abs()) {
@@ -240,7 +308,7 @@ impl Flight {
             }
             let phase_before = self.phase;
             self.check_liftoff_now(p);
-            if self.resync_layer(p) {
+            if self.resync_layer(p) | self.resync_wind(p) {
                 k1_valid = false;
             }
             if self.phase != phase_before {
@@ -258,12 +326,26 @@ impl Flight {
                 return Err(FlightError::TooManySteps { t: self.t, t_end });
             }
             let mut f = |t: f64, y: &State, dy: &mut State| {
-                dynamics::rhs(p, mode, t, y, dy);
+                last.set(Some(dynamics::rhs_and_forces(p, mode, t, y, dy).1));
+            };
+            let quantities = |y: &State| {
+                let forces = last.get().expect("set by the last evaluation");
+                peaks::quantities(&mode, &forces, y)
             };
             if !k1_valid {
                 f(self.t, &self.y, &mut k1);
                 self.stats.rhs_evaluations += 1;
                 k1_valid = true;
+                start = quantities(&self.y);
+                if self.resync_cd(p, start[1]) {
+                    k1_valid = false;
+                    continue;
+                }
+                // The values at the step's start; after an event, on its far side.
+                self.peaks.note(start);
+            } else if self.resync_cd(p, start[1]) {
+                k1_valid = false;
+                continue;
             }
             if self.h_next <= 0.0 {
                 self.h_next =
@@ -294,12 +376,15 @@ impl Flight {
                 }
                 continue;
             }
-            if let Some((theta, event)) = self.first_event(p, mode, &s) {
+            let end = quantities(&s.y_new);
+            if let Some((theta, event)) = self.first_event(p, mode, &s, (start[1], end[1])) {
                 // Take the step again, exactly to the event, so the state there has the
                 // method's full order; keep the controller's proposal for after it.
                 let h_event = theta * h;
                 let s_event = integrator::step(&mut f, self.t, &self.y, &k1, h_event, &tol);
                 self.stats.rhs_evaluations += 6;
+                let end = quantities(&s_event.y_new);
+                self.peaks.over_step(p, &mode, &s_event, start, end);
                 self.accept(mode, &s_event, self.t + h_event)?;
                 self.apply(p, event);
                 k1_valid = false;
@@ -312,6 +397,8 @@ impl Flight {
                 } else {
                     h_proposed
                 };
+                self.peaks.over_step(p, &mode, &s, start, end);
+                start = end;
                 self.accept(mode, &s, if to_limit { t_limit } else { self.t + h })?;
                 k1 = s.k_new;
                 if to_limit && t_limit < t_end {
@@ -346,25 +433,37 @@ impl Flight {
         Ok(())
     }
 
-    /// The earliest state event inside the step, as a fraction of the step.
-    fn first_event(&self, p: &Params, mode: Mode, s: &Step<N>) -> Option<(f64, Event)> {
+    /// The earliest state event inside the step, as a fraction of the step; `mach` is the
+    /// Mach number at the step's ends.
+    fn first_event(
+        &self,
+        p: &Params,
+        mode: Mode,
+        s: &Step<N>,
+        mach: (f64, f64),
+    ) -> Option<(f64, Event)> {
         let mut best: Option<(f64, Event)> = None;
         // Directional crossings only: an event whose function starts on the far side of
-        // zero (where the step before it ended) is not found again.
-        let mut consider = |g: &dyn Fn(f64) -> f64, rising: bool, event: Event| {
-            let (g0, g1) = (g(0.0), g(1.0));
-            let crosses = if rising {
-                g0 <= 0.0 && g1 > 0.0
-            } else {
-                g0 >= 0.0 && g1 < 0.0
+        // zero (where the step before it ended) is not found again. `ends`: g(0) and g(1)
+        // when known.
+        let mut consider_with =
+            |g: &dyn Fn(f64) -> f64, ends: Option<(f64, f64)>, rising: bool, event: Event| {
+                let (g0, g1) = ends.unwrap_or_else(|| (g(0.0), g(1.0)));
+                let crosses = if rising {
+                    g0 <= 0.0 && g1 > 0.0
+                } else {
+                    g0 >= 0.0 && g1 < 0.0
+                };
+                if !crosses {
+                    return;
+                }
+                let theta = find_root(g, g0, g1);
+                if best.is_none_or(|(b, _)| theta < b) {
+                    best = Some((theta, event));
+                }
             };
-            if !crosses {
-                return;
-            }
-            let theta = find_root(g, g0, g1);
-            if best.is_none_or(|(b, _)| theta < b) {
-                best = Some((theta, event));
-            }
+        let mut consider = |g: &dyn Fn(f64) -> f64, rising: bool, event: Event| {
+            consider_with(g, None, rising, event)
         };
         let margin = |th: f64| {
             let y = s.at(th);
@@ -406,6 +505,31 @@ impl Flight {
                     Event::Layer(mode.layer - 1),
                 );
             }
+            // The wind's and CD's kinks: the points above and below the held segment.
+            let (hs, k) = (wind::table(p).0, mode.wind_segment);
+            if hs.len() >= 2 {
+                if let Some(&top) = hs.get(k) {
+                    consider(&|th| s.at(th)[Z] - top, true, Event::Wind(k + 1));
+                }
+                if let Some(&bottom) = k.checked_sub(1).and_then(|i| hs.get(i)) {
+                    consider(&|th| s.at(th)[Z] - bottom, false, Event::Wind(k - 1));
+                }
+            }
+            let (ms, k) = (aero::table(p).0, mode.cd_segment);
+            if p.drag_model == DragModel::MachTable {
+                let mach_at = |th: f64| {
+                    let y = s.at(th);
+                    dynamics::forces(p, mode, s.t + th * s.h, &y).mach()
+                };
+                if let Some(&top) = ms.get(k) {
+                    let ends = Some((mach.0 - top, mach.1 - top));
+                    consider_with(&|th| mach_at(th) - top, ends, true, Event::Mach(k + 1));
+                }
+                if let Some(&bottom) = k.checked_sub(1).and_then(|i| ms.get(i)) {
+                    let ends = Some((mach.0 - bottom, mach.1 - bottom));
+                    consider_with(&|th| mach_at(th) - bottom, ends, false, Event::Mach(k - 1));
+                }
+            }
         }
         best
     }
@@ -413,11 +537,17 @@ impl Flight {
     fn apply(&mut self, p: &Params, event: Event) {
         match event {
             Event::Liftoff => self.lift_off(p),
-            Event::RailExit => self.phase = Phase::Free,
+            Event::RailExit => {
+                self.phase = Phase::Free;
+                self.v_rail = self.ground_speed();
+            }
             Event::FlameOut => self.flamed_out = true,
             Event::Layer(i) => self.layer = i,
+            Event::Wind(k) => self.wind_segment = k,
+            Event::Mach(k) => self.cd_segment = k,
             Event::Impact => {
                 self.phase = Phase::Ended;
+                self.landed = true;
                 self.y[Z] = 0.0;
             }
             Event::Apogee => {
@@ -446,7 +576,7 @@ impl Flight {
     }
 
     /// Number of words of [`Flight::to_words`].
-    pub const WORDS: usize = 1 + N + 4 + 3 + 3;
+    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 7;
 
     /// The flight as numbers (a saved state written to bytes). Counts and flags are exact in
     /// an f64.
@@ -465,6 +595,13 @@ impl Flight {
             self.stats.rhs_evaluations as f64,
             self.stats.accepted_steps as f64,
             self.stats.rejected_steps as f64,
+            self.peaks.q_max,
+            self.peaks.mach_max,
+            self.peaks.g_load_max,
+            self.v_rail,
+            self.landed as u8 as f64,
+            self.wind_segment as f64,
+            self.cd_segment as f64,
         ];
         w[1 + N..].copy_from_slice(&rest);
         w
@@ -473,8 +610,11 @@ impl Flight {
     /// The flight of [`Flight::to_words`]; any value it cannot have is an error that says
     /// which.
     pub fn from_words(w: &[f64; Self::WORDS]) -> Result<Self, String> {
-        if !w.iter().all(|x| x.is_finite()) {
-            return Err("the flight state holds a non-finite number".into());
+        if let Some(k) = w.iter().position(|x| !x.is_finite()) {
+            return Err(format!(
+                "the flight state holds a non-finite number ({} in word {k})",
+                w[k]
+            ));
         }
         let whole = |x: f64, what: &str, below: f64| {
             if x.fract() == 0.0 && (0.0..below).contains(&x) {
@@ -501,9 +641,28 @@ impl Flight {
                 accepted_steps: count(r[8], "accepted steps")?,
                 rejected_steps: count(r[9], "rejected steps")?,
             },
+            peaks: Peaks {
+                q_max: r[10],
+                mach_max: r[11],
+                g_load_max: r[12],
+            },
+            v_rail: r[13],
+            landed: flag(r[14], "landed")?,
+            wind_segment: whole(r[15], "wind segment", (WIND_POINTS + 1) as f64)? as usize,
+            cd_segment: whole(r[16], "CD table segment", (CD_TABLE_POINTS + 1) as f64)? as usize,
         };
         if f.h_next < 0.0 {
             return Err(format!("the next step size {} s is negative", f.h_next));
+        }
+        for (what, x) in [
+            ("q_max", r[10]),
+            ("mach_max", r[11]),
+            ("g_load_max", r[12]),
+            ("v_rail", r[13]),
+        ] {
+            if x < 0.0 {
+                return Err(format!("{what} = {x} is negative"));
+            }
         }
         Ok(f)
     }
@@ -517,8 +676,9 @@ impl Flight {
         let fuel_used = p.m0 - self.y[M];
         Outputs {
             h: self.y[Z],
+            altitude: p.h0 + self.y[Z],
             r: self.y[X],
-            v: f.speed,
+            v: self.ground_speed(),
             gamma: self.y[VZ].atan2(self.y[VX]),
             vx: self.y[VX],
             vz: self.y[VZ],
@@ -527,7 +687,7 @@ impl Flight {
             d: f.drag,
             q: f.q,
             rho: f.air.density,
-            mach: f.speed / f.air.speed_of_sound(),
+            mach: f.mach(),
             accel,
             h_max: self.h_max,
             t_apogee: self.t_h_max,
@@ -536,6 +696,11 @@ impl Flight {
             fuel_remaining: self.y[M] - p.dry_mass(),
             impulse: fuel_used * p.exhaust_velocity(),
             negative_impulse: self.y[NEG_IMPULSE],
+            q_max: self.peaks.q_max,
+            mach_max: self.peaks.mach_max,
+            g_load_max: self.peaks.g_load_max,
+            v_rail: self.v_rail,
+            landed: self.landed,
         }
     }
 }

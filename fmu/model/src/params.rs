@@ -1,27 +1,51 @@
 //! The vehicle, launch, thrust and solver data of one flight, with the paper's Table 1 as the
 //! default. Plain data: a saved state of a flight is a copy of it.
 
+use crate::enumerated;
+
 /// Highest harmonic of the Fourier thrust series.
 pub const HARMONICS: usize = 12;
 /// Most points of the thrust table (the paper's original curve had 63).
 pub const TABLE_POINTS: usize = 64;
+/// Most points of the drag-coefficient table CD(Mach).
+pub const CD_TABLE_POINTS: usize = 32;
+/// Most points of the wind profile.
+pub const WIND_POINTS: usize = 16;
 
-/// How the thrust is given.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ThrustModel {
-    /// The paper's eq. 2.1: a0 + sum a_i cos(i omega t) + b_i sin(i omega t).
-    Fourier = 1,
-    /// Linear interpolation of (t, F) points, zero outside the table.
-    Table = 2,
-    /// The input `F_in`, for example from another FMU.
-    Input = 3,
+enumerated! {
+    /// How the thrust is given.
+    ThrustModel as "ThrustModel" {
+        /// The paper's eq. 2.1: a0 + sum a_i cos(i omega t) + b_i sin(i omega t).
+        Fourier = 1, "fourier",
+            "Fourier series a0 + sum a[i] cos(i omega t) + b[i] sin(i omega t) (paper eq. 2.1)";
+        /// Linear interpolation of (t, F) points, zero outside the table.
+        Table = 2, "table", "linear interpolation of table_t, table_F; zero outside the table";
+        /// The input `F_in`, for example from another FMU.
+        Input = 3, "input", "the input F_in";
+    }
 }
 
-impl ThrustModel {
-    pub fn from_i32(v: i32) -> Option<Self> {
-        [Self::Fourier, Self::Table, Self::Input]
-            .into_iter()
-            .find(|m| *m as i32 == v)
+enumerated! {
+    /// How the drag coefficient is given.
+    DragModel as "DragModel" {
+        /// The constant `CD` (the paper's).
+        Constant = 1, "constant", "the constant CD";
+        /// Linear interpolation of `cd_table_cd` over `cd_table_mach` in the Mach number of
+        /// the air-relative speed, constant beyond the table's ends.
+        MachTable = 2, "mach_table",
+            "CD interpolated linearly in the Mach number over cd_table_mach, cd_table_cd; constant beyond the ends";
+    }
+}
+
+enumerated! {
+    /// What happens at ground impact.
+    AfterImpact as "AfterImpact" {
+        /// The flight ends: doStep returns fmi2Discard and fmi2Terminated is true.
+        End = 1, "end", "the flight ends: doStep returns fmi2Discard, fmi2Terminated is true";
+        /// The vehicle rests at its impact point: later doSteps return fmi2OK, the outputs
+        /// stay those of the impact, `landed` is true.
+        Rest = 2, "rest",
+            "the vehicle rests at its impact point: later doSteps return fmi2OK and advance the time, outputs stay those of the impact, landed is true (end_at_apogee still ends the flight at apogee with fmi2Discard)";
     }
 }
 
@@ -76,6 +100,20 @@ pub struct Params {
     pub table_f: [f64; TABLE_POINTS],
     /// Thrust input for the `Input` model, N.
     pub f_in: f64,
+    pub drag_model: DragModel,
+    /// Points in use in the CD(Mach) table.
+    pub cd_table_n: i32,
+    pub cd_table_mach: [f64; CD_TABLE_POINTS],
+    pub cd_table_cd: [f64; CD_TABLE_POINTS],
+    /// Launch-site elevation above sea level, m: the ISA is evaluated at h0 + h.
+    pub h0: f64,
+    /// Points in use in the wind profile; 0 for calm air.
+    pub wind_n: i32,
+    /// Heights above the pad of the wind profile's points, m.
+    pub wind_h: [f64; WIND_POINTS],
+    /// Horizontal wind speed at each point, m/s, positive blowing towards +r.
+    pub wind_speed: [f64; WIND_POINTS],
+    pub after_impact: AfterImpact,
 }
 
 /// Table 1 of the paper.
@@ -98,6 +136,12 @@ impl Default for Params {
         table_t[1] = PAPER_T_BURN;
         table_f[0] = neutral;
         table_f[1] = neutral;
+        let cd = 0.24059;
+        let mut cd_table_mach = [0.0; CD_TABLE_POINTS];
+        let mut cd_table_cd = [0.0; CD_TABLE_POINTS];
+        cd_table_mach[1] = 1.0;
+        cd_table_cd[0] = cd;
+        cd_table_cd[1] = cd;
         Self {
             m0: PAPER_M0,
             m_fuel: PAPER_M_FUEL,
@@ -106,7 +150,7 @@ impl Default for Params {
             s_ref: 0.01348,
             d: 0.131,
             l: 3.0,
-            cd: 0.24059,
+            cd,
             cl: 0.0,
             alpha_t: 0.0,
             g: PAPER_G,
@@ -126,6 +170,15 @@ impl Default for Params {
             table_t,
             table_f,
             f_in: 0.0,
+            drag_model: DragModel::Constant,
+            cd_table_n: 2,
+            cd_table_mach,
+            cd_table_cd,
+            h0: 0.0,
+            wind_n: 0,
+            wind_h: std::array::from_fn(|k| 1000.0 * k as f64),
+            wind_speed: [0.0; WIND_POINTS],
+            after_impact: AfterImpact::End,
         }
     }
 }
@@ -152,23 +205,44 @@ impl Params {
             ));
         }
         if self.thrust_model == ThrustModel::Table {
-            let n = self.table_n as usize;
-            for k in 1..n {
-                if self.table_t[k] <= self.table_t[k - 1] {
-                    return Err(format!(
-                        "table_t[{}] = {} s must be greater than table_t[{}] = {} s \
-                         (table times must increase over the first table_n = {} points)",
-                        k + 1,
-                        self.table_t[k],
-                        k,
-                        self.table_t[k - 1],
-                        n
-                    ));
-                }
-            }
+            increasing("table_t", "s", &self.table_t, "table_n", self.table_n)?;
         }
+        if self.drag_model == DragModel::MachTable {
+            increasing(
+                "cd_table_mach",
+                "",
+                &self.cd_table_mach,
+                "cd_table_n",
+                self.cd_table_n,
+            )?;
+        }
+        increasing("wind_h", "m", &self.wind_h, "wind_n", self.wind_n)?;
         Ok(())
     }
+}
+
+/// The first `n` values of table `name` must increase strictly; the message names the
+/// points and the rule.
+fn increasing(name: &str, unit: &str, xs: &[f64], count: &str, n: i32) -> Result<(), String> {
+    let n = (n.max(0) as usize).min(xs.len());
+    let unit = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    for k in 1..n {
+        if xs[k] <= xs[k - 1] {
+            return Err(format!(
+                "{name}[{}] = {}{unit} must be greater than {name}[{}] = {}{unit} \
+                 ({name} must increase over the first {count} = {n} points)",
+                k + 1,
+                xs[k],
+                k,
+                xs[k - 1],
+            ));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -199,5 +273,23 @@ mod tests {
         p.table_t[1] = 0.0;
         let err = p.check_consistency().unwrap_err();
         assert!(err.contains("table_t[2]"), "{err}");
+        p.table_t[1] = 6.0;
+        p.drag_model = DragModel::MachTable;
+        p.cd_table_n = 3; // the default third point, Mach 0, is below the second
+        let err = p.check_consistency().unwrap_err();
+        assert!(
+            err.contains("cd_table_mach[3]") && err.contains("cd_table_n = 3"),
+            "{err}"
+        );
+        p.cd_table_n = 2;
+        p.wind_n = 3;
+        p.wind_h[2] = 500.0;
+        let err = p.check_consistency().unwrap_err();
+        assert!(
+            err.contains("wind_h[3] = 500 m") && err.contains("wind_n = 3"),
+            "{err}"
+        );
+        p.wind_h[2] = 2500.0;
+        assert!(p.check_consistency().is_ok());
     }
 }
