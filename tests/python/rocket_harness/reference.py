@@ -214,6 +214,27 @@ class Rocket:
     table_F: List[float] = field(default_factory=list)
     F_in: float = 0.0
     F_in_fn: Optional[Callable[[float], float]] = None
+    # The vehicle, site and wind of issue 11 (FMU names; the defaults change nothing).
+    drag_model: str = "constant"  #: "constant" (CD) or "mach_table" (cd_table_*)
+    cd_table_mach: List[float] = field(default_factory=list)
+    cd_table_cd: List[float] = field(default_factory=list)
+    h0: float = 0.0  #: launch-site elevation above sea level, m
+    wind_h: List[float] = field(default_factory=list)  #: heights above the pad, m
+    wind_speed: List[float] = field(default_factory=list)  #: m/s, blowing towards +x
+
+    # -- air data ------------------------------------------------------------
+
+    def wind(self, z: float) -> float:
+        """Horizontal wind at height z above the pad: linear in z, constant beyond the ends."""
+        if not self.wind_h:
+            return 0.0
+        return float(np.interp(z, self.wind_h, self.wind_speed))
+
+    def drag_coefficient(self, mach: float) -> float:
+        """CD: constant, or linear in the Mach number from the table, constant beyond its ends."""
+        if self.drag_model == "mach_table":
+            return float(np.interp(mach, self.cd_table_mach, self.cd_table_cd))
+        return self.CD
 
     # -- derived quantities -------------------------------------------------
 
@@ -338,6 +359,20 @@ class Rocket:
                 sv[f"table_F[{k}]"] = float(fk)
         if self.thrust_model == INPUT:
             sv["F_in"] = float(self.F_in)
+        if include_defaults or self.drag_model != base.drag_model:
+            sv["drag_model"] = self.drag_model
+        if self.cd_table_mach:
+            sv["cd_table_n"] = len(self.cd_table_mach)
+            for k, (mk, ck) in enumerate(zip(self.cd_table_mach, self.cd_table_cd), start=1):
+                sv[f"cd_table_mach[{k}]"] = float(mk)
+                sv[f"cd_table_cd[{k}]"] = float(ck)
+        if include_defaults or self.h0 != base.h0:
+            sv["h0"] = float(self.h0)
+        if self.wind_h:
+            sv["wind_n"] = len(self.wind_h)
+            for k, (hk, wk) in enumerate(zip(self.wind_h, self.wind_speed), start=1):
+                sv[f"wind_h[{k}]"] = float(hk)
+                sv[f"wind_speed[{k}]"] = float(wk)
         return sv
 
 
@@ -349,21 +384,50 @@ PAD, RAIL, FLIGHT = "pad", "rail", "flight"
 
 
 def aero(rocket: Rocket, z: float, V: float) -> Dict[str, float]:
-    """Atmosphere and aerodynamic forces at altitude z, speed V."""
-    T, P, rho, a_snd = atmosphere(z, rocket.geopotential)
+    """Atmosphere (at h0 + z) and aerodynamic forces at height z above the pad and air speed V."""
+    T, P, rho, a_snd = atmosphere(rocket.h0 + z, rocket.geopotential)
     q = 0.5 * rho * V * V
-    D = q * rocket.S_ref * rocket.CD
+    mach = V / a_snd
+    D = q * rocket.S_ref * rocket.drag_coefficient(mach)
     if rocket.skin_friction:
         D += skin_friction_drag(rho, V, T, rocket.L, rocket.d)
     Lift = q * rocket.S_ref * rocket.CL
-    return {"T": T, "P": P, "rho": rho, "a": a_snd, "q": q, "D": D, "L": Lift}
+    return {"T": T, "P": P, "rho": rho, "a": a_snd, "q": q, "D": D, "L": Lift, "mach": mach}
+
+
+def forces(rocket: Rocket, z: float, vx: float, vz: float, F: float, phase: str):
+    """Thrust and aerodynamic force vectors [N] and the air data, in a phase.
+
+    The air-relative velocity is (vx - w(z), vz). In free flight the thrust acts along it,
+    rotated by alpha_T; on the pad and the rail along the launch direction (at alpha_T).
+    Drag opposes the air-relative velocity, lift is normal to it (to its upper side).
+    """
+    ax_, az_ = vx - rocket.wind(z), vz
+    V_air = math.hypot(ax_, az_)
+    ae = aero(rocket, z, V_air)
+    ex, ez = math.cos(rocket.gamma0), math.sin(rocket.gamma0)
+    if V_air > 0.0:
+        ux, uz = ax_ / V_air, az_ / V_air
+    else:
+        ux, uz = ex, ez
+    nx, nz = -uz, ux
+    if phase == FLIGHT:
+        dx, dz = ux, uz
+    else:
+        dx, dz = ex, ez
+    ca, sa = math.cos(rocket.alpha_T), math.sin(rocket.alpha_T)
+    thrust = (F * (ca * dx - sa * dz), F * (ca * dz + sa * dx))
+    aero_force = (-ae["D"] * ux + ae["L"] * nx, -ae["D"] * uz + ae["L"] * nz)
+    return thrust, aero_force, ae, V_air
 
 
 def derivatives(rocket: Rocket, t: float, y: Sequence[float], phase: str = FLIGHT,
                 F: Optional[float] = None) -> np.ndarray:
     """dy/dt for y = [x, z, vx, vz, m] in the given phase.
 
-    F is the thrust [N]; if None it is rocket.thrust(t, m).
+    F is the thrust [N]; if None it is rocket.thrust(t, m). On the rail only the force
+    components along the rail move the vehicle (the rail takes the normal ones); at the
+    rail's foot it cannot slide back.
     """
     x, z, vx, vz, m = y
     if F is None:
@@ -371,19 +435,24 @@ def derivatives(rocket: Rocket, t: float, y: Sequence[float], phase: str = FLIGH
     mdot = -F / (rocket.g * rocket.Isp)
     if phase == PAD:
         return np.array([0.0, 0.0, 0.0, 0.0, mdot])
-    V = math.hypot(vx, vz)
-    ae = aero(rocket, z, V)
+    thrust, aero_force, _, _ = forces(rocket, z, vx, vz, F, phase)
+    fx, fz = thrust[0] + aero_force[0], thrust[1] + aero_force[1]
     if phase == RAIL:
-        ux, uz = math.cos(rocket.gamma0), math.sin(rocket.gamma0)
-        along = (F * math.cos(rocket.alpha_T) - ae["D"]) / m - rocket.g * uz
-        return np.array([vx, vz, along * ux, along * uz, mdot])
-    ux, uz = vx / V, vz / V
-    nx, nz = -uz, ux
-    tang = (F * math.cos(rocket.alpha_T) - ae["D"]) / m
-    norm = (F * math.sin(rocket.alpha_T) + ae["L"]) / m
-    ax = tang * ux + norm * nx
-    az = tang * uz + norm * nz - rocket.g
-    return np.array([vx, vz, ax, az, mdot])
+        ex, ez = math.cos(rocket.gamma0), math.sin(rocket.gamma0)
+        along = (fx * ex + fz * ez) / m - rocket.g * ez
+        s_along, v_along = x * ex + z * ez, vx * ex + vz * ez
+        if s_along <= 0.0 and v_along <= 0.0 and along < 0.0:
+            along = 0.0
+        return np.array([vx, vz, along * ex, along * ez, mdot])
+    return np.array([vx, vz, fx / m, fz / m - rocket.g, mdot])
+
+
+def g_load(rocket: Rocket, t: float, y: Sequence[float], phase: str, F: float) -> float:
+    """|thrust + aerodynamic force| / (m g0): what an accelerometer in the payload reads,
+    without the pad's and the rail's reactions."""
+    x, z, vx, vz, m = y
+    thrust, aero_force, _, _ = forces(rocket, z, vx, vz, F, phase)
+    return math.hypot(thrust[0] + aero_force[0], thrust[1] + aero_force[1]) / (m * ISA_G0)
 
 
 # ---------------------------------------------------------------------------
@@ -420,6 +489,7 @@ class Trajectory:
     t_impact: Optional[float] = None
     t_liftoff: Optional[float] = None
     t_flameout: Optional[float] = None
+    t_rail_exit: Optional[float] = None
 
     def _segment(self, t: float) -> Segment:
         if t < self.segments[0].t0 - 1e-12 or t > self.t_end + 1e-12:
@@ -437,18 +507,73 @@ class Trajectory:
         return np.asarray(seg.sol(min(max(t, seg.t0), seg.t1)), dtype=float)
 
     def outputs(self, t: float) -> Dict[str, float]:
-        """FMU-named outputs at time t: h, r, V, gamma, vx, vz, m, F, D, q, rho, mach, fuel_used."""
+        """FMU-named outputs at time t: h, altitude, r, V, gamma, vx, vz, m, F, D, q, rho, mach,
+        fuel_used, fuel_remaining (D, q and mach from the air-relative speed)."""
         seg = self._segment(t)
         x, z, vx, vz, m = self.state(t)
         V = math.hypot(vx, vz)
-        ae = aero(self.rocket, z, V)
+        ae = aero(self.rocket, z, math.hypot(vx - self.rocket.wind(z), vz))
         F = self.rocket.thrust(t, m, seg.burned_out)
         return {
-            "h": z, "r": x, "V": V, "gamma": math.atan2(vz, vx), "vx": vx, "vz": vz,
+            "h": z, "altitude": self.rocket.h0 + z, "r": x, "V": V,
+            "gamma": math.atan2(vz, vx), "vx": vx, "vz": vz,
             "m": m, "F": F, "D": ae["D"], "q": ae["q"], "rho": ae["rho"],
-            "mach": V / ae["a"], "fuel_used": self.rocket.m0 - m,
+            "mach": ae["mach"], "fuel_used": self.rocket.m0 - m,
             "fuel_remaining": m - self.rocket.m_dry,
         }
+
+    def maxima(self, t_to: Optional[float] = None, samples: int = 400) -> Dict[str, float]:
+        """q_max [Pa], mach_max, g_load_max over [0, t_to] (default: the whole flight).
+
+        Each segment is sampled at `samples` points, and the largest sample of each quantity
+        is refined by golden-section search on the dense output between its neighbours; the
+        values just before and after every segment boundary count (the thrust jumps there).
+        """
+        t_to = self.t_end if t_to is None else t_to
+        best = {"q_max": 0.0, "mach_max": 0.0, "g_load_max": 0.0}
+        r = self.rocket
+        for seg in self.segments:
+            if seg.t0 >= t_to:
+                break
+            t1 = min(seg.t1, t_to)
+            F_of = r.segment_thrust(seg.t0, seg.t1, seg.burned_out)
+
+            def values(t, seg=seg, F_of=F_of):
+                y = np.asarray(seg.sol(t), dtype=float) if seg.t1 > seg.t0 else np.asarray(seg.sol(seg.t0))
+                x, z, vx, vz, m = y
+                F = F_of(t) if not seg.burned_out and m > r.m_dry - 1e-12 else 0.0
+                thrust, aero_force, ae, _ = forces(r, z, vx, vz, F, seg.phase)
+                g = math.hypot(thrust[0] + aero_force[0], thrust[1] + aero_force[1]) / (m * ISA_G0)
+                return {"q_max": ae["q"], "mach_max": ae["mach"], "g_load_max": g}
+
+            if t1 <= seg.t0:
+                for k, v in values(seg.t0).items():
+                    best[k] = max(best[k], v)
+                continue
+            ts = np.linspace(seg.t0, t1, samples)
+            table = [values(t) for t in ts]
+            for key in best:
+                col = [row[key] for row in table]
+                j = int(np.argmax(col))
+                lo, hi = ts[max(j - 1, 0)], ts[min(j + 1, len(ts) - 1)]
+                gr = 0.5 * (math.sqrt(5.0) - 1.0)
+                a, b = lo, hi
+                for _ in range(60):
+                    c, d = b - gr * (b - a), a + gr * (b - a)
+                    if values(c)[key] > values(d)[key]:
+                        b = d
+                    else:
+                        a = c
+                best[key] = max(best[key], col[j], values(0.5 * (a + b))[key], col[0], col[-1])
+        return best
+
+    def v_rail(self) -> Optional[float]:
+        """Speed at rail exit, or at lift-off without a rail [m/s]."""
+        t = self.t_rail_exit if self.rocket.rail_length > 0.0 else self.t_liftoff
+        if t is None:
+            return None
+        y = self.state(t)
+        return math.hypot(y[2], y[3])
 
 
 def _event(fun, terminal: bool, direction: float):
@@ -544,6 +669,7 @@ def simulate(rocket: Rocket, t_end: float = 1000.0, stop_at_apogee: bool = False
             traj.t_liftoff = t
         if "rail_exit" in terminal:
             phase = FLIGHT
+            traj.t_rail_exit = t
     return traj
 
 
