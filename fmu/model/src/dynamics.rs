@@ -193,7 +193,13 @@ pub fn specific_force(mode: &Mode, f: &Forces, m: f64) -> f64 {
     match mode.phase {
         Phase::Ended => 0.0,
         // Thrust, drag and lift along and normal to the air-relative velocity.
-        Phase::Free => (f.thrust * a.cos_alpha - f.drag).hypot(f.thrust * a.sin_alpha + f.lift) / m,
+        Phase::Free => {
+            let (along, normal) = (
+                f.thrust * a.cos_alpha - f.drag,
+                f.thrust * a.sin_alpha + f.lift,
+            );
+            (along * along + normal * normal).sqrt() / m
+        }
         Phase::Pad | Phase::Rail => {
             // Thrust along the launch direction (rotated by alpha_T), drag and lift along
             // and normal to the air-relative velocity.
@@ -202,7 +208,7 @@ pub fn specific_force(mode: &Mode, f: &Forces, m: f64) -> f64 {
             let tz = a.cos_alpha * a.sin_gamma0 + a.sin_alpha * a.cos_gamma0;
             let ax = f.thrust * tx - f.drag * ux - f.lift * uz;
             let az = f.thrust * tz - f.drag * uz + f.lift * ux;
-            ax.hypot(az) / m
+            (ax * ax + az * az).sqrt() / m
         }
     }
 }

@@ -185,12 +185,19 @@ impl Flight {
 
     /// What is switched on from now until the next event.
     pub fn mode(&self, p: &Params) -> Mode {
+        self.mode_with(p, dynamics::Angles::of(p), thrust::harmonics_in_use(p))
+    }
+
+    /// [`Flight::mode`] with the parts that depend on the parameters only (two `sin_cos`
+    /// and a scan of the harmonics: 5 % of a flight's instructions when they were taken at
+    /// every step, callgrind on the `profile_flight` example) computed once per `advance`.
+    fn mode_with(&self, p: &Params, angles: dynamics::Angles, harmonics: usize) -> Mode {
         Mode {
             phase: self.phase,
             thrust_on: !self.flamed_out && self.t < p.t_burn,
             layer: self.layer,
-            angles: dynamics::Angles::of(p),
-            harmonics: thrust::harmonics_in_use(p),
+            angles,
+            harmonics,
             wind_segment: self.wind_segment,
             cd_segment: self.cd_segment,
         }
@@ -276,6 +283,7 @@ impl Flight {
         // component: in a near-vertical flight vx stays ~1e-4 of V, and weighting it by its
         // own size made the integrator resolve it to 1e-10 of itself for the whole flight.
         let v_scale = p.v0.clamp(1e-6, 1.0);
+        let (angles, harmonics) = (dynamics::Angles::of(p), thrust::harmonics_in_use(p));
         let tol = Tolerance {
             rtol,
             atol: [rtol, rtol, rtol * v_scale, rtol * v_scale, rtol, rtol],
@@ -314,7 +322,7 @@ impl Flight {
             if self.phase != phase_before {
                 k1_valid = false;
             }
-            let mode = self.mode(p);
+            let mode = self.mode_with(p, angles, harmonics);
             if mode.phase == Phase::Pad && !mode.thrust_on {
                 // Resting on the pad with the motor off, nothing changes (every derivative
                 // is zero): jump, rather than walk a long wait in steps of MAX_STEP.
