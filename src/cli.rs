@@ -36,18 +36,25 @@ pub enum Command {
 pub struct OptimizeArgs {
     #[arg(long, value_enum, default_value = "fourier")]
     pub formulation: Form,
-    /// Harmonics of the Fourier series.
+    /// Harmonics of the Fourier series (1 to what the FMU holds).
     #[arg(long, default_value_t = 6)]
     pub harmonics: usize,
     /// Fourier fundamental pi / t_burn instead of 2 pi / t_burn.
     #[arg(long)]
     pub half_period: bool,
-    /// Peak thrust bound as a multiple of the neutral thrust (the paper's case: 2).
-    #[arg(long, default_value_t = 2.0, conflicts_with_all = ["peak_thrust", "no_peak"])]
-    pub peak_ratio: f64,
+    /// Peak thrust bound as a multiple of the neutral thrust (default 2, the paper's case,
+    /// unless the vehicle file's [limits] peak_thrust says otherwise).
+    #[arg(long, conflicts_with_all = ["peak_thrust", "no_peak"])]
+    pub peak_ratio: Option<f64>,
     /// Peak thrust bound, N.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "no_peak")]
     pub peak_thrust: Option<f64>,
+    /// Path constraint: the flight's largest g-load (the FMU's g_load_max).
+    #[arg(long, value_name = "G")]
+    pub max_g_load: Option<f64>,
+    /// Path constraint: the flight's largest dynamic pressure, Pa (the FMU's q_max).
+    #[arg(long, value_name = "PA")]
+    pub max_q: Option<f64>,
     /// No peak bound beyond the coefficient bounds (+-1e5 N).
     #[arg(long)]
     pub no_peak: bool,
@@ -81,6 +88,8 @@ pub struct OptimizeArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
 }
 
 #[derive(Args)]
@@ -118,9 +127,21 @@ pub struct SimulateArgs {
     pub out: Option<PathBuf>,
 }
 
-/// Overrides of the paper's vehicle (Table 1).
+/// What flies: the vehicle file, its overrides, and `--set`. Precedence: the FMU's defaults
+/// (the paper's rocket) < the vehicle file < these options < `--set`.
 #[derive(Args)]
 pub struct VehicleArgs {
+    /// Vehicle file (TOML, README "Vehicle files"); default: the paper's rocket
+    /// (examples/vehicles/paper.toml).
+    #[arg(long, value_name = "FILE")]
+    pub vehicle: Option<PathBuf>,
+    /// Set an FMU parameter by its modelDescription name (repeatable): a number, an
+    /// integer, true/false or an enumeration item name, as the FMU declares it.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// The airframe's dry mass, kg: with a .eng motor, m0 = dry mass + the motor's total mass.
+    #[arg(long, value_name = "KG")]
+    pub dry_mass: Option<f64>,
     /// Propellant mass, kg (default 10.84).
     #[arg(long)]
     pub m_fuel: Option<f64>,
@@ -164,4 +185,17 @@ pub struct FitArgs {
     /// Write a plot of the data and the fit (fit.svg) and fit.csv here.
     #[arg(long)]
     pub out: Option<PathBuf>,
+}
+
+impl VehicleArgs {
+    pub fn overrides(&self) -> apogee::vehicle::Overrides {
+        apogee::vehicle::Overrides {
+            m0: self.m0,
+            m_fuel: self.m_fuel,
+            isp: self.isp,
+            dry_mass: self.dry_mass,
+            rail_length: self.rail_length,
+            sets: self.set.clone(),
+        }
+    }
 }

@@ -93,8 +93,9 @@ pub fn parse_eng(text: &str) -> Result<Curve, String> {
         }
         match numbers(line) {
             Some(v) if v.len() == 2 => points.push((v[0], v[1])),
-            // The next motor's header: this one is complete.
-            None if !points.is_empty() => break,
+            // The next motor's header: this one is complete. Anything else is an error,
+            // never the end of the curve.
+            None if !points.is_empty() && eng_header(line).is_ok() => break,
             _ => {
                 return Err(format!(
                     "line {}: expected `time thrust`, found {raw:?}",
@@ -143,7 +144,9 @@ fn eng_header(line: &str) -> Result<EngHeader, String> {
     })
 }
 
-/// What the FMU's table accepts: at least two points, finite, t >= 0 increasing, F >= 0.
+/// A curve the host can fly: at least two points, finite, t >= 0 non-decreasing, F >= 0,
+/// and no more than two points at one time (a step; `flyable` turns it into what the FMU's
+/// table, whose times increase, holds).
 fn check(points: &[(f64, f64)]) -> Result<(), String> {
     if points.len() < 2 {
         return Err(format!(
@@ -158,11 +161,39 @@ fn check(points: &[(f64, f64)]) -> Result<(), String> {
                 k + 1
             ));
         }
-        if k > 0 && t <= points[k - 1].0 {
+        if k > 0 && t < points[k - 1].0 {
             return Err(format!("point {}: time {t} s does not increase", k + 1));
+        }
+        if k > 1 && t == points[k - 2].0 {
+            return Err(format!(
+                "point {}: a third point at time {t} s (a step is two points at one time)",
+                k + 1
+            ));
         }
     }
     Ok(())
+}
+
+/// Width of the ramp that stands in for a step in the FMU's table, s.
+pub const STEP_WIDTH: f64 = 1e-6;
+
+/// The curve with every step (two points at one time t) flown as a ramp over
+/// [t - STEP_WIDTH / 2, t + STEP_WIDTH / 2], which has the step's impulse; a step at the
+/// curve's first time ramps over [t, t + STEP_WIDTH] instead. The times then increase.
+pub fn flyable(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(points.len());
+    for (k, &(t, f)) in points.iter().enumerate() {
+        let step = k > 0 && points[k - 1].0 == t;
+        match out.last_mut() {
+            Some(last) if step && k >= 2 => {
+                last.0 = t - 0.5 * STEP_WIDTH;
+                out.push((t + 0.5 * STEP_WIDTH, f));
+            }
+            Some(_) if step => out.push((t + STEP_WIDTH, f)),
+            _ => out.push((t, f)),
+        }
+    }
+    out
 }
 
 /// Total impulse of a linearly interpolated curve (trapezoids), N s.
@@ -479,6 +510,42 @@ Y200 75 500 P 1.0 2.0 Other
             .contains("header"));
         let e = parse_eng("X 1 2 P 1 2 M\n0.5 10\n0.4 5\n").unwrap_err();
         assert!(e.contains("does not increase"), "{e}");
+    }
+
+    #[test]
+    fn eng_parser_refuses_a_garbage_line_instead_of_stopping_there() {
+        let e = parse_eng("X 1 2 P 1 2 M\n0.5 10\n0.7 abc\n1.0 0\n").unwrap_err();
+        assert!(e.starts_with("line 3: expected `time thrust`"), "{e}");
+        let e = parse_eng("X 1 2 P 1 2 M\n0.5 10\n0.7 5 3\n").unwrap_err();
+        assert!(e.starts_with("line 3:"), "{e}");
+    }
+
+    #[test]
+    fn a_step_is_two_points_at_one_time_flown_as_a_ramp_of_the_same_impulse() {
+        let c = parse_table("0,100\n1,100\n1,20\n3,20\n3,0\n", "x").unwrap();
+        let flown = flyable(&c.points);
+        let h = 0.5 * STEP_WIDTH;
+        assert_eq!(
+            flown,
+            vec![
+                (0.0, 100.0),
+                (1.0 - h, 100.0),
+                (1.0 + h, 20.0),
+                (3.0 - h, 20.0),
+                (3.0 + h, 0.0)
+            ]
+        );
+        assert!(flown.windows(2).all(|w| w[1].0 > w[0].0));
+        let exact = 100.0 + 2.0 * 20.0;
+        assert!((impulse(&c.points) - exact).abs() < 1e-12);
+        assert!((impulse(&flown) - exact).abs() < 1e-9);
+        // A step at the start ramps forward; three points at one time are refused.
+        assert_eq!(
+            flyable(&[(0.0, 0.0), (0.0, 5.0), (1.0, 5.0)])[1],
+            (STEP_WIDTH, 5.0)
+        );
+        let e = parse_table("0,1\n1,2\n1,3\n1,4\n", "x").unwrap_err();
+        assert!(e.contains("a third point at time 1 s"), "{e}");
     }
 
     #[test]

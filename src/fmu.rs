@@ -9,6 +9,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
 use fmi::fmi2::Fmi2Error;
 use fmi::traits::FmiImport;
 
+use crate::fmu_log;
 use crate::variables::{Typed, Value, Variables};
 
 pub type Result<T> = std::result::Result<T, Error>;
@@ -16,13 +17,16 @@ pub type Result<T> = std::result::Result<T, Error>;
 #[derive(Debug)]
 pub enum Error {
     Load(String),
+    /// No variable of that name: the message lists the closest names.
     UnknownVariable(String),
     /// A value that does not fit its variable's declaration.
     Value(String),
-    /// An FMI call failed; `what` says which, with the values involved.
+    /// An FMI call failed; `what` says which, with the values involved, and `message` is
+    /// the FMU's last logged error (fmu_log.rs).
     Call {
         what: String,
         error: Fmi2Error,
+        message: Option<String>,
     },
 }
 
@@ -30,20 +34,35 @@ impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
         match self {
             Error::Load(e) => write!(f, "cannot load the FMU: {e}"),
-            Error::UnknownVariable(n) => write!(f, "the FMU has no variable named {n:?}"),
+            Error::UnknownVariable(e) => write!(f, "{e}"),
             Error::Value(e) => write!(f, "{e}"),
-            Error::Call { what, error } => write!(f, "{what} failed: fmi2{error}"),
+            Error::Call {
+                what,
+                error,
+                message: Some(m),
+            } => write!(f, "{what} failed: fmi2{error}: the FMU says: {m}"),
+            Error::Call { what, error, .. } => write!(f, "{what} failed: fmi2{error}"),
         }
     }
 }
 
 impl std::error::Error for Error {}
 
-fn call<T>(what: impl FnOnce() -> String, r: std::result::Result<T, Fmi2Error>) -> Result<T> {
-    r.map_err(|error| Error::Call {
-        what: what(),
+/// The result of an FMI call of the instance `name`, a failure with what the FMU logged.
+fn call<T>(
+    name: &str,
+    what: impl FnOnce() -> String,
+    r: std::result::Result<T, Fmi2Error>,
+) -> Result<T> {
+    r.map_err(|error| failed(name, what(), error))
+}
+
+fn failed(name: &str, what: String, error: Fmi2Error) -> Error {
+    Error::Call {
+        what,
         error,
-    })
+        message: fmu_log::take_last(name),
+    }
 }
 
 /// The FMU built and packaged by this project's build.rs.
@@ -87,12 +106,18 @@ impl Fmu {
         self.variables
             .get(name)
             .map(|v| v.vr)
-            .map_err(|_| Error::UnknownVariable(name.to_string()))
+            .map_err(Error::UnknownVariable)
     }
 
     /// Value references of several variables.
     pub fn vrs<S: AsRef<str>>(&self, names: &[S]) -> Result<Vec<u32>> {
         names.iter().map(|n| self.vr(n.as_ref())).collect()
+    }
+
+    /// Whether the FMU declares all of `names` (outputs and parameters that not every
+    /// version of the FMU has).
+    pub fn has(&self, names: &[&str]) -> bool {
+        names.iter().all(|n| self.variables.get(n).is_ok())
     }
 }
 
@@ -122,6 +147,14 @@ pub struct FlightSummary {
     pub negative_impulse_ns: f64,
     /// Time at which the FMU ended the flight (apogee or impact), s.
     pub t_end_s: f64,
+    /// Downrange distance `r` when the flight ended, m (the impact range of a flight to
+    /// the ground).
+    pub r_end_m: f64,
+    /// The outputs of OPTIONAL, where the FMU has them.
+    pub q_max_pa: Option<f64>,
+    pub mach_max: Option<f64>,
+    pub g_load_max: Option<f64>,
+    pub v_rail_ms: Option<f64>,
 }
 
 /// One trajectory sample.
@@ -138,75 +171,105 @@ pub struct Sample {
     pub d: f64,
 }
 
-const SUMMARY: [&str; 4] = ["h_max", "t_apogee", "fuel_used", "negative_impulse"];
+const SUMMARY: [&str; 5] = ["h_max", "t_apogee", "fuel_used", "negative_impulse", "r"];
+/// Outputs of the flight's extremes that newer FMUs have (issue 11): read when declared.
+const OPTIONAL: [&str; 4] = ["q_max", "mach_max", "g_load_max", "v_rail"];
 const SAMPLE: [&str; 7] = ["h", "r", "V", "vz", "m", "F", "D"];
 
 /// A CS instance of the FMU with a snapshot after initialization: `fly` restores it, sets
 /// the candidate's tunable parameters and flies to apogee in one doStep.
 pub struct Flyer {
     instance: InstanceCS,
+    /// The instance's name, under which fmu_log keeps its messages.
+    name: String,
     snapshot: FmuState,
-    summary_vrs: [u32; 4],
+    summary_vrs: [u32; 5],
+    optional_vrs: [Option<u32>; 4],
     sample_vrs: [u32; 7],
     end_at_apogee_vr: u32,
 }
 
 /// Set a parameter by name with a value of its declared type (an Enumeration by item name).
-fn set(fmu: &Fmu, inst: &mut InstanceCS, name: &str, value: &Value) -> Result<()> {
+fn set(fmu: &Fmu, inst: &mut InstanceCS, id: &str, name: &str, value: &Value) -> Result<()> {
     let (vr, typed) = fmu.variables.resolve(name, value).map_err(Error::Value)?;
     let what = || format!("setting {name} = {value}");
     match typed {
-        Typed::Real(x) => call(what, inst.set_real(&[vr], &[x]))?,
-        Typed::Integer(x) => call(what, inst.set_integer(&[vr], &[x]))?,
-        Typed::Boolean(x) => call(what, inst.set_boolean(&[vr], &[x as i32]))?,
+        Typed::Real(x) => call(id, what, inst.set_real(&[vr], &[x]))?,
+        Typed::Integer(x) => call(id, what, inst.set_integer(&[vr], &[x]))?,
+        Typed::Boolean(x) => call(id, what, inst.set_boolean(&[vr], &[x as i32]))?,
     };
     Ok(())
 }
 
-/// Longest flight the optimizer asks for, s (the FMU ends it at apogee long before).
-const FLIGHT_LIMIT_S: f64 = 1.0e4;
+/// Longest flight the host asks for, s (the FMU ends it at apogee or impact long before).
+pub const FLIGHT_LIMIT_S: f64 = 1.0e4;
 
 impl Flyer {
     /// Instantiate with `setup` (fixed and starting parameters, by name), initialize, and
     /// snapshot. The flight ends at apogee (`end_at_apogee`) unless `setup` says otherwise.
     pub fn new<S: AsRef<str>, V: Clone + Into<Value>>(fmu: &Fmu, setup: &[(S, V)]) -> Result<Self> {
-        let mut instance = fmu
-            .import
-            .instantiate_cs("apogee", false, false)
-            .map_err(|e| Error::Load(format!("fmi2Instantiate: {e}")))?;
-        set(fmu, &mut instance, "end_at_apogee", &Value::Boolean(true))?;
-        for (name, value) in setup {
-            set(fmu, &mut instance, name.as_ref(), &value.clone().into())?;
-        }
-        let inst = &mut instance;
-        call(
-            || "fmi2SetupExperiment".into(),
-            inst.setup_experiment(None, 0.0, None),
-        )?;
-        call(
-            || "fmi2EnterInitializationMode".into(),
-            Common::enter_initialization_mode(inst),
-        )?;
-        call(
-            || "fmi2ExitInitializationMode".into(),
-            Common::exit_initialization_mode(inst),
-        )?;
-        let snapshot = call(|| "fmi2GetFMUstate".into(), inst.get_fmu_state())?;
+        let id = fmu_log::instance_name();
+        let forget = |e: Error| {
+            fmu_log::forget(&id);
+            e
+        };
+        let mut instance = match fmu.import.instantiate_cs(&id, false, false) {
+            Ok(i) => i,
+            Err(e) => {
+                let said = fmu_log::take_last(&id).map_or(String::new(), |m| format!(": {m}"));
+                return Err(forget(Error::Load(format!("fmi2Instantiate: {e}{said}"))));
+            }
+        };
+        let snapshot = Self::initialize(fmu, &mut instance, &id, setup).map_err(forget)?;
         Ok(Self {
             instance,
+            name: id,
             snapshot,
-            summary_vrs: fmu.vrs(&SUMMARY)?.try_into().expect("4 names"),
+            summary_vrs: fmu.vrs(&SUMMARY)?.try_into().expect("5 names"),
+            optional_vrs: OPTIONAL.map(|n| fmu.vr(n).ok()),
             sample_vrs: fmu.vrs(&SAMPLE)?.try_into().expect("7 names"),
             end_at_apogee_vr: fmu.vr("end_at_apogee")?,
         })
     }
 
-    fn restore(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+    /// Set up, initialize and snapshot a new instance.
+    fn initialize<S: AsRef<str>, V: Clone + Into<Value>>(
+        fmu: &Fmu,
+        inst: &mut InstanceCS,
+        id: &str,
+        setup: &[(S, V)],
+    ) -> Result<FmuState> {
+        set(fmu, inst, id, "end_at_apogee", &Value::Boolean(true))?;
+        for (name, value) in setup {
+            set(fmu, inst, id, name.as_ref(), &value.clone().into())?;
+        }
         call(
+            id,
+            || "fmi2SetupExperiment".into(),
+            inst.setup_experiment(None, 0.0, None),
+        )?;
+        call(
+            id,
+            || "fmi2EnterInitializationMode".into(),
+            Common::enter_initialization_mode(inst),
+        )?;
+        call(
+            id,
+            || "fmi2ExitInitializationMode".into(),
+            Common::exit_initialization_mode(inst),
+        )?;
+        call(id, || "fmi2GetFMUstate".into(), inst.get_fmu_state())
+    }
+
+    fn restore(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        let id = &self.name;
+        call(
+            id,
             || "fmi2SetFMUstate".into(),
             self.instance.set_fmu_state(&self.snapshot).into(),
         )?;
         call(
+            id,
             || format!("fmi2SetReal of {} parameters {values:?}", vrs.len()),
             self.instance.set_real(vrs, values),
         )?;
@@ -216,31 +279,49 @@ impl Flyer {
     /// Fly one candidate: the Real parameters `vrs` set to `values`.
     pub fn fly(&mut self, vrs: &[u32], values: &[f64]) -> Result<FlightSummary> {
         self.restore(vrs, values)?;
+        let id = &self.name;
         let t_end = match self.instance.do_step(0.0, FLIGHT_LIMIT_S, true) {
             Ok(_) => FLIGHT_LIMIT_S,
             Err(Fmi2Error::Discard) => call(
+                id,
                 || "fmi2GetRealStatus".into(),
                 self.instance.last_successful_time(),
             )?,
             Err(error) => {
-                return Err(Error::Call {
-                    what: format!("fmi2DoStep with parameters {values:?}"),
-                    error,
-                })
+                let what = format!("fmi2DoStep with parameters {values:?}");
+                return Err(failed(id, what, error));
             }
         };
-        let mut out = [0.0; 4];
+        let mut out = [0.0; 5];
         let vrs = self.summary_vrs;
         call(
+            id,
             || "fmi2GetReal".into(),
             self.instance.get_real(&vrs, &mut out),
         )?;
+        let mut optional = [None; 4];
+        for (k, vr) in self.optional_vrs.iter().enumerate() {
+            if let Some(vr) = vr {
+                let mut x = [0.0];
+                call(
+                    id,
+                    || format!("fmi2GetReal of {}", OPTIONAL[k]),
+                    self.instance.get_real(&[*vr], &mut x),
+                )?;
+                optional[k] = Some(x[0]);
+            }
+        }
         Ok(FlightSummary {
             apogee_m: out[0],
             t_apogee_s: out[1],
             fuel_used_kg: out[2],
             negative_impulse_ns: out[3],
             t_end_s: t_end,
+            r_end_m: out[4],
+            q_max_pa: optional[0],
+            mach_max: optional[1],
+            g_load_max: optional[2],
+            v_rail_ms: optional[3],
         })
     }
 
@@ -255,7 +336,10 @@ impl Flyer {
     ) -> Result<Vec<Sample>> {
         self.restore(vrs, values)?;
         let end_vr = self.end_at_apogee_vr;
+        let id = self.name.clone();
+        let id = id.as_str();
         call(
+            id,
             || "setting end_at_apogee".into(),
             self.instance.set_boolean(&[end_vr], &[(!to_ground) as i32]),
         )?;
@@ -266,18 +350,14 @@ impl Flyer {
                 Ok(_) => t += dt,
                 Err(Fmi2Error::Discard) => {
                     let t_end = call(
+                        id,
                         || "fmi2GetRealStatus".into(),
                         self.instance.last_successful_time(),
                     )?;
                     samples.push(self.sample(t_end)?);
                     return Ok(samples);
                 }
-                Err(error) => {
-                    return Err(Error::Call {
-                        what: format!("fmi2DoStep at t = {t}"),
-                        error,
-                    })
-                }
+                Err(error) => return Err(failed(id, format!("fmi2DoStep at t = {t}"), error)),
             }
             samples.push(self.sample(t)?);
             if t > FLIGHT_LIMIT_S {
@@ -290,6 +370,7 @@ impl Flyer {
         let mut v = [0.0; 7];
         let vrs = self.sample_vrs;
         call(
+            &self.name,
             || "fmi2GetReal".into(),
             self.instance.get_real(&vrs, &mut v),
         )?;
@@ -303,6 +384,12 @@ impl Flyer {
             f: v[5],
             d: v[6],
         })
+    }
+}
+
+impl Drop for Flyer {
+    fn drop(&mut self) {
+        fmu_log::forget(&self.name);
     }
 }
 

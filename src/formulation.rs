@@ -3,7 +3,7 @@
 //! boost-sustain motor. Each maps scaled design variables z to FMU parameters and states its
 //! linear constraints; the SQP does the rest.
 
-use crate::curves::{self, Fit, FourierSeries};
+use crate::curves::{self, flyable, Fit, FourierSeries, STEP_WIDTH};
 use crate::sqp::Constraints;
 use crate::variables::{Value, Variables};
 
@@ -76,7 +76,14 @@ pub trait Formulation {
     fn starts(&self, count: usize, seed: u64) -> Vec<Vec<f64>>;
     /// The neutral curve in this formulation's variables, if it can express it.
     fn neutral(&self) -> Vec<f64>;
+    /// The curve's exact breakpoints (t, F), linear in between and zero after the last; a
+    /// step is two points at one time. Flown as a table (steps as `curves::flyable` ramps)
+    /// it is the curve this formulation flies.
+    fn breakpoints(&self, z: &[f64]) -> Vec<(f64, f64)>;
 }
+
+/// Points of the grid that represents a Fourier curve as breakpoints.
+pub const FOURIER_BREAKPOINTS: usize = 1001;
 
 /// A small deterministic generator for multi-start points (xorshift64*).
 pub struct Rng(u64);
@@ -277,6 +284,17 @@ impl Formulation for Fourier {
         z[0] = 1.0;
         z
     }
+
+    /// A fine grid over the burn window, both ends exact: a series has no breakpoints.
+    fn breakpoints(&self, z: &[f64]) -> Vec<(f64, f64)> {
+        let (tb, n) = (self.vehicle.t_burn, FOURIER_BREAKPOINTS - 1);
+        (0..=n)
+            .map(|k| {
+                let t = if k == n { tb } else { tb * k as f64 / n as f64 };
+                (t, self.thrust(z, t))
+            })
+            .collect()
+    }
 }
 
 /// The FMU set-up of a thrust table of `points` points: the thrust model and the length.
@@ -384,20 +402,24 @@ impl Formulation for FreeTable {
             .map(|&t| if t <= self.vehicle.t_burn { 1.0 } else { 0.0 })
             .collect()
     }
+
+    /// The nodes, with the thrust flown at each.
+    fn breakpoints(&self, z: &[f64]) -> Vec<(f64, f64)> {
+        self.times().into_iter().zip(self.parameters(z)).collect()
+    }
 }
 
 // Boost-sustain motor ----------------------------------------------------------------------------
 
 /// A two-level motor: boost thrust F_b, then sustain thrust F_s, with the propellant split
 /// f : (1 - f) between them. z = (F_b / F_n, F_s / F_n, f); the fuel equality holds by
-/// construction. Flown as a 4-point table.
+/// construction. Flown as the 5-point table of its breakpoints (0, F_b), (t1, F_b),
+/// (t1, F_s), (t2, F_s), (t2, 0) with both steps as ramps of the steps' impulse
+/// (`curves::flyable`).
 pub struct DualThrust {
     pub vehicle: Vehicle,
     pub peak: f64,
 }
-
-/// Width of the step from boost to sustain in the table, s.
-const STEP_WIDTH: f64 = 1e-6;
 
 impl DualThrust {
     /// (boost end, sustain end) times for z.
@@ -406,10 +428,17 @@ impl DualThrust {
         let (fb, fs, f) = (z[0] * s, z[1] * s, z[2]);
         let total = self.vehicle.impulse();
         let t_boost = f * total / fb;
-        let rest = total - fb * t_boost - STEP_WIDTH * 0.5 * (fb + fs);
-        (t_boost, t_boost + STEP_WIDTH + rest / fs)
+        (t_boost, t_boost + (1.0 - f) * total / fs)
+    }
+
+    /// The table flown: the breakpoints with their steps as ramps.
+    fn flown(&self, z: &[f64]) -> Vec<(f64, f64)> {
+        flyable(&self.breakpoints(z))
     }
 }
+
+/// Points of the dual-thrust table.
+const DUAL_POINTS: usize = 5;
 
 impl Formulation for DualThrust {
     fn name(&self) -> &'static str {
@@ -419,32 +448,24 @@ impl Formulation for DualThrust {
     fn setup(&self) -> Vec<(String, Value)> {
         // A valid table to initialize with; every flight then sets its own (t_burn too).
         let (names, values) = (self.parameter_names(), self.parameters(&self.neutral()));
-        let mut s = table_model(4);
+        let mut s = table_model(DUAL_POINTS);
         s.extend(names.into_iter().zip(values.into_iter().map(Value::Real)));
         s
     }
 
     fn parameter_names(&self) -> Vec<String> {
-        let mut n: Vec<String> = (1..=4).map(|k| format!("table_t[{k}]")).collect();
-        n.extend((1..=4).map(|k| format!("table_F[{k}]")));
+        let mut n: Vec<String> = (1..=DUAL_POINTS).map(|k| format!("table_t[{k}]")).collect();
+        n.extend((1..=DUAL_POINTS).map(|k| format!("table_F[{k}]")));
         n.push("t_burn".into());
         n
     }
 
     fn parameters(&self, z: &[f64]) -> Vec<f64> {
-        let s = self.vehicle.neutral_thrust();
-        let (t1, t2) = self.timing(z);
-        vec![
-            0.0,
-            t1,
-            t1 + STEP_WIDTH,
-            t2,
-            z[0] * s,
-            z[0] * s,
-            z[1] * s,
-            z[1] * s,
-            t2 + 1.0,
-        ]
+        let table = self.flown(z);
+        let mut p: Vec<f64> = table.iter().map(|p| p.0).collect();
+        p.extend(table.iter().map(|p| p.1));
+        p.push(self.timing(z).1 + 1.0);
+        p
     }
 
     fn constraints(&self, _z: &[f64]) -> Constraints {
@@ -458,21 +479,11 @@ impl Formulation for DualThrust {
     }
 
     fn thrust(&self, z: &[f64], t: f64) -> f64 {
-        let s = self.vehicle.neutral_thrust();
-        let (t1, t2) = self.timing(z);
-        if t < 0.0 || t > t2 {
-            0.0
-        } else if t <= t1 {
-            z[0] * s
-        } else if t <= t1 + STEP_WIDTH {
-            s * (z[0] + (z[1] - z[0]) * (t - t1) / STEP_WIDTH)
-        } else {
-            z[1] * s
-        }
+        curves::interpolate(&self.flown(z), t)
     }
 
     fn window(&self, z: &[f64]) -> f64 {
-        self.timing(z).1
+        self.timing(z).1 + 0.5 * STEP_WIDTH
     }
 
     fn starts(&self, count: usize, seed: u64) -> Vec<Vec<f64>> {
@@ -491,6 +502,13 @@ impl Formulation for DualThrust {
 
     fn neutral(&self) -> Vec<f64> {
         vec![1.0, 1.0, 0.5]
+    }
+
+    fn breakpoints(&self, z: &[f64]) -> Vec<(f64, f64)> {
+        let s = self.vehicle.neutral_thrust();
+        let (fb, fs) = (z[0] * s, z[1] * s);
+        let (t1, t2) = self.timing(z);
+        vec![(0.0, fb), (t1, fb), (t1, fs), (t2, fs), (t2, 0.0)]
     }
 }
 
@@ -596,7 +614,7 @@ mod tests {
         let fourier = Fourier::new(v, 2, false, None);
         for (setup, model, n) in [
             (free.setup(), "table", Some(5)),
-            (dual.setup(), "table", Some(4)),
+            (dual.setup(), "table", Some(5)),
             (fourier.setup(), "fourier", None),
         ] {
             let get = |name: &str| setup.iter().find(|p| p.0 == name).map(|p| p.1.clone());
@@ -634,10 +652,38 @@ mod tests {
         };
         let z = vec![1.8, 0.12, 0.6];
         let p = f.parameters(&z);
-        // Trapezoids over the 4-point table.
-        let impulse: f64 = (0..3)
-            .map(|k| 0.5 * (p[4 + k] + p[5 + k]) * (p[k + 1] - p[k]))
+        // Trapezoids over the 5-point table flown.
+        let n = DUAL_POINTS;
+        let impulse: f64 = (0..n - 1)
+            .map(|k| 0.5 * (p[n + k] + p[n + k + 1]) * (p[k + 1] - p[k]))
             .sum();
         assert!((impulse - Vehicle::PAPER.impulse()).abs() < 1e-9 * impulse);
+        // The breakpoints: two steps, the same impulse.
+        let b = f.breakpoints(&z);
+        assert_eq!((b[1].0, b[3].0), (b[2].0, b[4].0));
+        assert_eq!(b[4].1, 0.0);
+        let exact = curves::impulse(&b);
+        assert!((exact - Vehicle::PAPER.impulse()).abs() < 1e-9 * exact);
+    }
+
+    #[test]
+    fn fourier_and_free_breakpoints_span_the_window_exactly() {
+        let v = Vehicle::PAPER;
+        let fourier = Fourier::new(v, 2, false, None);
+        let z = vec![1.0, 0.2, 0.0, 0.1, 0.0];
+        let b = fourier.breakpoints(&z);
+        assert_eq!(b.len(), FOURIER_BREAKPOINTS);
+        assert_eq!((b[0].0, b[b.len() - 1].0), (0.0, v.t_burn));
+        let free = FreeTable {
+            vehicle: v,
+            nodes: 5,
+            window: 10.0,
+            peak: 7000.0,
+        };
+        let z = vec![1.0, 2.0, -0.5, 0.0, 0.0];
+        let b = free.breakpoints(&z);
+        assert_eq!(b[1], (2.5, 2.0 * v.neutral_thrust()));
+        assert_eq!(b[2].1, 0.0, "as flown: no negative thrust");
+        assert_eq!(b[4].0, 10.0);
     }
 }

@@ -1,8 +1,10 @@
 //! apogee: thrust-profile optimization of a sounding rocket through the Rocket3DOF FMU.
 
+pub mod checks;
 pub mod curves;
 pub mod fit;
 pub mod fmu;
+pub mod fmu_log;
 pub mod formulation;
 pub mod goddard;
 pub mod impulse;
@@ -14,3 +16,4 @@ pub mod report;
 pub mod simulate;
 pub mod sqp;
 pub mod variables;
+pub mod vehicle;

@@ -6,12 +6,11 @@ mod cli;
 use std::sync::Arc;
 
 use apogee::fmu::{self, default_path, Fmu};
-use apogee::formulation::{
-    DualThrust, Formulation, Fourier, FreeTable, Vehicle, COEFFICIENT_BOUND,
-};
-use apogee::optimize::{self, Options};
+use apogee::formulation::{DualThrust, Formulation, Fourier, FreeTable, COEFFICIENT_BOUND};
+use apogee::optimize::{self, Options, PathLimits};
 use apogee::simulate::{self, SeriesRequest};
-use apogee::{curves, fit, output::write_json, report};
+use apogee::vehicle::{self, Motor};
+use apogee::{checks, curves, fit, output::write_json, report};
 use clap::Parser;
 use cli::{Cli, Command, FitArgs, Form, OptimizeArgs, SimulateArgs};
 
@@ -25,40 +24,72 @@ fn main() {
 fn run(cli: Cli) -> Result<(), String> {
     let path = cli.fmu.unwrap_or_else(default_path);
     let fmu = Arc::new(Fmu::load(&path).map_err(|e| e.to_string())?);
-    let defaults = Vehicle::from_defaults(fmu.variables())?;
     match cli.command {
-        Command::Optimize(args) => optimize(fmu, defaults, args),
-        Command::Simulate(args) => simulate(&fmu, defaults, &args),
+        Command::Optimize(args) => optimize(fmu, args),
+        Command::Simulate(args) => simulate(&fmu, &args),
         Command::Fit(args) => fit(&fmu, &args),
     }
 }
 
-fn optimize(fmu: Arc<Fmu>, vehicle: Vehicle, args: OptimizeArgs) -> Result<(), String> {
+fn optimize(fmu: Arc<Fmu>, args: OptimizeArgs) -> Result<(), String> {
+    let v = &args.vehicle;
+    let resolved = vehicle::from_args(&fmu, v.vehicle.as_deref(), &v.overrides(), None)?;
+    resolved.notes.iter().for_each(|n| eprintln!("{n}"));
+    let vehicle = resolved.vehicle;
     let neutral = vehicle.neutral_thrust();
-    let peak = (!args.no_peak).then(|| args.peak_thrust.unwrap_or(args.peak_ratio * neutral));
+    let file_peak = resolved.limits.peak_thrust;
+    let (peak, what) = match (args.no_peak, args.peak_thrust, args.peak_ratio, file_peak) {
+        (true, ..) => (None, String::new()),
+        (_, Some(p), ..) => (Some(p), format!("--peak-thrust {p}")),
+        (_, _, Some(r), _) => (Some(r * neutral), format!("--peak-ratio {r}")),
+        (_, _, _, Some(p)) => (Some(p), "the vehicle file's [limits] peak_thrust".into()),
+        _ => (Some(2.0 * neutral), "the default peak ratio 2".into()),
+    };
+    checks::harmonics(args.harmonics, fmu.sizes())?;
+    checks::within("--nodes", args.nodes, 3, fmu.sizes().table_points)?;
+    checks::positive("--window", Some(args.window))?;
+    let window = match args.formulation {
+        Form::Fourier => Some(vehicle.t_burn),
+        Form::Free => Some(args.window * vehicle.t_burn),
+        Form::DualThrust => None, // its sustain lasts as long as it needs
+    };
+    if let (Some(p), Some(w)) = (peak, window) {
+        checks::peak(&what, p, vehicle.impulse(), w)?;
+    }
+    let limits = PathLimits {
+        max_g_load: args.max_g_load.or(resolved.limits.max_g_load),
+        max_q_pa: args.max_q.or(resolved.limits.max_q),
+    };
+    for (what, x, output) in [
+        ("--max-g-load", limits.max_g_load, "g_load_max"),
+        ("--max-q", limits.max_q_pa, "q_max"),
+    ] {
+        checks::positive(what, x)?;
+        if x.is_some() && !fmu.has(&[output]) {
+            return Err(format!(
+                "{what} needs the FMU output {output}, which this FMU lacks"
+            ));
+        }
+    }
     let bounded = peak.unwrap_or(COEFFICIENT_BOUND);
     let fourier = Fourier::new(vehicle, args.harmonics, args.half_period, peak);
-    let mut original = None;
-    if let Some(path) = &args.original {
-        if !matches!(args.formulation, Form::Fourier) {
-            return Err("--original applies to --formulation fourier".into());
+    let original = match (&args.original, &resolved.motor, args.formulation) {
+        (Some(_), _, Form::Free | Form::DualThrust) => {
+            return Err("--original applies to --formulation fourier".into())
         }
-        let curve = curves::load(path)?;
-        let (z, fit) = fourier.fit(&curve.points)?;
-        eprintln!(
-            "original curve {}: {} points fitted by {} harmonics, RMS residual {:.1} N",
-            path.display(),
-            curve.points.len(),
-            args.harmonics,
-            fit.rms
-        );
-        original = Some(z);
-    }
+        (Some(path), ..) => Some(fit_original(&fourier, &curves::load(path)?)?),
+        (None, Some(Motor::Table(c)), Form::Fourier) => Some(fit_original(&fourier, c)?),
+        (None, Some(Motor::Series(s)), Form::Fourier) => {
+            let flight = simulate::series_flight(s, &vehicle, fmu.sizes())?;
+            Some(fit_original(&fourier, &flight_curve(&flight))?)
+        }
+        _ => None,
+    };
     let form: Box<dyn Formulation> = match args.formulation {
         Form::Fourier => Box::new(fourier),
         Form::Free => Box::new(FreeTable {
             vehicle,
-            nodes: args.nodes.clamp(3, fmu.sizes().table_points),
+            nodes: args.nodes,
             window: args.window * vehicle.t_burn,
             peak: bounded,
         }),
@@ -74,6 +105,9 @@ fn optimize(fmu: Arc<Fmu>, vehicle: Vehicle, args: OptimizeArgs) -> Result<(), S
         seed: args.seed,
         original,
         quiet: args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()),
+        before: resolved.before.clone(),
+        after: resolved.after.clone(),
+        limits,
     };
     let r = optimize::run(fmu.clone(), form.as_ref(), vehicle, &opts)?;
     print!("{}", report::table(&r));
@@ -90,39 +124,70 @@ fn optimize(fmu: Arc<Fmu>, vehicle: Vehicle, args: OptimizeArgs) -> Result<(), S
     Ok(())
 }
 
-fn simulate(fmu: &Fmu, defaults: Vehicle, args: &SimulateArgs) -> Result<(), String> {
+/// The original curve's Fourier fit, said on standard error.
+fn fit_original(fourier: &Fourier, curve: &curves::Curve) -> Result<Vec<f64>, String> {
+    let (z, fit) = fourier.fit(&curve.points)?;
+    eprintln!(
+        "original curve {}: {} points fitted by {} harmonics, RMS residual {:.1} N",
+        curve.name,
+        curve.points.len(),
+        fourier.harmonics,
+        fit.rms
+    );
+    Ok(z)
+}
+
+fn flight_curve(flight: &simulate::Flight) -> curves::Curve {
+    curves::Curve {
+        name: flight.label.clone(),
+        points: flight.thrust.clone(),
+        eng: None,
+    }
+}
+
+fn simulate(fmu: &Fmu, args: &SimulateArgs) -> Result<(), String> {
     if args.dt.is_nan() || args.dt <= 0.0 {
         return Err(format!("--dt {} must be positive", args.dt));
     }
-    let v = &args.vehicle;
-    let vehicle = Vehicle {
-        m0: v.m0.unwrap_or(defaults.m0),
-        m_fuel: v.m_fuel.unwrap_or(defaults.m_fuel),
-        isp: v.isp.unwrap_or(defaults.isp),
-        ..defaults
+    let series = SeriesRequest {
+        a0: args.a0,
+        a: args.a.clone(),
+        b: args.b.clone(),
+        omega: args.omega,
+        t_burn: args.t_burn,
     };
-    let flight = match &args.curve {
-        Some(path) => {
-            simulate::table_flight(curves::load(path)?, args.t_burn, &vehicle, fmu.sizes())?
+    let given = args.a0.is_some() || !args.a.is_empty() || !args.b.is_empty();
+    let motor = match &args.curve {
+        Some(path) => Some(Motor::Table(curves::load(path)?)),
+        None if given || args.omega.is_some() => Some(Motor::Series(series.clone())),
+        None => None,
+    };
+    let v = &args.vehicle;
+    let resolved = vehicle::from_args(fmu, v.vehicle.as_deref(), &v.overrides(), motor)?;
+    resolved.notes.iter().for_each(|n| println!("{n}"));
+    let vehicle = resolved.vehicle;
+    let flight = match &resolved.motor {
+        Some(Motor::Table(c)) => {
+            simulate::table_flight(c.clone(), args.t_burn, &vehicle, fmu.sizes())?
         }
-        None => {
-            let request = SeriesRequest {
-                a0: args.a0,
-                a: args.a.clone(),
-                b: args.b.clone(),
-                omega: args.omega,
-                t_burn: args.t_burn,
+        Some(Motor::Series(s)) => {
+            let s = SeriesRequest {
+                t_burn: args.t_burn.or(s.t_burn),
+                ..s.clone()
             };
-            simulate::series_flight(&request, &vehicle, fmu.sizes())?
+            simulate::series_flight(&s, &vehicle, fmu.sizes())?
         }
+        None => simulate::series_flight(&series, &vehicle, fmu.sizes())?,
     };
     flight.notes.iter().for_each(|note| println!("{note}"));
-    let rail = v.rail_length.or_else(|| {
-        let (rail, note) = simulate::launch_rail(&flight, &vehicle)?;
-        println!("{note}");
-        Some(rail)
-    });
-    let setup = flight.fmu_setup(&vehicle, rail);
+    let rail = (!resolved.rail_given)
+        .then(|| {
+            let (rail, note) = simulate::launch_rail(&flight, &vehicle)?;
+            println!("{note}");
+            Some(rail)
+        })
+        .flatten();
+    let setup = resolved.setup(&flight.fmu_setup(rail));
     let summary = fmu::fly(fmu, &setup).map_err(|e| e.to_string())?;
     print!("{}", simulate::report(&flight, &vehicle, &summary));
     if let Some(p) = &args.json {

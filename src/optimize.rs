@@ -9,11 +9,64 @@ use crate::fmu::{FlightSummary, Fmu};
 use crate::formulation::{Formulation, Fourier, Vehicle};
 use crate::pool::Pool;
 use crate::sqp::{self, Problem, Settings};
+use crate::variables::Value;
 
-/// The objective the SQP minimizes: -apogee in units of 10 km.
+/// The objective the SQP minimizes: -apogee in units of 10 km, plus the path limits'
+/// penalty.
 struct Objective<'a> {
     form: &'a dyn Formulation,
     pool: &'a mut Pool,
+    limits: PathLimits,
+}
+
+/// Path constraints on the flight: the largest g-load and dynamic pressure (the FMU's
+/// outputs `g_load_max` and `q_max`). The SQP's constraints are linear, so these enter the
+/// objective as a quadratic penalty on the relative violation, steep enough that the
+/// optimum exceeds a limit by a few 1e-4 of it (tests/optimize.rs measures it).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PathLimits {
+    pub max_g_load: Option<f64>,
+    pub max_q_pa: Option<f64>,
+}
+
+/// Weight of the squared relative violation, in objective units (10 km of apogee).
+const PENALTY: f64 = 100.0;
+/// Relative excess over a limit that the report still counts as meeting it.
+pub const LIMIT_TOLERANCE: f64 = 5e-3;
+
+impl PathLimits {
+    pub fn any(&self) -> bool {
+        self.max_g_load.is_some() || self.max_q_pa.is_some()
+    }
+
+    /// (limit, the flight's value) pairs of the limits set; a value the FMU does not
+    /// report is infinite.
+    fn pairs(&self, s: &FlightSummary) -> Vec<(f64, f64)> {
+        let inf = f64::INFINITY;
+        let mut v = Vec::new();
+        if let Some(g) = self.max_g_load {
+            v.push((g, s.g_load_max.unwrap_or(inf)));
+        }
+        if let Some(q) = self.max_q_pa {
+            v.push((q, s.q_max_pa.unwrap_or(inf)));
+        }
+        v
+    }
+
+    /// The penalty of a flight, objective units.
+    pub fn penalty(&self, s: &FlightSummary) -> f64 {
+        self.pairs(s)
+            .into_iter()
+            .map(|(limit, x)| PENALTY * (x / limit - 1.0).max(0.0).powi(2))
+            .sum()
+    }
+
+    /// Whether the flight stays within every limit (to LIMIT_TOLERANCE).
+    pub fn met(&self, s: &FlightSummary) -> bool {
+        self.pairs(s)
+            .into_iter()
+            .all(|(limit, x)| x <= limit * (1.0 + LIMIT_TOLERANCE))
+    }
 }
 
 const APOGEE_UNIT: f64 = 1e4;
@@ -29,7 +82,11 @@ impl Problem for Objective<'_> {
         self.pool
             .fly(&batch)
             .into_iter()
-            .map(|r| r.map_or(f64::INFINITY, |s| -s.apogee_m / APOGEE_UNIT))
+            .map(|r| {
+                r.map_or(f64::INFINITY, |s| {
+                    -s.apogee_m / APOGEE_UNIT + self.limits.penalty(&s)
+                })
+            })
             .collect()
     }
 
@@ -38,7 +95,7 @@ impl Problem for Objective<'_> {
     }
 }
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct Options {
     pub workers: usize,
     /// Multi-start points of the global stage.
@@ -47,6 +104,20 @@ pub struct Options {
     /// The original curve in the formulation's variables (stage 1 starts there).
     pub original: Option<Vec<f64>>,
     pub quiet: bool,
+    /// FMU set-up before the formulation's (the vehicle) and after it (`--set`).
+    pub before: Vec<(String, Value)>,
+    pub after: Vec<(String, Value)>,
+    pub limits: PathLimits,
+}
+
+impl Options {
+    /// A formulation's set-up with the vehicle's around it.
+    pub fn setup(&self, inner: Vec<(String, Value)>) -> Vec<(String, Value)> {
+        let mut s = self.before.clone();
+        s.extend(inner);
+        s.extend(self.after.iter().cloned());
+        s
+    }
 }
 
 /// One row of the report: a curve, re-flown through the FMU.
@@ -63,6 +134,8 @@ pub struct Stage {
     pub wall_s: f64,
     /// Thrust curve sampled for tables and plots: (t, F).
     pub curve: Vec<(f64, f64)>,
+    /// The curve's exact breakpoints (`Formulation::breakpoints`): the JSON's thrust_curve.
+    pub breakpoints: Vec<(f64, f64)>,
 }
 
 pub struct Report {
@@ -72,15 +145,28 @@ pub struct Report {
     pub stages: Vec<Stage>,
     pub total_flights: usize,
     pub wall_s: f64,
+    pub limits: PathLimits,
+    /// The FMU set-up around the formulation's (Options::before, Options::after).
+    pub before: Vec<(String, Value)>,
+    pub after: Vec<(String, Value)>,
 }
 
 impl Report {
-    /// The best stage (highest apogee).
+    /// The best stage: highest apogee less the path limits' penalty.
     pub fn best(&self) -> &Stage {
+        let score = |s: &Stage| s.flight.apogee_m - APOGEE_UNIT * self.limits.penalty(&s.flight);
         self.stages
             .iter()
-            .max_by(|a, b| a.flight.apogee_m.total_cmp(&b.flight.apogee_m))
+            .max_by(|a, b| score(a).total_cmp(&score(b)))
             .expect("at least the neutral stage")
+    }
+
+    /// A formulation's set-up with the vehicle's around it, as the stages flew.
+    pub fn setup(&self, inner: Vec<(String, Value)>) -> Vec<(String, Value)> {
+        let mut s = self.before.clone();
+        s.extend(inner);
+        s.extend(self.after.iter().cloned());
+        s
     }
 
     pub fn gain_pct(&self, s: &Stage) -> f64 {
@@ -116,6 +202,7 @@ fn describe(
         .map_or(0.0, |c| c.0);
     Ok(Stage {
         name: name.to_string(),
+        breakpoints: form.breakpoints(&z),
         z,
         flight,
         peak_thrust_n: peak,
@@ -153,6 +240,7 @@ pub fn run(
     let started = Instant::now();
     let mut setup = form.setup();
     setup.push(("rel_tol".into(), FLIGHT_RTOL.into()));
+    let setup = opts.setup(setup);
     let mut pool = Pool::new(fmu.clone(), setup, form.parameter_names(), opts.workers)?;
     let mut stages = Vec::new();
 
@@ -160,6 +248,7 @@ pub fn run(
     let neutral_form = Fourier::new(vehicle, 1, false, None);
     let mut neutral_setup = neutral_form.setup();
     neutral_setup.push(("rel_tol".into(), FLIGHT_RTOL.into()));
+    let neutral_setup = opts.setup(neutral_setup);
     let mut neutral_pool = Pool::new(fmu, neutral_setup, neutral_form.parameter_names(), 1)?;
     let t = Instant::now();
     let neutral = describe(
@@ -180,6 +269,7 @@ pub fn run(
     let mut objective = Objective {
         form,
         pool: &mut pool,
+        limits: opts.limits,
     };
 
     // Stage 1: local SQP from the original curve (the neutral one unless given).
@@ -246,5 +336,72 @@ pub fn run(
         total_flights: pool.flights() + neutral_pool.flights(),
         stages,
         wall_s: started.elapsed().as_secs_f64(),
+        limits: opts.limits,
+        before: opts.before.clone(),
+        after: opts.after.clone(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn flight(g: f64, q: f64) -> FlightSummary {
+        FlightSummary {
+            g_load_max: Some(g),
+            q_max_pa: Some(q),
+            ..FlightSummary::default()
+        }
+    }
+
+    #[test]
+    fn the_penalty_is_zero_within_the_limits_and_grows_with_the_violation() {
+        let l = PathLimits {
+            max_g_load: Some(10.0),
+            max_q_pa: Some(1e5),
+        };
+        assert_eq!(l.penalty(&flight(10.0, 1e5)), 0.0);
+        assert!(l.met(&flight(10.04, 1e5)));
+        assert!(!l.met(&flight(10.1, 1e5)));
+        let small = l.penalty(&flight(10.1, 1e5));
+        assert!((small - PENALTY * 1e-4).abs() < 1e-12, "{small}");
+        assert!(l.penalty(&flight(10.0, 1.2e5)) > small);
+        // An FMU that does not report the output cannot meet the limit.
+        let unknown = FlightSummary::default();
+        assert!(!l.met(&unknown) && l.penalty(&unknown).is_infinite());
+        assert_eq!(PathLimits::default().penalty(&unknown), 0.0);
+    }
+
+    /// The penalty under the SQP on a model problem shaped like the optimizer's: the
+    /// objective wants x large, the "g-load" x^2 is limited to 4. The optimum lands within
+    /// LIMIT_TOLERANCE of the limit.
+    #[test]
+    fn the_sqp_with_the_penalty_stops_at_the_limit() {
+        struct Model(PathLimits);
+        impl Problem for Model {
+            fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
+                zs.iter()
+                    .map(|z| {
+                        let s = flight(z[0] * z[0], 0.0);
+                        -0.05 * z[0] + self.0.penalty(&s)
+                    })
+                    .collect()
+            }
+            fn constraints(&self, _z: &[f64]) -> sqp::Constraints {
+                sqp::Constraints {
+                    lower: vec![0.0],
+                    upper: vec![10.0],
+                    ..Default::default()
+                }
+            }
+        }
+        let limits = PathLimits {
+            max_g_load: Some(4.0),
+            max_q_pa: None,
+        };
+        let out = sqp::minimize(&mut Model(limits), vec![0.5], &Settings::default());
+        let g = out.z[0] * out.z[0];
+        assert!(g > 4.0 * (1.0 - LIMIT_TOLERANCE), "{g}");
+        assert!(limits.met(&flight(g, 0.0)), "{g}");
+    }
 }

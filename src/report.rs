@@ -97,7 +97,14 @@ pub fn json(r: &Report) -> serde_json::Value {
         "flights": r.total_flights,
         "wall_s": r.wall_s,
         "stages": stages,
-        "thrust_curve": sampled(&best.curve, 20),
+        "g_load_max": best.flight.g_load_max,
+        "q_max_pa": best.flight.q_max_pa,
+        "limits": {
+            "max_g_load": r.limits.max_g_load,
+            "max_q_pa": r.limits.max_q_pa,
+            "met": r.limits.met(&best.flight),
+        },
+        "thrust_curve": best.breakpoints.iter().map(|&(t, f)| [t, f]).collect::<Vec<_>>(),
     })
 }
 
@@ -141,7 +148,7 @@ pub fn write_outputs(
         };
         let samples = fmu::trajectory(
             fmu,
-            &f.setup(),
+            &r.setup(f.setup()),
             &f.parameter_names(),
             &f.parameters(&z),
             TRAJECTORY_DT,
@@ -200,6 +207,7 @@ mod tests {
             flights: 0,
             wall_s: 0.0,
             curve: (0..points).map(|k| (k as f64, 100.0 * k as f64)).collect(),
+            breakpoints: vec![(0.0, 5.0), (1.0, 5.0), (1.0, 2.0), (2.0, 0.0)],
         }
     }
 
@@ -214,6 +222,9 @@ mod tests {
             ],
             total_flights: 7,
             wall_s: 1.0,
+            limits: Default::default(),
+            before: vec![],
+            after: vec![],
         }
     }
 
@@ -245,8 +256,11 @@ mod tests {
         assert_eq!(j["apogee_m"], 10_250.0);
         assert!((j["improvement_pct"].as_f64().unwrap() - 2.5).abs() < 1e-12);
         assert_eq!(j["stages"].as_array().unwrap().len(), 2);
-        let curve = j["thrust_curve"].as_array().unwrap();
-        assert_eq!(curve.last().unwrap(), &serde_json::json!([20.0, 2000.0]));
+        // The best stage's breakpoints, exactly: its step is two points at one time.
+        assert_eq!(
+            j["thrust_curve"],
+            serde_json::json!([[0.0, 5.0], [1.0, 5.0], [1.0, 2.0], [2.0, 0.0]])
+        );
         let table = table(&report());
         assert!(table.contains("| 7 FMU flights |"), "{table}");
     }

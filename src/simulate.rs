@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use crate::curves::{self, Curve, FourierSeries};
-use crate::fmu::{FlightSummary, Sample, Sizes};
+use crate::fmu::{FlightSummary, Sample, Sizes, FLIGHT_LIMIT_S};
 use crate::formulation::{table_model, Vehicle};
 use crate::impulse;
 use crate::output::{self, create_dir, curves_csv, trajectories_csv, with_cutoff};
@@ -45,13 +45,14 @@ pub fn table_flight(
         points: file,
         eng,
     } = curve;
+    // Steps (two points at one time) as the FMU's table holds them.
+    let file = curves::flyable(&file);
     let (n, max) = (file.len(), sizes.table_points);
     let mut notes = Vec::new();
     if let Some(h) = &eng {
         notes.push(format!(
-            "motor {} ({}), {n} points, propellant {} kg in the file; flying the vehicle's \
-             m_fuel = {} kg (--m-fuel to change)",
-            h.name, h.manufacturer, h.prop_mass_kg, vehicle.m_fuel
+            "motor {} ({}), {n} points; flying m_fuel = {} kg, Isp = {:.2} s",
+            h.name, h.manufacturer, vehicle.m_fuel, vehicle.isp
         ));
     }
     let points = curves::fit_table(&file, max);
@@ -165,12 +166,12 @@ pub fn launch_rail(flight: &Flight, vehicle: &Vehicle) -> Option<(f64, String)> 
 }
 
 impl Flight {
-    /// Everything the FMU is set up with: the thrust model, the vehicle and the rail.
-    pub fn fmu_setup(&self, vehicle: &Vehicle, rail_length: Option<f64>) -> Vec<(String, Value)> {
+    /// The FMU set-up of this curve's flight (the vehicle's goes around it,
+    /// `vehicle::Resolved::setup`): the thrust model, the flight to the ground (for the
+    /// impact), and the rail if given.
+    pub fn fmu_setup(&self, rail_length: Option<f64>) -> Vec<(String, Value)> {
         let mut setup = self.setup.clone();
-        setup.push(("m_fuel".into(), vehicle.m_fuel.into()));
-        setup.push(("Isp".into(), vehicle.isp.into()));
-        setup.push(("m0".into(), vehicle.m0.into()));
+        setup.push(("end_at_apogee".into(), false.into()));
         if let Some(rail) = rail_length {
             setup.push(("rail_length".into(), rail.into()));
         }
@@ -241,6 +242,8 @@ pub fn report(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> String {
 /// The flight summary as `--json` writes it.
 pub fn json(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> serde_json::Value {
     let (impulse, negative) = flight.impulse;
+    // A flight the FMU ended before the host's limit ended at impact.
+    let impact = (s.t_end_s < FLIGHT_LIMIT_S).then_some(s.t_end_s);
     serde_json::json!({
         "curve": flight.label,
         "t_burn_s": flight.t_burn,
@@ -251,6 +254,14 @@ pub fn json(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> serde_json
         "apogee_m": s.apogee_m,
         "t_apogee_s": s.t_apogee_s,
         "fuel_kg": s.fuel_used_kg,
+        "m0_kg": vehicle.m0,
+        "isp_s": vehicle.isp,
+        "impact_range_m": impact.map(|_| s.r_end_m),
+        "t_impact_s": impact,
+        "q_max_pa": s.q_max_pa,
+        "mach_max": s.mach_max,
+        "g_load_max": s.g_load_max,
+        "v_rail_ms": s.v_rail_ms,
     })
 }
 
@@ -335,6 +346,7 @@ mod tests {
             fuel_used_kg,
             negative_impulse_ns: 0.0,
             t_end_s: 40.0,
+            ..FlightSummary::default()
         }
     }
 
@@ -380,8 +392,10 @@ mod tests {
     fn a_motor_file_says_whose_propellant_is_flown() {
         let eng = curves::parse_eng("M1 75 500 P 2.5 4.0 Acme\n0.5 3000\n3 0\n").unwrap();
         let f = table_flight(eng, None, &VEHICLE, SIZES).unwrap();
-        assert!(f.notes[0].starts_with("motor M1 (Acme), 3 points, propellant 2.5 kg"));
-        assert!(f.notes[0].contains("m_fuel = 10 kg"));
+        assert_eq!(
+            f.notes[0],
+            "motor M1 (Acme), 3 points; flying m_fuel = 10 kg, Isp = 200.00 s"
+        );
     }
 
     #[test]
@@ -444,15 +458,13 @@ mod tests {
     }
 
     #[test]
-    fn the_fmu_setup_carries_the_vehicle_and_the_rail() {
+    fn the_fmu_setup_flies_to_the_ground_with_the_rail() {
         let f = series_flight(&SeriesRequest::default(), &VEHICLE, SIZES).unwrap();
-        let setup = f.fmu_setup(&VEHICLE, Some(2.0));
+        let setup = f.fmu_setup(Some(2.0));
         let get = |name: &str| setup.iter().find(|p| p.0 == name).map(|p| p.1.clone());
-        assert_eq!(get("m0"), Some(Value::Real(30.0)));
-        assert_eq!(get("m_fuel"), Some(Value::Real(10.0)));
-        assert_eq!(get("Isp"), Some(Value::Real(200.0)));
+        assert_eq!(get("end_at_apogee"), Some(Value::Boolean(false)));
         assert_eq!(get("rail_length"), Some(Value::Real(2.0)));
-        assert_eq!(f.fmu_setup(&VEHICLE, None).len(), setup.len() - 1);
+        assert_eq!(f.fmu_setup(None).len(), setup.len() - 1);
     }
 
     #[test]

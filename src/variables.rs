@@ -158,9 +158,45 @@ impl Variables {
     }
 
     pub fn get(&self, name: &str) -> Result<&Variable, String> {
-        self.by_name
-            .get(name)
-            .ok_or_else(|| format!("the FMU has no variable named {name:?}"))
+        self.by_name.get(name).ok_or_else(|| {
+            format!(
+                "the FMU has no variable named {name:?} (closest: {})",
+                self.closest(name, CLOSEST).join(", ")
+            )
+        })
+    }
+
+    /// The `count` names nearest to `name` by edit distance (case-insensitive), nearest
+    /// first, ties in name order.
+    pub fn closest(&self, name: &str, count: usize) -> Vec<&str> {
+        let key = name.to_lowercase();
+        let mut ranked: Vec<(usize, &str)> = self
+            .by_name
+            .keys()
+            .map(|n| (edit_distance(&key, &n.to_lowercase()), n.as_str()))
+            .collect();
+        ranked.sort();
+        ranked.into_iter().take(count).map(|(_, n)| n).collect()
+    }
+
+    /// A value of `name`'s declared type from text: a number for a Real, an integer for an
+    /// Integer, `true` or `false` for a Boolean, an item name for an Enumeration.
+    pub fn parse(&self, name: &str, text: &str) -> Result<Value, String> {
+        let var = self.get(name)?;
+        let text = text.trim();
+        let bad = || format!("{name} = {text:?}: {name} is {}", describe(&var.kind));
+        let value = match &var.kind {
+            Kind::Real => Value::Real(text.parse().map_err(|_| bad())?),
+            Kind::Integer => Value::Integer(text.parse().map_err(|_| bad())?),
+            Kind::Boolean => match text {
+                "true" => Value::Boolean(true),
+                "false" => Value::Boolean(false),
+                _ => return Err(format!("{}, true or false", bad())),
+            },
+            Kind::Enumeration { .. } => Value::Item(text.to_string()),
+        };
+        self.resolve(name, &value)?;
+        Ok(value)
     }
 
     /// The start value of a Real variable.
@@ -214,6 +250,25 @@ impl Variables {
         };
         Ok((var.vr, typed))
     }
+}
+
+/// How many closest names an unknown name's error lists.
+const CLOSEST: usize = 5;
+
+/// Levenshtein distance over characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let substitute = diagonal + usize::from(ca != *cb);
+            diagonal = row[j + 1];
+            row[j + 1] = substitute.min(row[j] + 1).min(diagonal + 1);
+        }
+    }
+    row[b.len()]
 }
 
 fn item_names(items: &[(String, i32)]) -> String {
@@ -401,6 +456,36 @@ mod tests {
         assert_eq!(v.array_len("x"), 3);
         assert_eq!(v.array_len("xx"), 7);
         assert_eq!(v.array_len("mass"), 0);
+    }
+
+    #[test]
+    fn an_unknown_name_lists_the_closest_ones() {
+        let v = Variables::from_xml(XML).unwrap();
+        let e = v.get("mas").unwrap_err();
+        assert!(
+            e.starts_with("the FMU has no variable named \"mas\" (closest: mass, "),
+            "{e}"
+        );
+        assert_eq!(v.closest("Mode", 1), ["mode"]);
+        assert_eq!(v.closest("x[4]", 3), ["x[1]", "x[2]", "x[3]"]);
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(edit_distance("", "abc"), 3);
+    }
+
+    #[test]
+    fn text_is_parsed_as_the_declared_type() {
+        let v = Variables::from_xml(XML).unwrap();
+        assert_eq!(v.parse("mass", "2.5"), Ok(Value::Real(2.5)));
+        assert_eq!(v.parse("count", " 7 "), Ok(Value::Integer(7)));
+        assert_eq!(v.parse("stop", "false"), Ok(Value::Boolean(false)));
+        assert_eq!(v.parse("mode", "slow"), Ok(Value::item("slow")));
+        let e = v.parse("count", "7.5").unwrap_err();
+        assert_eq!(e, "count = \"7.5\": count is an Integer");
+        let e = v.parse("stop", "yes").unwrap_err();
+        assert!(e.ends_with("a Boolean, true or false"), "{e}");
+        let e = v.parse("mode", "medium").unwrap_err();
+        assert!(e.contains("is not an item of Mode (slow, fast)"), "{e}");
+        assert!(v.parse("mass", "heavy").is_err());
     }
 
     #[test]

@@ -22,6 +22,7 @@ fn optimize(form: &dyn Formulation, starts: usize) -> (Arc<Fmu>, Report) {
         seed: 7,
         original: None,
         quiet: true,
+        ..Options::default()
     };
     let report = run(fmu.clone(), form, paper(), &opts).unwrap();
     (fmu, report)
@@ -129,4 +130,124 @@ fn boost_sustain_optimum_sits_near_goddards_singular_arc() {
     );
     assert!(mean.abs() < 0.01, "mean residual {mean}");
     assert!(worst < 0.05, "largest residual {worst}");
+}
+
+/// Fly a thrust table given by its exact breakpoints (steps as two points at one time)
+/// through the FMU's table model, in a fresh instance at the FMU's default tolerance.
+fn fly_breakpoints(fmu: &Fmu, points: &[(f64, f64)]) -> apogee::fmu::FlightSummary {
+    let table = apogee::curves::flyable(points);
+    let mut setup = apogee::formulation::table_model(table.len());
+    let t_end = table[table.len() - 1].0;
+    setup.push(("t_burn".into(), (t_end + 1.0).into()));
+    for (k, (t, f)) in table.iter().enumerate() {
+        setup.push((format!("table_t[{}]", k + 1), (*t).into()));
+        setup.push((format!("table_F[{}]", k + 1), (*f).into()));
+    }
+    apogee::fmu::fly(fmu, &setup).unwrap()
+}
+
+/// The JSON's thrust_curve of the dual-thrust optimum is its exact breakpoints, boost to
+/// sustain as a step: re-flown as a table it gives the same apogee and propellant.
+#[test]
+fn the_exported_dual_thrust_curve_refies_to_the_same_apogee_and_fuel() {
+    let v = paper();
+    let dual = DualThrust {
+        vehicle: v,
+        peak: 2.0 * v.neutral_thrust(),
+    };
+    let (fmu, r) = optimize(&dual, 2);
+    let j = apogee::report::json(&r);
+    let curve: Vec<(f64, f64)> = j["thrust_curve"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+        .collect();
+    assert_eq!(curve.len(), 5, "{curve:?}");
+    assert_eq!(
+        curve[1].0, curve[2].0,
+        "the boost-to-sustain step: {curve:?}"
+    );
+    assert_eq!((curve[3].0, curve[4]), (curve[4].0, (curve[4].0, 0.0)));
+    let best = r.best();
+    let again = fly_breakpoints(&fmu, &curve);
+    let da = again.apogee_m - best.flight.apogee_m;
+    let df = again.fuel_used_kg - best.flight.fuel_used_kg;
+    assert!(
+        da.abs() < 0.05,
+        "apogee {} vs {}",
+        again.apogee_m,
+        best.flight.apogee_m
+    );
+    assert!(
+        df.abs() < 1e-6,
+        "fuel {} vs {}",
+        again.fuel_used_kg,
+        best.flight.fuel_used_kg
+    );
+    assert!((again.fuel_used_kg - v.m_fuel).abs() < 1e-6);
+}
+
+/// The outputs the path constraints need (issue 11's new FMU outputs).
+const PATH_OUTPUTS: [&str; 2] = ["g_load_max", "q_max"];
+
+fn require_path_outputs(fmu: &Fmu) {
+    let missing: Vec<&str> = PATH_OUTPUTS
+        .into_iter()
+        .filter(|n| !fmu.has(&[n]))
+        .collect();
+    assert!(
+        missing.is_empty(),
+        "GATED on issue 11: the packaged FMU lacks the outputs {missing:?}; this test runs \
+         once the FMU branch that adds them is merged"
+    );
+}
+
+/// GATED on issue 11 (FMU outputs g_load_max, q_max): `--max-g-load` below the
+/// unconstrained optimum's g-load gives an optimum whose re-flown g_load_max is within
+/// 0.5 % of the limit, at a lower apogee, for the Fourier and dual-thrust formulations.
+#[test]
+#[ignore = "GATED on issue 11: needs the FMU outputs g_load_max and q_max (run with --ignored after the merge)"]
+fn a_g_load_limit_below_the_optimums_is_met_at_a_lower_apogee() {
+    let fmu = Arc::new(Fmu::load(&default_path()).unwrap());
+    require_path_outputs(&fmu);
+    let v = paper();
+    let peak = 2.0 * v.neutral_thrust();
+    let forms: [Box<dyn Formulation>; 2] = [
+        Box::new(Fourier::new(v, 6, false, Some(peak))),
+        Box::new(DualThrust { vehicle: v, peak }),
+    ];
+    for form in &forms {
+        let (_, free) = optimize(form.as_ref(), 2);
+        let g_free = free.best().flight.g_load_max.unwrap();
+        let limit = 0.8 * g_free;
+        let opts = Options {
+            workers: 2,
+            starts: 2,
+            seed: 7,
+            quiet: true,
+            limits: apogee::optimize::PathLimits {
+                max_g_load: Some(limit),
+                max_q_pa: None,
+            },
+            ..Options::default()
+        };
+        let r = run(fmu.clone(), form.as_ref(), v, &opts).unwrap();
+        let best = r.best();
+        let vrs = fmu.vrs(&form.parameter_names()).unwrap();
+        let mut flyer = Flyer::new(&fmu, &form.setup()).unwrap();
+        let again = flyer.fly(&vrs, &form.parameters(&best.z)).unwrap();
+        let g = again.g_load_max.unwrap();
+        assert!(
+            (g / limit - 1.0).abs() < 5e-3,
+            "{}: g-load {g} vs limit {limit}",
+            form.name()
+        );
+        assert!(
+            best.flight.apogee_m < free.best().flight.apogee_m,
+            "{}",
+            form.name()
+        );
+        assert_eq!(apogee::report::json(&r)["limits"]["met"], true);
+    }
 }
