@@ -73,17 +73,14 @@ fn optimize(fmu: Arc<Fmu>, args: OptimizeArgs) -> Result<(), String> {
     }
     let bounded = peak.unwrap_or(COEFFICIENT_BOUND);
     let fourier = Fourier::new(vehicle, args.harmonics, args.half_period, peak);
-    let original = match (&args.original, &resolved.motor, args.formulation) {
-        (Some(_), _, Form::Free | Form::DualThrust) => {
+    // The vehicle's motor gives the propellant, Isp and burn; stage 1 starts from the
+    // neutral curve unless --original says otherwise.
+    let original = match (&args.original, args.formulation) {
+        (Some(_), Form::Free | Form::DualThrust) => {
             return Err("--original applies to --formulation fourier".into())
         }
-        (Some(path), ..) => Some(fit_original(&fourier, &curves::load(path)?)?),
-        (None, Some(Motor::Table(c)), Form::Fourier) => Some(fit_original(&fourier, c)?),
-        (None, Some(Motor::Series(s)), Form::Fourier) => {
-            let flight = simulate::series_flight(s, &vehicle, fmu.sizes())?;
-            Some(fit_original(&fourier, &flight_curve(&flight))?)
-        }
-        _ => None,
+        (Some(path), _) => Some(fit_original(&fourier, &curves::load(path)?)?),
+        (None, _) => None,
     };
     let form: Box<dyn Formulation> = match args.formulation {
         Form::Fourier => Box::new(fourier),
@@ -135,14 +132,6 @@ fn fit_original(fourier: &Fourier, curve: &curves::Curve) -> Result<Vec<f64>, St
         fit.rms
     );
     Ok(z)
-}
-
-fn flight_curve(flight: &simulate::Flight) -> curves::Curve {
-    curves::Curve {
-        name: flight.label.clone(),
-        points: flight.thrust.clone(),
-        eng: None,
-    }
 }
 
 fn simulate(fmu: &Fmu, args: &SimulateArgs) -> Result<(), String> {

@@ -113,10 +113,7 @@ pub struct Options {
 impl Options {
     /// A formulation's set-up with the vehicle's around it.
     pub fn setup(&self, inner: Vec<(String, Value)>) -> Vec<(String, Value)> {
-        let mut s = self.before.clone();
-        s.extend(inner);
-        s.extend(self.after.iter().cloned());
-        s
+        crate::vehicle::around(&self.before, &inner, &self.after)
     }
 }
 
@@ -163,10 +160,7 @@ impl Report {
 
     /// A formulation's set-up with the vehicle's around it, as the stages flew.
     pub fn setup(&self, inner: Vec<(String, Value)>) -> Vec<(String, Value)> {
-        let mut s = self.before.clone();
-        s.extend(inner);
-        s.extend(self.after.iter().cloned());
-        s
+        crate::vehicle::around(&self.before, &inner, &self.after)
     }
 
     pub fn gain_pct(&self, s: &Stage) -> f64 {

@@ -316,11 +316,17 @@ pub struct Resolved {
 impl Resolved {
     /// The whole set-up around a thrust model's.
     pub fn setup(&self, inner: &[(String, Value)]) -> Vec<(String, Value)> {
-        let mut s = self.before.clone();
-        s.extend_from_slice(inner);
-        s.extend_from_slice(&self.after);
-        s
+        around(&self.before, inner, &self.after)
     }
+}
+
+/// `inner` set-up with `before` ahead of it and `after` behind (later values win).
+pub fn around(
+    before: &[(String, Value)],
+    inner: &[(String, Value)],
+    after: &[(String, Value)],
+) -> Vec<(String, Value)> {
+    [before, inner, after].concat()
 }
 
 /// The last Real value set for `name`, if any.
