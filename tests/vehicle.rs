@@ -337,3 +337,32 @@ fn the_kestrel_vehicle_flies_with_its_drag_curve_wind_and_site() {
     ]);
     assert_ne!(num(&json(&k), "apogee_m"), num(&j, "apogee_m"));
 }
+
+#[test]
+fn site_and_limits_sections_reach_the_fmu_and_the_optimizer() {
+    let dir = scratch("site-limits");
+    // [site] launch_angle_deg is gamma0 in radians, and the rail its rail_length.
+    let file = write(
+        &dir,
+        "site.toml",
+        "[site]\nlaunch_angle_deg = 80.0\nrail_length = 2.0\n",
+    );
+    let from_file = ok(&["simulate", "--vehicle", &file]);
+    let gamma0 = format!("gamma0={}", 80.0f64.to_radians());
+    let by_set = ok(&["simulate", "--set", &gamma0, "--set", "rail_length=2"]);
+    assert_eq!(from_file, by_set);
+    assert!(
+        number_after(&from_file, "apogee     ") < 12_000.0,
+        "{from_file}"
+    );
+    // [limits] peak_thrust is optimize's bound unless the command line gives one.
+    let file = write(&dir, "limits.toml", "[limits]\npeak_thrust = 100.0\n");
+    fails(
+        &["optimize", "--vehicle", &file],
+        "the vehicle file's [limits] peak_thrust: a peak of 100.0 N cannot deliver",
+    );
+    fails(
+        &["optimize", "--vehicle", &file, "--peak-thrust", "200"],
+        "--peak-thrust 200: a peak of 200.0 N",
+    );
+}
