@@ -32,6 +32,23 @@ pub fn table(r: &Report) -> String {
         "flights",
         "wall_s"
     );
+    if r.limits.any() {
+        let best = r.best();
+        let shown = |x: Option<f64>| x.map_or("not reported".into(), |x| format!("{x:.1}"));
+        let _ = writeln!(
+            s,
+            "path limits: g-load {} (max {}), q {} Pa (max {}): {}",
+            shown(best.flight.g_load_max),
+            shown(r.limits.max_g_load),
+            shown(best.flight.q_max_pa),
+            shown(r.limits.max_q_pa),
+            if r.limits.met(&best.flight) {
+                "met by the best stage"
+            } else {
+                "NOT met by the best stage"
+            }
+        );
+    }
     for st in &r.stages {
         let _ = writeln!(
             s,

@@ -366,3 +366,20 @@ fn site_and_limits_sections_reach_the_fmu_and_the_optimizer() {
         "--peak-thrust 200: a peak of 200.0 N",
     );
 }
+
+#[test]
+fn a_table_with_a_step_flies_the_steps_impulse() {
+    let dir = scratch("step");
+    // 2 s at 4000 N, a step down to 500 N for 8 s: 12 000 N s.
+    let csv = write(
+        &dir,
+        "step.csv",
+        "t,F\n0,4000\n2,4000\n2,500\n10,500\n10,0\n",
+    );
+    let j = dir.join("s.json");
+    ok(&["simulate", &csv, "--json", j.to_str().unwrap()]);
+    let j = json(&j);
+    assert!((num(&j, "impulse_ns") - 12_000.0).abs() < 1e-6, "{j}");
+    let c = num(&j, "fuel_impulse_ns") / num(&j, "m_fuel_kg");
+    assert!((num(&j, "fuel_kg") - 12_000.0 / c).abs() < 1e-6, "{j}");
+}
