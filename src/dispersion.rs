@@ -247,6 +247,8 @@ const FLIGHT_LIMIT_S: f64 = 1.0e5;
 /// One worker's instance: every sample is a fresh flight from fmi2Reset.
 pub struct ImpactFlyer<'a> {
     fmu: &'a Fmu,
+    /// The instance's name, under which `fmu_log` keeps what the FMU says.
+    id: String,
     instance: InstanceCS,
     base: Vec<(String, Value)>,
     names: Vec<String>,
@@ -257,7 +259,7 @@ pub struct ImpactFlyer<'a> {
 impl<'a> ImpactFlyer<'a> {
     /// An instance that flies `base` with the Real parameters `names` set per sample.
     pub fn new(fmu: &'a Fmu, base: &[(String, Value)], names: &[String]) -> Result<Self, String> {
-        let instance = fmu.instance("dispersion").map_err(|e| e.to_string())?;
+        let (id, instance) = fmu.instance().map_err(|e| e.to_string())?;
         let mut base = base.to_vec();
         // The flight goes to the ground, and ends there.
         base.push(("end_at_apogee".into(), Value::Boolean(false)));
@@ -266,6 +268,7 @@ impl<'a> ImpactFlyer<'a> {
         }
         Ok(Self {
             fmu,
+            id,
             instance,
             base,
             names: names.to_vec(),
@@ -278,56 +281,55 @@ impl<'a> ImpactFlyer<'a> {
         })
     }
 
-    /// Fly one sample to ground impact.
+    /// Fly one sample to ground impact. A refusal carries the FMU's own message.
     pub fn fly(&mut self, values: &[f64]) -> Result<Outcome, String> {
-        let inst = &mut self.instance;
-        fmu::call(|| "fmi2Reset".into(), Common::reset(inst)).map_err(|e| e.to_string())?;
+        self.try_fly(values).map_err(|e| e.to_string())
+    }
+
+    fn try_fly(&mut self, values: &[f64]) -> fmu::Result<Outcome> {
+        let (id, inst) = (self.id.as_str(), &mut self.instance);
+        fmu::call(id, || "fmi2Reset".into(), Common::reset(inst))?;
         for (name, value) in &self.base {
-            fmu::set(self.fmu, inst, name, value).map_err(|e| e.to_string())?;
+            fmu::set(self.fmu, inst, id, name, value)?;
         }
         for ((vr, x), name) in self.vrs.iter().zip(values).zip(&self.names) {
-            fmu::call(
-                || format!("setting {name} = {x}"),
-                inst.set_real(&[*vr], &[*x]),
-            )
-            .map_err(|e| e.to_string())?;
+            let what = || format!("setting {name} = {x}");
+            fmu::call(id, what, inst.set_real(&[*vr], &[*x]))?;
         }
-        let inst = &mut self.instance;
         fmu::call(
+            id,
             || "fmi2SetupExperiment".into(),
             inst.setup_experiment(None, 0.0, None),
-        )
-        .and_then(|_| {
-            fmu::call(
-                || "fmi2EnterInitializationMode".into(),
-                Common::enter_initialization_mode(inst),
-            )
-        })
-        .and_then(|_| {
-            fmu::call(
-                || "fmi2ExitInitializationMode".into(),
-                Common::exit_initialization_mode(inst),
-            )
-        })
-        .map_err(|e| e.to_string())?;
+        )?;
+        fmu::call(
+            id,
+            || "fmi2EnterInitializationMode".into(),
+            Common::enter_initialization_mode(inst),
+        )?;
+        fmu::call(
+            id,
+            || "fmi2ExitInitializationMode".into(),
+            Common::exit_initialization_mode(inst),
+        )?;
         let t_impact = match inst.do_step(0.0, FLIGHT_LIMIT_S, true) {
-            Err(Fmi2Error::Discard) => {
-                fmu::call(|| "fmi2GetRealStatus".into(), inst.last_successful_time())
-                    .map_err(|e| e.to_string())?
-            }
+            Err(Fmi2Error::Discard) => fmu::call(
+                id,
+                || "fmi2GetRealStatus".into(),
+                inst.last_successful_time(),
+            )?,
             Ok(_) => {
-                return Err(format!(
+                return Err(fmu::Error::Value(format!(
                     "no ground impact within {FLIGHT_LIMIT_S} s of flight"
-                ))
+                )))
             }
-            Err(e) => return Err(format!("fmi2DoStep failed: fmi2{e}")),
+            Err(error) => fmu::call(id, || "fmi2DoStep".into(), Err(error))?,
         };
         let mut out = [0.0; 5];
         fmu::call(
+            id,
             || "fmi2GetReal".into(),
             inst.get_real(&self.outputs, &mut out),
-        )
-        .map_err(|e| e.to_string())?;
+        )?;
         Ok(Outcome {
             h_max: out[0],
             t_apogee: out[1],
@@ -336,6 +338,12 @@ impl<'a> ImpactFlyer<'a> {
             g_load_max: out[3],
             q_max: out[4],
         })
+    }
+}
+
+impl Drop for ImpactFlyer<'_> {
+    fn drop(&mut self) {
+        crate::fmu_log::forget(&self.id);
     }
 }
 

@@ -1,9 +1,11 @@
 //! apogee: thrust-profile optimization of a sounding rocket through the Rocket3DOF FMU.
 
+pub mod checks;
 pub mod curves;
 pub mod dispersion;
 pub mod fit;
 pub mod fmu;
+pub mod fmu_log;
 pub mod formulation;
 pub mod goddard;
 pub mod impulse;
@@ -16,3 +18,4 @@ pub mod simulate;
 pub mod sqp;
 pub mod stats;
 pub mod variables;
+pub mod vehicle;

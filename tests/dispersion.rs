@@ -189,9 +189,8 @@ fn failing_samples_are_reported_and_the_campaign_goes_on() {
             assert!(row[e].contains("m_fuel"), "the FMU's reason: {:?}", row[e]);
         }
     }
-    assert_eq!(
+    assert!(
         j["h_max"]["mean"].is_number(),
-        true,
         "statistics of the samples that flew"
     );
 }
