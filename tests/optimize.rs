@@ -249,3 +249,43 @@ fn a_g_load_limit_below_the_optimums_is_met_at_a_lower_apogee() {
         assert_eq!(apogee::report::json(&r)["limits"]["met"], true);
     }
 }
+
+/// The paper's absolute figures (README, "What the paper's figures show"): its Table 1 with
+/// the skin friction of its eq. 2.8-2.10 (examples/vehicles/paper-skin-friction.toml) flies
+/// the neutral curve to the paper's 9351 m, and the paper's own optimization (n = 6, peak 2x
+/// neutral) reaches at least the 9588 m it reports.
+#[test]
+fn with_skin_friction_the_papers_absolute_figures_come_back() {
+    let json = std::env::temp_dir().join(format!("apogee-sf-{}.json", std::process::id()));
+    let vehicle = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/vehicles/paper-skin-friction.toml"
+    );
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_apogee"))
+        .args([
+            "optimize",
+            "--quiet",
+            "--no-out",
+            "--starts",
+            "2",
+            "--vehicle",
+            vehicle,
+        ])
+        .arg("--json")
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_file(&json).ok();
+    let neutral = j["neutral_apogee_m"].as_f64().unwrap();
+    let best = j["apogee_m"].as_f64().unwrap();
+    assert!((neutral - 9351.0).abs() < 2.0, "neutral apogee {neutral}");
+    assert!(best >= 9588.0, "optimum {best}");
+    assert!((j["fuel_kg"].as_f64().unwrap() - 10.84).abs() < 1e-6);
+}
