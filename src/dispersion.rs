@@ -638,9 +638,15 @@ fn progress(total: u64, quiet: bool) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(total);
     bar.set_style(
         indicatif::ProgressStyle::with_template(
-            "{spinner} [{bar:40}] {human_pos}/{human_len} flights, {per_sec}, {elapsed} (eta {eta})",
+            "{spinner} [{bar:40}] {human_pos}/{human_len} flights, {rate} flights/s, {elapsed} (eta {eta})",
         )
         .expect("template")
+        .with_key(
+            "rate",
+            |state: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
+                let _ = write!(w, "{:.0}", state.per_sec());
+            },
+        )
         .progress_chars("=> "),
     );
     bar
