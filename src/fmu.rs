@@ -197,8 +197,11 @@ pub struct Flyer {
     /// The instance's name, under which fmu_log keeps its messages.
     name: String,
     snapshot: FmuState,
-    summary_vrs: [u32; 5],
-    optional_vrs: [Option<u32>; 4],
+    /// The summary's value references, then those of the optional outputs the FMU has: read
+    /// in one fmi2GetReal (each call evaluates the FMU's outputs once).
+    read_vrs: Vec<u32>,
+    /// Where each optional output is in `read_vrs`, if the FMU has it.
+    optional_at: [Option<usize>; 4],
     sample_vrs: [u32; 7],
     end_at_apogee_vr: u32,
 }
@@ -241,12 +244,19 @@ impl Flyer {
             }
         };
         let snapshot = Self::initialize(fmu, &mut instance, &id, setup).map_err(forget)?;
+        let mut read_vrs = fmu.vrs(&SUMMARY)?;
+        let optional_at = OPTIONAL.map(|n| {
+            fmu.vr(n).ok().map(|vr| {
+                read_vrs.push(vr);
+                read_vrs.len() - 1
+            })
+        });
         Ok(Self {
             instance,
             name: id,
             snapshot,
-            summary_vrs: fmu.vrs(&SUMMARY)?.try_into().expect("5 names"),
-            optional_vrs: OPTIONAL.map(|n| fmu.vr(n).ok()),
+            read_vrs,
+            optional_at,
             sample_vrs: fmu.vrs(&SAMPLE)?.try_into().expect("7 names"),
             end_at_apogee_vr: fmu.vr("end_at_apogee")?,
         })
@@ -312,25 +322,13 @@ impl Flyer {
                 return Err(failed(id, what, error));
             }
         };
-        let mut out = [0.0; 5];
-        let vrs = self.summary_vrs;
+        let mut out = vec![0.0; self.read_vrs.len()];
         call(
             id,
             || "fmi2GetReal".into(),
-            self.instance.get_real(&vrs, &mut out),
+            self.instance.get_real(&self.read_vrs, &mut out),
         )?;
-        let mut optional = [None; 4];
-        for (k, vr) in self.optional_vrs.iter().enumerate() {
-            if let Some(vr) = vr {
-                let mut x = [0.0];
-                call(
-                    id,
-                    || format!("fmi2GetReal of {}", OPTIONAL[k]),
-                    self.instance.get_real(&[*vr], &mut x),
-                )?;
-                optional[k] = Some(x[0]);
-            }
-        }
+        let optional = self.optional_at.map(|at| at.map(|k| out[k]));
         Ok(FlightSummary {
             apogee_m: out[0],
             t_apogee_s: out[1],
