@@ -1,0 +1,249 @@
+//! What a campaign flies: the dispersed parameters (`--sigma`, `--uniform`), the draws, one
+//! stream per sample seeded by (seed, sample) alone, and samples given in a CSV.
+
+use crate::fmu::Fmu;
+use crate::variables::{Kind, Value};
+
+use super::results::RESULT_COLUMNS;
+
+/// How a parameter is dispersed around its nominal value.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Spread {
+    /// Normal, with this standard deviation (in the parameter's unit).
+    Normal(f64),
+    /// Uniform on [lo, hi].
+    Uniform(f64, f64),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Dispersed {
+    pub name: String,
+    pub spread: Spread,
+}
+
+/// `NAME=VALUE`: a normal one-sigma.
+pub fn parse_sigma(arg: &str) -> Result<Dispersed, String> {
+    let (name, value) = arg
+        .split_once('=')
+        .ok_or_else(|| format!("--sigma {arg}: expected NAME=VALUE"))?;
+    let sigma: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| format!("--sigma {arg}: {value:?} is not a number"))?;
+    if !(sigma.is_finite() && sigma >= 0.0) {
+        return Err(format!("--sigma {arg}: a standard deviation must be >= 0"));
+    }
+    Ok(Dispersed {
+        name: name.trim().to_string(),
+        spread: Spread::Normal(sigma),
+    })
+}
+
+/// `NAME=LO,HI`: uniform on [LO, HI].
+pub fn parse_uniform(arg: &str) -> Result<Dispersed, String> {
+    let bad = || format!("--uniform {arg}: expected NAME=LO,HI with LO <= HI");
+    let (name, range) = arg.split_once('=').ok_or_else(bad)?;
+    let (lo, hi) = range.split_once(',').ok_or_else(bad)?;
+    let (lo, hi): (f64, f64) = (
+        lo.trim().parse().map_err(|_| bad())?,
+        hi.trim().parse().map_err(|_| bad())?,
+    );
+    if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+        return Err(bad());
+    }
+    Ok(Dispersed {
+        name: name.trim().to_string(),
+        spread: Spread::Uniform(lo, hi),
+    })
+}
+
+/// The samples to fly: the varied Real parameters and, per sample, its number and values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Samples {
+    pub names: Vec<String>,
+    pub rows: Vec<(u64, Vec<f64>)>,
+}
+
+/// SplitMix64: the generator of one sample's stream (seeded by the campaign's seed and the
+/// sample's number, so no sample depends on another).
+struct SplitMix(u64);
+
+impl SplitMix {
+    fn new(seed: u64, sample: u64) -> Self {
+        let mut g = Self(seed ^ 0x6a09_e667_f3bc_c908);
+        let s = g.next_u64() ^ sample.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        Self(s)
+    }
+
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in (0, 1): never 0, so that ln(u) is finite.
+    fn unit(&mut self) -> f64 {
+        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+
+    /// Standard normal (Box-Muller, one of the pair).
+    fn normal(&mut self) -> f64 {
+        let (u, v) = (self.unit(), self.unit());
+        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+    }
+}
+
+/// `n` samples, numbered 1..=n, of the dispersed parameters around `nominal` (one value per
+/// dispersed parameter, in order).
+pub fn draw(dispersed: &[Dispersed], nominal: &[f64], n: usize, seed: u64) -> Samples {
+    let rows = (1..=n as u64)
+        .map(|k| {
+            let mut g = SplitMix::new(seed, k);
+            let values = dispersed
+                .iter()
+                .zip(nominal)
+                .map(|(d, &x0)| match d.spread {
+                    Spread::Normal(sigma) => x0 + sigma * g.normal(),
+                    Spread::Uniform(lo, hi) => lo + (hi - lo) * g.unit(),
+                })
+                .collect();
+            (k, values)
+        })
+        .collect();
+    Samples {
+        names: dispersed.iter().map(|d| d.name.clone()).collect(),
+        rows,
+    }
+}
+
+/// Samples given in a CSV: a header naming Real FMU parameters (and optionally `sample`, the
+/// sample's number; rows are numbered 1.. otherwise), one sample per line. The result
+/// columns of a campaign's own CSV are ignored, so a campaign can be flown again.
+pub fn from_csv(text: &str, fmu: &Fmu) -> Result<Samples, String> {
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let (_, header) = lines
+        .next()
+        .ok_or("the CSV is empty: it needs a header line")?;
+    let columns: Vec<&str> = header.split(',').map(str::trim).collect();
+    let mut names = Vec::new();
+    let mut used = Vec::new(); // (column, is the sample number)
+    for (c, name) in columns.iter().enumerate() {
+        if *name == "sample" {
+            used.push((c, true));
+        } else if RESULT_COLUMNS.contains(name) {
+            continue;
+        } else {
+            real_parameter(fmu, name)?;
+            names.push(name.to_string());
+            used.push((c, false));
+        }
+    }
+    let mut rows = Vec::new();
+    for (i, line) in lines {
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if fields.len() != columns.len() {
+            return Err(format!(
+                "line {}: {} fields, the header has {}",
+                i + 1,
+                fields.len(),
+                columns.len()
+            ));
+        }
+        let mut id = rows.len() as u64 + 1;
+        let mut values = Vec::with_capacity(names.len());
+        for &(c, is_id) in &used {
+            let field = fields[c];
+            if is_id {
+                id = field
+                    .parse()
+                    .map_err(|_| format!("line {}: sample {field:?} is not a number", i + 1))?;
+            } else {
+                values.push(field.parse::<f64>().map_err(|_| {
+                    format!("line {}: {} = {field:?} is not a number", i + 1, columns[c])
+                })?);
+            }
+        }
+        rows.push((id, values));
+    }
+    Ok(Samples { names, rows })
+}
+
+/// A Real parameter of the FMU, or an error that says what the name is instead.
+fn real_parameter(fmu: &Fmu, name: &str) -> Result<(), String> {
+    let v = fmu.variables().get(name)?;
+    if v.kind != Kind::Real {
+        return Err(format!(
+            "{name} is not a Real parameter: only Real parameters are dispersed"
+        ));
+    }
+    Ok(())
+}
+
+/// The nominal value of each dispersed parameter: the base set-up's, else the FMU's start.
+pub fn nominal(fmu: &Fmu, base: &[(String, Value)], names: &[String]) -> Result<Vec<f64>, String> {
+    names
+        .iter()
+        .map(|name| {
+            real_parameter(fmu, name)?;
+            match base.iter().rev().find(|(n, _)| n == name) {
+                Some((_, Value::Real(x))) => Ok(*x),
+                Some((_, other)) => Err(format!("{name} = {other} is not a Real value")),
+                None => fmu.variables().start_real(name),
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::stats::summarize;
+
+    #[test]
+    fn draws_depend_on_the_seed_and_the_sample_only() {
+        let d = [
+            parse_sigma("CD=0.012").unwrap(),
+            parse_uniform("Isp=190,200").unwrap(),
+        ];
+        let a = draw(&d, &[0.24, 196.5], 1000, 7);
+        let b = draw(&d, &[0.24, 196.5], 10, 7);
+        assert_eq!(a.rows[..10], b.rows[..]);
+        assert_ne!(draw(&d, &[0.24, 196.5], 10, 8).rows, b.rows);
+        assert_eq!(a.names, ["CD", "Isp"]);
+    }
+
+    #[test]
+    fn normal_and_uniform_draws_have_their_moments() {
+        let d = [
+            parse_sigma("CD=0.5").unwrap(),
+            parse_uniform("Isp=10,20").unwrap(),
+        ];
+        let s = draw(&d, &[3.0, 0.0], 200_000, 1);
+        let col = |j: usize| s.rows.iter().map(move |r| r.1[j]);
+        let normal = summarize(col(0)).unwrap();
+        assert!((normal.mean - 3.0).abs() < 0.01, "{normal:?}");
+        assert!((normal.std - 0.5).abs() < 0.01, "{normal:?}");
+        // 1.96 sigma holds 95 % of a normal.
+        assert!(
+            (normal.p95 - (3.0 + 1.6449 * 0.5)).abs() < 0.01,
+            "{normal:?}"
+        );
+        let uniform = summarize(col(1)).unwrap();
+        assert!(uniform.min >= 10.0 && uniform.max <= 20.0);
+        assert!((uniform.mean - 15.0).abs() < 0.05);
+        assert!((uniform.std - 10.0 / 12f64.sqrt()).abs() < 0.02);
+    }
+
+    #[test]
+    fn bad_spreads_are_refused_with_the_rule() {
+        assert!(parse_sigma("CD").unwrap_err().contains("NAME=VALUE"));
+        assert!(parse_sigma("CD=x").unwrap_err().contains("not a number"));
+        assert!(parse_sigma("CD=-1").unwrap_err().contains(">= 0"));
+        assert!(parse_uniform("CD=2,1").unwrap_err().contains("LO <= HI"));
+    }
+}
