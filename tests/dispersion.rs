@@ -206,6 +206,10 @@ fn bad_options_are_errors_that_say_why() {
         ("--uniform CD=1,0", "LO <= HI"),
         ("--sigma skin_friction=1", "not a Real parameter"),
         ("--samples 10", "nothing is dispersed"),
+        (
+            "--vehicle examples/vehicles/kestrel.toml --sigma CD=0.01",
+            "disperse the table's points cd_table_cd[k]",
+        ),
     ] {
         let r = apogee(&common::words(&format!(
             "dispersion --quiet {args} --out {out}"

@@ -84,6 +84,7 @@ pub fn campaign(
                 return Err("--samples must be at least 1".into());
             }
             let names: Vec<String> = dispersed.iter().map(|d| d.name.clone()).collect();
+            unused_by_the_vehicle(&plan.base, &names)?;
             let x0 = nominal(fmu, &plan.base, &names)?;
             (
                 draw(&dispersed, &x0, plan.samples, plan.seed),
@@ -116,6 +117,24 @@ pub fn campaign(
     crate::output::write_json(&files.json, &json)?;
     plots(&files.plots, &flown, &nominal_flight)?;
     Ok(summary_text(&r, wall_s, workers, &nominal_flight, files))
+}
+
+/// A dispersed parameter that the vehicle does not use would change nothing, silently: the
+/// constant `CD` of a vehicle that flies a CD(Mach) table.
+fn unused_by_the_vehicle(base: &[(String, Value)], names: &[String]) -> Result<(), String> {
+    let table = base
+        .iter()
+        .rev()
+        .find(|(n, _)| n == "drag_model")
+        .is_some_and(|(_, v)| *v == Value::item("mach_table"));
+    if table && names.iter().any(|n| n == "CD") {
+        return Err(
+            "CD is not used by this vehicle: it flies drag_model = mach_table; \
+                    disperse the table's points cd_table_cd[k] instead"
+                .into(),
+        );
+    }
+    Ok(())
 }
 
 fn progress(total: u64, quiet: bool) -> indicatif::ProgressBar {
