@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{23c0843b-4367-c691-9118-6175e8be9c1f}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{ec298a48-5edf-4466-dd2b-1dcfb5132cb2}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -56,8 +56,8 @@
     </SimpleType>
     <SimpleType name="AfterImpact">
       <Enumeration>
-        <Item name="end" value="1" description="the flight ends: doStep returns fmi2Discard, fmi2Terminated is true"/>
-        <Item name="rest" value="2" description="the vehicle rests at its impact point: later doSteps return fmi2OK and advance the time, outputs stay those of the impact, landed is true (end_at_apogee still ends the flight at apogee with fmi2Discard)"/>
+        <Item name="end" value="1" description="the flight ends at ground impact"/>
+        <Item name="rest" value="2" description="the vehicle rests at its impact point: time goes on, the outputs stay those of the impact, landed is true (end_at_apogee still ends the flight at apogee)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -117,10 +117,10 @@
     <ScalarVariable name="geopotential" valueReference="15" description="convert geometric altitude to geopotential before the ISA (as JSBSim); false: altitude enters the ISA as geopotential (as MATLAB atmosisa)" causality="parameter" variability="tunable" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="end_at_apogee" valueReference="16" description="end the flight at apogee (doStep returns fmi2Discard and fmi2Terminated is true, as at ground impact)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="end_at_apogee" valueReference="16" description="end the flight at apogee, as at ground impact" causality="parameter" variability="tunable" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="rel_tol" valueReference="17" description="integrator relative tolerance when fmi2SetupExperiment defines none" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="rel_tol" valueReference="17" description="integrator relative tolerance when the host&apos;s experiment defines none" causality="parameter" variability="tunable" initial="exact">
       <Real start="1e-10" min="1e-14" max="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="thrust_model" valueReference="18" description="how the thrust is given" causality="parameter" variability="fixed" initial="exact">

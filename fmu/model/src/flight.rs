@@ -1,7 +1,7 @@
 //! One flight from ignition to ground impact: the integrator loop, the events that end a
 //! step (lift-off, rail exit, burn end, flame-out, ISA layer bases, wind profile points, CD
 //! table Mach numbers, thrust table points, impact),
-//! apogee location, and the outputs. Plain data (`Copy`): an FMU state is a copy of it.
+//! apogee location, and the outputs. Plain data (`Copy`): a saved state is a copy of it.
 
 use std::cell::Cell;
 
@@ -17,7 +17,7 @@ use crate::{aero, piecewise, thrust, wind};
 const MAX_STEP: f64 = 10.0;
 
 /// The most integrator steps (accepted and rejected) one `advance` may take: one to two
-/// seconds of CPU. A flight needs a few hundred; without a bound a host's single doStep
+/// seconds of CPU. A flight needs a few hundred; without a bound a host's single step request
 /// could run for days (a Fourier series at omega = 1e6 rad/s over a long burn, or a
 /// vacuum coast of 1e12 s at `MAX_STEP`), which to the host is a hang.
 pub const MAX_STEPS_PER_ADVANCE: u64 = 2_000_000;

@@ -8,7 +8,7 @@
 //! - [`peaks`]: the maxima of q, Mach number and g-load, located inside steps.
 //! - [`integrator`], [`flight`]: the Runge-Kutta pair and the flight loop with its events.
 //! - [`vars`]: the one table of the model's variables (names, types, units, rules, access),
-//!   from which a host interface (the FMU in `fmu/src`) and its description are built.
+//!   from which a host interface and its description are built.
 //! - [`text`]: number formatting for messages.
 //!
 //! Unit-testable on its own and usable as a Rust library.

@@ -20,7 +20,7 @@ enumerated! {
             "Fourier series a0 + sum a[i] cos(i omega t) + b[i] sin(i omega t) (paper eq. 2.1)";
         /// Linear interpolation of (t, F) points, zero outside the table.
         Table = 2, "table", "linear interpolation of table_t, table_F; zero outside the table";
-        /// The input `F_in`, for example from another FMU.
+        /// The input `F_in`, for example from another model.
         Input = 3, "input", "the input F_in";
     }
 }
@@ -40,12 +40,12 @@ enumerated! {
 enumerated! {
     /// What happens at ground impact.
     AfterImpact as "AfterImpact" {
-        /// The flight ends: doStep returns fmi2Discard and fmi2Terminated is true.
-        End = 1, "end", "the flight ends: doStep returns fmi2Discard, fmi2Terminated is true";
-        /// The vehicle rests at its impact point: later doSteps return fmi2OK, the outputs
+        /// The flight ends at ground impact.
+        End = 1, "end", "the flight ends at ground impact";
+        /// The vehicle rests at its impact point: the flight goes on in time, the outputs
         /// stay those of the impact, `landed` is true.
         Rest = 2, "rest",
-            "the vehicle rests at its impact point: later doSteps return fmi2OK and advance the time, outputs stay those of the impact, landed is true (end_at_apogee still ends the flight at apogee with fmi2Discard)";
+            "the vehicle rests at its impact point: time goes on, the outputs stay those of the impact, landed is true (end_at_apogee still ends the flight at apogee)";
     }
 }
 
@@ -83,7 +83,7 @@ pub struct Params {
     /// Convert geometric altitude to geopotential before the ISA (as JSBSim does); off: the
     /// altitude enters the ISA as geopotential, as the paper's MATLAB `atmosisa(h)`.
     pub geopotential: bool,
-    /// End the flight at apogee (doStep then returns fmi2Discard, as at impact): an
+    /// End the flight at apogee, as at ground impact: an
     /// optimizer that only needs the apogee skips the descent.
     pub end_at_apogee: bool,
     /// Relative tolerance of the integrator when the host does not set one.

@@ -52,7 +52,7 @@ impl Peaks {
     }
 
     /// Take the values at one point. A value that overflows (q of a speed near 1e154 m/s,
-    /// reachable from a hostile FMU state) saturates at the largest finite number, so the
+    /// reachable from a hostile saved state) saturates at the largest finite number, so the
     /// maxima stay finite, as a saved state requires; NaN is ignored (`f64::max`).
     pub fn note(&mut self, v: Quantities) {
         self.q_max = self.q_max.max(v[0].min(f64::MAX));

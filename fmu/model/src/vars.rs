@@ -3,7 +3,7 @@
 //! rest follows from it:
 //!
 //! - the flat list of scalars ([`scalars`]): an array row `a` of length 12 is the scalars
-//!   `a[1]` .. `a[12]`, and a scalar's position in that list is its index (the FMU's value
+//!   `a[1]` .. `a[12]`, and a scalar's position in that list is its index (a host's value
 //!   reference);
 //! - reading and writing by index ([`get`], [`set`]), with the rule checked on every write;
 //! - the start values (the default [`Params`]) and the description a host interface writes.
@@ -246,8 +246,8 @@ pub const VARIABLES: &[Variable] = &[
     row!("rail_length", 1, Real, FixedParameter, M, range(0.0, 1e4), param!(rail_length), "launch rail length; 0 for none"),
     row!("skin_friction", 1, Boolean, TunableParameter, None, Rule::None, param!(skin_friction), "add skin-friction drag (paper eq. 2.8 to 2.10)"),
     row!("geopotential", 1, Boolean, TunableParameter, None, Rule::None, param!(geopotential), "convert geometric altitude to geopotential before the ISA (as JSBSim); false: altitude enters the ISA as geopotential (as MATLAB atmosisa)"),
-    row!("end_at_apogee", 1, Boolean, TunableParameter, None, Rule::None, param!(end_at_apogee), "end the flight at apogee (doStep returns fmi2Discard and fmi2Terminated is true, as at ground impact)"),
-    row!("rel_tol", 1, Real, TunableParameter, None, range(1e-14, 1e-2), param!(rel_tol), "integrator relative tolerance when fmi2SetupExperiment defines none"),
+    row!("end_at_apogee", 1, Boolean, TunableParameter, None, Rule::None, param!(end_at_apogee), "end the flight at apogee, as at ground impact"),
+    row!("rel_tol", 1, Real, TunableParameter, None, range(1e-14, 1e-2), param!(rel_tol), "integrator relative tolerance when the host's experiment defines none"),
     row!("thrust_model", 1, Type::Enumeration(ThrustModel::TYPE), FixedParameter, None, Rule::None, param!(thrust_model), "how the thrust is given"),
     row!("a0", 1, Real, TunableParameter, N, range(-BIG, BIG), param!(a0), "Fourier constant term (default: the neutral thrust m_fuel g Isp / t_burn of Table 1)"),
     row!("a", HARMONICS, Real, TunableParameter, N, range(-BIG, BIG), param!(a[]), "Fourier cosine coefficient of harmonic {}"),
