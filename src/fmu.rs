@@ -91,7 +91,6 @@ impl Fmu {
         Ok(Self { import, variables })
     }
 
-    /// The variables of the model description: types, start values, enumeration items.
     /// A new co-simulation instance (not yet initialized) and its name, whose log messages
     /// `fmu_log` keeps until `fmu_log::forget`.
     pub fn instance(&self) -> Result<(String, InstanceCS)> {
@@ -106,6 +105,7 @@ impl Fmu {
         }
     }
 
+    /// The variables of the model description: types, start values, enumeration items.
     pub fn variables(&self) -> &Variables {
         &self.variables
     }
@@ -224,6 +224,27 @@ pub(crate) fn set(
     Ok(())
 }
 
+/// Initialize an instance whose parameters are set: an experiment from t = 0 with the
+/// FMU's own tolerance, then initialization mode in and out.
+pub(crate) fn initialize(inst: &mut InstanceCS, id: &str) -> Result<()> {
+    call(
+        id,
+        || "fmi2SetupExperiment".into(),
+        inst.setup_experiment(None, 0.0, None),
+    )?;
+    call(
+        id,
+        || "fmi2EnterInitializationMode".into(),
+        Common::enter_initialization_mode(inst),
+    )?;
+    call(
+        id,
+        || "fmi2ExitInitializationMode".into(),
+        Common::exit_initialization_mode(inst),
+    )?;
+    Ok(())
+}
+
 /// Longest flight the host asks for, s (the FMU ends it at apogee or impact long before).
 pub const FLIGHT_LIMIT_S: f64 = 1.0e4;
 
@@ -231,17 +252,10 @@ impl Flyer {
     /// Instantiate with `setup` (fixed and starting parameters, by name), initialize, and
     /// snapshot. The flight ends at apogee (`end_at_apogee`) unless `setup` says otherwise.
     pub fn new<S: AsRef<str>, V: Clone + Into<Value>>(fmu: &Fmu, setup: &[(S, V)]) -> Result<Self> {
-        let id = fmu_log::instance_name();
+        let (id, mut instance) = fmu.instance()?;
         let forget = |e: Error| {
             fmu_log::forget(&id);
             e
-        };
-        let mut instance = match fmu.import.instantiate_cs(&id, false, false) {
-            Ok(i) => i,
-            Err(e) => {
-                let said = fmu_log::take_last(&id).map_or(String::new(), |m| format!(": {m}"));
-                return Err(forget(Error::Load(format!("fmi2Instantiate: {e}{said}"))));
-            }
         };
         let snapshot = Self::initialize(fmu, &mut instance, &id, setup).map_err(forget)?;
         let mut read_vrs = fmu.vrs(&SUMMARY)?;
@@ -273,21 +287,7 @@ impl Flyer {
         for (name, value) in setup {
             set(fmu, inst, id, name.as_ref(), &value.clone().into())?;
         }
-        call(
-            id,
-            || "fmi2SetupExperiment".into(),
-            inst.setup_experiment(None, 0.0, None),
-        )?;
-        call(
-            id,
-            || "fmi2EnterInitializationMode".into(),
-            Common::enter_initialization_mode(inst),
-        )?;
-        call(
-            id,
-            || "fmi2ExitInitializationMode".into(),
-            Common::exit_initialization_mode(inst),
-        )?;
+        initialize(inst, id)?;
         call(id, || "fmi2GetFMUstate".into(), inst.get_fmu_state())
     }
 

@@ -5,6 +5,7 @@
 
 use std::path::Path;
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -140,8 +141,6 @@ pub fn histogram(
     values: &[f64],
     nominal: f64,
 ) -> Result<(), String> {
-    let root = SVGBackend::new(path, PANEL).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| error(path, e))?;
     let (x0, x1) = padded(values.iter().copied().chain([nominal]), 0.02);
     let width = (x1 - x0) / BINS as f64;
     let mut counts = [0usize; BINS];
@@ -149,21 +148,12 @@ pub fn histogram(
         counts[(((v - x0) / width) as usize).min(BINS - 1)] += 1;
     }
     let top = counts.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.08;
-    let draw = || -> DrawResult {
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0..x1, 0.0..top)?;
-        let fx = tick_format(x1 - x0);
-        chart
-            .configure_mesh()
-            .x_desc(x_label)
-            .y_desc("flights")
-            .x_label_formatter(&fx)
-            .light_line_style(WHITE.mix(0.0))
-            .draw()?;
+    let axes = Axes {
+        title,
+        x: x_label,
+        y: "flights",
+    };
+    campaign_panel(path, &axes, (x0, x1), (0.0, top), 60, false, |chart| {
         let bar = ShapeStyle {
             color: PALETTE[1].mix(0.6),
             filled: true,
@@ -180,14 +170,8 @@ pub fn histogram(
             ))?
             .label("nominal flight")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], line_style(2)));
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
-        root.present()
-    };
-    draw().map_err(|e| error(path, e))
+        Ok(())
+    })
 }
 
 /// Points (a campaign's impact points against their apogees), the nominal one marked.
@@ -198,29 +182,17 @@ pub fn scatter(
     points: &[(f64, f64)],
     nominal: (f64, f64),
 ) -> Result<(), String> {
-    let root = SVGBackend::new(path, PANEL).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| error(path, e))?;
     let all = || points.iter().chain([&nominal]);
     let (x0, x1) = padded(all().map(|p| p.0), 0.03);
     let (y0, y1) = padded(all().map(|p| p.1), 0.05);
     // An SVG of a million circles is useless: draw an even subset of at most 20,000.
     let stride = points.len().div_ceil(20_000).max(1);
-    let draw = || -> DrawResult {
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(70)
-            .build_cartesian_2d(x0..x1, y0..y1)?;
-        let (fx, fy) = (tick_format(x1 - x0), tick_format(y1 - y0));
-        chart
-            .configure_mesh()
-            .x_desc(x_label)
-            .y_desc(y_label)
-            .x_label_formatter(&fx)
-            .y_label_formatter(&fy)
-            .light_line_style(WHITE.mix(0.0))
-            .draw()?;
+    let axes = Axes {
+        title,
+        x: x_label,
+        y: y_label,
+    };
+    campaign_panel(path, &axes, (x0, x1), (y0, y1), 70, true, |chart| {
         let dot = ShapeStyle {
             color: PALETTE[1].mix(0.5),
             filled: true,
@@ -244,6 +216,43 @@ pub fn scatter(
             .draw_series([Cross::new(nominal, 8, mark)])?
             .label("nominal flight")
             .legend(move |(x, y)| Cross::new((x + 12, y), 6, mark));
+        Ok(())
+    })
+}
+
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// One campaign plot in `path`: the axes (the y ticks formatted to the range when
+/// `format_y`), the series `draw` puts on them, and a boxed legend.
+fn campaign_panel(
+    path: &Path,
+    axes: &Axes,
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+    y_label_area: u32,
+    format_y: bool,
+    draw: impl FnOnce(&mut Chart) -> DrawResult,
+) -> Result<(), String> {
+    let root = SVGBackend::new(path, PANEL).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| error(path, e))?;
+    let plot = || -> DrawResult {
+        let mut chart = ChartBuilder::on(&root)
+            .caption(axes.title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(y_label_area)
+            .build_cartesian_2d(x0..x1, y0..y1)?;
+        let (fx, fy) = (tick_format(x1 - x0), tick_format(y1 - y0));
+        let mut mesh = chart.configure_mesh();
+        mesh.x_desc(axes.x)
+            .y_desc(axes.y)
+            .x_label_formatter(&fx)
+            .light_line_style(WHITE.mix(0.0));
+        if format_y {
+            mesh.y_label_formatter(&fy);
+        }
+        mesh.draw()?;
+        draw(&mut chart)?;
         chart
             .configure_series_labels()
             .background_style(WHITE.mix(0.8))
@@ -251,7 +260,7 @@ pub fn scatter(
             .draw()?;
         root.present()
     };
-    draw().map_err(|e| error(path, e))
+    plot().map_err(|e| error(path, e))
 }
 
 /// Title and axis labels of a panel.

@@ -82,21 +82,7 @@ impl<'a> ImpactFlyer<'a> {
             let what = || format!("setting {name} = {x}");
             fmu::call(id, what, inst.set_real(&[*vr], &[*x]))?;
         }
-        fmu::call(
-            id,
-            || "fmi2SetupExperiment".into(),
-            inst.setup_experiment(None, 0.0, None),
-        )?;
-        fmu::call(
-            id,
-            || "fmi2EnterInitializationMode".into(),
-            Common::enter_initialization_mode(inst),
-        )?;
-        fmu::call(
-            id,
-            || "fmi2ExitInitializationMode".into(),
-            Common::exit_initialization_mode(inst),
-        )?;
+        fmu::initialize(inst, id)?;
         let t_impact = match inst.do_step(0.0, FLIGHT_LIMIT_S, true) {
             Err(Fmi2Error::Discard) => fmu::call(
                 id,
