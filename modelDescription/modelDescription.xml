@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{ec298a48-5edf-4466-dd2b-1dcfb5132cb2}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{e62605aa-505c-a605-371d-6d51dfbad4f2}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -38,6 +38,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="m/N">
+      <BaseUnit kg="-1" s="2"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -894,91 +897,363 @@
     <ScalarVariable name="after_impact" valueReference="274" description="what happens at ground impact" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="AfterImpact" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="F_in" valueReference="275" description="thrust input for thrust_model = input; negative values deliver no thrust" causality="input" variability="continuous">
+    <ScalarVariable name="sensitivities" valueReference="275" description="integrate the forward sensitivities beside the flight and publish dh_max_da0, dh_max_da, dh_max_db, dh_max_dtable_F, dh_max_dCD" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_in" valueReference="276" description="thrust input for thrust_model = input; negative values deliver no thrust" causality="input" variability="continuous">
       <Real unit="N" start="0" min="-1e9" max="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="h" valueReference="276" description="height above the launch pad" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h" valueReference="277" description="height above the launch pad" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r" valueReference="277" description="downrange distance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r" valueReference="278" description="downrange distance" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="V" valueReference="278" description="speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="V" valueReference="279" description="speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma" valueReference="279" description="flight-path angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gamma" valueReference="280" description="flight-path angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="vx" valueReference="280" description="horizontal velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vx" valueReference="281" description="horizontal velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="vz" valueReference="281" description="vertical velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vz" valueReference="282" description="vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="m" valueReference="282" description="mass" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="m" valueReference="283" description="mass" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="F" valueReference="283" description="delivered thrust" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F" valueReference="284" description="delivered thrust" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="D" valueReference="284" description="drag" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="D" valueReference="285" description="drag" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="q" valueReference="285" description="dynamic pressure of the air-relative speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q" valueReference="286" description="dynamic pressure of the air-relative speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="286" description="air density" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rho" valueReference="287" description="air density" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m3"/>
     </ScalarVariable>
-    <ScalarVariable name="mach" valueReference="287" description="Mach number of the air-relative speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach" valueReference="288" description="Mach number of the air-relative speed" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="accel" valueReference="288" description="rate of change of speed dV/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="accel" valueReference="289" description="rate of change of speed dV/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="h_max" valueReference="289" description="highest altitude so far (apogee once apogee_reached), located by root finding" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h_max" valueReference="290" description="highest altitude so far (apogee once apogee_reached), located by root finding" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="t_apogee" valueReference="290" description="time of h_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="t_apogee" valueReference="291" description="time of h_max" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="apogee_reached" valueReference="291" description="the vertical velocity has crossed zero downwards" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="apogee_reached" valueReference="292" description="the vertical velocity has crossed zero downwards" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="fuel_used" valueReference="292" description="propellant burned" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fuel_used" valueReference="293" description="propellant burned" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="fuel_remaining" valueReference="293" description="propellant left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fuel_remaining" valueReference="294" description="propellant left" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="impulse" valueReference="294" description="total impulse delivered" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="impulse" valueReference="295" description="total impulse delivered" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <ScalarVariable name="negative_impulse" valueReference="295" description="integral of the negative part of the thrust command over the burn (not delivered)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="negative_impulse" valueReference="296" description="integral of the negative part of the thrust command over the burn (not delivered)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <ScalarVariable name="altitude" valueReference="296" description="altitude above sea level, h0 + h" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="altitude" valueReference="297" description="altitude above sea level, h0 + h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="q_max" valueReference="297" description="largest dynamic pressure so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_max" valueReference="298" description="largest dynamic pressure so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="mach_max" valueReference="298" description="largest Mach number so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mach_max" valueReference="299" description="largest Mach number so far" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="g_load_max" valueReference="299" description="largest |thrust + aerodynamic force| / (m * 9.80665) so far: what an accelerometer in the payload reads, rail and pad reactions excluded" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="g_load_max" valueReference="300" description="largest |thrust + aerodynamic force| / (m * 9.80665) so far: what an accelerometer in the payload reads, rail and pad reactions excluded" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="v_rail" valueReference="300" description="speed at rail exit (without a rail: at lift-off); 0 before" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_rail" valueReference="301" description="speed at rail exit (without a rail: at lift-off); 0 before" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="landed" valueReference="301" description="the vehicle has hit the ground (with after_impact = rest it stays there)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="landed" valueReference="302" description="the vehicle has hit the ground (with after_impact = rest it stays there)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da0" valueReference="303" description="d h_max / d a0 with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da[1]" valueReference="304" description="d h_max / d a[1] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da[2]" valueReference="305" description="d h_max / d a[2] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da[3]" valueReference="306" description="d h_max / d a[3] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da[4]" valueReference="307" description="d h_max / d a[4] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da[5]" valueReference="308" description="d h_max / d a[5] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da[6]" valueReference="309" description="d h_max / d a[6] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da[7]" valueReference="310" description="d h_max / d a[7] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da[8]" valueReference="311" description="d h_max / d a[8] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da[9]" valueReference="312" description="d h_max / d a[9] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da[10]" valueReference="313" description="d h_max / d a[10] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da[11]" valueReference="314" description="d h_max / d a[11] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_da[12]" valueReference="315" description="d h_max / d a[12] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_db[1]" valueReference="316" description="d h_max / d b[1] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_db[2]" valueReference="317" description="d h_max / d b[2] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_db[3]" valueReference="318" description="d h_max / d b[3] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_db[4]" valueReference="319" description="d h_max / d b[4] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_db[5]" valueReference="320" description="d h_max / d b[5] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_db[6]" valueReference="321" description="d h_max / d b[6] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_db[7]" valueReference="322" description="d h_max / d b[7] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_db[8]" valueReference="323" description="d h_max / d b[8] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_db[9]" valueReference="324" description="d h_max / d b[9] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_db[10]" valueReference="325" description="d h_max / d b[10] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_db[11]" valueReference="326" description="d h_max / d b[11] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_db[12]" valueReference="327" description="d h_max / d b[12] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[1]" valueReference="328" description="d h_max / d table_F[1] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[2]" valueReference="329" description="d h_max / d table_F[2] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[3]" valueReference="330" description="d h_max / d table_F[3] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[4]" valueReference="331" description="d h_max / d table_F[4] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[5]" valueReference="332" description="d h_max / d table_F[5] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[6]" valueReference="333" description="d h_max / d table_F[6] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[7]" valueReference="334" description="d h_max / d table_F[7] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[8]" valueReference="335" description="d h_max / d table_F[8] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[9]" valueReference="336" description="d h_max / d table_F[9] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[10]" valueReference="337" description="d h_max / d table_F[10] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[11]" valueReference="338" description="d h_max / d table_F[11] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[12]" valueReference="339" description="d h_max / d table_F[12] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[13]" valueReference="340" description="d h_max / d table_F[13] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[14]" valueReference="341" description="d h_max / d table_F[14] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[15]" valueReference="342" description="d h_max / d table_F[15] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[16]" valueReference="343" description="d h_max / d table_F[16] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[17]" valueReference="344" description="d h_max / d table_F[17] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[18]" valueReference="345" description="d h_max / d table_F[18] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[19]" valueReference="346" description="d h_max / d table_F[19] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[20]" valueReference="347" description="d h_max / d table_F[20] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[21]" valueReference="348" description="d h_max / d table_F[21] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[22]" valueReference="349" description="d h_max / d table_F[22] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[23]" valueReference="350" description="d h_max / d table_F[23] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[24]" valueReference="351" description="d h_max / d table_F[24] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[25]" valueReference="352" description="d h_max / d table_F[25] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[26]" valueReference="353" description="d h_max / d table_F[26] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[27]" valueReference="354" description="d h_max / d table_F[27] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[28]" valueReference="355" description="d h_max / d table_F[28] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[29]" valueReference="356" description="d h_max / d table_F[29] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[30]" valueReference="357" description="d h_max / d table_F[30] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[31]" valueReference="358" description="d h_max / d table_F[31] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[32]" valueReference="359" description="d h_max / d table_F[32] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[33]" valueReference="360" description="d h_max / d table_F[33] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[34]" valueReference="361" description="d h_max / d table_F[34] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[35]" valueReference="362" description="d h_max / d table_F[35] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[36]" valueReference="363" description="d h_max / d table_F[36] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[37]" valueReference="364" description="d h_max / d table_F[37] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[38]" valueReference="365" description="d h_max / d table_F[38] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[39]" valueReference="366" description="d h_max / d table_F[39] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[40]" valueReference="367" description="d h_max / d table_F[40] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[41]" valueReference="368" description="d h_max / d table_F[41] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[42]" valueReference="369" description="d h_max / d table_F[42] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[43]" valueReference="370" description="d h_max / d table_F[43] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[44]" valueReference="371" description="d h_max / d table_F[44] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[45]" valueReference="372" description="d h_max / d table_F[45] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[46]" valueReference="373" description="d h_max / d table_F[46] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[47]" valueReference="374" description="d h_max / d table_F[47] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[48]" valueReference="375" description="d h_max / d table_F[48] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[49]" valueReference="376" description="d h_max / d table_F[49] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[50]" valueReference="377" description="d h_max / d table_F[50] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[51]" valueReference="378" description="d h_max / d table_F[51] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[52]" valueReference="379" description="d h_max / d table_F[52] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[53]" valueReference="380" description="d h_max / d table_F[53] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[54]" valueReference="381" description="d h_max / d table_F[54] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[55]" valueReference="382" description="d h_max / d table_F[55] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[56]" valueReference="383" description="d h_max / d table_F[56] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[57]" valueReference="384" description="d h_max / d table_F[57] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[58]" valueReference="385" description="d h_max / d table_F[58] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[59]" valueReference="386" description="d h_max / d table_F[59] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[60]" valueReference="387" description="d h_max / d table_F[60] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[61]" valueReference="388" description="d h_max / d table_F[61] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[62]" valueReference="389" description="d h_max / d table_F[62] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[63]" valueReference="390" description="d h_max / d table_F[63] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dtable_F[64]" valueReference="391" description="d h_max / d table_F[64] with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dh_max_dCD" valueReference="392" description="d h_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="277"/>
       <Unknown index="278"/>
       <Unknown index="279"/>
       <Unknown index="280"/>
@@ -1004,9 +1279,99 @@
       <Unknown index="300"/>
       <Unknown index="301"/>
       <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="277"/>
       <Unknown index="278"/>
       <Unknown index="279"/>
       <Unknown index="280"/>
@@ -1032,6 +1397,97 @@
       <Unknown index="300"/>
       <Unknown index="301"/>
       <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -123,9 +123,44 @@ pub fn isa_in_layer(h: f64, i: usize) -> Air {
     }
 }
 
+/// Logarithmic slopes of temperature and density over geopotential altitude in layer `i`,
+/// at the air `air` of that layer, 1/m: (d ln T / dh, d ln rho / dh). From T = T_b + L (h -
+/// h_b) and the hydrostatic d ln p / dh = -g0 / (R T), with rho = p / (R T).
+#[inline]
+pub fn log_slopes_in_layer(air: &Air, i: usize) -> (f64, f64) {
+    let t = air.temperature;
+    let dln_t = LAPSE[i] / t;
+    (dln_t, -G0 / (R_AIR * t) - dln_t)
+}
+
+/// d(geopotential)/dz at geometric altitude `z`: (R / (R + z))^2.
+#[inline]
+pub fn geopotential_slope(z: f64) -> f64 {
+    let r = R_EARTH / (R_EARTH + z);
+    r * r
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn log_slopes_match_central_differences() {
+        for (h, i) in [(3_000.0, 0), (15_000.0, 1), (25_000.0, 2), (60_000.0, 5)] {
+            let (dt, dr) = log_slopes_in_layer(&isa_in_layer(h, i), i);
+            let d = 1e-2;
+            let (lo, hi) = (isa_in_layer(h - d, i), isa_in_layer(h + d, i));
+            let fd_t = (hi.temperature.ln() - lo.temperature.ln()) / (2.0 * d);
+            let fd_r = (hi.density.ln() - lo.density.ln()) / (2.0 * d);
+            assert!(
+                (dt - fd_t).abs() < 1e-10 && (dr - fd_r).abs() < 1e-10,
+                "{h}"
+            );
+        }
+        let z = 12_000.0;
+        let fd = (geopotential(z + 1.0) - geopotential(z - 1.0)) / 2.0;
+        assert!((geopotential_slope(z) - fd).abs() < 1e-10);
+    }
 
     fn rel(a: f64, b: f64) -> f64 {
         ((a - b) / b).abs()

@@ -8,8 +8,9 @@ use std::cell::Cell;
 use crate::atmosphere::{layer_base, layer_of, LAYERS};
 use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
 use crate::integrator::{self, Step, Tolerance};
-use crate::params::{AfterImpact, DragModel, Params, CD_TABLE_POINTS, WIND_POINTS};
+use crate::params::{AfterImpact, DragModel, Params, ThrustModel, CD_TABLE_POINTS, WIND_POINTS};
 use crate::peaks::{self, Peaks};
+use crate::tangent::{self, Tangent, LANES};
 use crate::{aero, piecewise, thrust, wind};
 
 /// The largest step the integrator may take, s. The coast is smooth; this only keeps an
@@ -106,6 +107,8 @@ pub struct Outputs {
     pub g_load_max: f64,
     pub v_rail: f64,
     pub landed: bool,
+    /// dh_max/dp, with `sensitivities` on (zero otherwise).
+    pub dh_max: tangent::Gradient,
 }
 
 /// A state event: something changes where its function crosses zero.
@@ -120,6 +123,9 @@ enum Event {
     Wind(usize),
     /// Crossing into CD table segment `0`.
     Mach(usize),
+    /// The Fourier series crosses zero: the delivered thrust max(0, command) has a kink
+    /// there (and the sensitivities' right-hand side a jump), so a step ends on it.
+    ThrustZero,
     Impact,
     /// Only with `end_at_apogee`: elsewhere the apogee is located without ending a step.
     Apogee,
@@ -151,6 +157,8 @@ pub struct Flight {
     /// Wind profile segment and CD table segment the wind and CD formulas are held to.
     pub wind_segment: usize,
     pub cd_segment: usize,
+    /// The sensitivities dy/dp and dh_max/dp (`tangent.rs`); zero unless `sensitivities`.
+    pub tangent: Tangent,
 }
 
 impl Flight {
@@ -173,6 +181,7 @@ impl Flight {
             landed: false,
             wind_segment: wind::segment_of(p, 0.0),
             cd_segment: 0,
+            tangent: Tangent::default(),
         }
         .with_cd_segment(p)
     }
@@ -298,6 +307,9 @@ impl Flight {
         // evaluation (peaks.rs).
         let last = Cell::new(None::<Forces>);
         let mut start = [0.0; 3];
+        // Scratch space of the sensitivities, only when they are on (21 kB: zeroed once per
+        // call, not per step).
+        let mut work = p.sensitivities.then(tangent::Work::new);
         loop {
             if self.phase == Phase::Ended {
                 if self.landed && p.after_impact == AfterImpact::Rest {
@@ -372,9 +384,26 @@ impl Flight {
             }
             let s = integrator::step(&mut f, self.t, &self.y, &k1, h, &tol);
             self.stats.rhs_evaluations += 6;
-            if s.error > 1.0 {
+            // With sensitivities, their error counts too (a higher harmonic's sensitivity
+            // oscillates where the state may be smooth: with the state's error alone a[6]'s
+            // was 1.7 % off at rel_tol 1e-10, tests/sensitivities.rs).
+            let mut error = s.error;
+            let mut s_tangent = None;
+            if let Some(w) = work.as_mut() {
+                let s_new = tangent::step(p, &mode, &s, &self.tangent.s, w);
+                error = error.max(tangent::error(
+                    p,
+                    h,
+                    &self.tangent.s,
+                    &s_new,
+                    (1e5 * rtol).min(1e-4),
+                    w,
+                ));
+                s_tangent = Some(s_new);
+            }
+            if error > 1.0 {
                 self.stats.rejected_steps += 1;
-                self.h_next = integrator::next_step_size(h, s.error, true);
+                self.h_next = integrator::next_step_size(h, error, true);
                 rejected = true;
                 if self.h_next < 1e-14 * (1.0 + self.t.abs()) {
                     return Err(FlightError::StepSizeUnderflow {
@@ -393,11 +422,23 @@ impl Flight {
                 self.stats.rhs_evaluations += 6;
                 let end = quantities(&s_event.y_new);
                 self.peaks.over_step(p, &mode, &s_event, start, end);
-                self.accept(mode, &s_event, self.t + h_event)?;
+                let s_tangent = work
+                    .as_mut()
+                    .map(|w| tangent::step(p, &mode, &s_event, &self.tangent.s, w));
+                self.accept(
+                    p,
+                    mode,
+                    &s_event,
+                    self.t + h_event,
+                    s_tangent.zip(work.as_ref()),
+                )?;
                 self.apply(p, event);
+                if p.sensitivities {
+                    self.jump(p, mode, event, &s_event.k_new, angles, harmonics);
+                }
                 k1_valid = false;
             } else {
-                let h_proposed = integrator::next_step_size(h, s.error, rejected);
+                let h_proposed = integrator::next_step_size(h, error, rejected);
                 // A step shortened to meet a time limit says nothing about the step the
                 // solution allows: keep the larger proposal.
                 self.h_next = if to_limit {
@@ -407,7 +448,8 @@ impl Flight {
                 };
                 self.peaks.over_step(p, &mode, &s, start, end);
                 start = end;
-                self.accept(mode, &s, if to_limit { t_limit } else { self.t + h })?;
+                let t_new = if to_limit { t_limit } else { self.t + h };
+                self.accept(p, mode, &s, t_new, s_tangent.zip(work.as_ref()))?;
                 k1 = s.k_new;
                 if to_limit && t_limit < t_end {
                     k1_valid = false; // burn end or table point: the right-hand side changes
@@ -418,8 +460,17 @@ impl Flight {
         }
     }
 
-    /// Move to the end of an accepted step, locating an apogee inside it on the way.
-    fn accept(&mut self, mode: Mode, s: &Step<N>, t_new: f64) -> Result<(), FlightError> {
+    /// Move to the end of an accepted step, locating an apogee inside it on the way; with
+    /// `sens` (sensitivities on: their value at the step's end and the step's stages), the
+    /// sensitivities too.
+    fn accept(
+        &mut self,
+        p: &Params,
+        mode: Mode,
+        s: &Step<N>,
+        t_new: f64,
+        sens: Option<(tangent::TangentLanes, &tangent::Work)>,
+    ) -> Result<(), FlightError> {
         if !s.y_new.iter().all(|v| v.is_finite()) {
             return Err(FlightError::NotFinite { t: self.t });
         }
@@ -429,16 +480,87 @@ impl Flight {
             if h_top > self.h_max {
                 self.h_max = h_top;
                 self.t_h_max = self.t + theta * s.h;
+                if let Some((s_new, w)) = &sens {
+                    self.tangent.h_max = tangent::height_at(p, s, &self.tangent.s, s_new, theta, w);
+                }
             }
             self.apogee_reached = true;
         }
         self.t = t_new;
         self.y = s.y_new;
+        if let Some((s_new, _)) = sens {
+            self.tangent.s = s_new;
+        }
         if self.y[Z] > self.h_max {
             self.h_max = self.y[Z];
             self.t_h_max = self.t;
+            self.tangent.h_max = self.tangent.s[tangent::ROW_Z];
         }
         Ok(())
+    }
+
+    /// The sensitivities' jump at an event just applied whose time tau moves with the
+    /// parameters: S += (f- - f+) dtau/dp, where dtau/dp = -(dg/dy S + dg/dp) / (dg/dt)
+    /// for the event function g (see `first_event`) and f- (`before`) is the right-hand side
+    /// at the event in the mode before it (`mode`).
+    fn jump(
+        &mut self,
+        p: &Params,
+        mode: Mode,
+        event: Event,
+        before: &State,
+        angles: dynamics::Angles,
+        harmonics: usize,
+    ) {
+        use tangent::{ROW_M, ROW_VZ, ROW_X, ROW_Z};
+        let s = &self.tangent.s;
+        let (sg0, cg0) = (mode.angles.sin_gamma0, mode.angles.cos_gamma0);
+        let n = tangent::lanes(p);
+        // dg/dt along the flight, and dg/dy S + dg/dp per lane.
+        let (rate, dg): (f64, [f64; LANES]) = match event {
+            Event::Liftoff => {
+                // g = F cos(alpha_T) / m - g sin(gamma0).
+                let f = dynamics::forces(p, mode, self.t, &self.y);
+                let lin = crate::linearization::linearize(p, &mode, &f, &self.y);
+                let ca = mode.angles.cos_alpha;
+                let m = self.y[M];
+                let f_rate = if lin.delivers {
+                    thrust::rate(p, self.t, harmonics)
+                } else {
+                    0.0
+                };
+                let g_f = tangent::thrust_gradient(p, self.t, lin.delivers, n);
+                let rate = ca * (f_rate / m - f.thrust * before[M] / (m * m));
+                let dg =
+                    std::array::from_fn(|l| ca * (g_f[l] / m - f.thrust * s[ROW_M][l] / (m * m)));
+                (rate, dg)
+            }
+            Event::RailExit => (
+                cg0 * before[X] + sg0 * before[Z],
+                std::array::from_fn(|l| cg0 * s[ROW_X][l] + sg0 * s[ROW_Z][l]),
+            ),
+            Event::FlameOut => (before[M], s[ROW_M]),
+            Event::Apogee => {
+                self.tangent.h_max = s[ROW_Z];
+                (before[VZ], s[ROW_VZ])
+            }
+            Event::Impact => (before[Z], s[ROW_Z]),
+            // The right-hand side is continuous across these: no jump.
+            Event::Layer(_) | Event::Wind(_) | Event::Mach(_) | Event::ThrustZero => return,
+        };
+        if rate == 0.0 || !rate.is_finite() {
+            return;
+        }
+        let mut after = [0.0; N];
+        dynamics::rhs(
+            p,
+            self.mode_with(p, angles, harmonics),
+            self.t,
+            &self.y,
+            &mut after,
+        );
+        let dtau: [f64; LANES] = std::array::from_fn(|l| -dg[l] / rate);
+        tangent::jump(&mut self.tangent.s, before, &after, &dtau);
     }
 
     /// The earliest state event inside the step, as a fraction of the step; `mach` is the
@@ -539,6 +661,16 @@ impl Flight {
                 }
             }
         }
+        if mode.thrust_on && p.thrust_model == ThrustModel::Fourier {
+            let command = |th: f64| thrust::command(p, s.t + th * s.h, mode.harmonics);
+            let ends = (command(0.0), command(1.0));
+            // A step that starts exactly on a zero (where the last one ended) has its kink
+            // at its start: looking for it again would find it at theta = 0 forever.
+            if ends.0 != 0.0 {
+                consider_with(&command, Some(ends), true, Event::ThrustZero);
+                consider_with(&command, Some(ends), false, Event::ThrustZero);
+            }
+        }
         best
     }
 
@@ -553,6 +685,7 @@ impl Flight {
             Event::Layer(i) => self.layer = i,
             Event::Wind(k) => self.wind_segment = k,
             Event::Mach(k) => self.cd_segment = k,
+            Event::ThrustZero => {}
             Event::Impact => {
                 self.phase = Phase::Ended;
                 self.landed = true;
@@ -584,7 +717,7 @@ impl Flight {
     }
 
     /// Number of words of [`Flight::to_words`].
-    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 7;
+    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 7 + TANGENT_WORDS;
 
     /// The flight as numbers (a saved state written to bytes). Counts and flags are exact in
     /// an f64.
@@ -611,7 +744,12 @@ impl Flight {
             self.wind_segment as f64,
             self.cd_segment as f64,
         ];
-        w[1 + N..].copy_from_slice(&rest);
+        w[1 + N..1 + N + rest.len()].copy_from_slice(&rest);
+        let tangent = &mut w[Self::WORDS - TANGENT_WORDS..];
+        for (chunk, row) in tangent.chunks_mut(LANES).zip(&self.tangent.s) {
+            chunk.copy_from_slice(row);
+        }
+        tangent[tangent::ROWS * LANES..].copy_from_slice(&self.tangent.h_max);
         w
     }
 
@@ -658,6 +796,18 @@ impl Flight {
             landed: flag(r[14], "landed")?,
             wind_segment: whole(r[15], "wind segment", (WIND_POINTS + 1) as f64)? as usize,
             cd_segment: whole(r[16], "CD table segment", (CD_TABLE_POINTS + 1) as f64)? as usize,
+            tangent: {
+                let words = &w[Self::WORDS - TANGENT_WORDS..];
+                let lanes = |k: usize| -> [f64; LANES] {
+                    words[k * LANES..(k + 1) * LANES]
+                        .try_into()
+                        .expect("LANES words")
+                };
+                Tangent {
+                    s: std::array::from_fn(lanes),
+                    h_max: lanes(tangent::ROWS),
+                }
+            },
         };
         if f.h_next < 0.0 {
             return Err(format!("the next step size {} s is negative", f.h_next));
@@ -709,9 +859,13 @@ impl Flight {
             g_load_max: self.peaks.g_load_max,
             v_rail: self.v_rail,
             landed: self.landed,
+            dh_max: tangent::Gradient::of(p, &self.tangent),
         }
     }
 }
+
+/// Words of the sensitivities in [`Flight::to_words`]: S and dh_max/dp.
+const TANGENT_WORDS: usize = (tangent::ROWS + 1) * LANES;
 
 /// A root of `g` on [0, 1], where g(0) = g0 and g(1) = g1 have opposite signs, by the
 /// Illinois variant of regula falsi. Returns the end of the final bracket on the far side of

@@ -7,6 +7,8 @@
 //! - [`piecewise`]: the linear tables (wind, CD) held to a segment between events.
 //! - [`peaks`]: the maxima of q, Mach number and g-load, located inside steps.
 //! - [`integrator`], [`flight`]: the Runge-Kutta pair and the flight loop with its events.
+//! - [`linearization`], [`tangent`]: the right-hand side's partial derivatives and the
+//!   forward sensitivities dy/dp and dh_max/dp carried beside the state.
 //! - [`vars`]: the one table of the model's variables (names, types, units, rules, access),
 //!   from which a host interface and its description are built.
 //! - [`text`]: number formatting for messages.
@@ -19,9 +21,11 @@ pub mod dynamics;
 pub mod enumeration;
 pub mod flight;
 pub mod integrator;
+pub mod linearization;
 pub mod params;
 pub mod peaks;
 pub mod piecewise;
+pub mod tangent;
 pub mod text;
 pub mod thrust;
 pub mod vars;

@@ -114,6 +114,9 @@ pub struct Params {
     /// Horizontal wind speed at each point, m/s, positive blowing towards +r.
     pub wind_speed: [f64; WIND_POINTS],
     pub after_impact: AfterImpact,
+    /// Integrate the forward sensitivities of the flight beside it (`tangent.rs`) and
+    /// publish dh_max/dp for the thrust parameters and CD.
+    pub sensitivities: bool,
 }
 
 /// Table 1 of the paper.
@@ -179,6 +182,7 @@ impl Default for Params {
             wind_h: std::array::from_fn(|k| 1000.0 * k as f64),
             wind_speed: [0.0; WIND_POINTS],
             after_impact: AfterImpact::End,
+            sensitivities: false,
         }
     }
 }

@@ -25,6 +25,17 @@ pub fn in_segment(xs: &[f64], ys: &[f64], x: f64, k: usize) -> f64 {
     }
 }
 
+/// The slope dy/dx of segment `k` (see [`in_segment`]): zero beyond the ends.
+#[inline]
+pub fn slope_in_segment(xs: &[f64], ys: &[f64], k: usize) -> f64 {
+    let n = xs.len();
+    match k.min(n) {
+        0 => 0.0,
+        k if k == n => 0.0,
+        k => (ys[k] - ys[k - 1]) / (xs[k] - xs[k - 1]),
+    }
+}
+
 /// The value at `x`, linear between points and constant beyond the ends.
 #[inline]
 pub fn at(xs: &[f64], ys: &[f64], x: f64) -> f64 {

@@ -1,7 +1,7 @@
 //! The thrust command F(t) of each thrust model, before the burn window and the fuel
 //! supply are applied (that happens in the dynamics).
 
-use crate::params::{Params, ThrustModel, HARMONICS};
+use crate::params::{Params, ThrustModel, HARMONICS, TABLE_POINTS};
 
 /// The commanded thrust at time `t` since ignition, N. The Fourier series may be negative;
 /// a motor cannot push backwards, so the flight uses `max(0, command)` and integrates the
@@ -52,6 +52,76 @@ pub fn table(p: &Params, t: f64) -> f64 {
     fs[k - 1] + w * (fs[k] - fs[k - 1])
 }
 
+/// Number of thrust parameters the command depends on, in the order of [`gradient`]: a0,
+/// a[1..12], b[1..12] for the series; the first `table_n` values of table_F for the table;
+/// none for the input.
+pub fn parameter_count(p: &Params) -> usize {
+    match p.thrust_model {
+        ThrustModel::Fourier => 1 + 2 * HARMONICS,
+        ThrustModel::Table => p.table_n.clamp(0, TABLE_POINTS as i32) as usize,
+        ThrustModel::Input => 0,
+    }
+}
+
+/// The partial derivatives of the command at `t` with respect to its parameters (in the
+/// order of [`parameter_count`]) into `out`: 1, cos(i omega t), sin(i omega t) for the
+/// series (every harmonic, used or not); the interpolation weights of the two points around
+/// `t` for the table.
+#[inline]
+pub fn gradient(p: &Params, t: f64, out: &mut [f64]) {
+    match p.thrust_model {
+        ThrustModel::Fourier => {
+            let (s1, c1) = (p.omega * t).sin_cos();
+            let (mut s, mut c) = (s1, c1);
+            out[0] = 1.0;
+            for i in 0..HARMONICS {
+                out[1 + i] = c;
+                out[1 + HARMONICS + i] = s;
+                (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+            }
+        }
+        ThrustModel::Table => {
+            let n = parameter_count(p);
+            out[..n].fill(0.0);
+            let ts = &p.table_t[..n];
+            if n == 0 || t < ts[0] || t > ts[n - 1] {
+                return;
+            }
+            let k = ts.iter().position(|&tk| tk >= t).unwrap_or(n - 1).max(1);
+            let w = (t - ts[k - 1]) / (ts[k] - ts[k - 1]);
+            out[k - 1] = 1.0 - w;
+            out[k] = w;
+        }
+        ThrustModel::Input => {}
+    }
+}
+
+/// dF/dt of the command at `t`, N/s (the table's slope on the segment holding `t`).
+pub fn rate(p: &Params, t: f64, harmonics: usize) -> f64 {
+    match p.thrust_model {
+        ThrustModel::Fourier => {
+            let (s1, c1) = (p.omega * t).sin_cos();
+            let (mut s, mut c) = (s1, c1);
+            let mut r = 0.0;
+            for i in 0..harmonics.min(HARMONICS) {
+                r += (i + 1) as f64 * p.omega * (p.b[i] * c - p.a[i] * s);
+                (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+            }
+            r
+        }
+        ThrustModel::Table => {
+            let n = parameter_count(p);
+            let (ts, fs) = (&p.table_t[..n], &p.table_f[..n]);
+            if n < 2 || t < ts[0] || t > ts[n - 1] {
+                return 0.0;
+            }
+            let k = ts.iter().position(|&tk| tk >= t).unwrap_or(n - 1).max(1);
+            (fs[k] - fs[k - 1]) / (ts[k] - ts[k - 1])
+        }
+        ThrustModel::Input => 0.0,
+    }
+}
+
 /// The next time after `t` at which the thrust command has a kink or a jump that the
 /// integrator must not step across: the table's points (and its ends, where it drops to
 /// zero). The burn end is handled by the flight. `f64::INFINITY` when there is none.
@@ -88,6 +158,52 @@ mod tests {
                     })
                     .sum::<f64>();
             assert!((fourier(&p, t, HARMONICS) - direct).abs() < 1e-9 * direct.abs().max(1.0));
+        }
+    }
+
+    /// The gradient and the rate against central differences of the command.
+    #[test]
+    fn gradient_and_rate_match_central_differences() {
+        let mut p = Params::default();
+        for i in 0..HARMONICS {
+            p.a[i] = 37.0 * (i as f64 - 3.2);
+            p.b[i] = 11.0 * (i as f64 + 1.0);
+        }
+        let mut tab = Params {
+            thrust_model: ThrustModel::Table,
+            table_n: 4,
+            ..Params::default()
+        };
+        tab.table_t[..4].copy_from_slice(&[0.0, 1.0, 2.5, 6.0]);
+        tab.table_f[..4].copy_from_slice(&[100.0, 900.0, 400.0, 50.0]);
+        for q in [p, tab] {
+            let n = parameter_count(&q);
+            for t in [0.3, 1.7, 4.1] {
+                let mut g = [0.0; 1 + 2 * HARMONICS];
+                gradient(&q, t, &mut g);
+                for (k, &gk) in g.iter().enumerate().take(n) {
+                    let bump = |d: f64| {
+                        let mut r = q;
+                        match k {
+                            _ if q.thrust_model == ThrustModel::Table => r.table_f[k] += d,
+                            0 => r.a0 += d,
+                            k if k <= HARMONICS => r.a[k - 1] += d,
+                            k => r.b[k - 1 - HARMONICS] += d,
+                        }
+                        command(&r, t, HARMONICS)
+                    };
+                    let fd = (bump(1.0) - bump(-1.0)) / 2.0;
+                    assert!((gk - fd).abs() < 1e-9, "t {t} parameter {k}");
+                }
+                let dt = 1e-6;
+                let fd =
+                    (command(&q, t + dt, HARMONICS) - command(&q, t - dt, HARMONICS)) / (2.0 * dt);
+                let r = rate(&q, t, HARMONICS);
+                assert!(
+                    (r - fd).abs() < 1e-5 * r.abs().max(1.0),
+                    "rate at {t}: {r} vs {fd}"
+                );
+            }
         }
     }
 

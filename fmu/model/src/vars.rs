@@ -165,6 +165,7 @@ pub const UNITS: &[(&str, [i32; 4])] = &[
     ("kg/m3", [1, -3, 0, 0]),
     ("rad", [0, 0, 0, 1]),
     ("rad/s", [0, 0, -1, 1]),
+    ("m/N", [-1, 0, 2, 0]),
 ];
 
 /// Display units: (unit, display unit, factor from unit to display unit).
@@ -197,6 +198,12 @@ macro_rules! output {
     ($field:ident) => {
         Access::Output(|o, _| Field::value(&o.$field))
     };
+    ($field:ident . $part:ident) => {
+        Access::Output(|o, _| Field::value(&o.$field.$part))
+    };
+    ($field:ident . $part:ident[]) => {
+        Access::Output(|o, i| Field::value(&o.$field.$part[i]))
+    };
 }
 
 /// The table's rows, in index order.
@@ -221,6 +228,7 @@ const S: Option<&str> = Some("s");
 const N: Option<&str> = Some("N");
 const RAD: Option<&str> = Some("rad");
 const MPS: Option<&str> = Some("m/s");
+const M_PER_N: Option<&str> = Some("m/N");
 /// Bound of the thrust coefficients, N: far beyond any motor, far below overflow.
 const BIG: f64 = 1e9;
 
@@ -265,6 +273,7 @@ pub const VARIABLES: &[Variable] = &[
     row!("wind_h", WIND_POINTS, Real, TunableParameter, M, range(0.0, 1e5), param!(wind_h[]), "wind profile height {} above the pad; strictly increasing over the first wind_n points"),
     row!("wind_speed", WIND_POINTS, Real, TunableParameter, MPS, range(-200.0, 200.0), param!(wind_speed[]), "horizontal wind at profile point {}, positive blowing towards +r; linear in height between points, constant beyond the ends"),
     row!("after_impact", 1, Type::Enumeration(AfterImpact::TYPE), FixedParameter, None, Rule::None, param!(after_impact), "what happens at ground impact"),
+    row!("sensitivities", 1, Boolean, FixedParameter, None, Rule::None, param!(sensitivities), "integrate the forward sensitivities beside the flight and publish dh_max_da0, dh_max_da, dh_max_db, dh_max_dtable_F, dh_max_dCD"),
     row!("F_in", 1, Real, Input, N, range(-BIG, BIG), param!(f_in), "thrust input for thrust_model = input; negative values deliver no thrust"),
     row!("h", 1, Real, Output, M, Rule::None, output!(h), "height above the launch pad"),
     row!("r", 1, Real, Output, M, Rule::None, output!(r), "downrange distance"),
@@ -292,6 +301,11 @@ pub const VARIABLES: &[Variable] = &[
     row!("g_load_max", 1, Real, Output, None, Rule::None, output!(g_load_max), "largest |thrust + aerodynamic force| / (m * 9.80665) so far: what an accelerometer in the payload reads, rail and pad reactions excluded"),
     row!("v_rail", 1, Real, Output, MPS, Rule::None, output!(v_rail), "speed at rail exit (without a rail: at lift-off); 0 before"),
     row!("landed", 1, Boolean, Output, None, Rule::None, output!(landed), "the vehicle has hit the ground (with after_impact = rest it stays there)"),
+    row!("dh_max_da0", 1, Real, Output, M_PER_N, Rule::None, output!(dh_max.a0), "d h_max / d a0 with sensitivities on (0 otherwise), valid once apogee_reached"),
+    row!("dh_max_da", HARMONICS, Real, Output, M_PER_N, Rule::None, output!(dh_max.a[]), "d h_max / d a[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
+    row!("dh_max_db", HARMONICS, Real, Output, M_PER_N, Rule::None, output!(dh_max.b[]), "d h_max / d b[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
+    row!("dh_max_dtable_F", TABLE_POINTS, Real, Output, M_PER_N, Rule::None, output!(dh_max.table_f[]), "d h_max / d table_F[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
+    row!("dh_max_dCD", 1, Real, Output, M, Rule::None, output!(dh_max.cd), "d h_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table), valid once apogee_reached"),
 ];
 
 /// Index of the first scalar of each row, and (last) the number of scalars.

@@ -1,0 +1,270 @@
+//! The forward sensitivities dh_max/dp against central differences of h_max, both from
+//! flights at rel_tol 1e-12, for vehicles that exercise every jump and kink: random series,
+//! a series clipped at zero, a table curve, a non-default CD, a rail, an early flame-out, a
+//! late lift-off from the pad, wind with a CD(Mach) table and skin friction.
+
+use rocket3dof_model::params::{DragModel, HARMONICS};
+use rocket3dof_model::{Flight, Outcome, Params, ThrustModel};
+
+/// The sensitivities' flights fly at `RTOL`; the central differences at `FD_RTOL`, with
+/// steps of `FD_STEP` N and half of it (CD: 1e-4), extrapolated (Richardson: (4 D(h/2) -
+/// D(h)) / 3 cancels the h^2 term). Measured on these cases: at 1e-12 with 0.5 N steps the
+/// apogee's rounding at the tolerance (~1e-8 m) was 3e-5 of a small derivative; a clipped
+/// series' plain central difference with 5 N steps was 1.6e-5 off by truncation (its
+/// difference quotients at 1, 5 and 20 N differ in the 5th digit), 6e-7 with 1 N.
+const RTOL: f64 = 1e-12;
+const FD_RTOL: f64 = 1e-13;
+const FD_STEP: f64 = 4.0;
+
+fn h_max(p: &Params) -> (f64, Flight) {
+    fly(p, RTOL)
+}
+
+fn fly(p: &Params, rtol: f64) -> (f64, Flight) {
+    let mut fl = Flight::new(p);
+    let r = fl.advance(p, rtol, 1e4);
+    assert_eq!(r, Ok(Outcome::Ended), "{p:?}");
+    assert!(fl.apogee_reached);
+    (fl.h_max, fl)
+}
+
+/// A parameter with a sensitivity output: its name, its field, its index in the field.
+type Parameter = (String, fn(&mut Params, usize) -> &mut f64, usize);
+
+/// The parameters with a sensitivity output.
+fn parameters(p: &Params) -> Vec<Parameter> {
+    let mut out: Vec<Parameter> = vec![];
+    out.push(("CD".into(), |p, _| &mut p.cd, 0));
+    match p.thrust_model {
+        ThrustModel::Fourier => {
+            out.push(("a0".into(), |p, _| &mut p.a0, 0));
+            for k in 0..HARMONICS {
+                out.push((format!("a[{}]", k + 1), |p, k| &mut p.a[k], k));
+                out.push((format!("b[{}]", k + 1), |p, k| &mut p.b[k], k));
+            }
+        }
+        ThrustModel::Table => {
+            for k in 0..p.table_n as usize {
+                out.push((format!("table_F[{}]", k + 1), |p, k| &mut p.table_f[k], k));
+            }
+        }
+        ThrustModel::Input => {}
+    }
+    out
+}
+
+fn output(fl: &Flight, p: &Params, name: &str) -> f64 {
+    let g = fl.outputs(p).dh_max;
+    let index = |s: &str| {
+        s[s.find('[').unwrap() + 1..s.len() - 1]
+            .parse::<usize>()
+            .unwrap()
+            - 1
+    };
+    match name {
+        "CD" => g.cd,
+        "a0" => g.a0,
+        n if n.starts_with("a[") => g.a[index(n)],
+        n if n.starts_with("b[") => g.b[index(n)],
+        n => g.table_f[index(n)],
+    }
+}
+
+/// Every sensitivity of `p` within `rel` of the central difference (relative to the
+/// largest thrust sensitivity for the small ones: a harmonic whose effect is 1e-6 of the
+/// others' is compared at that scale).
+fn check(what: &str, p: Params, rel: f64) {
+    check_with_step(what, p, rel, FD_STEP)
+}
+
+fn check_with_step(what: &str, p: Params, rel: f64, fd_step: f64) {
+    let mut on = p;
+    on.sensitivities = true;
+    let (h0, fl) = h_max(&on);
+    let (h_plain, _) = h_max(&p);
+    assert!(
+        (h0 - h_plain).abs() < 1e-6,
+        "{what}: h_max {h0} with sensitivities, {h_plain} without"
+    );
+    let params = parameters(&p);
+    let scale = params
+        .iter()
+        .skip(1)
+        .map(|(n, _, _)| output(&fl, &on, n).abs())
+        .fold(0.0, f64::max);
+    for (name, field, k) in params {
+        let step = if name == "CD" { 1e-4 } else { fd_step };
+        let fly = |d: f64| {
+            let mut q = p;
+            *field(&mut q, k) += d;
+            fly(&q, FD_RTOL).0
+        };
+        let central = |d: f64| (fly(d) - fly(-d)) / (2.0 * d);
+        let fd = (4.0 * central(step / 2.0) - central(step)) / 3.0;
+        let s = output(&fl, &on, &name);
+        let floor = if name == "CD" { s.abs() } else { 1e-3 * scale };
+        if std::env::var("SHOW").is_ok() {
+            eprintln!(
+                "{what}: d{name}: {s:.9e} fd {fd:.9e} rel {:.2e}",
+                (s - fd).abs() / s.abs().max(floor)
+            );
+        }
+        assert!(
+            (s - fd).abs() <= rel * s.abs().max(floor),
+            "{what}: dh_max/d{name} = {s}, central difference {fd} (relative {:e})",
+            (s - fd).abs() / s.abs().max(floor)
+        );
+    }
+}
+
+struct Rng(u64);
+
+impl Rng {
+    fn unit(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+}
+
+/// A random series around 97 % of the neutral thrust: it leaves propellant at the burn end,
+/// away from the kink of the neutral curve (see `neutral_curve_is_one_sided_in_a0`).
+fn random_series(seed: u64, amplitude: f64, harmonics: usize) -> Params {
+    let mut rng = Rng(seed);
+    let mut p = Params {
+        a0: 0.97 * Params::default().a0,
+        ..Params::default()
+    };
+    for k in 0..harmonics {
+        p.a[k] = amplitude * rng.unit() / (k + 1) as f64;
+        p.b[k] = amplitude * rng.unit() / (k + 1) as f64;
+    }
+    p
+}
+
+#[test]
+fn the_paper_rocket_below_its_fuel() {
+    let p = Params {
+        a0: 0.97 * Params::default().a0,
+        ..Params::default()
+    };
+    check("97 % neutral curve", p, 1e-5);
+}
+
+#[test]
+fn random_series_that_stay_positive() {
+    for seed in 1..=3 {
+        check(
+            &format!("series {seed}"),
+            random_series(seed, 600.0, 12),
+            1e-5,
+        );
+    }
+}
+
+#[test]
+fn a_series_clipped_at_zero() {
+    let mut p = random_series(7, 900.0, 6);
+    p.a[0] = 3600.0;
+    // The command is negative over part of the burn.
+    let negative = (0..1000)
+        .map(|i| i as f64 * p.t_burn / 1000.0)
+        .any(|t| rocket3dof_model::thrust::command(&p, t, HARMONICS) < 0.0);
+    assert!(negative);
+    check("clipped series", p, 1e-5);
+}
+
+#[test]
+fn a_table_curve() {
+    let mut p = Params {
+        thrust_model: ThrustModel::Table,
+        table_n: 6,
+        ..Params::default()
+    };
+    p.table_t[..6].copy_from_slice(&[0.0, 0.2, 1.5, 3.0, 5.0, 6.16]);
+    p.table_f[..6].copy_from_slice(&[4500.0, 6000.0, 3500.0, 2500.0, 3000.0, 1500.0]);
+    check("table", p, 1e-5);
+}
+
+#[test]
+fn a_non_default_cd_with_a_rail() {
+    let p = Params {
+        cd: 0.35,
+        rail_length: 3.0,
+        gamma0: 85_f64.to_radians(),
+        ..random_series(3, 300.0, 3)
+    };
+    check("CD 0.35 on a rail", p, 1e-5);
+}
+
+#[test]
+fn flame_out_before_the_burn_end() {
+    let p = Params {
+        a0: 1.3 * Params::default().a0,
+        ..random_series(11, 300.0, 4)
+    };
+    let (_, fl) = h_max(&p);
+    assert!(fl.flamed_out);
+    // The impulse is fixed by the propellant: the harmonics move the apogee by 1e-3 of the
+    // other cases, so the tolerance's rounding needs steps ten times longer to stay small.
+    check_with_step("early flame-out", p, 1e-5, 40.0);
+}
+
+#[test]
+fn lift_off_from_the_pad_on_a_ramp() {
+    // The table ramps up from below the weight: the vehicle waits on the pad until the thrust exceeds its
+    // weight, at a time that moves with the table's values.
+    let mut p = Params {
+        thrust_model: ThrustModel::Table,
+        table_n: 4,
+        rail_length: 3.0,
+        ..Params::default()
+    };
+    p.table_t[..4].copy_from_slice(&[0.0, 0.5, 4.0, 6.16]);
+    // Not from exactly zero: table_F >= 0, so at 0 the derivative would be one-sided.
+    p.table_f[..4].copy_from_slice(&[200.0, 5000.0, 3000.0, 2000.0]);
+    check("lift-off on a ramp", p, 1e-5);
+}
+
+#[test]
+fn wind_cd_table_and_skin_friction() {
+    let mut p = random_series(5, 400.0, 5);
+    p.skin_friction = true;
+    p.geopotential = true;
+    p.h0 = 1400.0;
+    p.rail_length = 5.0;
+    p.gamma0 = 84_f64.to_radians();
+    p.wind_n = 3;
+    p.wind_h[..3].copy_from_slice(&[0.0, 1500.0, 6000.0]);
+    p.wind_speed[..3].copy_from_slice(&[4.0, 12.0, 20.0]);
+    p.drag_model = DragModel::MachTable;
+    p.cd_table_n = 4;
+    p.cd_table_mach[..4].copy_from_slice(&[0.3, 0.9, 1.2, 2.5]);
+    p.cd_table_cd[..4].copy_from_slice(&[0.28, 0.33, 0.55, 0.40]);
+    check("wind, CD table, skin friction", p, 1e-5);
+}
+
+/// The neutral curve burns exactly its propellant by t_burn: more a0 cannot be burned
+/// (flame-out comes first), less leaves propellant. h_max has a kink in a0 there, and the
+/// output is one of the two one-sided derivatives (docs/sensitivities.md).
+#[test]
+fn neutral_curve_is_one_sided_in_a0() {
+    let p = Params::default();
+    let mut on = p;
+    on.sensitivities = true;
+    let s = h_max(&on).1.outputs(&on).dh_max.a0;
+    let d = 0.01;
+    let at = |a0: f64| {
+        let mut q = p;
+        q.a0 = a0;
+        fly(&q, FD_RTOL).0
+    };
+    let (up, down) = ((at(p.a0 + d) - at(p.a0)) / d, (at(p.a0) - at(p.a0 - d)) / d);
+    assert!(up.abs() < 0.5 * down.abs(), "a kink: up {up}, down {down}");
+    let near = |x: f64| (s - x).abs() < 1e-3 * down.abs();
+    assert!(
+        near(up) || near(down),
+        "output {s}, one-sided {up} and {down}"
+    );
+}
