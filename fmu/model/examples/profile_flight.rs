@@ -1,7 +1,8 @@
 //! Many flights of the default rocket to apogee, for profilers:
 //! `cargo run --release -p rocket3dof-model --example profile_flight -- [FLIGHTS] [RTOL]`
 //! (default 20000 flights at 1e-10), for example under `perf record` or
-//! `valgrind --tool=callgrind` (instruction counts, repeatable on a busy machine).
+//! `valgrind --tool=callgrind` (instruction counts, repeatable on a busy machine). With
+//! `SENSITIVITIES=1` in the environment the flights carry the forward sensitivities.
 use rocket3dof_model::{Flight, Params};
 
 fn main() {
@@ -10,6 +11,7 @@ fn main() {
     let rtol: f64 = args.next().map_or(1e-10, |a| a.parse().expect("RTOL"));
     let p = Params {
         end_at_apogee: true,
+        sensitivities: std::env::var_os("SENSITIVITIES").is_some(),
         ..Params::default()
     };
     let mut total = 0.0;

@@ -388,18 +388,10 @@ impl Flight {
             // oscillates where the state may be smooth: with the state's error alone a[6]'s
             // was 1.7 % off at rel_tol 1e-10, tests/sensitivities.rs).
             let mut error = s.error;
-            let mut s_tangent = None;
             if let Some(w) = work.as_mut() {
-                let s_new = tangent::step(p, &mode, &s, &self.tangent.s, w);
-                error = error.max(tangent::error(
-                    p,
-                    h,
-                    &self.tangent.s,
-                    &s_new,
-                    (1e5 * rtol).min(1e-4),
-                    w,
-                ));
-                s_tangent = Some(s_new);
+                tangent::step(p, &mode, &s, &self.tangent.s, w);
+                let rtol_s = (1e5 * rtol).min(1e-4);
+                error = error.max(tangent::error(p, h, &self.tangent.s, rtol_s, w));
             }
             if error > 1.0 {
                 self.stats.rejected_steps += 1;
@@ -422,16 +414,10 @@ impl Flight {
                 self.stats.rhs_evaluations += 6;
                 let end = quantities(&s_event.y_new);
                 self.peaks.over_step(p, &mode, &s_event, start, end);
-                let s_tangent = work
-                    .as_mut()
-                    .map(|w| tangent::step(p, &mode, &s_event, &self.tangent.s, w));
-                self.accept(
-                    p,
-                    mode,
-                    &s_event,
-                    self.t + h_event,
-                    s_tangent.zip(work.as_ref()),
-                )?;
+                if let Some(w) = work.as_mut() {
+                    tangent::step(p, &mode, &s_event, &self.tangent.s, w);
+                }
+                self.accept(p, mode, &s_event, self.t + h_event, work.as_ref())?;
                 self.apply(p, event);
                 if p.sensitivities {
                     self.jump(p, mode, event, &s_event.k_new, angles, harmonics);
@@ -449,7 +435,7 @@ impl Flight {
                 self.peaks.over_step(p, &mode, &s, start, end);
                 start = end;
                 let t_new = if to_limit { t_limit } else { self.t + h };
-                self.accept(p, mode, &s, t_new, s_tangent.zip(work.as_ref()))?;
+                self.accept(p, mode, &s, t_new, work.as_ref())?;
                 k1 = s.k_new;
                 if to_limit && t_limit < t_end {
                     k1_valid = false; // burn end or table point: the right-hand side changes
@@ -461,7 +447,7 @@ impl Flight {
     }
 
     /// Move to the end of an accepted step, locating an apogee inside it on the way; with
-    /// `sens` (sensitivities on: their value at the step's end and the step's stages), the
+    /// `sens` (sensitivities on: the step's stages, taken by `tangent::step`), the
     /// sensitivities too.
     fn accept(
         &mut self,
@@ -469,7 +455,7 @@ impl Flight {
         mode: Mode,
         s: &Step<N>,
         t_new: f64,
-        sens: Option<(tangent::TangentLanes, &tangent::Work)>,
+        sens: Option<&tangent::Work>,
     ) -> Result<(), FlightError> {
         if !s.y_new.iter().all(|v| v.is_finite()) {
             return Err(FlightError::NotFinite { t: self.t });
@@ -480,16 +466,16 @@ impl Flight {
             if h_top > self.h_max {
                 self.h_max = h_top;
                 self.t_h_max = self.t + theta * s.h;
-                if let Some((s_new, w)) = &sens {
-                    self.tangent.h_max = tangent::height_at(p, s, &self.tangent.s, s_new, theta, w);
+                if let Some(w) = sens {
+                    self.tangent.h_max = tangent::height_at(p, s, &self.tangent.s, theta, w);
                 }
             }
             self.apogee_reached = true;
         }
         self.t = t_new;
         self.y = s.y_new;
-        if let Some((s_new, _)) = sens {
-            self.tangent.s = s_new;
+        if let Some(w) = sens {
+            self.tangent.s = *w.end();
         }
         if self.y[Z] > self.h_max {
             self.h_max = self.y[Z];

@@ -224,6 +224,11 @@ impl<const C: usize, const L: usize> TangentWork<C, L> {
             stage: [[0.0; L]; C],
         }
     }
+
+    /// The value at the end of the last [`tangent_step`] (FSAL: its last stage).
+    pub fn end(&self) -> &Lanes<C, L> {
+        &self.stage
+    }
 }
 
 impl<const C: usize, const L: usize> Default for TangentWork<C, L> {
@@ -236,15 +241,15 @@ impl<const C: usize, const L: usize> Default for TangentWork<C, L> {
 /// (the variational equations along the state's step: `f` evaluates them at the state's
 /// stage `i`). Taking the linearization through the very stages of the state's step gives
 /// the derivative of the step's result (for fixed step size), the discrete counterpart of the
-/// variational equations. Returns the value at the step's end; the stage derivatives stay in
-/// `work` for [`tangent_at`].
+/// variational equations. The value at the step's end is then `work.end()`; the stage
+/// derivatives stay in `work` for [`tangent_at`] and [`tangent_error`].
 pub fn tangent_step<const C: usize, const L: usize>(
     s: &Lanes<C, L>,
     lanes: usize,
     h: f64,
     work: &mut TangentWork<C, L>,
     mut f: impl FnMut(usize, &Lanes<C, L>, &mut Lanes<C, L>),
-) -> Lanes<C, L> {
+) {
     let TangentWork { k, stage } = work;
     f(0, s, &mut k[0]);
     for (i, row) in ROWS.iter().enumerate() {
@@ -259,7 +264,6 @@ pub fn tangent_step<const C: usize, const L: usize>(
         }
         f(i + 1, stage, &mut k[i + 1]);
     }
-    *stage
 }
 
 /// Component `c` of the linear system's continuous extension at `t + theta h`, for each lane
@@ -294,12 +298,13 @@ pub fn tangent_at<const C: usize, const L: usize>(
 }
 
 /// The embedded error estimate of the linear system's step just taken by [`tangent_step`]:
-/// the largest over lanes of the RMS over components of e / scale(c, l), where e is the
-/// difference of the pair's two solutions.
+/// the largest over lanes of the RMS over the components `rows` of e / scale(c, l), where e
+/// is the difference of the pair's two solutions.
 // The lane loops index the stage arrays of every component in step.
 #[allow(clippy::needless_range_loop)]
 pub fn tangent_error<const C: usize, const L: usize>(
     lanes: usize,
+    rows: &[usize],
     h: f64,
     work: &TangentWork<C, L>,
     scale: impl Fn(usize, usize) -> f64,
@@ -308,7 +313,7 @@ pub fn tangent_error<const C: usize, const L: usize>(
     let mut worst: f64 = 0.0;
     for l in 0..lanes {
         let mut sum = 0.0;
-        for c in 0..C {
+        for &c in rows {
             let e = h
                 * (E1 * k[0][c][l]
                     + E3 * k[2][c][l]
@@ -321,7 +326,7 @@ pub fn tangent_error<const C: usize, const L: usize>(
                 sum += (e / s) * (e / s);
             }
         }
-        worst = worst.max((sum / C as f64).sqrt());
+        worst = worst.max((sum / rows.len() as f64).sqrt());
     }
     if worst.is_nan() {
         f64::INFINITY

@@ -136,14 +136,15 @@ fn derivative(
     kvz[CD_LANE] += lin.cd[1];
 }
 
-/// The sensitivities after the accepted state step `step` (taken in mode `mode`) from `s`.
+/// Take the sensitivities `s` through the state step `step` (taken in mode `mode`): the
+/// result is `work.end()`.
 pub fn step(
     p: &Params,
     mode: &Mode,
     step: &Step<{ dynamics::N }>,
     s: &Lanes<ROWS, LANES>,
     work: &mut Work,
-) -> Lanes<ROWS, LANES> {
+) {
     let n = lanes(p);
     integrator::tangent_step(s, n, step.h, work, |i, si, ki| {
         let t = step.t + STAGE_TIMES[i] * step.h;
@@ -151,20 +152,16 @@ pub fn step(
     })
 }
 
-/// The error estimate of the sensitivities' step from `s` to `s_new` (after [`step`]), on
-/// the scale of `rtol`: relative to each lane's own size, per group of rows (position,
-/// velocity, mass: a vector's rows weighted by its length, as the state's), with a floor of
-/// 1e-3 of the largest lane of its kind (thrust parameters, CD) so that a sensitivity a
-/// thousand times smaller than the others is not resolved to rtol of itself.
+/// The error estimate of the sensitivities' step from `s` (after [`step`]), on the scale
+/// of `rtol`, for the rows of height and vertical velocity (the apogee's sensitivity is the
+/// height row; the other rows feed it through the vertical velocity): relative to each
+/// lane's own size, per group of rows (position, velocity, mass: a vector's rows weighted by
+/// its length, as the state's), with a floor of 1e-3 of the largest lane of its kind (thrust
+/// parameters, CD) so that a sensitivity a thousand times smaller than the others is not
+/// resolved to rtol of itself.
 #[allow(clippy::needless_range_loop)] // lanes index size and floor together
-pub fn error(
-    p: &Params,
-    h: f64,
-    s: &Lanes<ROWS, LANES>,
-    s_new: &Lanes<ROWS, LANES>,
-    rtol: f64,
-    work: &Work,
-) -> f64 {
+pub fn error(p: &Params, h: f64, s: &Lanes<ROWS, LANES>, rtol: f64, work: &Work) -> f64 {
+    let s_new = work.end();
     const GROUPS: [usize; ROWS] = [0, 0, 1, 1, 2];
     let n = lanes(p);
     let mut size = [[0.0; LANES]; 3];
@@ -182,22 +179,21 @@ pub fn error(
             floor[g][kind] = f64::max(floor[g][kind], 1e-3 * size[g][l]);
         }
     }
-    integrator::tangent_error(n, h, work, |row, l| {
+    integrator::tangent_error(n, &[ROW_Z, ROW_VZ], h, work, |row, l| {
         let g = GROUPS[row];
         rtol * (size[g][l] + floor[g][(l != CD_LANE) as usize]) + f64::MIN_POSITIVE
     })
 }
 
-/// d(height)/dp at `t + theta h` inside the step just taken from `s` to `s_new`.
+/// d(height)/dp at `t + theta h` inside the step just taken from `s` by [`step`].
 pub fn height_at(
     p: &Params,
     step: &Step<{ dynamics::N }>,
     s: &Lanes<ROWS, LANES>,
-    s_new: &Lanes<ROWS, LANES>,
     theta: f64,
     work: &Work,
 ) -> [f64; LANES] {
-    integrator::tangent_at(s, s_new, lanes(p), step.h, theta, 1, work)
+    integrator::tangent_at(s, work.end(), lanes(p), step.h, theta, ROW_Z, work)
 }
 
 /// S += (f- - f+) dtau/dp, the jump at an event at time tau(p), lane by lane.
