@@ -794,8 +794,8 @@ fn fix_checksum(bytes: &mut [u8]) {
 const HEADER: &[u8; 12] = b"R3DOFSTA\x05\x00\x00\x00";
 
 /// Words of the flight's sensitivities at the end of a state (5 rows of S and dh_max/dp,
-/// 65 lanes each: fmu/model/src/tangent.rs).
-const TANGENT_WORDS: usize = 6 * 65;
+/// 68 lanes each: fmu/model/src/tangent.rs).
+const TANGENT_WORDS: usize = 6 * 68;
 
 /// Byte offset of word `k` of a serialized state: after the 12-byte header, every field is
 /// a little-endian f64.

@@ -11,7 +11,7 @@ fn main() {
     let rtol: f64 = args.next().map_or(1e-10, |a| a.parse().expect("RTOL"));
     let p = Params {
         end_at_apogee: true,
-        sensitivities: std::env::var_os("SENSITIVITIES").is_some(),
+        sensitivities: std::env::var("SENSITIVITIES").is_ok_and(|v| !v.is_empty()),
         ..Params::default()
     };
     let mut total = 0.0;

@@ -3,7 +3,7 @@
 //! table Mach numbers, thrust table points, impact),
 //! apogee location, and the outputs. Plain data (`Copy`): a saved state is a copy of it.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 
 use crate::atmosphere::{layer_base, layer_of, LAYERS};
 use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
@@ -111,6 +111,23 @@ pub struct Outputs {
     pub dh_max: tangent::Gradient,
 }
 
+/// Values of a step that the event search would otherwise evaluate again: the Mach number at
+/// its two ends, and the thrust command at every stage.
+struct StepEnds {
+    mach: (f64, f64),
+    command: [f64; integrator::STAGES],
+}
+
+/// What the right-hand side saw at each stage of the step being taken: the thrust command,
+/// and with sensitivities the forces (their partial derivatives need them; recomputing them
+/// cost a pow per stage); `next` is the stage the next evaluation fills.
+#[derive(Default)]
+struct StageRecord {
+    forces: [Option<Forces>; integrator::STAGES],
+    command: [f64; integrator::STAGES],
+    next: usize,
+}
+
 /// A state event: something changes where its function crosses zero.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Event {
@@ -203,7 +220,7 @@ impl Flight {
     fn mode_with(&self, p: &Params, angles: dynamics::Angles, harmonics: usize) -> Mode {
         Mode {
             phase: self.phase,
-            thrust_on: !self.flamed_out && self.t < p.t_burn,
+            thrust_on: !self.flamed_out && self.t < p.t_burn && thrust::window(p).contains(&self.t),
             layer: self.layer,
             angles,
             harmonics,
@@ -307,9 +324,14 @@ impl Flight {
         // evaluation (peaks.rs).
         let last = Cell::new(None::<Forces>);
         let mut start = [0.0; 3];
+        let mut start_command = 0.0;
         // Scratch space of the sensitivities, only when they are on (21 kB: zeroed once per
         // call, not per step).
         let mut work = p.sensitivities.then(tangent::Work::new);
+        // What the right-hand side saw at every stage of the step being taken, and the
+        // forces of k1.
+        let record = RefCell::new(StageRecord::default());
+        let mut k1_forces = None::<Forces>;
         loop {
             if self.phase == Phase::Ended {
                 if self.landed && p.after_impact == AfterImpact::Rest {
@@ -337,7 +359,14 @@ impl Flight {
             let mode = self.mode_with(p, angles, harmonics);
             if mode.phase == Phase::Pad && !mode.thrust_on {
                 // Resting on the pad with the motor off, nothing changes (every derivative
-                // is zero): jump, rather than walk a long wait in steps of MAX_STEP.
+                // is zero): jump, rather than walk a long wait in steps of MAX_STEP, to the
+                // time the motor starts (a table that starts late), if it will.
+                let start = thrust::window(p).start;
+                if !self.flamed_out && self.t < start && start < p.t_burn && start < t_end {
+                    self.t = start;
+                    k1_valid = false;
+                    continue;
+                }
                 self.t = t_end;
                 return Ok(Outcome::Reached);
             }
@@ -346,17 +375,33 @@ impl Flight {
                 return Err(FlightError::TooManySteps { t: self.t, t_end });
             }
             let mut f = |t: f64, y: &State, dy: &mut State| {
-                last.set(Some(dynamics::rhs_and_forces(p, mode, t, y, dy).1));
+                let forces = dynamics::rhs_and_forces(p, mode, t, y, dy).1;
+                last.set(Some(forces));
+                let r = &mut *record.borrow_mut();
+                let i = r.next.min(integrator::STAGES - 1);
+                r.command[i] = forces.command;
+                if p.sensitivities {
+                    r.forces[i] = Some(forces);
+                }
+                r.next += 1;
+            };
+            // Before a step: its first stage is k1.
+            let begin_step = |k1_forces: Option<Forces>, k1_command: f64| {
+                let r = &mut *record.borrow_mut();
+                (r.forces[0], r.command[0], r.next) = (k1_forces, k1_command, 1);
             };
             let quantities = |y: &State| {
                 let forces = last.get().expect("set by the last evaluation");
                 peaks::quantities(&mode, &forces, y)
             };
+            let command = || last.get().expect("set by the last evaluation").command;
             if !k1_valid {
                 f(self.t, &self.y, &mut k1);
+                k1_forces = last.get();
                 self.stats.rhs_evaluations += 1;
                 k1_valid = true;
                 start = quantities(&self.y);
+                start_command = command();
                 if self.resync_cd(p, start[1]) {
                     k1_valid = false;
                     continue;
@@ -382,6 +427,7 @@ impl Flight {
             if !to_limit && (h.is_nan() || h <= 1e-14 * (1.0 + self.t.abs())) {
                 return Err(FlightError::StepSizeUnderflow { t: self.t, h });
             }
+            begin_step(k1_forces, start_command);
             let s = integrator::step(&mut f, self.t, &self.y, &k1, h, &tol);
             self.stats.rhs_evaluations += 6;
             // With sensitivities, their error counts too (a higher harmonic's sensitivity
@@ -389,8 +435,8 @@ impl Flight {
             // was 1.7 % off at rel_tol 1e-10, tests/sensitivities.rs).
             let mut error = s.error;
             if let Some(w) = work.as_mut() {
-                tangent::step(p, &mode, &s, &self.tangent.s, w);
-                let rtol_s = (1e5 * rtol).min(1e-4);
+                tangent::step(p, &mode, &s, &record.borrow().forces, &self.tangent.s, w);
+                let rtol_s = (1e6 * rtol).min(1e-4);
                 error = error.max(tangent::error(p, h, &self.tangent.s, rtol_s, w));
             }
             if error > 1.0 {
@@ -406,16 +452,23 @@ impl Flight {
                 continue;
             }
             let end = quantities(&s.y_new);
-            if let Some((theta, event)) = self.first_event(p, mode, &s, (start[1], end[1])) {
+            let end_command = command();
+            let ends = StepEnds {
+                mach: (start[1], end[1]),
+                command: record.borrow().command,
+            };
+            if let Some((theta, event)) = self.first_event(p, mode, &s, &ends) {
                 // Take the step again, exactly to the event, so the state there has the
                 // method's full order; keep the controller's proposal for after it.
                 let h_event = theta * h;
+                begin_step(k1_forces, start_command);
                 let s_event = integrator::step(&mut f, self.t, &self.y, &k1, h_event, &tol);
                 self.stats.rhs_evaluations += 6;
                 let end = quantities(&s_event.y_new);
                 self.peaks.over_step(p, &mode, &s_event, start, end);
                 if let Some(w) = work.as_mut() {
-                    tangent::step(p, &mode, &s_event, &self.tangent.s, w);
+                    let forces = record.borrow().forces;
+                    tangent::step(p, &mode, &s_event, &forces, &self.tangent.s, w);
                 }
                 self.accept(p, mode, &s_event, self.t + h_event, work.as_ref())?;
                 self.apply(p, event);
@@ -434,9 +487,13 @@ impl Flight {
                 };
                 self.peaks.over_step(p, &mode, &s, start, end);
                 start = end;
+                start_command = end_command;
                 let t_new = if to_limit { t_limit } else { self.t + h };
                 self.accept(p, mode, &s, t_new, work.as_ref())?;
                 k1 = s.k_new;
+                if p.sensitivities {
+                    k1_forces = record.borrow().forces[integrator::STAGES - 1];
+                }
                 if to_limit && t_limit < t_end {
                     k1_valid = false; // burn end or table point: the right-hand side changes
                 }
@@ -549,15 +606,15 @@ impl Flight {
         tangent::jump(&mut self.tangent.s, before, &after, &dtau);
     }
 
-    /// The earliest state event inside the step, as a fraction of the step; `mach` is the
-    /// Mach number at the step's ends.
+    /// The earliest state event inside the step, as a fraction of the step.
     fn first_event(
         &self,
         p: &Params,
         mode: Mode,
         s: &Step<N>,
-        mach: (f64, f64),
+        ends: &StepEnds,
     ) -> Option<(f64, Event)> {
+        let mach = ends.mach;
         let mut best: Option<(f64, Event)> = None;
         // Directional crossings only: an event whose function starts on the far side of
         // zero (where the step before it ended) is not found again. `ends`: g(0) and g(1)
@@ -648,13 +705,20 @@ impl Flight {
             }
         }
         if mode.thrust_on && p.thrust_model == ThrustModel::Fourier {
-            let command = |th: f64| thrust::command(p, s.t + th * s.h, mode.harmonics);
-            let ends = (command(0.0), command(1.0));
-            // A step that starts exactly on a zero (where the last one ended) has its kink
-            // at its start: looking for it again would find it at theta = 0 forever.
-            if ends.0 != 0.0 {
-                consider_with(&command, Some(ends), true, Event::ThrustZero);
-                consider_with(&command, Some(ends), false, Event::ThrustZero);
+            // The first zero of the command: the stages sample it (it depends on time only),
+            // so a dip below zero and back inside the step is seen too when a stage falls in
+            // it. A step that starts exactly on a zero (where the last one ended) has its
+            // kink at its start: looking for it again would find it at theta = 0 forever.
+            let c = &ends.command;
+            let other_side = |x: f64| x != 0.0 && (x < 0.0) != (c[0] < 0.0);
+            if let Some(i) = (1..integrator::STAGES).find(|&i| c[0] != 0.0 && other_side(c[i])) {
+                let (a, b) = (integrator::STAGE_TIMES[i - 1], integrator::STAGE_TIMES[i]);
+                let command =
+                    |u: f64| thrust::command(p, s.t + (a + u * (b - a)) * s.h, mode.harmonics);
+                let theta = a + find_root(command, c[i - 1], c[i]) * (b - a);
+                if best.is_none_or(|(t, _)| theta < t) {
+                    best = Some((theta, Event::ThrustZero));
+                }
             }
         }
         best
@@ -1020,6 +1084,26 @@ mod tests {
         assert!((fl.y[VZ].atan2(fl.y[VX]) - p.gamma0).abs() < 1e-12);
         fl.advance(&p, 1e-10, 1.0).unwrap();
         assert_eq!(fl.phase, Phase::Free);
+    }
+
+    /// A table that ends before t_burn cuts the thrust at its last point, and one that starts
+    /// late ignites at its first: no step sees both sides of either jump (before the window
+    /// was part of the mode, the cut at the end cost a 2.2 mm apogee error at rel_tol 1e-9).
+    #[test]
+    fn table_ends_are_exact() {
+        let mut p = Params {
+            thrust_model: crate::params::ThrustModel::Table,
+            table_n: 4,
+            ..Params::default()
+        };
+        p.table_f[..4].copy_from_slice(&[5000.0, 4000.0, 3500.0, 3000.0]);
+        for times in [[0.0, 1.0, 3.0, 5.0], [0.5, 1.0, 3.0, 5.0]] {
+            p.table_t[..4].copy_from_slice(&times);
+            let reference = fly(&p, 1e-13).h_max;
+            assert!(reference > 5000.0);
+            let error = (fly(&p, 1e-9).h_max - reference).abs();
+            assert!(error < 2e-5, "table {times:?}: {error} m at rel_tol 1e-9");
+        }
     }
 
     #[test]

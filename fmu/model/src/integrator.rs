@@ -56,16 +56,23 @@ pub const STAGES: usize = 7;
 /// Where in the step each stage is evaluated, as a fraction of the step.
 pub const STAGE_TIMES: [f64; STAGES] = [0.0, C2, C3, C4, C5, 1.0, 1.0];
 
-/// The tableau's rows a_ij (j < i) for the stages after the first; the last row is the
-/// solution's weights b_j (the pair is FSAL).
-const ROWS: [&[f64]; STAGES - 1] = [
-    &[A21],
-    &[A31, A32],
-    &[A41, A42, A43],
-    &[A51, A52, A53, A54],
-    &[A61, A62, A63, A64, A65],
-    &[A71, 0.0, A73, A74, A75, A76],
+/// The tableau's rows a_ij (j < i) for the stages after the first, zero-padded; the last
+/// row is the solution's weights b_j (the pair is FSAL). For a linear system taken through a
+/// step's stages (`tangent.rs`).
+pub const TABLEAU: [[f64; STAGES - 1]; STAGES - 1] = [
+    [A21, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [A31, A32, 0.0, 0.0, 0.0, 0.0],
+    [A41, A42, A43, 0.0, 0.0, 0.0],
+    [A51, A52, A53, A54, 0.0, 0.0],
+    [A61, A62, A63, A64, A65, 0.0],
+    [A71, 0.0, A73, A74, A75, A76],
 ];
+
+/// The error estimate's weights per stage: h sum_i ERROR_WEIGHTS[i] k_i.
+pub const ERROR_WEIGHTS: [f64; STAGES] = [E1, 0.0, E3, E4, E5, E6, E7];
+
+/// The continuous extension's last coefficient's weights per stage (see [`Step::at`]).
+pub const DENSE_WEIGHTS: [f64; STAGES] = [D1, 0.0, D3, D4, D5, D6, D7];
 
 /// Error weights: |e_i| / (atol_i + rtol max(|y_i|, |y_new_i|)).
 #[derive(Clone, Copy, Debug)]
@@ -114,8 +121,8 @@ pub struct Step<const N: usize> {
     /// Coefficients of the continuous extension.
     dense: [[f64; N]; 5],
     /// The points the right-hand side was evaluated at, stage by stage (the first is the
-    /// start, the last the end): a linearized system is taken through the same stages by
-    /// [`tangent_step`].
+    /// start, the last the end): the sensitivities are taken through the same stages
+    /// (`tangent.rs`).
     pub stages: [[f64; N]; STAGES],
 }
 
@@ -202,136 +209,6 @@ where
         stages: [*y, y2, y3, y4, y5, y6, y_new],
         error: if error.is_nan() { f64::INFINITY } else { error },
         dense,
-    }
-}
-
-/// Lane-wise data of a linear system taken through a step: `C` components of `L` lanes
-/// each (sensitivities: a state component per row, a parameter per lane), of which the first
-/// `lanes` are in use.
-pub type Lanes<const C: usize, const L: usize> = [[f64; L]; C];
-
-/// Scratch space of [`tangent_step`]: the stage derivatives and the stage values. Kept by the
-/// caller across steps (it is large: zeroing it per step would cost more than the step).
-pub struct TangentWork<const C: usize, const L: usize> {
-    pub k: [Lanes<C, L>; STAGES],
-    stage: Lanes<C, L>,
-}
-
-impl<const C: usize, const L: usize> TangentWork<C, L> {
-    pub fn new() -> Self {
-        Self {
-            k: [[[0.0; L]; C]; STAGES],
-            stage: [[0.0; L]; C],
-        }
-    }
-
-    /// The value at the end of the last [`tangent_step`] (FSAL: its last stage).
-    pub fn end(&self) -> &Lanes<C, L> {
-        &self.stage
-    }
-}
-
-impl<const C: usize, const L: usize> Default for TangentWork<C, L> {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-/// The same step for a system linear in `s` whose derivative at stage `i` is `f(i, s_i, k_i)`
-/// (the variational equations along the state's step: `f` evaluates them at the state's
-/// stage `i`). Taking the linearization through the very stages of the state's step gives
-/// the derivative of the step's result (for fixed step size), the discrete counterpart of the
-/// variational equations. The value at the step's end is then `work.end()`; the stage
-/// derivatives stay in `work` for [`tangent_at`] and [`tangent_error`].
-pub fn tangent_step<const C: usize, const L: usize>(
-    s: &Lanes<C, L>,
-    lanes: usize,
-    h: f64,
-    work: &mut TangentWork<C, L>,
-    mut f: impl FnMut(usize, &Lanes<C, L>, &mut Lanes<C, L>),
-) {
-    let TangentWork { k, stage } = work;
-    f(0, s, &mut k[0]);
-    for (i, row) in ROWS.iter().enumerate() {
-        for c in 0..C {
-            stage[c][..lanes].copy_from_slice(&s[c][..lanes]);
-            for (j, &a) in row.iter().enumerate() {
-                let (kj, hs) = (&k[j][c][..lanes], &mut stage[c][..lanes]);
-                for (x, k) in hs.iter_mut().zip(kj) {
-                    *x += h * a * k;
-                }
-            }
-        }
-        f(i + 1, stage, &mut k[i + 1]);
-    }
-}
-
-/// Component `c` of the linear system's continuous extension at `t + theta h`, for each lane
-/// in use, after [`tangent_step`] took it from `s` to `s_new`.
-#[allow(clippy::needless_range_loop)]
-pub fn tangent_at<const C: usize, const L: usize>(
-    s: &Lanes<C, L>,
-    s_new: &Lanes<C, L>,
-    lanes: usize,
-    h: f64,
-    theta: f64,
-    c: usize,
-    work: &TangentWork<C, L>,
-) -> [f64; L] {
-    let k = &work.k;
-    let t1 = 1.0 - theta;
-    let mut out = [0.0; L];
-    for l in 0..lanes {
-        let dy = s_new[c][l] - s[c][l];
-        let bspl = h * k[0][c][l] - dy;
-        let r4 = dy - h * k[6][c][l] - bspl;
-        let r5 = h
-            * (D1 * k[0][c][l]
-                + D3 * k[2][c][l]
-                + D4 * k[3][c][l]
-                + D5 * k[4][c][l]
-                + D6 * k[5][c][l]
-                + D7 * k[6][c][l]);
-        out[l] = s[c][l] + theta * (dy + t1 * (bspl + theta * (r4 + t1 * r5)));
-    }
-    out
-}
-
-/// The embedded error estimate of the linear system's step just taken by [`tangent_step`]:
-/// the largest over lanes of the RMS over the components `rows` of e / scale(c, l), where e
-/// is the difference of the pair's two solutions.
-// The lane loops index the stage arrays of every component in step.
-#[allow(clippy::needless_range_loop)]
-pub fn tangent_error<const C: usize, const L: usize>(
-    lanes: usize,
-    rows: &[usize],
-    h: f64,
-    work: &TangentWork<C, L>,
-    scale: impl Fn(usize, usize) -> f64,
-) -> f64 {
-    let k = &work.k;
-    let mut worst: f64 = 0.0;
-    for l in 0..lanes {
-        let mut sum = 0.0;
-        for &c in rows {
-            let e = h
-                * (E1 * k[0][c][l]
-                    + E3 * k[2][c][l]
-                    + E4 * k[3][c][l]
-                    + E5 * k[4][c][l]
-                    + E6 * k[5][c][l]
-                    + E7 * k[6][c][l]);
-            let s = scale(c, l);
-            if e != 0.0 {
-                sum += (e / s) * (e / s);
-            }
-        }
-        worst = worst.max((sum / rows.len() as f64).sqrt());
-    }
-    if worst.is_nan() {
-        f64::INFINITY
-    } else {
-        worst
     }
 }
 

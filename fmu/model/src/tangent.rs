@@ -16,8 +16,8 @@
 //! `thrust::gradient` (a0, a[1..12], b[1..12] for the series; table_F[1..table_n] for the
 //! table). The rows are the state components x, z, vx, vz, m.
 
-use crate::dynamics::{self, Mode, State, M, VX, VZ, X, Z};
-use crate::integrator::{self, Lanes, Step, TangentWork, STAGE_TIMES};
+use crate::dynamics::{self, Forces, Mode, State, M, VX, VZ, X, Z};
+use crate::integrator::{Step, DENSE_WEIGHTS, ERROR_WEIGHTS, STAGES, STAGE_TIMES, TABLEAU};
 use crate::linearization;
 use crate::params::{Params, ThrustModel, HARMONICS, TABLE_POINTS};
 use crate::thrust;
@@ -27,22 +27,53 @@ use crate::thrust;
 pub const ROWS: usize = 5;
 /// The state component of each row.
 pub const ROW_OF: [usize; ROWS] = [X, Z, VX, VZ, M];
-/// The most lanes: CD and the 64 table values (the series needs 25).
-pub const LANES: usize = 1 + TABLE_POINTS;
+/// The most lanes: CD and the 64 table values (the series needs 25), padded to a multiple
+/// of 4 so that the lane loops run whole AVX2 vectors (lanes beyond those in use stay 0).
+pub const LANES: usize = (1 + TABLE_POINTS).next_multiple_of(4);
 /// The lane of CD.
 pub const CD_LANE: usize = 0;
 
-/// S, rows by lanes.
-pub type TangentLanes = Lanes<ROWS, LANES>;
+/// The forces at each stage of a state step, where the flight recorded them.
+pub type StageForces = [Option<Forces>; STAGES];
 
-/// Scratch space for one `advance` with sensitivities.
-pub type Work = TangentWork<ROWS, LANES>;
+/// S, rows by lanes (of which the first `lanes(p)` are in use).
+pub type Lanes = [[f64; LANES]; ROWS];
+
+/// Scratch space of [`step`]: the stage derivatives and the stage values. Kept across steps
+/// by the caller: it is large (18 kB), and zeroing it per step would cost more than the step.
+pub struct Work {
+    k: [Lanes; STAGES],
+    stage: Lanes,
+    /// dF/dp at the current stage (lanes beyond those in use stay 0).
+    thrust: [f64; LANES],
+}
+
+impl Work {
+    pub fn new() -> Self {
+        Self {
+            k: [[[0.0; LANES]; ROWS]; STAGES],
+            stage: [[0.0; LANES]; ROWS],
+            thrust: [0.0; LANES],
+        }
+    }
+
+    /// S at the end of the last [`step`] (FSAL: its last stage).
+    pub fn end(&self) -> &Lanes {
+        &self.stage
+    }
+}
+
+impl Default for Work {
+    fn default() -> Self {
+        Self::new()
+    }
+}
 
 /// The sensitivities of a flight.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tangent {
     /// S: d(state row) / d(lane), now.
-    pub s: Lanes<ROWS, LANES>,
+    pub s: Lanes,
     /// d(h_max) / d(lane).
     pub h_max: [f64; LANES],
 }
@@ -106,50 +137,162 @@ pub fn thrust_gradient(p: &Params, t: f64, delivers: bool, lanes: usize) -> [f64
     g
 }
 
-/// dS/dt at time `t` and state `y` (mode `mode`) for the sensitivities `s`, into `k`.
-#[inline]
-fn derivative(
-    p: &Params,
-    mode: &Mode,
-    t: f64,
-    y: &State,
-    s: &Lanes<ROWS, LANES>,
-    lanes: usize,
-    k: &mut Lanes<ROWS, LANES>,
-) {
-    let forces = dynamics::forces(p, *mode, t, y);
-    let lin = linearization::linearize(p, mode, &forces, y);
-    let g = thrust_gradient(p, t, lin.delivers, lanes);
-    let [kx, kz, kvx, kvz, km] = k;
-    let [_, sz, svx, svz, sm] = s;
-    let (j, b) = (&lin.accel, &lin.thrust);
-    for l in 0..lanes {
-        kx[l] = lin.moves * svx[l];
-        kz[l] = lin.moves * svz[l];
-        kvx[l] =
-            j[0][0] * sz[l] + j[0][1] * svx[l] + j[0][2] * svz[l] + j[0][3] * sm[l] + b[0] * g[l];
-        kvz[l] =
-            j[1][0] * sz[l] + j[1][1] * svx[l] + j[1][2] * svz[l] + j[1][3] * sm[l] + b[1] * g[l];
-        km[l] = lin.mass_thrust * g[l];
+/// What the variational equations need at one stage: the partial derivatives, and dF/dp
+/// (written into `thrust`, the lanes in use).
+struct Stage {
+    lin: linearization::Linearization,
+}
+
+impl Stage {
+    fn at(
+        p: &Params,
+        mode: &Mode,
+        t: f64,
+        y: &State,
+        forces: &Forces,
+        thrust: &mut [f64; LANES],
+    ) -> Self {
+        let lin = linearization::linearize(p, mode, forces, y);
+        let n = lanes(p);
+        if lin.delivers {
+            thrust::gradient(p, t, &mut thrust[1..n]);
+        } else {
+            thrust[1..n].fill(0.0);
+        }
+        Self { lin }
     }
-    kvx[CD_LANE] += lin.cd[0];
-    kvz[CD_LANE] += lin.cd[1];
+
+    /// dS/dt = J S + (df/dF) dF/dp (+ df/dCD in the CD lane) for the sensitivities `s`,
+    /// over `n` lanes (a multiple of 4: the padding lanes are 0 and stay 0).
+    #[inline(always)]
+    fn derivative(&self, thrust: &[f64; LANES], s: &Lanes, n: usize, k: &mut Lanes) {
+        let lin = &self.lin;
+        let [kx, kz, kvx, kvz, km] = k;
+        let [_, sz, svx, svz, sm] = s;
+        let (j, b, g) = (&lin.accel, &lin.thrust, &thrust[..n]);
+        let (sz, svx, svz, sm) = (&sz[..n], &svx[..n], &svz[..n], &sm[..n]);
+        for l in 0..n {
+            kx[l] = lin.moves * svx[l];
+            kz[l] = lin.moves * svz[l];
+            kvx[l] = j[0][0] * sz[l]
+                + j[0][1] * svx[l]
+                + j[0][2] * svz[l]
+                + j[0][3] * sm[l]
+                + b[0] * g[l];
+            kvz[l] = j[1][0] * sz[l]
+                + j[1][1] * svx[l]
+                + j[1][2] * svz[l]
+                + j[1][3] * sm[l]
+                + b[1] * g[l];
+            km[l] = lin.mass_thrust * g[l];
+        }
+        kvx[CD_LANE] += lin.cd[0];
+        kvz[CD_LANE] += lin.cd[1];
+    }
+}
+
+/// out = s + h sum_j row[j] k[j], row by row over the lanes in use: the stage values of the
+/// tableau row `row` (`J` its nonzero coefficients).
+#[inline(always)]
+fn combine<const J: usize>(
+    s: &Lanes,
+    k: &[Lanes; STAGES],
+    row: &[f64],
+    h: f64,
+    n: usize,
+    out: &mut Lanes,
+) {
+    let c: [f64; J] = std::array::from_fn(|j| h * row[j]);
+    for r in 0..ROWS {
+        let ks: [&[f64]; J] = std::array::from_fn(|j| &k[j][r][..n]);
+        let (o, s) = (&mut out[r][..n], &s[r][..n]);
+        for l in 0..n {
+            let mut acc = s[l];
+            for j in 0..J {
+                acc += c[j] * ks[j][l];
+            }
+            o[l] = acc;
+        }
+    }
 }
 
 /// Take the sensitivities `s` through the state step `step` (taken in mode `mode`): the
 /// result is `work.end()`.
+///
+/// The lane loops are most of a flight with sensitivities: on a CPU with AVX2 they run in a
+/// copy of this function compiled for it (4 lanes per instruction instead of SSE2's 2; the
+/// FMU is built for baseline x86-64, so the choice is made at run time).
 pub fn step(
     p: &Params,
     mode: &Mode,
     step: &Step<{ dynamics::N }>,
-    s: &Lanes<ROWS, LANES>,
+    forces: &StageForces,
+    s: &Lanes,
     work: &mut Work,
 ) {
-    let n = lanes(p);
-    integrator::tangent_step(s, n, step.h, work, |i, si, ki| {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked just above.
+        unsafe { step_avx2(p, mode, step, forces, s, work) };
+        return;
+    }
+    step_body(p, mode, step, forces, s, work);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn step_avx2(
+    p: &Params,
+    mode: &Mode,
+    step: &Step<{ dynamics::N }>,
+    forces: &StageForces,
+    s: &Lanes,
+    work: &mut Work,
+) {
+    step_body(p, mode, step, forces, s, work);
+}
+
+/// The same Runge-Kutta stages as the state's step, for the linear system of S: the stage
+/// values S_i = S + h sum_j a_ij K_j and derivatives K_i at the state's stage points; the
+/// result is the derivative of the step's result (for its step size).
+#[inline(always)]
+fn step_body(
+    p: &Params,
+    mode: &Mode,
+    step: &Step<{ dynamics::N }>,
+    forces: &StageForces,
+    s: &Lanes,
+    work: &mut Work,
+) {
+    let n = lanes(p).next_multiple_of(4);
+    let Work {
+        k,
+        stage: si,
+        thrust,
+    } = work;
+    let stage = |i: usize, thrust: &mut [f64; LANES]| {
         let t = step.t + STAGE_TIMES[i] * step.h;
-        derivative(p, mode, t, &step.stages[i], si, n, ki);
-    })
+        let y = &step.stages[i];
+        // The forces the state's step computed there (recomputed if it did not say).
+        let f = forces[i].unwrap_or_else(|| dynamics::forces(p, *mode, t, y));
+        Stage::at(p, mode, t, y, &f, thrust)
+    };
+    let h = step.h;
+    stage(0, thrust).derivative(thrust, s, n, &mut k[0]);
+    for i in 1..STAGES {
+        let row = &TABLEAU[i - 1];
+        match i {
+            1 => combine::<1>(s, k, row, h, n, si),
+            2 => combine::<2>(s, k, row, h, n, si),
+            3 => combine::<3>(s, k, row, h, n, si),
+            4 => combine::<4>(s, k, row, h, n, si),
+            5 => combine::<5>(s, k, row, h, n, si),
+            _ => combine::<6>(s, k, row, h, n, si),
+        }
+        let (before, rest) = k.split_at_mut(i);
+        let _ = before;
+        stage(i, thrust).derivative(thrust, si, n, &mut rest[0]);
+    }
 }
 
 /// The error estimate of the sensitivities' step from `s` (after [`step`]), on the scale
@@ -159,45 +302,89 @@ pub fn step(
 /// its length, as the state's), with a floor of 1e-3 of the largest lane of its kind (thrust
 /// parameters, CD) so that a sensitivity a thousand times smaller than the others is not
 /// resolved to rtol of itself.
-#[allow(clippy::needless_range_loop)] // lanes index size and floor together
-pub fn error(p: &Params, h: f64, s: &Lanes<ROWS, LANES>, rtol: f64, work: &Work) -> f64 {
-    let s_new = work.end();
-    const GROUPS: [usize; ROWS] = [0, 0, 1, 1, 2];
-    let n = lanes(p);
-    let mut size = [[0.0; LANES]; 3];
-    for (row, &g) in GROUPS.iter().enumerate() {
-        for l in 0..n {
-            let m = s[row][l].abs().max(s_new[row][l].abs());
-            size[g][l] += m * m;
-        }
+pub fn error(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked just above.
+        return unsafe { error_avx2(p, h, s, rtol, work) };
     }
-    let mut floor = [[0.0; 2]; 3];
-    for g in 0..3 {
-        for l in 0..n {
-            size[g][l] = size[g][l].sqrt();
-            let kind = (l != CD_LANE) as usize;
-            floor[g][kind] = f64::max(floor[g][kind], 1e-3 * size[g][l]);
-        }
-    }
-    integrator::tangent_error(n, &[ROW_Z, ROW_VZ], h, work, |row, l| {
-        let g = GROUPS[row];
-        rtol * (size[g][l] + floor[g][(l != CD_LANE) as usize]) + f64::MIN_POSITIVE
-    })
+    error_body(p, h, s, rtol, work)
 }
 
-/// d(height)/dp at `t + theta h` inside the step just taken from `s` by [`step`].
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn error_avx2(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f64 {
+    error_body(p, h, s, rtol, work)
+}
+
+#[inline(always)]
+fn error_body(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f64 {
+    let n = lanes(p).next_multiple_of(4);
+    let s_new = work.end();
+    // The size of each lane's position and velocity vectors (rows x, z and vx, vz), the
+    // larger of the step's two ends.
+    let size = |a: usize, b: usize| -> [f64; LANES] {
+        let mut out = [0.0; LANES];
+        for l in 0..n {
+            let start = s[a][l] * s[a][l] + s[b][l] * s[b][l];
+            let end = s_new[a][l] * s_new[a][l] + s_new[b][l] * s_new[b][l];
+            out[l] = start.max(end).sqrt();
+        }
+        out
+    };
+    let sizes = [size(ROW_X, ROW_Z), size(ROW_VX, ROW_VZ)];
+    let mut sum = [0.0; LANES];
+    for (row, size) in [ROW_Z, ROW_VZ].into_iter().zip(&sizes) {
+        // Floors: 1e-3 of the largest lane of each kind (CD, thrust parameters).
+        let thrust_floor = 1e-3 * size[1..n].iter().fold(0.0, |a: f64, &b| a.max(b));
+        let floors = [1e-3 * size[CD_LANE], thrust_floor];
+        let w: [f64; STAGES] = ERROR_WEIGHTS.map(|e| h * e);
+        let ks: [&[f64]; STAGES] = std::array::from_fn(|j| &work.k[j][row][..n]);
+        for l in 0..n {
+            let mut e = 0.0;
+            for j in 0..STAGES {
+                e += w[j] * ks[j][l];
+            }
+            let scale = rtol * (size[l] + floors[(l != CD_LANE) as usize]) + f64::MIN_POSITIVE;
+            sum[l] += (e / scale) * (e / scale);
+        }
+    }
+    let worst = sum[..n].iter().fold(0.0, |a: f64, &b| a.max(b));
+    let error = (worst / 2.0).sqrt();
+    if error.is_nan() {
+        f64::INFINITY
+    } else {
+        error
+    }
+}
+
+/// d(height)/dp at `t + theta h` inside the step just taken from `s` by [`step`] (the
+/// continuous extension of `Step::at`, lane by lane).
 pub fn height_at(
     p: &Params,
     step: &Step<{ dynamics::N }>,
-    s: &Lanes<ROWS, LANES>,
+    s: &Lanes,
     theta: f64,
     work: &Work,
 ) -> [f64; LANES] {
-    integrator::tangent_at(s, work.end(), lanes(p), step.h, theta, ROW_Z, work)
+    let (k, h, t1) = (&work.k, step.h, 1.0 - theta);
+    let mut out = [0.0; LANES];
+    for (l, out) in out.iter_mut().enumerate().take(lanes(p)) {
+        let (y0, y1) = (s[ROW_Z][l], work.end()[ROW_Z][l]);
+        let dy = y1 - y0;
+        let bspl = h * k[0][ROW_Z][l] - dy;
+        let r4 = dy - h * k[STAGES - 1][ROW_Z][l] - bspl;
+        let r5 = h
+            * (0..STAGES)
+                .map(|j| DENSE_WEIGHTS[j] * k[j][ROW_Z][l])
+                .sum::<f64>();
+        *out = y0 + theta * (dy + t1 * (bspl + theta * (r4 + t1 * r5)));
+    }
+    out
 }
 
 /// S += (f- - f+) dtau/dp, the jump at an event at time tau(p), lane by lane.
-pub fn jump(s: &mut Lanes<ROWS, LANES>, before: &State, after: &State, dtau: &[f64; LANES]) {
+pub fn jump(s: &mut Lanes, before: &State, after: &State, dtau: &[f64; LANES]) {
     for (row, &i) in s.iter_mut().zip(&ROW_OF) {
         let df = before[i] - after[i];
         for (x, d) in row.iter_mut().zip(dtau) {

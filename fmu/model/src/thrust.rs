@@ -20,6 +20,9 @@ pub fn command(p: &Params, t: f64, harmonics: usize) -> f64 {
 /// recurrence: one sin_cos per call instead of 24.
 #[inline]
 pub fn fourier(p: &Params, t: f64, harmonics: usize) -> f64 {
+    if harmonics == 0 {
+        return p.a0; // a constant: no sin_cos (the neutral curve; 10 % of its flight)
+    }
     let (s1, c1) = (p.omega * t).sin_cos();
     let (mut s, mut c) = (s1, c1);
     let mut f = p.a0;
@@ -50,6 +53,17 @@ pub fn table(p: &Params, t: f64) -> f64 {
     let k = ts.iter().position(|&tk| tk >= t).unwrap_or(n - 1).max(1);
     let w = (t - ts[k - 1]) / (ts[k] - ts[k - 1]);
     fs[k - 1] + w * (fs[k] - fs[k - 1])
+}
+
+/// The times the motor can push, s: the table's span (outside it the command is zero, and
+/// its ends are jumps: a step must not see both sides); any time for the other models.
+pub fn window(p: &Params) -> std::ops::Range<f64> {
+    let n = p.table_n.clamp(0, TABLE_POINTS as i32) as usize;
+    match p.thrust_model {
+        ThrustModel::Table if n > 0 => p.table_t[0]..p.table_t[n - 1],
+        ThrustModel::Table => 0.0..0.0,
+        _ => 0.0..f64::INFINITY,
+    }
 }
 
 /// Number of thrust parameters the command depends on, in the order of [`gradient`]: a0,
