@@ -16,6 +16,12 @@ candidate, one doStep that the FMU ends at the apogee, read the result):
         fly = inst.flight(["a0", "a[1]"], ["h_max", "t_apogee"])
         h_max, t_apogee = fly([3392.2, 100.0])
 
+One flight to the apogee from fmi2Reset, with the FMU's derivatives of h_max (``sensitivities``):
+
+        out = inst.fly_to_apogee({"sensitivities": True, "a[1]": 300.0},
+                                 ["h_max"] + [sensitivity_output(p) for p in ("a0", "CD")])
+        out["dh_max_dCD"]                               # m per unit CD
+
 Log messages are attributed to instances by the instance name the FMU passes to the logger
 (every instance gets a unique one). fmpy formats them in native code (``addLoggerProxy``),
 which keeps the Python logger in one C global: all instances share the one logger of this
@@ -47,6 +53,16 @@ from fmpy.logging import addLoggerProxy
 from . import capi
 
 FLIGHT_LIMIT_S = 1e4  # one doStep this long: the FMU ends it at the apogee or the impact long before
+
+# The parameters whose derivative of h_max the FMU outputs with ``sensitivities = true``,
+# as ``sensitivity_output(p)``: the Fourier coefficients, the thrust table's values and CD.
+SENSITIVITY_PARAMETERS = (["a0"] + [f"a[{k}]" for k in range(1, 13)] + [f"b[{k}]" for k in range(1, 13)]
+                          + [f"table_F[{k}]" for k in range(1, 65)] + ["CD"])
+
+
+def sensitivity_output(parameter: str) -> str:
+    """The FMU output holding d h_max / d parameter: ``a[3]`` -> ``dh_max_da[3]``."""
+    return "dh_max_d" + parameter
 
 # ---------------------------------------------------------------------------
 # Log capture
@@ -288,6 +304,20 @@ class Instance:
             return False
         self._time = t
         return True
+
+    def fly_to_apogee(self, start_values: Optional[Mapping[str, object]] = None,
+                      outputs: Sequence[str] = ("h_max",)) -> Dict[str, object]:
+        """One flight to the apogee from scratch: fmi2Reset, ``initialize`` with the start values
+        and ``end_at_apogee = true``, one doStep that the FMU ends at the apogee; the outputs.
+
+        Raises if the FMU did not end the step at the apogee (``apogee_reached`` false).
+        """
+        self.reset()
+        self.initialize({"end_at_apogee": True, **(start_values or {})})
+        if self.step_to(FLIGHT_LIMIT_S) or not self.get("apogee_reached"):
+            raise RuntimeError(f"{self.name}: the flight did not end at an apogee by t = {self.time} s\n"
+                               f"{self.log_text()}")
+        return self.get_many(outputs)
 
     # -- snapshot and the optimizer's flight -------------------------------------
     def snapshot(self) -> None:
