@@ -24,16 +24,34 @@ the rounds may not settle on the default grid: a finer ``--grid`` (e.g. 1201) he
 The FMU is loaded once with fmpy's ``FMU2Slave``: instantiate, set the fixed parameters,
 initialize, take an ``fmi2GetFMUstate`` snapshot; then each candidate is one
 ``fmi2SetFMUstate`` + ``fmi2SetReal`` of the coefficients + one ``fmi2DoStep`` that the FMU ends
-at the apogee (``end_at_apogee``: fmi2Discard) + ``fmi2GetReal`` of ``h_max``.  The gradient is
-by central finite differences through the FMU, step 1e-4 of the neutral thrust (0.34 N): at the
-integrator tolerance used, 1e-9, central quotients with steps 1e-5 and 1e-4 agree to 1e-8
-relative, while forward ones with SLSQP's default step (1.5e-8) are off by 5e-6.
+at the apogee (``end_at_apogee``: fmi2Discard) + ``fmi2GetReal`` of ``h_max``.
+
+The gradient is the FMU's own: with its parameter ``sensitivities = true`` the FMU integrates,
+along with the flight, the derivatives of its state with respect to its parameters, and outputs
+``dh_max_da0``, ``dh_max_da[i]``, ``dh_max_db[i]`` (m/N) beside ``h_max``.  So the one flight of
+a candidate gives SLSQP both the apogee and its gradient (``jac=``), read with the same
+``fmi2GetReal``; tests/python/test_sensitivities.py checks these outputs against central
+differences to 1e-5.  On the paper's case this takes 20 to 30 times fewer flights than
+differencing (numbers in tests/python/test_optimize_fmpy.py).  A flight with sensitivities costs
+about 6 times one without (0.51 against 0.085 ms measured: the FMU integrates the derivatives
+for all its sensitivity parameters), so the wall time falls less than the flights: on the
+paper's case SLSQP's own QP solves, over ~500 linear constraint rows, then dominate.  One subtlety: on the fuel
+equality (a0 = m_fuel g Isp / t_burn with omega = 2 pi / t_burn) the propellant runs out exactly
+at t_burn, where the apogee has a kink in a0 (more a0 flames out earlier, less leaves fuel), and
+the FMU reports one of the two one-sided derivatives in a0; the equality fixes a0, so that
+component only moves SLSQP's multiplier of the equality, not its steps.
+
+``--fd`` computes the gradient instead by central finite differences through the FMU, 2 (2n + 1)
+flights per gradient, step ``--fd-step`` 1e-4 of the neutral thrust (0.34 N): at the integrator
+tolerance used, 1e-9, central quotients with steps 1e-5 and 1e-4 agree to 1e-8 relative, while
+forward ones with SLSQP's default step (1.5e-8) are off by 5e-6.
 
 The first start is the neutral (constant) curve, as the paper's first stage; ``--starts N`` adds
 N - 1 random feasible curves and keeps the best.  The result is re-flown and reported as a table
 (and ``--json PATH``), like ``apogee optimize`` of the Rust CLI.
 
     .venv/bin/python examples/optimize_fmpy.py                 # n = 6, peak 2x
+    .venv/bin/python examples/optimize_fmpy.py --fd            # the same by finite differences
     .venv/bin/python examples/optimize_fmpy.py --starts 4 --json /tmp/py.json
 """
 
@@ -61,6 +79,7 @@ DEFAULT_FMU = REPO / "target" / "fmu" / "Rocket3DOF.fmu"
 COEFFICIENT_BOUND = 1e5  # the paper's coefficient bounds, N
 THRUST_MARGIN = 1e-3  # F is kept this far inside [0, peak] at the grid points, N
 FLIGHT_RTOL = 1e-9  # integrator tolerance of every flight (as the Rust optimizer)
+SENSITIVITY_PREFIX = "dh_max_d"  # the FMU's output d h_max / d p is named dh_max_d<p>
 FLIGHT_LIMIT_S = 1e4  # the one doStep's length; the FMU ends the flight at apogee long before
 APOGEE_UNIT = 1e4  # the objective is -apogee in units of 10 km
 FINE_GRID = 20_001  # points on which the reported peak and minimum thrust are measured
@@ -149,13 +168,22 @@ class Fourier:
 class Rocket:
     """One FMU2Slave instance, initialized once; ``fly`` restores the snapshot for each candidate.
 
-    Use as a context manager (the instance is freed on exit).
+    ``sensitivities``: the FMU also computes d h_max / d coefficient, returned by ``fly`` as
+    ``"gradient"``.  Use as a context manager (the instance is freed on exit).
     """
 
     OUTPUTS = ("h_max", "t_apogee", "fuel_used", "negative_impulse")
 
-    def __init__(self, fmu_path: Path, md, form_names: List[str], fixed: Dict[str, float]):
+    def __init__(self, fmu_path: Path, md, form_names: List[str], fixed: Dict[str, float],
+                 sensitivities: bool):
         self.variables = {v.name: v for v in md.modelVariables}
+        self.gradient_names = [SENSITIVITY_PREFIX + n for n in form_names] if sensitivities else []
+        missing = [n for n in self.gradient_names + ["sensitivities"] * sensitivities if n not in self.variables]
+        if missing:
+            raise SystemExit(f"{fmu_path} has no {missing[0]} (an FMU without sensitivity outputs): "
+                             f"rebuild it with `cargo build --release`, or use --fd")
+        if sensitivities:
+            fixed = dict(fixed, sensitivities=True)
         self._unzipdir = extract(str(fmu_path))
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=self._unzipdir,
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName="optimize_fmpy")
@@ -167,7 +195,7 @@ class Rocket:
         self.fmu.exitInitializationMode()
         self.snapshot = self.fmu.getFMUstate()
         self.coefficient_vrs = [self.variables[n].valueReference for n in form_names]
-        self.output_vrs = [self.variables[n].valueReference for n in self.OUTPUTS]
+        self.output_vrs = [self.variables[n].valueReference for n in self.OUTPUTS + tuple(self.gradient_names)]
         self.flights = 0
 
     def _set(self, name: str, value) -> None:
@@ -181,8 +209,9 @@ class Rocket:
         else:
             raise TypeError(f"{name}: unsupported type {var.type}")
 
-    def fly(self, coefficients) -> Dict[str, float]:
-        """Fly one candidate (coefficients in N) to apogee; the outputs at the end."""
+    def fly(self, coefficients) -> Dict[str, object]:
+        """Fly one candidate (coefficients in N) to apogee; the outputs at the end (and with
+        sensitivities ``"gradient"``: d h_max / d coefficients, m/N, an array)."""
         self.flights += 1
         self.fmu.setFMUstate(self.snapshot)
         self.fmu.setReal(self.coefficient_vrs, [float(c) for c in coefficients])
@@ -191,7 +220,11 @@ class Rocket:
         except FMICallException as e:  # end_at_apogee: fmi2Discard at the apogee
             if e.status != fmi2Discard:
                 raise
-        return dict(zip(self.OUTPUTS, self.fmu.getReal(self.output_vrs)))
+        values = self.fmu.getReal(self.output_vrs)
+        out: Dict[str, object] = dict(zip(self.OUTPUTS, values))
+        if self.gradient_names:
+            out["gradient"] = np.array(values[len(self.OUTPUTS):])
+        return out
 
     def __enter__(self) -> "Rocket":
         return self
@@ -222,22 +255,33 @@ def fixed_parameters(form: Fourier) -> Dict[str, float]:
 
 
 class Objective:
-    """-apogee / 10 km of z, with a central-difference gradient through the FMU."""
+    """-apogee / 10 km of z and its gradient: the FMU's (``fd_step`` None), read from the same
+    flight as the value, or central differences through the FMU with step ``fd_step``."""
 
-    def __init__(self, rocket: Rocket, form: Fourier, fd_step: float):
+    def __init__(self, rocket: Rocket, form: Fourier, fd_step: Optional[float]):
         self.rocket, self.form, self.fd_step = rocket, form, fd_step
+        self._last: tuple = (None, None)  # (z as bytes, its flight)
 
-    def flight(self, z) -> Dict[str, float]:
-        """The FMU's outputs at the end of the flight of z."""
+    def flight(self, z) -> Dict[str, object]:
+        """The FMU's outputs at the end of the flight of z (always a new flight)."""
         return self.rocket.fly(np.asarray(z) * self.form.scale)
+
+    def _cached(self, z) -> Dict[str, object]:
+        """The flight of z, flown once for SLSQP's value and gradient at the same point."""
+        key = np.asarray(z, dtype=float).tobytes()
+        if self._last[0] != key:
+            self._last = (key, self.flight(z))
+        return self._last[1]
 
     def apogee(self, z) -> float:
         return self.flight(z)["h_max"]
 
     def __call__(self, z) -> float:
-        return -self.apogee(z) / APOGEE_UNIT
+        return -self._cached(z)["h_max"] / APOGEE_UNIT
 
     def gradient(self, z) -> np.ndarray:
+        if self.fd_step is None:  # d(-h_max / unit)/dz = -(dh_max/dx) scale / unit
+            return -self._cached(z)["gradient"] * self.form.scale / APOGEE_UNIT
         z = np.asarray(z, dtype=float)
         grad = np.empty_like(z)
         for j in range(z.size):
@@ -377,6 +421,7 @@ def report_json(best: Row, neutral: Row, runs: List[Run], form: Fourier, args, f
     return {
         "formulation": "fourier",
         "driver": "fmpy + scipy SLSQP",
+        "gradient": "central differences" if args.fd else "FMU sensitivities",
         "harmonics": form.harmonics,
         "omega": form.omega,
         "peak_bound_n": form.peak,
@@ -412,8 +457,10 @@ def parse_args(argv: Optional[List[str]] = None) -> argparse.Namespace:
     p.add_argument("--half-period", action="store_true", help="omega = pi / t_burn instead of 2 pi / t_burn")
     p.add_argument("--maxiter", type=int, default=100, help="SLSQP iterations per run")
     p.add_argument("--ftol", type=float, default=1e-10, help="SLSQP ftol (objective: -apogee / 10 km)")
+    p.add_argument("--fd", action="store_true",
+                   help="gradient by central finite differences through the FMU instead of the FMU's sensitivities")
     p.add_argument("--fd-step", type=float, default=1e-4,
-                   help="central-difference step in coefficient / neutral thrust")
+                   help="with --fd: central-difference step in coefficient / neutral thrust")
     p.add_argument("--grid", type=int, default=None, help="constraint grid points [default: 40 n + 1, as the Rust CLI]")
     p.add_argument("--starts", type=int, default=1, help="starting points: the neutral curve, then random ones")
     p.add_argument("--seed", type=int, default=1, help="seed of the random starts")
@@ -440,8 +487,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     form = Fourier(vehicle, args.harmonics, 2.0 * math.pi / period, args.peak_ratio * vehicle.neutral_thrust)
     grid = np.linspace(0.0, vehicle.t_burn, args.grid or 40 * args.harmonics + 1)
 
-    with Rocket(args.fmu, md, form.names(), fixed_parameters(form)) as rocket:
-        objective = Objective(rocket, form, args.fd_step)
+    with Rocket(args.fmu, md, form.names(), fixed_parameters(form), sensitivities=not args.fd) as rocket:
+        objective = Objective(rocket, form, args.fd_step if args.fd else None)
         neutral = describe("neutral", form.neutral(), objective, form, 0, 0.0)
 
         rng = np.random.default_rng(args.seed)
@@ -463,7 +510,8 @@ def main(argv: Optional[List[str]] = None) -> int:
 
     best_row = max(rows, key=lambda r: r.flight["h_max"])
     print_table(rows, neutral.flight["h_max"],
-                f"fmpy + scipy SLSQP | n = {form.harmonics} | peak {args.peak_ratio:g}x ({form.peak:.1f} N) | "
+                f"fmpy + scipy SLSQP, gradient by {'central differences' if args.fd else 'FMU sensitivities'} | "
+                f"n = {form.harmonics} | peak {args.peak_ratio:g}x ({form.peak:.1f} N) | "
                 f"neutral apogee {neutral.flight['h_max']:.3f} m | {flights} FMU flights | {wall_s:.2f} s")
     if args.json:
         with open(args.json, "w") as out:
