@@ -3,10 +3,14 @@
 Both solve the paper's case (section 2.2.1 / 2.4: n = 6 Fourier harmonics, omega = 2 pi /
 t_burn, fuel fixed, 0 <= F <= 2x neutral thrust, coefficients within +-1e5 N) through the same
 FMU.  The example runs on a small budget (one start, the neutral curve, as the paper's first
-stage); the Rust CLI runs with two starts.  Checked:
+stage) twice: with the FMU's gradient (its sensitivity outputs dh_max_d*, the default) and with
+central differences through the FMU (--fd); the Rust CLI runs with two starts.  Checked, for
+both Python runs:
 
 * the neutral apogees agree to 1e-6 m (same FMU, same integrator tolerance: a wiring check);
-* the optimum apogees agree within APOGEE_TOL_M, and both gain the paper's ~2.5 %;
+* the optimum apogees agree with the Rust one and with KNOWN_OPTIMUM_M within APOGEE_TOL_M (and
+  so with each other), and all gain the paper's ~2.5 %;
+* the FMU's gradient takes at least FEWER_FLIGHTS times fewer flights than differences;
 * the Python curve, re-flown here through fmpy's simulate_fmu, delivers the apogee the example
   reported and burns exactly m_fuel (FMU output fuel_used, and the integral of F computed here
   from the coefficients) to 1e-6 kg;
@@ -14,8 +18,10 @@ stage); the Rust CLI runs with two starts.  Checked:
 * both curves have the paper's V shape: near zero in the middle third, at the peak at both ends.
 
 Tolerance on the optimum (measured on the 2-core dev machine, fmpy 0.3.32, scipy 1.17.1): the
-example reaches 13014.9311 m from the neutral start (68 SLSQP iterations, 1887 flights), the Rust
-CLI 13014.9306 m (--starts 2, and the same with its default 12 starts); an earlier Rust build of
+example reaches 13014.9311 m from the neutral start, with the FMU's gradient in 68 SLSQP
+iterations and 71 flights (0.7 to 1.0 s in the example, most of it SLSQP's own QP solves over
+the ~500 linear constraint rows), with differences in 69 iterations and 1923 flights (1.5 to
+1.7 s); an earlier FMU build needed 1887 flights with differences.  The Rust CLI reaches 13014.9306 m (--starts 2, and the same with its default 12 starts); an earlier Rust build of
 the same day gave 13014.9300 m, and its first stage alone 13014.9231 m.  Twelve SLSQP starts of
 the example spread over 0.1 mm.  The apogee is flat near the optimum (the two curves differ by
 up to 20 N on the low arc for 0.5 mm of apogee), so what is left is each optimizer's stopping
@@ -53,6 +59,11 @@ MIN_THRUST_TOL_N = 1e-3
 FINE_POINTS = 100_001  # ~400x the example's constraint grid (241 points + the added extremes)
 
 PAPER_GAIN_PCT = 2.5  # the paper's gain over the neutral curve (section 3)
+KNOWN_OPTIMUM_M = 13014.93  # the example's and the Rust CLI's optimum (module docstring)
+FEWER_FLIGHTS = 10  # the FMU's gradient needs at least this many times fewer flights (measured: 27x)
+
+PYTHON_SIDES = ["python", "python_fd"]  # the example with the FMU's gradient, with central differences
+SIDES = PYTHON_SIDES + ["rust"]
 
 
 def _run(cmd, timeout):
@@ -74,13 +85,24 @@ def _run_json(cmd, out):
     return result
 
 
-@pytest.fixture(scope="module")
-def python_result(fmu_path, tmp_path_factory):
+def _python_json(fmu_path, tmp_path_factory, *options):
     """The example's JSON on the small budget, with the measured wall time and its table."""
     out = tmp_path_factory.mktemp("optimize_fmpy") / "python.json"
     cmd = [sys.executable, str(EXAMPLE), "--harmonics", str(HARMONICS), "--peak-ratio", str(PEAK_RATIO),
-           "--starts", "1", "--maxiter", str(MAXITER), "--fmu", fmu_path, "--json", str(out)]
+           "--starts", "1", "--maxiter", str(MAXITER), "--fmu", fmu_path, "--json", str(out), *options]
     return _run_json(cmd, out)
+
+
+@pytest.fixture(scope="module")
+def python_result(fmu_path, tmp_path_factory):
+    """The example with the FMU's gradient (its sensitivity outputs)."""
+    return _python_json(fmu_path, tmp_path_factory)
+
+
+@pytest.fixture(scope="module")
+def python_fd_result(fmu_path, tmp_path_factory):
+    """The example with the gradient by central differences through the FMU (--fd)."""
+    return _python_json(fmu_path, tmp_path_factory, "--fd")
 
 
 @pytest.fixture(scope="module")
@@ -93,6 +115,26 @@ def rust_result(fmu_path, tmp_path_factory):
     cmd = [str(RUST_CLI), "optimize", "--quiet", "--harmonics", str(HARMONICS), "--peak-ratio", str(PEAK_RATIO),
            "--starts", "2", "--fmu", fmu_path, "--json", str(out), "--no-out"]
     return _run_json(cmd, out)
+
+
+class _Results(dict):
+    """The results by side, each fixture asked for when first used: a failing run fails only
+    the tests that use it."""
+
+    FIXTURES = {"python": "python_result", "python_fd": "python_fd_result", "rust": "rust_result"}
+
+    def __init__(self, request):
+        super().__init__()
+        self.request = request
+
+    def __missing__(self, side):
+        self[side] = self.request.getfixturevalue(self.FIXTURES[side])
+        return self[side]
+
+
+@pytest.fixture
+def results(request):
+    return _Results(request)
 
 
 @pytest.fixture(scope="module")
@@ -111,29 +153,58 @@ def fourier_thrust(coefficients, omega, t):
     return f
 
 
-def test_neutral_flights_agree(python_result, rust_result):
-    assert abs(python_result["neutral_apogee_m"] - rust_result["neutral_apogee_m"]) <= NEUTRAL_TOL_M
+@pytest.mark.parametrize("side", PYTHON_SIDES)
+def test_neutral_flights_agree(side, results):
+    assert abs(results[side]["neutral_apogee_m"] - results["rust"]["neutral_apogee_m"]) <= NEUTRAL_TOL_M
 
 
-def test_optimum_agrees_with_rust(python_result, rust_result):
-    py, rs = python_result["apogee_m"], rust_result["apogee_m"]
-    print(f"\npython {py:.4f} m ({python_result['improvement_pct']:+.4f} %, {python_result['flights']} flights, "
-          f"{python_result['wall_s']:.2f} s in the example, {python_result['process_wall_s']:.2f} s process)"
-          f"\nrust   {rs:.4f} m ({rust_result['improvement_pct']:+.4f} %, {rust_result['flights']} flights, "
-          f"{rust_result['wall_s']:.2f} s in the CLI, {rust_result['process_wall_s']:.2f} s process)"
-          f"\ndifference {py - rs:+.4f} m")
-    assert abs(py - rs) <= APOGEE_TOL_M, f"python {py:.4f} m vs rust {rs:.4f} m"
+@pytest.mark.parametrize("side", PYTHON_SIDES)
+def test_optimum_agrees_with_rust(side, results):
+    py, rust = results[side], results["rust"]
+    print(f"\n{side:9s} {py['apogee_m']:.4f} m ({py['improvement_pct']:+.4f} %, {py['flights']} flights, "
+          f"{py['wall_s']:.2f} s in the example, {py['process_wall_s']:.2f} s process)"
+          f"\nrust      {rust['apogee_m']:.4f} m ({rust['improvement_pct']:+.4f} %, {rust['flights']} flights, "
+          f"{rust['wall_s']:.2f} s in the CLI, {rust['process_wall_s']:.2f} s process)"
+          f"\ndifference {py['apogee_m'] - rust['apogee_m']:+.4f} m")
+    assert abs(py["apogee_m"] - rust["apogee_m"]) <= APOGEE_TOL_M, \
+        f"{side} {py['apogee_m']:.4f} m vs rust {rust['apogee_m']:.4f} m"
 
 
-@pytest.mark.parametrize("side", ["python", "rust"])
-def test_paper_gain(side, python_result, rust_result):
+@pytest.mark.parametrize("side", SIDES)
+def test_known_optimum(side, results):
+    """The optimum measured when this test was written (module docstring), to the same tolerance."""
+    assert abs(results[side]["apogee_m"] - KNOWN_OPTIMUM_M) <= APOGEE_TOL_M, f"{side}: {results[side]['apogee_m']:.4f} m"
+
+
+@pytest.mark.parametrize("side", SIDES)
+def test_paper_gain(side, results):
     """The paper's +2.5 % over the neutral curve with the peak bound 2x."""
-    gain = (python_result if side == "python" else rust_result)["improvement_pct"]
+    gain = results[side]["improvement_pct"]
     assert abs(gain - PAPER_GAIN_PCT) < 0.1, f"{side}: {gain:+.3f} %"
 
 
-def test_python_optimum_reflies(python_result, fmu_path, vehicle):
+def test_gradients_agree(python_result, python_fd_result):
+    """The two gradients lead SLSQP to the same optimum (the same stopping tolerance as against Rust)."""
+    assert python_result["gradient"] == "FMU sensitivities"
+    assert python_fd_result["gradient"] == "central differences"
+    assert abs(python_result["apogee_m"] - python_fd_result["apogee_m"]) <= APOGEE_TOL_M
+
+
+def test_exact_gradient_needs_fewer_flights(python_result, python_fd_result):
+    """One flight per SLSQP evaluation instead of 2 (2n + 1) more per gradient: far fewer flights."""
+    exact, fd = python_result, python_fd_result
+    print(f"\nFMU gradient: {exact['flights']} flights, {exact['starts'][0]['iterations']} iterations, "
+          f"{exact['wall_s']:.3f} s in the example"
+          f"\ndifferences:  {fd['flights']} flights, {fd['starts'][0]['iterations']} iterations, "
+          f"{fd['wall_s']:.3f} s in the example"
+          f"\nratio {fd['flights'] / exact['flights']:.1f}x flights, {fd['wall_s'] / exact['wall_s']:.1f}x wall time")
+    assert exact["flights"] * FEWER_FLIGHTS <= fd["flights"]
+
+
+@pytest.mark.parametrize("side", PYTHON_SIDES)
+def test_python_optimum_reflies(side, results, fmu_path, vehicle):
     """Re-fly the Python coefficients with simulate_fmu: same apogee, all the fuel, no negative thrust."""
+    python_result = results[side]
     c = python_result["coefficients"]
     start = dict(c, thrust_model=1, end_at_apogee=True, omega=python_result["omega"], t_burn=vehicle["t_burn"])
     res = simulate_fmu(fmu_path, start_values=start, stop_time=200.0, output_interval=0.5,
@@ -156,7 +227,9 @@ def test_python_optimum_reflies(python_result, fmu_path, vehicle):
     assert abs(impulse / (vehicle["g"] * vehicle["Isp"]) - vehicle["m_fuel"]) <= FUEL_TOL_KG
 
 
-def test_python_thrust_bounds_on_fine_grid(python_result, vehicle):
+@pytest.mark.parametrize("side", PYTHON_SIDES)
+def test_python_thrust_bounds_on_fine_grid(side, results, vehicle):
+    python_result = results[side]
     t = np.linspace(0.0, vehicle["t_burn"], FINE_POINTS)
     f = fourier_thrust(python_result["coefficients"], python_result["omega"], t)
     peak = PEAK_RATIO * vehicle["neutral_thrust"]
@@ -164,10 +237,10 @@ def test_python_thrust_bounds_on_fine_grid(python_result, vehicle):
     assert f.max() <= peak + MIN_THRUST_TOL_N, f"max {f.max():.6f} N > {peak:.6f} N"
 
 
-@pytest.mark.parametrize("side", ["python", "rust"])
-def test_v_shape(side, python_result, rust_result, vehicle):
+@pytest.mark.parametrize("side", SIDES)
+def test_v_shape(side, results, vehicle):
     """The paper's V: near zero thrust in the middle third of the burn, at the peak at both ends."""
-    curve = np.asarray((python_result if side == "python" else rust_result)["thrust_curve"])
+    curve = np.asarray(results[side]["thrust_curve"])
     tb, neutral = vehicle["t_burn"], vehicle["neutral_thrust"]
     curve = curve[curve[:, 0] <= tb + 1e-12]
     t, f = curve[:, 0], curve[:, 1]
@@ -177,10 +250,12 @@ def test_v_shape(side, python_result, rust_result, vehicle):
         assert end >= 0.99 * PEAK_RATIO * neutral, f"{side}: end thrust {end:.1f} N"
 
 
-def test_python_budget(python_result):
+@pytest.mark.parametrize("side", PYTHON_SIDES)
+def test_python_budget(side, results):
     """The small budget is small: the flights used (deterministic) and SLSQP's convergence."""
+    python_result = results[side]
     runs = python_result["starts"]
-    print(f"\npython: {python_result['flights']} flights, {runs[0]['iterations']} SLSQP iterations, "
+    print(f"\n{side}: {python_result['flights']} flights, {runs[0]['iterations']} SLSQP iterations, "
           f"{runs[0]['rounds']} grid rounds, {python_result['wall_s']:.2f} s\n{python_result['table']}")
     assert runs[0]["success"], runs[0]["message"]
     assert python_result["flights"] <= FLIGHT_BUDGET
