@@ -41,8 +41,8 @@ case it claims to be):
   omega = 2 pi / t_burn the harmonics deliver no net impulse, so the propellant runs out exactly
   at t_burn: h_max has a kink in a0 there (more a0: flame-out earlier; less: fuel left at
   t_burn).  dh_max_da0 must then match one of the two one-sided differences (second order,
-  extrapolated the same way, delta = KINK_STEP); the harmonics
-  keep the impulse, and central differences apply.
+  extrapolated the same way, delta = KINK_STEP); the harmonics keep the impulse, and central
+  differences apply to them.
 * ``positive_below_neutral``: the same at a0 = 0.98 x neutral, smooth in a0 too.
 * ``clipped_*``: curves whose series dips below zero over 5 to 30 % of the burn (the FMU
   delivers max(F, 0)), one with propellant left at t_burn, one that flames out.
