@@ -56,7 +56,7 @@ case it claims to be):
   agree.
 
 Also: with ``sensitivities = false`` every dh_max_d* output is 0 and h_max is bit-identical to
-the flight with sensitivities on; an optimizer-style flight (fmi2SetFMUstate to a snapshot,
+the flight with sensitivities on (at 1e-12 and at the optimizer's 1e-9); an optimizer-style flight (fmi2SetFMUstate to a snapshot,
 fmi2SetReal of the coefficients, one doStep) gives the same derivatives as a fresh
 initialization; a flight in 0.5 s communication steps without end_at_apogee gives, at the step
 that reaches the apogee, the derivatives of the single doStep.
@@ -74,6 +74,7 @@ import pytest
 from rocket_harness.fmu import FLIGHT_LIMIT_S, SENSITIVITY_PARAMETERS, sensitivity_output
 
 REL_TOL = 1e-12  # integrator tolerance of the flights that read the FMU's derivatives
+OPTIMIZER_REL_TOL = 1e-9  # examples/optimize_fmpy.py's (and the Rust optimizer's)
 FD_REL_TOL = 1e-14  # of the flights of the central differences: the FMU's tightest (module docstring)
 AGREE = 1e-5  # FMU derivative vs the extrapolated difference, relative (module docstring)
 STEPS_AGREE = 2e-6  # the extrapolated differences of step delta and delta/2 among themselves
@@ -393,15 +394,19 @@ def test_ignored_parameters_are_zero(name, cases, inst):
     assert all(s[p] != 0.0 for p in used)
 
 
+@pytest.mark.parametrize("tol", [OPTIMIZER_REL_TOL, REL_TOL])
 @pytest.mark.parametrize("name", CASE_NAMES)
-def test_sensitivities_off(name, cases, inst):
-    """sensitivities = false: every derivative output is 0, and h_max is bit-identical to the
-    flight with sensitivities on."""
+def test_sensitivities_off(name, tol, cases, inst):
+    """sensitivities = false: every derivative output is 0; and the flight with sensitivities on
+    is bit-identical (h_max, t_apogee, fuel_used), at this file's tolerance and the optimizer's."""
     case = cases[name]
-    off = fly(inst, {**case.start, "sensitivities": False}, False, ["h_max", "t_apogee"] + OUTPUTS)
-    on = fly(inst, case.start, True, ["h_max", "t_apogee"])
+    kept = ["h_max", "t_apogee", "fuel_used"]
+    off = inst.fly_to_apogee({**case.start, "rel_tol": tol, "sensitivities": False}, kept + OUTPUTS)
+    on = inst.fly_to_apogee({**case.start, "rel_tol": tol, "sensitivities": True}, kept)
     assert {n: off[n] for n in OUTPUTS if off[n] != 0.0} == {}
-    assert on["h_max"] == off["h_max"] and on["t_apogee"] == off["t_apogee"]
+    assert {n: on[n] for n in kept} == {n: off[n] for n in kept}, \
+        (f"{name} at rel_tol {tol:g}: with sensitivities on, h_max differs by {on['h_max'] - off['h_max']:+.3e} m, "
+         f"t_apogee by {on['t_apogee'] - off['t_apogee']:+.3e} s, fuel_used by {on['fuel_used'] - off['fuel_used']:+.3e} kg")
 
 
 def test_default_is_off(rocket_fmu, inst):
