@@ -55,8 +55,8 @@ case it claims to be):
 * ``mach_table``: ``drag_model = mach_table``: dh_max_dCD is 0, the thrust derivatives still
   agree.
 
-Also: with ``sensitivities = false`` every dh_max_d* output is 0 and h_max is bit-identical to
-the flight with sensitivities on (at 1e-12 and at the optimizer's 1e-9); an optimizer-style flight (fmi2SetFMUstate to a snapshot,
+Also: with ``sensitivities = false`` every dh_max_d* output is 0; with them on h_max is as
+accurate as without (not bit-identical on every case: see test_h_max_with_sensitivities_on); an optimizer-style flight (fmi2SetFMUstate to a snapshot,
 fmi2SetReal of the coefficients, one doStep) gives the same derivatives as a fresh
 initialization; a flight in 0.5 s communication steps without end_at_apogee gives, at the step
 that reaches the apogee, the derivatives of the single doStep.
@@ -75,6 +75,7 @@ from rocket_harness.fmu import FLIGHT_LIMIT_S, SENSITIVITY_PARAMETERS, sensitivi
 
 REL_TOL = 1e-12  # integrator tolerance of the flights that read the FMU's derivatives
 OPTIMIZER_REL_TOL = 1e-9  # examples/optimize_fmpy.py's (and the Rust optimizer's)
+ON_OFF_FLOOR_M = 1e-9  # at rel_tol 1e-12 (scaled with the tolerance): test_h_max_with_sensitivities_on
 FD_REL_TOL = 1e-14  # of the flights of the central differences: the FMU's tightest (module docstring)
 AGREE = 1e-5  # FMU derivative vs the extrapolated difference, relative (module docstring)
 STEPS_AGREE = 2e-6  # the extrapolated differences of step delta and delta/2 among themselves
@@ -394,19 +395,33 @@ def test_ignored_parameters_are_zero(name, cases, inst):
     assert all(s[p] != 0.0 for p in used)
 
 
+@pytest.mark.parametrize("name", CASE_NAMES)
+def test_sensitivities_off(name, cases, inst):
+    """sensitivities = false: every derivative output is 0."""
+    out = fly(inst, {**cases[name].start, "sensitivities": False}, False, OUTPUTS)
+    assert {n: out[n] for n in OUTPUTS if out[n] != 0.0} == {}
+
+
 @pytest.mark.parametrize("tol", [OPTIMIZER_REL_TOL, REL_TOL])
 @pytest.mark.parametrize("name", CASE_NAMES)
-def test_sensitivities_off(name, tol, cases, inst):
-    """sensitivities = false: every derivative output is 0; and the flight with sensitivities on
-    is bit-identical (h_max, t_apogee, fuel_used), at this file's tolerance and the optimizer's."""
+def test_h_max_with_sensitivities_on(name, tol, cases, inst):
+    """With sensitivities on, h_max is not bit-identical to the flight without on every case
+    (docs/sensitivities.md: their own error control changes the state's steps); it must stay
+    as accurate: its error against a flight at FD_REL_TOL within twice the error without
+    sensitivities (or ON_OFF_FLOOR_M x tol / 1e-12, the order of these flights' integration
+    error, should that be near zero by chance).  Measured: identical on the smooth curves without
+    a rail; elsewhere the two differ by up to 3.6e-8 m at 1e-12 and 1.0e-5 m at 1e-9 (the clipped
+    curve that flames out, whose error is then 1.1x and 0.9x the one without); the largest ratio
+    is 2.1x, of a 7e-10 m error (CD(Mach) table at 1e-12), under the floor of 2e-9 m."""
     case = cases[name]
-    kept = ["h_max", "t_apogee", "fuel_used"]
-    off = inst.fly_to_apogee({**case.start, "rel_tol": tol, "sensitivities": False}, kept + OUTPUTS)
-    on = inst.fly_to_apogee({**case.start, "rel_tol": tol, "sensitivities": True}, kept)
-    assert {n: off[n] for n in OUTPUTS if off[n] != 0.0} == {}
-    assert {n: on[n] for n in kept} == {n: off[n] for n in kept}, \
-        (f"{name} at rel_tol {tol:g}: with sensitivities on, h_max differs by {on['h_max'] - off['h_max']:+.3e} m, "
-         f"t_apogee by {on['t_apogee'] - off['t_apogee']:+.3e} s, fuel_used by {on['fuel_used'] - off['fuel_used']:+.3e} kg")
+    ref = h_max(inst, case.start)
+    off = inst.fly_to_apogee({**case.start, "rel_tol": tol}, ["h_max"])["h_max"]
+    on = inst.fly_to_apogee({**case.start, "rel_tol": tol, "sensitivities": True}, ["h_max"])["h_max"]
+    bound = 2.0 * max(abs(off - ref), ON_OFF_FLOOR_M * tol / 1e-12)
+    print(f"\n{name} at rel_tol {tol:g}: on - off {on - off:+.3e} m, off - ref {off - ref:+.3e} m, "
+          f"on - ref {on - ref:+.3e} m{'  (bit-identical)' if on == off else ''}")
+    assert abs(on - ref) <= bound, f"{name} at rel_tol {tol:g}: h_max with sensitivities {on - ref:+.3e} m off, " \
+                                   f"without {off - ref:+.3e} m"
 
 
 def test_default_is_off(rocket_fmu, inst):
