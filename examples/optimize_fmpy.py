@@ -31,11 +31,11 @@ along with the flight, the derivatives of its state with respect to its paramete
 ``dh_max_da0``, ``dh_max_da[i]``, ``dh_max_db[i]`` (m/N) beside ``h_max``.  So the one flight of
 a candidate gives SLSQP both the apogee and its gradient (``jac=``), read with the same
 ``fmi2GetReal``; tests/python/test_sensitivities.py checks these outputs against central
-differences to 1e-5.  On the paper's case this takes 27 times fewer flights than differencing
-(71 against 1923, the same optimum; with ``--harmonics 12`` 125 against 9537).  A flight with
-sensitivities costs about 6 times one without (0.4 against 0.06 ms here: the FMU integrates the
+differences to 1e-5.  On the paper's case this takes 26 times fewer flights than differencing
+(74 against 1923, the same optimum; with ``--harmonics 12`` 121 against 9537).  A flight with
+sensitivities costs 7 to 8 times one without (0.47 against 0.062 ms here: the FMU integrates the
 derivatives for all its sensitivity parameters), so the wall time falls less than the flights
-(0.14 against 0.36 s at best on the paper's case, 0.7 against 10.7 s with n = 12): with the
+(0.22 against 0.36 s at best on the paper's case, 0.65 against 3.8 s with n = 12): with the
 FMU's gradient SLSQP's own QP solves, over ~500 linear constraint rows, take most of it.  One subtlety: on the fuel
 equality (a0 = m_fuel g Isp / t_burn with omega = 2 pi / t_burn) the propellant runs out exactly
 at t_burn, where the apogee has a kink in a0 (more a0 flames out earlier, less leaves fuel), and

@@ -18,11 +18,11 @@ both Python runs:
 * both curves have the paper's V shape: near zero in the middle third, at the peak at both ends.
 
 Tolerance on the optimum (measured on the 2-core dev machine, fmpy 0.3.32, scipy 1.17.1): the
-example reaches 13014.9311 m from the neutral start, with the FMU's gradient in 68 SLSQP
-iterations and 71 flights (0.14 s in the example at best, up to 0.75 s with the machine loaded;
-most of it SLSQP's own QP solves over the ~500 linear constraint rows), with differences in 69
-iterations and 1923 flights (0.36 s at best, up to 1.5 s); an earlier FMU build needed 1887
-flights with differences.  The Rust CLI reaches 13014.9306 m (--starts 2, and the same with its default 12 starts); an earlier Rust build of
+example reaches 13014.9311 m from the neutral start, with the FMU's gradient in 65 SLSQP
+iterations and 74 flights (0.22 s in the example at best of 5, up to 0.75 s with the machine
+loaded; most of it SLSQP's own QP solves over the ~500 linear constraint rows), with differences
+in 69 iterations and 1923 flights (0.36 s at best, up to 1.5 s); an earlier FMU build needed
+1887 flights with differences.  The Rust CLI reaches 13014.9306 m (--starts 2, and the same with its default 12 starts); an earlier Rust build of
 the same day gave 13014.9300 m, and its first stage alone 13014.9231 m.  Twelve SLSQP starts of
 the example spread over 0.1 mm.  The apogee is flat near the optimum (the two curves differ by
 up to 20 N on the low arc for 0.5 mm of apogee), so what is left is each optimizer's stopping
@@ -61,7 +61,7 @@ FINE_POINTS = 100_001  # ~400x the example's constraint grid (241 points + the a
 
 PAPER_GAIN_PCT = 2.5  # the paper's gain over the neutral curve (section 3)
 KNOWN_OPTIMUM_M = 13014.93  # the example's and the Rust CLI's optimum (module docstring)
-FEWER_FLIGHTS = 10  # the FMU's gradient needs at least this many times fewer flights (measured: 27x)
+FEWER_FLIGHTS = 10  # the FMU's gradient needs at least this many times fewer flights (measured: 26x)
 
 PYTHON_SIDES = ["python", "python_fd"]  # the example with the FMU's gradient, with central differences
 SIDES = PYTHON_SIDES + ["rust"]
