@@ -130,6 +130,14 @@ impl<const N: usize> Step<N> {
     /// The solution at `t + theta h`, theta in [0, 1], accurate to 4th order.
     #[inline]
     pub fn at(&self, theta: f64) -> [f64; N] {
+        // The ends, exactly and without the polynomial: the event search asks for them at
+        // every step (for each event function, both ends).
+        if theta == 0.0 {
+            return self.dense[0];
+        }
+        if theta == 1.0 {
+            return self.y_new;
+        }
         let [r1, r2, r3, r4, r5] = &self.dense;
         let t1 = 1.0 - theta;
         std::array::from_fn(|i| {
@@ -138,9 +146,21 @@ impl<const N: usize> Step<N> {
     }
 }
 
-#[inline]
-fn combine<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f64; N] {
-    std::array::from_fn(|i| y[i] + h * terms.iter().map(|(a, k)| a * k[i]).sum::<f64>())
+#[inline(always)]
+fn combine<const N: usize, const J: usize>(
+    y: &[f64; N],
+    h: f64,
+    terms: [(f64, &[f64; N]); J],
+) -> [f64; N] {
+    let mut out = [0.0; N];
+    for i in 0..N {
+        let mut sum = 0.0;
+        for (a, k) in &terms {
+            sum += a * k[i];
+        }
+        out[i] = y[i] + h * sum;
+    }
+    out
 }
 
 /// One DOPRI5 step. `k1` is f(t, y); the right-hand side is called six times.
@@ -162,24 +182,24 @@ where
     let mut k5 = [0.0; N];
     let mut k6 = [0.0; N];
     let mut k7 = [0.0; N];
-    let y2 = combine(y, h, &[(A21, k1)]);
+    let y2 = combine(y, h, [(A21, k1)]);
     f(t + C2 * h, &y2, &mut k2);
-    let y3 = combine(y, h, &[(A31, k1), (A32, &k2)]);
+    let y3 = combine(y, h, [(A31, k1), (A32, &k2)]);
     f(t + C3 * h, &y3, &mut k3);
-    let y4 = combine(y, h, &[(A41, k1), (A42, &k2), (A43, &k3)]);
+    let y4 = combine(y, h, [(A41, k1), (A42, &k2), (A43, &k3)]);
     f(t + C4 * h, &y4, &mut k4);
-    let y5 = combine(y, h, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
+    let y5 = combine(y, h, [(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
     f(t + C5 * h, &y5, &mut k5);
     let y6 = combine(
         y,
         h,
-        &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        [(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
     );
     f(t + h, &y6, &mut k6);
     let y_new = combine(
         y,
         h,
-        &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+        [(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
     );
     f(t + h, &y_new, &mut k7);
 
@@ -257,7 +277,7 @@ where
         0.01 * d0 / d1
     };
     h0 = h0.min(h_max);
-    let y1 = combine(y, h0, &[(1.0, k1)]);
+    let y1 = combine(y, h0, [(1.0, k1)]);
     let mut k2 = [0.0; N];
     f(t + h0, &y1, &mut k2);
     let diff: [f64; N] = std::array::from_fn(|i| k2[i] - k1[i]);

@@ -229,13 +229,13 @@ impl Params {
 /// points and the rule.
 fn increasing(name: &str, unit: &str, xs: &[f64], count: &str, n: i32) -> Result<(), String> {
     let n = (n.max(0) as usize).min(xs.len());
-    let unit = if unit.is_empty() {
-        String::new()
-    } else {
-        format!(" {unit}")
-    };
     for k in 1..n {
         if xs[k] <= xs[k - 1] {
+            let unit = if unit.is_empty() {
+                String::new()
+            } else {
+                format!(" {unit}")
+            };
             return Err(format!(
                 "{name}[{}] = {}{unit} must be greater than {name}[{}] = {}{unit} \
                  ({name} must increase over the first {count} = {n} points)",

@@ -430,8 +430,10 @@ pub fn start(s: Scalar) -> Option<Value> {
 /// Check a value against the scalar's rule; the message names the variable and the rule.
 pub fn check(s: Scalar, value: Value) -> Result<(), String> {
     let x = value.as_f64();
-    let name = s.name();
+    // Formatted only for a message: an optimizer sets 25 values per flight.
+    let name = || s.name();
     if !x.is_finite() {
+        let name = name();
         return Err(format!(
             "{name} = {x} is not allowed: it must be a finite number"
         ));
@@ -443,6 +445,7 @@ pub fn check(s: Scalar, value: Value) -> Result<(), String> {
                 .iter()
                 .map(|i| format!("{} ({})", i.value, i.name))
                 .collect();
+            let name = name();
             return Err(format!(
                 "{name} = {} is not one of {}",
                 num(x),
@@ -460,6 +463,7 @@ pub fn check(s: Scalar, value: Value) -> Result<(), String> {
         if !low_ok || x > max {
             let lower = if above_min { "<" } else { "<=" };
             let unit = s.var.unit.map(|u| format!(" {u}")).unwrap_or_default();
+            let name = name();
             return Err(format!(
                 "{name} = {}{unit} is out of range: it must satisfy {min} {lower} {name} <= {max}",
                 num(x),

@@ -307,12 +307,18 @@ impl Instance {
         } else {
             p.rel_tol
         };
-        let before = self.sim.flight;
+        // The flight before the step, for the event log only (a copy of 3.5 kB).
+        let before = self
+            .log
+            .enabled(Category::Events)
+            .then_some(self.sim.flight);
         let result = self
             .sim
             .flight
             .advance(&p, rtol, t_end - self.sim.start_time);
-        self.log_events(&before);
+        if let Some(before) = &before {
+            self.log_events(before);
+        }
         match result {
             Ok(Outcome::Reached) => {
                 self.sim.time = t_end;
@@ -330,14 +336,16 @@ impl Instance {
                 } else {
                     "ground impact"
                 };
-                self.log.log(
-                    Status::Discard,
-                    Category::Events,
-                    &format!(
-                        "{what} at t = {t_end} s: the flight has ended \
-                         (fmi2GetBooleanStatus(fmi2Terminated) = true)"
-                    ),
-                );
+                if self.log.enabled(Category::Events) {
+                    self.log.log(
+                        Status::Discard,
+                        Category::Events,
+                        &format!(
+                            "{what} at t = {t_end} s: the flight has ended \
+                             (fmi2GetBooleanStatus(fmi2Terminated) = true)"
+                        ),
+                    );
+                }
                 Err(Fmi2Error::Discard)
             }
             Err(e) => {
@@ -364,9 +372,6 @@ impl Instance {
     }
 
     fn log_events(&self, before: &Flight) {
-        if !self.log.enabled(Category::Events) {
-            return;
-        }
         let after = &self.sim.flight;
         let t0 = self.sim.start_time;
         if before.phase != after.phase {
