@@ -4,9 +4,17 @@
 //!
 //! Each iteration solves the QP  min 1/2 d'Bd + g'd  s.t. the constraints at z + d and a
 //! trust box |d_i| <= delta, with clarabel (a pure-Rust interior-point solver); B is a damped
-//! BFGS approximation (Powell), g a central finite-difference gradient evaluated as one
-//! parallel batch. Iterates stay feasible, so the line search needs only the objective and
-//! the fuel equality holds at every iterate to the QP's precision.
+//! BFGS approximation (Powell). Iterates stay feasible, so the line search needs only the
+//! objective and the fuel equality holds at every iterate to the QP's precision.
+//!
+//! The gradient g is the problem's own where it has one (`Problem::gradients`: the FMU's
+//! sensitivities, one evaluation giving value and gradient), else central finite differences
+//! evaluated as one parallel batch of 2n points. The line search is the same either way: the
+//! first of the steps 1, 1/2, 1/4 that passes the Armijo test. Without gradients the three
+//! trials go out as one parallel batch (their cost is small beside the 2n of the gradient);
+//! with them each trial is evaluated with its gradient, one after the other, stopping at the
+//! first accepted: the same step is accepted, and the gradient the next iteration needs comes
+//! with it, so an iteration that takes the full step costs one evaluation.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -40,11 +48,35 @@ impl Constraints {
     }
 }
 
+/// The objective and its gradient at one point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Evaluation {
+    /// `f64::INFINITY` when the evaluation failed.
+    pub f: f64,
+    /// d f / d z; empty when the evaluation failed.
+    pub g: Vec<f64>,
+}
+
+impl Evaluation {
+    pub fn failed() -> Self {
+        Self {
+            f: f64::INFINITY,
+            g: Vec::new(),
+        }
+    }
+}
+
 /// What the solver needs from a formulation.
 pub trait Problem {
     /// Objective values (to minimize) of a batch of points, evaluated in parallel; a failed
     /// evaluation is `f64::INFINITY`.
     fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64>;
+    /// Values and exact gradients of a batch of points, or None when the problem has no
+    /// gradients of its own (the solver then takes central differences of `values`). A
+    /// problem answers None for every call or for none: the solver asks once, at the start.
+    fn gradients(&mut self, _zs: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
+        None
+    }
     /// The linear constraints to impose around z (a formulation may add points of its
     /// time grid where the current curve has its extremes).
     fn constraints(&self, z: &[f64]) -> Constraints;
@@ -184,7 +216,8 @@ pub fn project(z: &[f64], cons: &Constraints) -> Option<Vec<f64>> {
     Some(z.iter().zip(&d).map(|(z, d)| z + d).collect())
 }
 
-fn gradient(problem: &mut dyn Problem, z: &[f64], h: f64) -> Vec<f64> {
+/// Central differences of `values` at z: 2n points in one batch.
+fn fd_gradient(problem: &mut dyn Problem, z: &[f64], h: f64) -> Vec<f64> {
     let n = z.len();
     let mut points = Vec::with_capacity(2 * n);
     for i in 0..n {
@@ -204,12 +237,23 @@ fn gradient(problem: &mut dyn Problem, z: &[f64], h: f64) -> Vec<f64> {
 pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcome {
     let n = z0.len();
     let mut z = z0;
-    let mut f = problem.values(std::slice::from_ref(&z))[0];
-    let mut g = gradient(problem, &z, s.fd_step);
+    // Exact gradients if the problem has them (one evaluation gives f and g), else f and a
+    // central-difference g.
+    let (exact, mut f, mut g) = match problem.gradients(std::slice::from_ref(&z)) {
+        Some(mut e) => {
+            let e = e.remove(0);
+            (true, e.f, e.g)
+        }
+        None => {
+            let f = problem.values(std::slice::from_ref(&z))[0];
+            (false, f, fd_gradient(problem, &z, s.fd_step))
+        }
+    };
     let mut b = DMatrix::<f64>::identity(n, n);
     let mut trust = s.trust_initial;
     let mut iterations = 0;
-    while iterations < s.max_iterations {
+    // A failed evaluation at the start has no gradient: nothing to descend along.
+    while iterations < s.max_iterations && g.len() == n {
         iterations += 1;
         let cons = problem.constraints(&z);
         let Some(d) = solve_qp(&b, &g, &cons, &z, trust) else {
@@ -220,24 +264,44 @@ pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcom
             break;
         }
         let slope: f64 = g.iter().zip(&d).map(|(g, d)| g * d).sum();
-        // Try the full step and two shorter ones as one parallel batch.
+        // The full step and two shorter ones; the first that decreases f enough is taken.
         let alphas = [1.0, 0.5, 0.25];
-        let trials: Vec<Vec<f64>> = alphas
-            .iter()
-            .map(|a| z.iter().zip(&d).map(|(z, d)| z + a * d).collect())
-            .collect();
-        let values = problem.values(&trials);
-        let accepted = (0..alphas.len())
-            .find(|&k| values[k].is_finite() && values[k] <= f + 1e-4 * alphas[k] * slope.min(0.0));
-        let Some(k) = accepted else {
+        let trial =
+            |k: usize| -> Vec<f64> { z.iter().zip(&d).map(|(z, d)| z + alphas[k] * d).collect() };
+        let passes =
+            |k: usize, f_k: f64| f_k.is_finite() && f_k <= f + 1e-4 * alphas[k] * slope.min(0.0);
+        let accepted = if exact {
+            // One at a time, each with its gradient: the first accepted is the batch's.
+            let mut found = None;
+            for k in 0..alphas.len() {
+                let z_k = trial(k);
+                let e = match problem.gradients(std::slice::from_ref(&z_k)) {
+                    Some(mut e) => e.remove(0),
+                    None => Evaluation::failed(),
+                };
+                if passes(k, e.f) && e.g.len() == n {
+                    found = Some((k, z_k, e.f, e.g));
+                    break;
+                }
+            }
+            found
+        } else {
+            // As one parallel batch; the gradient at the accepted point afterwards.
+            let trials: Vec<Vec<f64>> = (0..alphas.len()).map(trial).collect();
+            let values = problem.values(&trials);
+            (0..alphas.len()).find(|&k| passes(k, values[k])).map(|k| {
+                let g_k = fd_gradient(problem, &trials[k], s.fd_step);
+                (k, trials[k].clone(), values[k], g_k)
+            })
+        };
+        let Some((k, z_new, f_new, g_new)) = accepted else {
             trust *= 0.25;
             if trust < s.step_tol {
                 break;
             }
             continue;
         };
-        let (alpha, z_new, f_new) = (alphas[k], trials[k].clone(), values[k]);
-        let g_new = gradient(problem, &z_new, s.fd_step);
+        let alpha = alphas[k];
         bfgs_update(&mut b, &z, &z_new, &g, &g_new);
         trust = if alpha == 1.0 && d_norm >= 0.99 * trust {
             (2.0 * trust).min(s.trust_max)
@@ -303,14 +367,46 @@ mod tests {
     struct Rosen {
         evaluations: usize,
         cut: f64,
+        /// Whether the problem gives its gradient (else the solver's central differences).
+        exact: bool,
+    }
+
+    impl Rosen {
+        fn new(cut: f64, exact: bool) -> Self {
+            Self {
+                evaluations: 0,
+                cut,
+                exact,
+            }
+        }
+    }
+
+    fn rosenbrock(z: &[f64]) -> f64 {
+        (1.0 - z[0]).powi(2) + 100.0 * (z[1] - z[0] * z[0]).powi(2)
     }
 
     impl Problem for Rosen {
         fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
             self.evaluations += zs.len();
-            zs.iter()
-                .map(|z| (1.0 - z[0]).powi(2) + 100.0 * (z[1] - z[0] * z[0]).powi(2))
-                .collect()
+            zs.iter().map(|z| rosenbrock(z)).collect()
+        }
+        fn gradients(&mut self, zs: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
+            if !self.exact {
+                return None;
+            }
+            self.evaluations += zs.len();
+            let g = |z: &[f64]| {
+                let r = z[1] - z[0] * z[0];
+                vec![-2.0 * (1.0 - z[0]) - 400.0 * z[0] * r, 200.0 * r]
+            };
+            Some(
+                zs.iter()
+                    .map(|z| Evaluation {
+                        f: rosenbrock(z),
+                        g: g(z),
+                    })
+                    .collect(),
+            )
         }
         fn constraints(&self, _z: &[f64]) -> Constraints {
             Constraints {
@@ -324,28 +420,126 @@ mod tests {
 
     #[test]
     fn finds_the_rosenbrock_minimum() {
-        let mut p = Rosen {
-            evaluations: 0,
-            cut: 10.0,
-        };
-        let out = minimize(&mut p, vec![-1.2, 1.0], &Settings::default());
-        assert!(
-            (out.z[0] - 1.0).abs() < 1e-4 && (out.z[1] - 1.0).abs() < 1e-4,
-            "{:?}",
-            out
-        );
+        for exact in [false, true] {
+            let mut p = Rosen::new(10.0, exact);
+            let out = minimize(&mut p, vec![-1.2, 1.0], &Settings::default());
+            assert!(
+                (out.z[0] - 1.0).abs() < 1e-4 && (out.z[1] - 1.0).abs() < 1e-4,
+                "exact {exact}: {:?}",
+                out
+            );
+        }
+    }
+
+    /// With its gradient an iteration that takes the full step costs one evaluation, against
+    /// 2n + 3 with central differences.
+    #[test]
+    fn exact_gradients_take_far_fewer_evaluations() {
+        let mut count = [0; 2];
+        for (i, exact) in [false, true].into_iter().enumerate() {
+            let mut p = Rosen::new(10.0, exact);
+            let out = minimize(&mut p, vec![-1.2, 1.0], &Settings::default());
+            count[i] = p.evaluations;
+            // At most the three trials per iteration, and the start.
+            if exact {
+                assert!(p.evaluations <= 3 * out.iterations + 1, "{out:?}");
+            }
+        }
+        assert!(3 * count[1] < count[0], "evaluations {count:?}");
     }
 
     #[test]
     fn stops_on_an_active_constraint_with_the_kkt_point() {
         // With x <= 0.5 the minimum is on the boundary: x = 0.5, y = 0.25.
-        let mut p = Rosen {
-            evaluations: 0,
-            cut: 0.5,
-        };
-        let out = minimize(&mut p, vec![-1.2, 1.0], &Settings::default());
-        assert!((out.z[0] - 0.5).abs() < 1e-6, "{:?}", out);
-        assert!((out.z[1] - 0.25).abs() < 1e-4, "{:?}", out);
+        for exact in [false, true] {
+            let mut p = Rosen::new(0.5, exact);
+            let out = minimize(&mut p, vec![-1.2, 1.0], &Settings::default());
+            assert!((out.z[0] - 0.5).abs() < 1e-6, "exact {exact}: {:?}", out);
+            assert!((out.z[1] - 0.25).abs() < 1e-4, "exact {exact}: {:?}", out);
+        }
+    }
+
+    /// On a quadratic central differences are exact to rounding: both ways take the same
+    /// steps (the line search accepts the same trial) to the same point.
+    #[test]
+    fn exact_and_central_difference_gradients_take_the_same_steps_on_a_quadratic() {
+        struct Quadratic {
+            exact: bool,
+        }
+        // f = sum_i (i + 1) (z_i - 3)^2 + z_0 z_1, with z_0 + z_1 + z_2 = 2, 0 <= z <= 1.5.
+        fn f(z: &[f64]) -> f64 {
+            let s: f64 = z
+                .iter()
+                .enumerate()
+                .map(|(i, x)| (i + 1) as f64 * (x - 3.0).powi(2))
+                .sum();
+            s + z[0] * z[1]
+        }
+        impl Problem for Quadratic {
+            fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
+                zs.iter().map(|z| f(z)).collect()
+            }
+            fn gradients(&mut self, zs: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
+                self.exact.then(|| {
+                    zs.iter()
+                        .map(|z| {
+                            let mut g: Vec<f64> = z
+                                .iter()
+                                .enumerate()
+                                .map(|(i, x)| 2.0 * (i + 1) as f64 * (x - 3.0))
+                                .collect();
+                            g[0] += z[1];
+                            g[1] += z[0];
+                            Evaluation { f: f(z), g }
+                        })
+                        .collect()
+                })
+            }
+            fn constraints(&self, _z: &[f64]) -> Constraints {
+                Constraints {
+                    ineq: vec![],
+                    eq: vec![(vec![1.0; 3], 2.0)],
+                    lower: vec![0.0; 3],
+                    upper: vec![1.5; 3],
+                }
+            }
+        }
+        let z0 = vec![1.0, 0.5, 0.5];
+        let fd = minimize(
+            &mut Quadratic { exact: false },
+            z0.clone(),
+            &Settings::default(),
+        );
+        let ex = minimize(&mut Quadratic { exact: true }, z0, &Settings::default());
+        assert_eq!(fd.iterations, ex.iterations, "{fd:?} {ex:?}");
+        for (a, b) in fd.z.iter().zip(&ex.z) {
+            assert!((a - b).abs() < 1e-7, "{fd:?} {ex:?}");
+        }
+        assert!((fd.f - ex.f).abs() < 1e-10, "{fd:?} {ex:?}");
+    }
+
+    /// A problem whose start cannot be evaluated stops there.
+    #[test]
+    fn a_failed_start_with_exact_gradients_stops_at_once() {
+        struct Failing;
+        impl Problem for Failing {
+            fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
+                vec![f64::INFINITY; zs.len()]
+            }
+            fn gradients(&mut self, zs: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
+                Some(vec![Evaluation::failed(); zs.len()])
+            }
+            fn constraints(&self, _z: &[f64]) -> Constraints {
+                Constraints {
+                    lower: vec![-1.0],
+                    upper: vec![1.0],
+                    ..Default::default()
+                }
+            }
+        }
+        let out = minimize(&mut Failing, vec![0.5], &Settings::default());
+        assert_eq!((out.z, out.iterations), (vec![0.5], 0));
+        assert!(out.f.is_infinite());
     }
 
     #[test]
