@@ -67,6 +67,12 @@ pub trait Formulation {
     /// The Real parameters set per candidate.
     fn parameter_names(&self) -> Vec<String>;
     fn parameters(&self, z: &[f64]) -> Vec<f64>;
+    /// d parameters / d z, one row per parameter (`parameter_names`' order), one column per
+    /// variable, where the parameters are linear in z on the feasible set: with the FMU's
+    /// gradients of h_max with respect to those parameters, the chain rule gives the
+    /// objective's exact gradient. Err says why not (the optimizer then takes central
+    /// differences).
+    fn jacobian(&self) -> Result<Vec<Vec<f64>>, String>;
     fn constraints(&self, z: &[f64]) -> Constraints;
     /// Commanded thrust at t, N.
     fn thrust(&self, z: &[f64], t: f64) -> f64;
@@ -80,6 +86,13 @@ pub trait Formulation {
     /// step is two points at one time. Flown as a table (steps as `curves::flyable` ramps)
     /// it is the curve this formulation flies.
     fn breakpoints(&self, z: &[f64]) -> Vec<(f64, f64)>;
+}
+
+/// The n x n diagonal matrix of `scale`.
+fn diagonal(n: usize, scale: f64) -> Vec<Vec<f64>> {
+    (0..n)
+        .map(|i| (0..n).map(|j| if i == j { scale } else { 0.0 }).collect())
+        .collect()
 }
 
 /// Points of the grid that represents a Fourier curve as breakpoints.
@@ -224,6 +237,11 @@ impl Formulation for Fourier {
         z.iter().map(|z| z * self.scale()).collect()
     }
 
+    /// The coefficients are z times the neutral thrust.
+    fn jacobian(&self) -> Result<Vec<Vec<f64>>, String> {
+        Ok(diagonal(2 * self.harmonics + 1, self.scale()))
+    }
+
     fn constraints(&self, z: &[f64]) -> Constraints {
         let n = self.harmonics;
         let (tb, w, s) = (self.vehicle.t_burn, self.omega, self.scale());
@@ -347,6 +365,13 @@ impl Formulation for FreeTable {
         z.iter().map(|z| (z * s).max(0.0)).collect()
     }
 
+    /// The node thrusts are z times the neutral thrust: the clamp at zero is inactive on
+    /// the feasible set (z >= 0), and its derivative from that side is the scale. (Central
+    /// differences at a node on its bound see half of it.)
+    fn jacobian(&self) -> Result<Vec<Vec<f64>>, String> {
+        Ok(diagonal(self.nodes, self.vehicle.neutral_thrust()))
+    }
+
     fn constraints(&self, _z: &[f64]) -> Constraints {
         let s = self.vehicle.neutral_thrust();
         let dt = self.window / (self.nodes - 1) as f64;
@@ -460,6 +485,16 @@ impl Formulation for DualThrust {
         n
     }
 
+    /// None: z moves the table's times (`table_t`, and `t_burn`) nonlinearly, through the
+    /// boost and sustain durations, and the FMU gives no gradient with respect to times.
+    fn jacobian(&self) -> Result<Vec<Vec<f64>>, String> {
+        Err(
+            "the dual-thrust formulation moves the table's times (table_t, t_burn), \
+             nonlinearly in z, and the FMU has no gradient with respect to them"
+                .into(),
+        )
+    }
+
     fn parameters(&self, z: &[f64]) -> Vec<f64> {
         let table = self.flown(z);
         let mut p: Vec<f64> = table.iter().map(|p| p.0).collect();
@@ -533,6 +568,45 @@ mod tests {
             let linear: f64 = row.iter().zip(&z).map(|(a, z)| a * z).sum();
             assert!((linear - integral(&f, &z)).abs() < 1e-6 * linear.abs());
         }
+    }
+
+    /// The Jacobian against differences of `parameters` at a feasible point away from the
+    /// bounds: exact, since the parameters are linear there.
+    #[test]
+    fn the_jacobians_are_the_derivatives_of_the_parameters() {
+        let v = Vehicle::PAPER;
+        let fourier = Fourier::new(v, 3, false, Some(7000.0));
+        let free = FreeTable {
+            vehicle: v,
+            nodes: 6,
+            window: 20.0,
+            peak: 7000.0,
+        };
+        let cases: [(&dyn Formulation, Vec<f64>); 2] = [
+            (&fourier, vec![1.0, 0.1, -0.2, 0.05, 0.3, 0.2, -0.1]),
+            (&free, vec![1.5, 1.0, 0.4, 0.2, 0.1, 0.05]),
+        ];
+        for (form, z) in cases {
+            let jac = form.jacobian().unwrap();
+            let p0 = form.parameters(&z);
+            assert_eq!(jac.len(), p0.len());
+            assert_eq!(jac.len(), form.parameter_names().len());
+            for j in 0..z.len() {
+                let mut zj = z.clone();
+                zj[j] += 1e-3;
+                let pj = form.parameters(&zj);
+                for i in 0..p0.len() {
+                    assert_eq!(jac[i].len(), z.len());
+                    let d = (pj[i] - p0[i]) / 1e-3;
+                    assert!((d - jac[i][j]).abs() < 1e-6 * jac[i][j].abs().max(1.0));
+                }
+            }
+        }
+        let dual = DualThrust {
+            vehicle: v,
+            peak: 7000.0,
+        };
+        assert!(dual.jacobian().unwrap_err().contains("table_t"));
     }
 
     #[test]
