@@ -185,6 +185,17 @@ pub struct Sample {
     pub d: f64,
 }
 
+/// The FMU's Boolean parameter that turns on the sensitivities of h_max (set before
+/// initialization; off by default).
+pub const SENSITIVITIES: &str = "sensitivities";
+
+/// The output that holds d h_max / d `parameter` (m per unit of it): `a0` -> `dh_max_da0`,
+/// `a[k]` -> `dh_max_da[k]`, `table_F[k]` -> `dh_max_dtable_F[k]`, `CD` -> `dh_max_dCD`.
+/// Valid once the flight has reached its apogee, with `sensitivities` on.
+pub fn sensitivity_of(parameter: &str) -> String {
+    format!("dh_max_d{parameter}")
+}
+
 const SUMMARY: [&str; 5] = ["h_max", "t_apogee", "fuel_used", "negative_impulse", "r"];
 /// Outputs of the flight's extremes that newer FMUs have (issue 11): read when declared.
 const OPTIONAL: [&str; 4] = ["q_max", "mach_max", "g_load_max", "v_rail"];
@@ -308,6 +319,19 @@ impl Flyer {
 
     /// Fly one candidate: the Real parameters `vrs` set to `values`.
     pub fn fly(&mut self, vrs: &[u32], values: &[f64]) -> Result<FlightSummary> {
+        self.fly_reading(vrs, values, &[])
+            .map(|(summary, _)| summary)
+    }
+
+    /// Fly one candidate and read the Real outputs `also` at its end, in the same
+    /// fmi2GetReal as the summary (an instance set up with `sensitivities` reads its
+    /// gradient outputs so).
+    pub fn fly_reading(
+        &mut self,
+        vrs: &[u32],
+        values: &[f64],
+        also: &[u32],
+    ) -> Result<(FlightSummary, Vec<f64>)> {
         self.restore(vrs, values)?;
         let id = &self.name;
         let t_end = match self.instance.do_step(0.0, FLIGHT_LIMIT_S, true) {
@@ -322,14 +346,21 @@ impl Flyer {
                 return Err(failed(id, what, error));
             }
         };
-        let mut out = vec![0.0; self.read_vrs.len()];
+        let summary_len = self.read_vrs.len();
+        let read: std::borrow::Cow<[u32]> = if also.is_empty() {
+            self.read_vrs.as_slice().into()
+        } else {
+            [self.read_vrs.as_slice(), also].concat().into()
+        };
+        let mut out = vec![0.0; read.len()];
         call(
             id,
             || "fmi2GetReal".into(),
-            self.instance.get_real(&self.read_vrs, &mut out),
+            self.instance.get_real(&read, &mut out),
         )?;
+        let extra = out.split_off(summary_len);
         let optional = self.optional_at.map(|at| at.map(|k| out[k]));
-        Ok(FlightSummary {
+        let summary = FlightSummary {
             apogee_m: out[0],
             t_apogee_s: out[1],
             fuel_used_kg: out[2],
@@ -340,7 +371,8 @@ impl Flyer {
             mach_max: optional[1],
             g_load_max: optional[2],
             v_rail_ms: optional[3],
-        })
+        };
+        Ok((summary, extra))
     }
 
     /// The trajectory of one candidate, sampled every `dt`, to apogee or (when `to_ground`)
