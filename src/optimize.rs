@@ -5,10 +5,10 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use crate::fmu::{FlightSummary, Fmu};
+use crate::fmu::{self, FlightSummary, Fmu};
 use crate::formulation::{Formulation, Fourier, Vehicle};
 use crate::pool::Pool;
-use crate::sqp::{self, Problem, Settings};
+use crate::sqp::{self, Evaluation, Problem, Settings};
 use crate::variables::Value;
 
 /// The objective the SQP minimizes: -apogee in units of 10 km, plus the path limits'
@@ -17,6 +17,79 @@ struct Objective<'a> {
     form: &'a dyn Formulation,
     pool: &'a mut Pool,
     limits: PathLimits,
+    /// d parameters / d z (`Formulation::jacobian`) when the SQP takes the FMU's gradients.
+    jacobian: Option<Vec<Vec<f64>>>,
+}
+
+/// Where the SQP's gradient comes from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Gradients {
+    /// The FMU's sensitivities of h_max (`dh_max_d<parameter>`, one flight with
+    /// `sensitivities` on per gradient) through the formulation's Jacobian.
+    Fmu,
+    /// Central differences, 2n flights per gradient, and why.
+    CentralDifferences(String),
+}
+
+impl Gradients {
+    /// How a run of `form` under `limits` with this FMU gets its gradients.
+    pub fn choose(fmu: &Fmu, form: &dyn Formulation, limits: &PathLimits) -> Self {
+        Self::choose_by(|name| fmu.has(&[name]), form, limits)
+    }
+
+    /// `choose` with `has` saying whether the FMU declares a variable.
+    fn choose_by(has: impl Fn(&str) -> bool, form: &dyn Formulation, limits: &PathLimits) -> Self {
+        // The penalty of the path limits is a function of g_load_max and q_max, for which
+        // the FMU publishes no sensitivities: the whole objective's gradient is then taken
+        // by central differences (mixing an exact apogee term with a differenced penalty
+        // would cost the same 2n flights as differencing both).
+        if limits.any() {
+            return Self::CentralDifferences(
+                "the path limits' penalty (--max-g-load, --max-q) depends on g_load_max and \
+                 q_max, which have no gradient outputs"
+                    .into(),
+            );
+        }
+        if let Err(why) = form.jacobian() {
+            return Self::CentralDifferences(why);
+        }
+        let mut needed = vec![fmu::SENSITIVITIES.to_string()];
+        needed.extend(
+            form.parameter_names()
+                .iter()
+                .map(|n| fmu::sensitivity_of(n)),
+        );
+        let missing: Vec<&str> = needed
+            .iter()
+            .map(String::as_str)
+            .filter(|n| !has(n))
+            .collect();
+        match missing.as_slice() {
+            [] => Self::Fmu,
+            [one] => Self::CentralDifferences(format!("the FMU has no variable {one}")),
+            [first, .., last] => Self::CentralDifferences(format!(
+                "the FMU has no variables {first} .. {last} ({} of {})",
+                missing.len(),
+                needed.len()
+            )),
+        }
+    }
+
+    /// The JSON's name of the method.
+    pub fn method(&self) -> &'static str {
+        match self {
+            Self::Fmu => "fmu sensitivities",
+            Self::CentralDifferences(_) => "central differences",
+        }
+    }
+
+    /// Why not the FMU's, for central differences.
+    pub fn reason(&self) -> Option<&str> {
+        match self {
+            Self::Fmu => None,
+            Self::CentralDifferences(why) => Some(why),
+        }
+    }
 }
 
 /// Path constraints on the flight: the largest g-load and dynamic pressure (the FMU's
@@ -90,9 +163,42 @@ impl Problem for Objective<'_> {
             .collect()
     }
 
+    /// One flight with sensitivities per point: the objective's gradient is -(d h_max / d
+    /// parameters) J / APOGEE_UNIT, J the formulation's Jacobian (the path limits' penalty
+    /// is not part of it: with limits set there are no FMU gradients, `Gradients::choose`).
+    fn gradients(&mut self, zs: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
+        let jacobian = self.jacobian.as_ref()?;
+        let batch: Vec<Vec<f64>> = zs.iter().map(|z| self.form.parameters(z)).collect();
+        let flown = self.pool.fly_with_gradients(&batch);
+        let evaluations = flown
+            .into_iter()
+            .zip(zs)
+            .map(|(r, z)| match r {
+                Ok((s, dh_dp)) => Evaluation {
+                    f: -s.apogee_m / APOGEE_UNIT + self.limits.penalty(&s),
+                    g: objective_gradient(&dh_dp, jacobian, z.len()),
+                },
+                Err(_) => Evaluation::failed(),
+            })
+            .collect();
+        Some(evaluations)
+    }
+
     fn constraints(&self, z: &[f64]) -> sqp::Constraints {
         self.form.constraints(z)
     }
+}
+
+/// The chain rule: d(-h_max / APOGEE_UNIT) / d z_j = -sum_i (d h_max / d p_i) J_ij /
+/// APOGEE_UNIT, with J = d p / d z (`Formulation::jacobian`, one row per parameter) and
+/// `dh_dp` in the parameters' order.
+fn objective_gradient(dh_dp: &[f64], jacobian: &[Vec<f64>], n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|j| {
+            let dh_dz: f64 = dh_dp.iter().zip(jacobian).map(|(d, row)| d * row[j]).sum();
+            -dh_dz / APOGEE_UNIT
+        })
+        .collect()
 }
 
 #[derive(Clone, Debug, Default)]
@@ -128,6 +234,8 @@ pub struct Stage {
     pub burnout_s: f64,
     /// FMU flights this stage used (its optimization, not counting earlier stages).
     pub flights: usize,
+    /// Of `flights`, those flown with the FMU's sensitivities.
+    pub gradient_flights: usize,
     pub wall_s: f64,
     /// Thrust curve sampled for tables and plots: (t, F).
     pub curve: Vec<(f64, f64)>,
@@ -140,7 +248,12 @@ pub struct Report {
     pub vehicle: Vehicle,
     pub neutral_apogee_m: f64,
     pub stages: Vec<Stage>,
+    /// Every FMU flight of the run, the report's re-flights included.
     pub total_flights: usize,
+    /// Of `total_flights`, those flown with the FMU's sensitivities.
+    pub gradient_flights: usize,
+    /// Where the SQP's gradients came from.
+    pub gradients: Gradients,
     pub wall_s: f64,
     pub limits: PathLimits,
     /// The FMU set-up around the formulation's (Options::before, Options::after).
@@ -176,7 +289,7 @@ fn describe(
     pool: &mut Pool,
     name: &str,
     z: Vec<f64>,
-    flights: usize,
+    (flights, gradient_flights): (usize, usize),
     wall_s: f64,
 ) -> Result<Stage, String> {
     let flight = pool.fly(&[form.parameters(&z)]).remove(0)?;
@@ -203,6 +316,7 @@ fn describe(
         min_thrust_n: min,
         burnout_s: burnout,
         flights,
+        gradient_flights,
         wall_s,
         curve,
     })
@@ -235,7 +349,18 @@ pub fn run(
     let mut setup = form.setup();
     setup.push(("rel_tol".into(), FLIGHT_RTOL.into()));
     let setup = opts.setup(setup);
-    let mut pool = Pool::new(fmu.clone(), setup, form.parameter_names(), opts.workers)?;
+    let gradients = Gradients::choose(&fmu, form, &opts.limits);
+    let (names, jacobian) = (form.parameter_names(), form.jacobian().ok());
+    let (mut pool, jacobian) = match gradients {
+        Gradients::Fmu => {
+            let outputs = names.iter().map(|n| fmu::sensitivity_of(n)).collect();
+            let pool = Pool::with_gradients(fmu.clone(), setup, names, outputs, opts.workers)?;
+            (pool, jacobian)
+        }
+        Gradients::CentralDifferences(_) => {
+            (Pool::new(fmu.clone(), setup, names, opts.workers)?, None)
+        }
+    };
     let mut stages = Vec::new();
 
     // The neutral curve, always flown as the one-term Fourier series.
@@ -250,7 +375,7 @@ pub fn run(
         &mut neutral_pool,
         "neutral",
         neutral_form.neutral(),
-        0,
+        (0, 0),
         0.0,
     )?;
     let neutral_apogee = neutral.flight.apogee_m;
@@ -264,6 +389,7 @@ pub fn run(
         form,
         pool: &mut pool,
         limits: opts.limits,
+        jacobian,
     };
 
     // Stage 1: local SQP from the original curve (the neutral one unless given).
@@ -276,13 +402,15 @@ pub fn run(
             objective.pool,
             "original",
             original.clone(),
-            0,
+            (0, 0),
             0.0,
         )?);
     }
-    let (t, f0) = (Instant::now(), objective.pool.flights());
+    let counts = |p: &Pool| (p.flights(), p.gradient_flights());
+    let since = |p: &Pool, (f0, g0): (usize, usize)| (p.flights() - f0, p.gradient_flights() - g0);
+    let (t, f0) = (Instant::now(), counts(objective.pool));
     let local = sqp::minimize(&mut objective, z0, &settings);
-    let flights = objective.pool.flights() - f0;
+    let flights = since(objective.pool, f0);
     stages.push(describe(
         form,
         objective.pool,
@@ -293,7 +421,7 @@ pub fn run(
     )?);
 
     // Stage 2: multi-start, short SQP runs, then the best polished to convergence.
-    let (t, f0) = (Instant::now(), objective.pool.flights());
+    let (t, f0) = (Instant::now(), counts(objective.pool));
     let bar = progress(opts.starts as u64, opts.quiet, form.name());
     let quick = Settings {
         max_iterations: 40,
@@ -313,7 +441,7 @@ pub fn run(
     bar.finish_and_clear();
     let polished = sqp::minimize(&mut objective, best.z.clone(), &settings);
     let best = if polished.f <= best.f { polished } else { best };
-    let flights = objective.pool.flights() - f0;
+    let flights = since(objective.pool, f0);
     stages.push(describe(
         form,
         objective.pool,
@@ -328,6 +456,8 @@ pub fn run(
         vehicle,
         neutral_apogee_m: neutral_apogee,
         total_flights: pool.flights() + neutral_pool.flights(),
+        gradient_flights: pool.gradient_flights() + neutral_pool.gradient_flights(),
+        gradients,
         stages,
         wall_s: started.elapsed().as_secs_f64(),
         limits: opts.limits,
@@ -364,6 +494,89 @@ mod tests {
         let unknown = FlightSummary::default();
         assert!(!l.met(&unknown) && l.penalty(&unknown).is_infinite());
         assert_eq!(PathLimits::default().penalty(&unknown), 0.0);
+    }
+
+    /// The gradient in z of -h_max / 1e4 from the FMU's d h_max / d parameters, against
+    /// central differences of a made-up apogee through the formulation's `parameters`.
+    #[test]
+    fn the_chain_rule_takes_the_fmus_gradient_to_the_formulations_variables() {
+        use crate::formulation::FreeTable;
+        let v = Vehicle::PAPER;
+        let fourier = Fourier::new(v, 2, false, None);
+        let free = FreeTable {
+            vehicle: v,
+            nodes: 4,
+            window: 12.0,
+            peak: 7000.0,
+        };
+        // A smooth "apogee" of the parameters, and its gradient.
+        let h = |p: &[f64]| -> f64 {
+            p.iter()
+                .enumerate()
+                .map(|(i, x)| (i as f64 + 1.0) * 1e-3 * x + 1e-7 * x * x)
+                .sum()
+        };
+        let dh = |p: &[f64]| -> Vec<f64> {
+            p.iter()
+                .enumerate()
+                .map(|(i, x)| (i as f64 + 1.0) * 1e-3 + 2e-7 * x)
+                .collect()
+        };
+        let cases: [(&dyn Formulation, Vec<f64>); 2] = [
+            (&fourier, vec![1.0, 0.2, -0.1, 0.3, 0.05]),
+            (&free, vec![1.2, 0.8, 0.3, 0.1]),
+        ];
+        for (form, z) in cases {
+            let jac = form.jacobian().unwrap();
+            let g = objective_gradient(&dh(&form.parameters(&z)), &jac, z.len());
+            let f = |z: &[f64]| -h(&form.parameters(z)) / APOGEE_UNIT;
+            for j in 0..z.len() {
+                let (mut up, mut down) = (z.clone(), z.clone());
+                up[j] += 1e-5;
+                down[j] -= 1e-5;
+                let fd = (f(&up) - f(&down)) / 2e-5;
+                assert!(
+                    (fd - g[j]).abs() < 1e-6 * fd.abs(),
+                    "{}: {fd} vs {}",
+                    form.name(),
+                    g[j]
+                );
+            }
+        }
+    }
+
+    /// The FMU's gradients where the formulation is linear in z, the FMU has the outputs and
+    /// no path limit is set; central differences otherwise, with the reason.
+    #[test]
+    fn gradients_come_from_the_fmu_only_where_they_can() {
+        use crate::formulation::DualThrust;
+        let v = Vehicle::PAPER;
+        let fourier = Fourier::new(v, 2, false, None);
+        let all = |_: &str| true;
+        let none = PathLimits::default();
+        assert_eq!(Gradients::choose_by(all, &fourier, &none), Gradients::Fmu);
+        let limited = PathLimits {
+            max_g_load: Some(10.0),
+            max_q_pa: None,
+        };
+        let why = Gradients::choose_by(all, &fourier, &limited);
+        assert!(why.reason().unwrap().contains("--max-g-load"), "{why:?}");
+        let dual = DualThrust {
+            vehicle: v,
+            peak: 7000.0,
+        };
+        let why = Gradients::choose_by(all, &dual, &none);
+        assert!(why.reason().unwrap().contains("table_t"), "{why:?}");
+        // An FMU without the outputs (or without the parameter that turns them on).
+        let old = |n: &str| !n.starts_with("dh_max_d");
+        let why = Gradients::choose_by(old, &fourier, &none);
+        assert_eq!(
+            why.reason(),
+            Some("the FMU has no variables dh_max_da0 .. dh_max_db[2] (5 of 6)")
+        );
+        let why = Gradients::choose_by(|n| n != "sensitivities", &fourier, &none);
+        assert_eq!(why.reason(), Some("the FMU has no variable sensitivities"));
+        assert_eq!(why.method(), "central differences");
     }
 
     /// The penalty under the SQP on a model problem shaped like the optimizer's: the

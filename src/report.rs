@@ -6,7 +6,7 @@ use std::path::Path;
 
 use crate::fmu::{self, Fmu};
 use crate::formulation::{Formulation, Fourier};
-use crate::optimize::Report;
+use crate::optimize::{Gradients, Report};
 use crate::output::{self, create_dir, curves_csv, trajectories_csv, with_cutoff};
 use crate::plot::{self, Run, Series};
 
@@ -18,6 +18,16 @@ pub fn table(r: &Report) -> String {
         "formulation {} | neutral apogee {:.3} m | {} FMU flights | {:.2} s",
         r.formulation, r.neutral_apogee_m, r.total_flights, r.wall_s
     );
+    let _ = match &r.gradients {
+        Gradients::Fmu => writeln!(
+            s,
+            "gradients: the FMU's sensitivities ({} of the flights)",
+            r.gradient_flights
+        ),
+        Gradients::CentralDifferences(why) => {
+            writeln!(s, "gradients: central differences ({why})")
+        }
+    };
     let _ = writeln!(
         s,
         "{:<26} {:>12} {:>8} {:>10} {:>10} {:>10} {:>9} {:>9} {:>8} {:>8}",
@@ -95,6 +105,7 @@ pub fn json(r: &Report) -> serde_json::Value {
                 "burnout_s": st.burnout_s,
                 "t_apogee_s": st.flight.t_apogee_s,
                 "flights": st.flights,
+                "gradient_flights": st.gradient_flights,
                 "wall_s": st.wall_s,
                 "z": st.z,
             })
@@ -112,6 +123,11 @@ pub fn json(r: &Report) -> serde_json::Value {
         "burnout_s": best.burnout_s,
         "t_apogee_s": best.flight.t_apogee_s,
         "flights": r.total_flights,
+        "gradient_flights": r.gradient_flights,
+        "gradients": {
+            "method": r.gradients.method(),
+            "reason": r.gradients.reason(),
+        },
         "wall_s": r.wall_s,
         "stages": stages,
         "g_load_max": best.flight.g_load_max,
@@ -222,6 +238,7 @@ mod tests {
             min_thrust_n: 0.0,
             burnout_s: 0.0,
             flights: 0,
+            gradient_flights: 0,
             wall_s: 0.0,
             curve: (0..points).map(|k| (k as f64, 100.0 * k as f64)).collect(),
             breakpoints: vec![(0.0, 5.0), (1.0, 5.0), (1.0, 2.0), (2.0, 0.0)],
@@ -238,6 +255,8 @@ mod tests {
                 stage("stage 1", 10_250.0, 21),
             ],
             total_flights: 7,
+            gradient_flights: 5,
+            gradients: Gradients::Fmu,
             wall_s: 1.0,
             limits: Default::default(),
             before: vec![],
@@ -278,7 +297,24 @@ mod tests {
             j["thrust_curve"],
             serde_json::json!([[0.0, 5.0], [1.0, 5.0], [1.0, 2.0], [2.0, 0.0]])
         );
-        let table = table(&report());
-        assert!(table.contains("| 7 FMU flights |"), "{table}");
+        assert_eq!(j["flights"], 7);
+        assert_eq!(j["gradient_flights"], 5);
+        assert_eq!(j["gradients"]["method"], "fmu sensitivities");
+        assert_eq!(j["gradients"]["reason"], serde_json::Value::Null);
+        let shown = table(&report());
+        assert!(shown.contains("| 7 FMU flights |"), "{shown}");
+        assert!(
+            shown.contains("sensitivities (5 of the flights)"),
+            "{shown}"
+        );
+        // Central differences say why.
+        let why = "no outputs".to_string();
+        let r = Report {
+            gradients: Gradients::CentralDifferences(why.clone()),
+            gradient_flights: 0,
+            ..report()
+        };
+        assert_eq!(json(&r)["gradients"]["reason"], why.as_str());
+        assert!(table(&r).contains("central differences (no outputs)"));
     }
 }
