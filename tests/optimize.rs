@@ -4,9 +4,10 @@
 
 use std::sync::Arc;
 
-use apogee::fmu::{default_path, Flyer, Fmu};
+use apogee::fmu::{default_path, sensitivity_of, Flyer, Fmu};
 use apogee::formulation::{DualThrust, Formulation, Fourier, FreeTable, Vehicle};
-use apogee::optimize::{run, Options, Report};
+use apogee::optimize::{run, Gradients, Options, Report, FLIGHT_RTOL};
+use apogee::pool::Pool;
 
 /// The paper's vehicle: the packaged FMU's defaults.
 fn paper() -> Vehicle {
@@ -90,6 +91,16 @@ fn free_timing_and_boost_sustain_beat_the_fourier_v() {
     let dual = DualThrust { vehicle: v, peak };
     let (_, rd) = optimize(&dual, 3);
     let (gf, gd) = (rf.gain_pct(rf.best()), rd.gain_pct(rd.best()));
+    // The free table takes the FMU's gradients; the boost-sustain motor moves table times,
+    // which have none: central differences.
+    assert_eq!(rf.gradients, Gradients::Fmu);
+    assert!(rf.gradient_flights > 0 && rf.gradient_flights < rf.total_flights);
+    assert!(
+        rd.gradients.reason().unwrap().contains("table_t"),
+        "{:?}",
+        rd.gradients
+    );
+    assert_eq!(rd.gradient_flights, 0);
     // Goddard's problem: several percent above the V's +2.5 %.
     assert!(gf > 4.5, "free: {gf} %");
     assert!(gd > 4.5, "dual-thrust: {gd} %");
@@ -247,6 +258,169 @@ fn a_g_load_limit_below_the_optimums_is_met_at_a_lower_apogee() {
             form.name()
         );
         assert_eq!(apogee::report::json(&r)["limits"]["met"], true);
+        // The penalty has no FMU gradient: central differences throughout.
+        assert!(r.gradients.reason().unwrap().contains("--max-g-load"));
+        assert_eq!(r.gradient_flights, 0);
+    }
+}
+
+/// `apogee optimize` with `args` (and --quiet --no-out): its JSON.
+fn optimize_cli(args: &[&str]) -> serde_json::Value {
+    let json = std::env::temp_dir().join(format!(
+        "apogee-opt-{}-{}.json",
+        std::process::id(),
+        args.join("_").replace('-', "")
+    ));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_apogee"))
+        .args(["optimize", "--quiet", "--no-out"])
+        .args(args)
+        .arg("--json")
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_file(&json).ok();
+    j
+}
+
+/// The paper's case as `apogee optimize` runs it by default, on the FMU's gradients: the
+/// same optimum as with central differences (13014.931 m in 6,488 flights) in at most 700
+/// flights, every one counted, those with sensitivities among them.
+#[test]
+fn the_papers_case_on_the_fmus_gradients_takes_at_most_700_flights() {
+    let j = optimize_cli(&[]);
+    let (apogee, flights) = (
+        j["apogee_m"].as_f64().unwrap(),
+        j["flights"].as_u64().unwrap(),
+    );
+    let gradient_flights = j["gradient_flights"].as_u64().unwrap();
+    println!("paper case: {apogee:.4} m, {flights} flights ({gradient_flights} with gradients)");
+    assert_eq!(
+        j["gradients"]["method"], "fmu sensitivities",
+        "{}",
+        j["gradients"]
+    );
+    assert!((apogee - 13014.931).abs() < 0.05, "apogee {apogee}");
+    assert!(flights <= 700, "{flights} flights");
+    assert!(0 < gradient_flights && gradient_flights < flights);
+    let stages: u64 = j["stages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["flights"].as_u64().unwrap())
+        .sum();
+    assert!(
+        stages < flights,
+        "the re-flights count too: {stages} of {flights}"
+    );
+}
+
+/// The free formulation (61 nodes over 5 t_burn) by default on the FMU's gradients: its
+/// optimum in at most 6000 flights. Central differences reach 13380.857 m in 44,862
+/// flights; the exact gradients take another path through this flat problem to a KKT point
+/// 16 mm lower (its polish ends on the step rule), hence the wider tolerance.
+#[test]
+fn the_free_formulation_on_the_fmus_gradients_takes_at_most_6000_flights() {
+    let j = optimize_cli(&["--formulation", "free"]);
+    let (apogee, flights) = (
+        j["apogee_m"].as_f64().unwrap(),
+        j["flights"].as_u64().unwrap(),
+    );
+    let gradient_flights = j["gradient_flights"].as_u64().unwrap();
+    println!("free: {apogee:.4} m, {flights} flights ({gradient_flights} with gradients)");
+    assert_eq!(
+        j["gradients"]["method"], "fmu sensitivities",
+        "{}",
+        j["gradients"]
+    );
+    assert!(j["improvement_pct"].as_f64().unwrap() > 4.5, "{apogee}");
+    assert!((apogee - 13380.857).abs() < 0.5, "apogee {apogee}");
+    assert!(flights <= 6000, "{flights} flights");
+    assert!(0 < gradient_flights && gradient_flights < flights);
+}
+
+/// The FMU's d h_max / d parameters, through the formulation's Jacobian, against central
+/// differences of flown apogees, at points where h_max is smooth (90 % of the propellant's
+/// impulse: no flame-out); h_max with sensitivities is the plain flight's.
+#[test]
+fn the_fmus_gradient_agrees_with_central_differences() {
+    let fmu = Arc::new(Fmu::load(&default_path()).unwrap());
+    let v = paper();
+    let fourier = Fourier::new(v, 6, false, Some(2.0 * v.neutral_thrust()));
+    let free = FreeTable {
+        vehicle: v,
+        nodes: 21,
+        window: 3.0 * v.t_burn,
+        peak: 2.0 * v.neutral_thrust(),
+    };
+    let mut z_fourier = vec![0.0; 13];
+    z_fourier[0] = 1.0;
+    z_fourier[1] = 0.3;
+    z_fourier[8] = -0.2;
+    // A decreasing table, every node above zero.
+    let z_free: Vec<f64> = (0..21).map(|k| 1.0 - k as f64 / 24.0).collect();
+    let cases: [(&dyn Formulation, Vec<f64>); 2] = [(&fourier, z_fourier), (&free, z_free)];
+    for (form, z) in cases {
+        // Scaled to 90 % of the propellant's impulse (the fuel row is linear in z).
+        let (row, impulse) = form.constraints(&z).eq.remove(0);
+        let now: f64 = row.iter().zip(&z).map(|(a, z)| a * z).sum();
+        let z: Vec<f64> = z.iter().map(|z| z * 0.9 * impulse / now).collect();
+        let mut setup = form.setup();
+        setup.push(("rel_tol".into(), FLIGHT_RTOL.into()));
+        let names = form.parameter_names();
+        let outputs = names.iter().map(|n| sensitivity_of(n)).collect();
+        let mut pool = Pool::with_gradients(fmu.clone(), setup, names, outputs, 2).unwrap();
+        let p = form.parameters(&z);
+        let (s, dh_dp) = pool
+            .fly_with_gradients(std::slice::from_ref(&p))
+            .remove(0)
+            .unwrap();
+        assert!(s.fuel_used_kg < 0.95 * v.m_fuel, "{}", s.fuel_used_kg);
+        // With sensitivities the FMU's step control also watches their error, so the steps
+        // (and h_max, in its last digits) may differ from the plain flight's: 4e-8 m on the
+        // series here, none on the table. Far below the integrator's own error (3 um at
+        // FLIGHT_RTOL).
+        let plain = pool.fly(&[p]).remove(0).unwrap();
+        let dh = plain.apogee_m - s.apogee_m;
+        assert!(dh.abs() < 1e-6, "{}: h_max {dh:e} m apart", form.name());
+        let jac = form.jacobian().unwrap();
+        let h = 1e-3;
+        let mut points = Vec::new();
+        for j in 0..z.len() {
+            for sign in [1.0, -1.0] {
+                let mut zj = z.clone();
+                zj[j] += sign * h;
+                points.push(form.parameters(&zj));
+            }
+        }
+        let apogees: Vec<f64> = pool
+            .fly(&points)
+            .into_iter()
+            .map(|r| r.unwrap().apogee_m)
+            .collect();
+        let exact: Vec<f64> = (0..z.len())
+            .map(|j| dh_dp.iter().zip(&jac).map(|(d, row)| d * row[j]).sum())
+            .collect();
+        let scale = exact.iter().fold(0.0_f64, |m, g| m.max(g.abs()));
+        for j in 0..z.len() {
+            let fd = (apogees[2 * j] - apogees[2 * j + 1]) / (2.0 * h);
+            assert!(
+                (fd - exact[j]).abs() < 1e-5 * scale,
+                "{} z[{j}]: central differences {fd} m, the FMU's {} m (largest {scale})",
+                form.name(),
+                exact[j]
+            );
+        }
+        assert_eq!(
+            (pool.flights(), pool.gradient_flights()),
+            (2 + 2 * z.len(), 1)
+        );
     }
 }
 
