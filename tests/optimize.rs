@@ -323,8 +323,9 @@ fn the_papers_case_on_the_fmus_gradients_takes_at_most_700_flights() {
 
 /// The free formulation (61 nodes over 5 t_burn) by default on the FMU's gradients: its
 /// optimum in at most 6000 flights. Central differences reach 13380.857 m in 44,862
-/// flights; the exact gradients take another path through this flat problem to a KKT point
-/// 16 mm lower (its polish ends on the step rule), hence the wider tolerance.
+/// flights; the exact gradients take another path through this flat problem to another
+/// local optimum, 5 cm lower (from the former the SQP on exact gradients stays there),
+/// hence the wider tolerance.
 #[test]
 fn the_free_formulation_on_the_fmus_gradients_takes_at_most_6000_flights() {
     let j = optimize_cli(&["--formulation", "free"]);
