@@ -384,7 +384,7 @@ fn the_fmus_gradient_agrees_with_central_differences() {
             .unwrap();
         assert!(s.fuel_used_kg < 0.95 * v.m_fuel, "{}", s.fuel_used_kg);
         // With sensitivities the FMU's step control also watches their error, so the steps
-        // (and h_max, in its last digits) may differ from the plain flight's: 4e-8 m on the
+        // (and h_max, in its last digits) may differ from the plain flight's: 6e-8 m on the
         // series here, none on the table. Far below the integrator's own error (3 um at
         // FLIGHT_RTOL).
         let plain = pool.fly(&[p]).remove(0).unwrap();
