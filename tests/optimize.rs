@@ -290,7 +290,7 @@ fn optimize_cli(args: &[&str]) -> serde_json::Value {
 }
 
 /// The paper's case as `apogee optimize` runs it by default, on the FMU's gradients: the
-/// same optimum as with central differences (13014.931 m in 6,488 flights) in at most 700
+/// same optimum as with central differences (13014.930 m in 6,453 flights) in at most 700
 /// flights, every one counted, those with sensitivities among them.
 #[test]
 fn the_papers_case_on_the_fmus_gradients_takes_at_most_700_flights() {
@@ -324,8 +324,8 @@ fn the_papers_case_on_the_fmus_gradients_takes_at_most_700_flights() {
 /// The free formulation (61 nodes over 5 t_burn) by default on the FMU's gradients: its
 /// optimum in at most 6000 flights. Central differences reach 13380.857 m in 44,862
 /// flights; the exact gradients take another path through this flat problem to another
-/// local optimum, 5 cm lower (from the former the SQP on exact gradients stays there),
-/// hence the wider tolerance.
+/// local optimum (5 mm lower with the FMU of b46bf67, 5 cm with an earlier one), hence the
+/// wider tolerance.
 #[test]
 fn the_free_formulation_on_the_fmus_gradients_takes_at_most_6000_flights() {
     let j = optimize_cli(&["--formulation", "free"]);
