@@ -28,7 +28,7 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 use rocket3dof_model::{Flight, Params};
 
-/// Tolerances of the accuracy-versus-cost curve; 1e-10 is the FMU's default.
+/// Tolerances of the accuracy-versus-cost curve; 1e-8 is the FMU's default.
 const RTOLS: [f64; 9] = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12];
 /// The converged reference.
 const RTOL_REF: f64 = 1e-13;

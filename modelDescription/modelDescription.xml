@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{e62605aa-505c-a605-371d-6d51dfbad4f2}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{e29bcc6f-090b-b32b-9944-ad38991ba638}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -70,7 +70,7 @@
     <Category name="logEvents" description="flight events: lift-off, rail exit, flame-out, apogee, impact"/>
     <Category name="logCalls" description="every FMI call (verbose)"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="150" tolerance="1e-10" stepSize="0.05"/>
+  <DefaultExperiment startTime="0" stopTime="150" tolerance="1e-8" stepSize="0.05"/>
   <ModelVariables>
     <ScalarVariable name="m0" valueReference="0" description="lift-off mass (with propellant)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="34.68" min="0" max="10000000"/>
@@ -124,7 +124,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="rel_tol" valueReference="17" description="integrator relative tolerance when the host&apos;s experiment defines none" causality="parameter" variability="tunable" initial="exact">
-      <Real start="1e-10" min="1e-14" max="0.01"/>
+      <Real start="1e-8" min="1e-14" max="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="thrust_model" valueReference="18" description="how the thrust is given" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ThrustModel" start="1"/>

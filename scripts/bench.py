@@ -76,7 +76,7 @@ OUT = REPO / "target" / "bench"
 CRITERION = REPO / "target" / "criterion"
 
 RTOLS = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12]
-RTOL_DEFAULT = 1e-10  # the FMU's default rel_tol
+RTOL_DEFAULT = 1e-8  # the FMU's default rel_tol
 RTOL_REF = 1e-13
 FOURIER = ["a0"] + [f"a[{i}]" for i in range(1, 13)] + [f"b[{i}]" for i in range(1, 13)]
 SUMMARY = ["h_max", "t_apogee", "fuel_used"]

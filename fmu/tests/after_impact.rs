@@ -51,7 +51,8 @@ fn rest_keeps_ok_statuses_and_the_impact_point() {
     let out = at_impact.expect("landed within 300 s");
     assert_eq!(output(&out, "h"), 0.0);
     assert_eq!(output(&out, "altitude"), 0.0);
-    assert!((output(&out, "h_max") - 12694.372296).abs() < 1e-5);
+    // The converged apogee (rel_tol 1e-13), within 0.05 mm at the default rel_tol.
+    assert!((output(&out, "h_max") - 12694.372296).abs() < 5e-5);
     // A saved state after the landing rests too.
     let mut saved = std::ptr::null_mut();
     assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut saved) }, OK);

@@ -47,7 +47,11 @@ fn layer_state(t_b: f64, p_b: f64, lapse: f64, dh: f64) -> (f64, f64) {
         (t_b, p_b * (-G0 * dh / (R_AIR * t_b)).exp())
     } else {
         let t = t_b + lapse * dh;
-        (t, p_b * (t / t_b).powf(-G0 / (R_AIR * lapse)))
+        // (t / t_b)^k as exp(k ln(t / t_b)): glibc's pow is correctly rounded and costs
+        // about 130 instructions, exp and ln together about 60 (callgrind, profile_flight);
+        // the result differs from pow's by a few ulp (5e-16), far inside the standard's
+        // printed digits.
+        (t, p_b * ((-G0 / (R_AIR * lapse)) * (t / t_b).ln()).exp())
     }
 }
 

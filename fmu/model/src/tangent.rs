@@ -335,7 +335,10 @@ fn error_body(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f64 {
     let sizes = [size(ROW_X, ROW_Z), size(ROW_VX, ROW_VZ)];
     let mut sum = [0.0; LANES];
     for (row, size) in [ROW_Z, ROW_VZ].into_iter().zip(&sizes) {
-        // Floors: 1e-3 of the largest lane of each kind (CD, thrust parameters).
+        // Floors: 1e-3 of the largest lane of each kind (CD, thrust parameters). With 1e-2
+        // the default flight took 144 steps instead of 156 at rel_tol 1e-10, but a clipped
+        // curve that flames out had derivatives 1e-3 of the largest 2.5e-5 of it off
+        // (tests/python/test_sensitivities.py).
         let thrust_floor = 1e-3 * size[1..n].iter().fold(0.0, |a: f64, &b| a.max(b));
         let floors = [1e-3 * size[CD_LANE], thrust_floor];
         let w: [f64; STAGES] = ERROR_WEIGHTS.map(|e| h * e);
