@@ -102,9 +102,10 @@ impl<const N: usize> Tolerance<N> {
     fn magnitudes(&self, y: &[f64; N]) -> [f64; N] {
         let mut squares = [0.0; N];
         for i in 0..N {
-            squares[self.group[i] as usize % N] += y[i] * y[i];
+            squares[self.group[i] as usize] += y[i] * y[i];
         }
-        std::array::from_fn(|i| squares[self.group[i] as usize % N].sqrt())
+        let norms = squares.map(f64::sqrt);
+        std::array::from_fn(|i| norms[self.group[i] as usize])
     }
 }
 
@@ -239,7 +240,8 @@ pub fn next_step_size(h: f64, error: f64, after_rejection: bool) -> f64 {
     let fac = if error == 0.0 {
         10.0
     } else {
-        (0.9 * error.powf(-0.2)).clamp(0.2, 10.0)
+        // error^-0.2 as exp(-0.2 ln(error)): a third of pow's instructions, once a step.
+        (0.9 * (-0.2 * error.ln()).exp()).clamp(0.2, 10.0)
     };
     if after_rejection {
         h * fac.min(1.0)
