@@ -7,6 +7,9 @@
 //!   FMU's `rel_tol` from 1e-4 to 1e-12;
 //! - `single_flight/rust_model/<rtol>`: the same physics without FMI (the `rocket3dof-model`
 //!   crate, compiled into the bench);
+//! - `single_flight/fmu_in_process_sensitivities/<rtol>`: the in-process flight with
+//!   `sensitivities = true`, reading the 25 gradient outputs of the Fourier coefficients in
+//!   the same fmi2GetReal (the optimizer's gradient flight), at 1e-8 (the default) and 1e-10;
 //! - `long_burn/.../same_fuel`: the same for a burn 10x as long (t_burn 61.6 s) with the same
 //!   propellant (a0 = m_fuel g Isp / t_burn, omega = 2 pi / t_burn), rel_tol 1e-10. The
 //!   thrust (339 N) is then below the lift-off weight (340 N) until 0.57 s of propellant is
@@ -22,8 +25,9 @@
 use std::hint::black_box;
 use std::time::Duration;
 
-use apogee::fmu::{default_path, Flyer, Fmu};
+use apogee::fmu::{default_path, sensitivity_of, Flyer, Fmu};
 use apogee::formulation::{Formulation, Fourier, Vehicle};
+use apogee::variables::Value;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 use rocket3dof_model::{Flight, Params};
@@ -128,6 +132,36 @@ fn benches(c: &mut Criterion) {
         group.bench_function(BenchmarkId::new("rust_model", &id), |b| {
             b.iter(|| model_flight(black_box(&p), black_box(rtol)).h_max)
         });
+    }
+    let names: Vec<String> = Fourier::new(
+        Vehicle::from_defaults(fmu.variables()).unwrap(),
+        12,
+        false,
+        None,
+    )
+    .parameter_names()
+    .iter()
+    .map(|n| sensitivity_of(n))
+    .collect();
+    let gradient = fmu.vrs(&names).expect("the gradient outputs");
+    for rtol in [1e-8, 1e-10] {
+        let mut fl = Flyer::new(
+            &fmu,
+            &[
+                ("rel_tol", Value::Real(rtol)),
+                ("sensitivities", Value::Boolean(true)),
+            ],
+        )
+        .expect("FMU flyer with sensitivities");
+        group.bench_function(
+            BenchmarkId::new("fmu_in_process_sensitivities", format!("{rtol:e}")),
+            |b| {
+                b.iter(|| {
+                    fl.fly_reading(black_box(&vrs), black_box(&values), &gradient)
+                        .expect("flight")
+                })
+            },
+        );
     }
     group.finish();
 

@@ -588,7 +588,7 @@ def run(args, model: RocketFMU):
                    fmu_minus_reference_py=out[RTOL_REF][0] - tr.h_max)
         long_burns.append(row)
         print(f"  {row['case']}: apogee {row['apogee']:.6g} m at {row['t_apogee']:.4g} s, "
-              f"rel_tol 1e-10 error {fmt_err(row['error'])}, FMU 1e-13 - reference.py "
+              f"rel_tol {RTOL_DEFAULT:g} error {fmt_err(row['error'])}, FMU 1e-13 - reference.py "
               f"{fmt_err(row['fmu_minus_reference_py'])}", flush=True)
     res["long_burns"] = long_burns
 
@@ -609,6 +609,13 @@ def run(args, model: RocketFMU):
                 c = inproc[(kind, rtol)]
                 add(f"{label}, rel_tol {rtol:g}", c, errs[rtol] + refs[False], False,
                     rtol=rtol, kind=kind)
+    # The flight with its gradient (sensitivities = true, the 25 gradient outputs read too).
+    for rtol in (RTOL_DEFAULT, 1e-10):
+        k = f"single_flight/fmu_in_process_sensitivities/{rtol:.0e}".replace("e-0", "e-")
+        if k in crit and rtol in errs:
+            inproc[("sensitivities", rtol)] = crit[k]
+            add(f"FMU in process with sensitivities (criterion), rel_tol {rtol:g}", crit[k],
+                None, False, rtol=rtol, kind="sensitivities")
     thr_path = OUT / "throughput.json"
     res["throughput"] = json.loads(thr_path.read_text()) if thr_path.is_file() else None
     res["missing"] = ([NO_CRITERION] if not inproc else []) + ([NO_THROUGHPUT] if res["throughput"] is None else [])
@@ -648,7 +655,7 @@ def make_tables(res, rows, inproc, refs) -> str:
         "",
         "### One flight of the default rocket to apogee",
         "",
-        "| what | time per flight (min) | median | ratio to FMU in process (rel_tol 1e-10, min) "
+        f"| what | time per flight (min) | median | ratio to FMU in process (rel_tol {RTOL_DEFAULT:g}, min) "
         "| apogee error | against |",
         "|---|---|---|---|---|---|",
     ]
@@ -665,6 +672,20 @@ def make_tables(res, rows, inproc, refs) -> str:
         lines.append(f"| {x['name']}{extra} | {fmt_time(x['min'])} | {fmt_time(x['median'])} | "
                      f"{ratio} | {fmt_err(x['error'])} | {x['reference']} |")
 
+    # The issue-9 ratios, from this run's rows.
+    def row_named(prefix):
+        return next((x for x in rows if x["name"].startswith(prefix)), None)
+    fmpy_default = row_named(f"FMU via fmpy, snapshot, rel_tol {RTOL_DEFAULT:g}")
+    jsb = row_named("JSBSim dt 0.001 s")
+    if fmpy_default and jsb:
+        lines += ["", f"JSBSim at dt 0.001 s over the FMU through fmpy at the default rel_tol "
+                  f"{RTOL_DEFAULT:g} (medians): {jsb['median'] / fmpy_default['median']:,.0f}x."]
+    for rtol in (RTOL_DEFAULT, 1e-10):
+        sens, plain = inproc.get(("sensitivities", rtol)), inproc.get(("fmu_in_process", rtol))
+        if sens and plain:
+            lines += ["", f"A flight with its gradient (sensitivities) over a plain flight, in "
+                      f"process at rel_tol {rtol:g} (medians): "
+                      f"{sens['median'] / plain['median']:.2f}x."]
     lines += ["", "### Accuracy versus cost", "",
               "FMU `rel_tol` sweep (error against rel_tol 1e-13; same apogee in process and "
               "through fmpy):", "",
@@ -733,7 +754,7 @@ def make_tables(res, rows, inproc, refs) -> str:
         for k, v in sorted(long):
             lines.append(f"| {k} | {fmt_time(v['min'])} / {fmt_time(v['median'])} |")
     lines += ["", "Long burns, accuracy (FMU via fmpy; reference.py DOP853 at rtol 1e-13, "
-              "atol 1e-15):", "", "| case | m0 / m_fuel / a0 | apogee at rel_tol 1e-10 | "
+              "atol 1e-15):", "", f"| case | m0 / m_fuel / a0 | apogee at rel_tol {RTOL_DEFAULT:g} | "
               "error vs rel_tol 1e-13 | FMU 1e-13 minus reference.py |", "|---|---|---|---|---|"]
     for r in res["long_burns"]:
         lines.append(f"| {r['case']} | {r['m0']:.2f} kg / {r['m_fuel']:.2f} kg / {r['a0']:.1f} N "
