@@ -269,7 +269,8 @@ fn optimize_cli(args: &[&str]) -> serde_json::Value {
     let json = std::env::temp_dir().join(format!(
         "apogee-opt-{}-{}.json",
         std::process::id(),
-        args.join("_").replace('-', "")
+        args.join("_")
+            .replace(|c: char| !c.is_ascii_alphanumeric(), "")
     ));
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_apogee"))
         .args(["optimize", "--quiet", "--no-out"])
@@ -431,33 +432,11 @@ fn the_fmus_gradient_agrees_with_central_differences() {
 /// neutral) reaches at least the 9588 m it reports.
 #[test]
 fn with_skin_friction_the_papers_absolute_figures_come_back() {
-    let json = std::env::temp_dir().join(format!("apogee-sf-{}.json", std::process::id()));
     let vehicle = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/examples/vehicles/paper-skin-friction.toml"
     );
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_apogee"))
-        .args([
-            "optimize",
-            "--quiet",
-            "--no-out",
-            "--starts",
-            "2",
-            "--vehicle",
-            vehicle,
-        ])
-        .arg("--json")
-        .arg(&json)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let j: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    std::fs::remove_file(&json).ok();
+    let j = optimize_cli(&["--starts", "2", "--vehicle", vehicle]);
     let neutral = j["neutral_apogee_m"].as_f64().unwrap();
     let best = j["apogee_m"].as_f64().unwrap();
     assert!((neutral - 9351.0).abs() < 2.0, "neutral apogee {neutral}");
