@@ -436,7 +436,7 @@ impl Flight {
             let mut error = s.error;
             if let Some(w) = work.as_mut() {
                 tangent::step(p, &mode, &s, &record.borrow().forces, &self.tangent.s, w);
-                let rtol_s = (1e6 * rtol).min(1e-4);
+                let rtol_s = (1e6 * rtol).min(1e-2);
                 error = error.max(tangent::error(p, h, &self.tangent.s, rtol_s, w));
             }
             if error > 1.0 {

@@ -63,24 +63,30 @@ fn air_force_slopes(p: &Params, mode: &Mode, f: &Forces, z: f64) -> AirForceSlop
         1.0
     };
     let (dln_t, dln_rho) = (dln_t_dh * dh_dz, dln_rho_dh * dh_dz);
-    let a = f.air.speed_of_sound();
-    let mach = v / a;
-    let (cd, cd_slope, d_cd) = match p.drag_model {
-        DragModel::Constant => (p.cd, 0.0, f.q * p.s_ref),
+    // Pressure drag q S CD(M): q = rho V^2 / 2, M = V / a(z), d ln a / dz = d ln T / dz / 2.
+    let (cd, d_cd, mut d_v, mut d_z) = match p.drag_model {
+        DragModel::Constant => (
+            p.cd,
+            f.q * p.s_ref,
+            p.s_ref * p.cd * f.air.density * v,
+            p.s_ref * f.q * p.cd * dln_rho,
+        ),
         DragModel::MachTable => {
             let (ms, cds) = aero::table(p);
             let k = mode.cd_segment;
+            let a = f.air.speed_of_sound();
+            let mach = v / a;
+            let cd = piecewise::in_segment(ms, cds, mach, k);
+            let slope = piecewise::slope_in_segment(ms, cds, k);
             (
-                piecewise::in_segment(ms, cds, mach, k),
-                piecewise::slope_in_segment(ms, cds, k),
+                cd,
                 0.0,
+                p.s_ref * (cd * f.air.density * v + f.q * slope / a),
+                p.s_ref * f.q * (cd * dln_rho - slope * mach * 0.5 * dln_t),
             )
         }
     };
-    // Pressure drag q S CD(M): q = rho V^2 / 2, M = V / a(z), d ln a / dz = d ln T / dz / 2.
     let pressure = f.q * p.s_ref * cd;
-    let mut d_v = p.s_ref * (cd * f.air.density * v + f.q * cd_slope / a);
-    let mut d_z = p.s_ref * f.q * (cd * dln_rho - cd_slope * mach * 0.5 * dln_t);
     if p.skin_friction && v > 0.0 {
         // D_f = Cf(Re) q pi d L with Cf = c Re^-k and Re = rho V L / mu(T):
         // d ln D_f = (2 - k) d ln V + (1 - k) d ln rho + k d ln mu.

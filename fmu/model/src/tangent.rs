@@ -16,7 +16,7 @@
 //! `thrust::gradient` (a0, a[1..12], b[1..12] for the series; table_F[1..table_n] for the
 //! table). The rows are the state components x, z, vx, vz, m.
 
-use crate::dynamics::{self, Forces, Mode, State, M, VX, VZ, X, Z};
+use crate::dynamics::{self, Forces, Mode, Phase, State, M, VX, VZ, X, Z};
 use crate::integrator::{Step, DENSE_WEIGHTS, ERROR_WEIGHTS, STAGES, STAGE_TIMES, TABLEAU};
 use crate::linearization;
 use crate::params::{Params, ThrustModel, HARMONICS, TABLE_POINTS};
@@ -165,14 +165,19 @@ impl Stage {
     /// dS/dt = J S + (df/dF) dF/dp (+ df/dCD in the CD lane) for the sensitivities `s`,
     /// over `n` lanes (a multiple of 4: the padding lanes are 0 and stay 0).
     #[inline(always)]
-    fn derivative(&self, thrust: &[f64; LANES], s: &Lanes, n: usize, k: &mut Lanes) {
+    /// The x row (needed only on the rail, for the rail exit's jump) with `x_row`.
+    fn derivative(&self, thrust: &[f64; LANES], s: &Lanes, n: usize, x_row: bool, k: &mut Lanes) {
         let lin = &self.lin;
         let [kx, kz, kvx, kvz, km] = k;
         let [_, sz, svx, svz, sm] = s;
+        if x_row {
+            for (kx, svx) in kx[..n].iter_mut().zip(&svx[..n]) {
+                *kx = lin.moves * svx;
+            }
+        }
         let (j, b, g) = (&lin.accel, &lin.thrust, &thrust[..n]);
         let (sz, svx, svz, sm) = (&sz[..n], &svx[..n], &svz[..n], &sm[..n]);
         for l in 0..n {
-            kx[l] = lin.moves * svx[l];
             kz[l] = lin.moves * svz[l];
             kvx[l] = j[0][0] * sz[l]
                 + j[0][1] * svx[l]
@@ -200,10 +205,11 @@ fn combine<const J: usize>(
     row: &[f64],
     h: f64,
     n: usize,
+    first_row: usize,
     out: &mut Lanes,
 ) {
     let c: [f64; J] = std::array::from_fn(|j| h * row[j]);
-    for r in 0..ROWS {
+    for r in first_row..ROWS {
         let ks: [&[f64]; J] = std::array::from_fn(|j| &k[j][r][..n]);
         let (o, s) = (&mut out[r][..n], &s[r][..n]);
         for l in 0..n {
@@ -278,20 +284,27 @@ fn step_body(
         Stage::at(p, mode, t, y, &f, thrust)
     };
     let h = step.h;
-    stage(0, thrust).derivative(thrust, s, n, &mut k[0]);
+    // S's x row matters only on the rail (its exit's time depends on it); elsewhere it is
+    // left as it was, and four rows are taken through the stages.
+    let x_row = mode.phase == Phase::Rail;
+    let first_row = if x_row { ROW_X } else { ROW_Z };
+    if !x_row {
+        si[ROW_X] = s[ROW_X];
+    }
+    stage(0, thrust).derivative(thrust, s, n, x_row, &mut k[0]);
     for i in 1..STAGES {
         let row = &TABLEAU[i - 1];
         match i {
-            1 => combine::<1>(s, k, row, h, n, si),
-            2 => combine::<2>(s, k, row, h, n, si),
-            3 => combine::<3>(s, k, row, h, n, si),
-            4 => combine::<4>(s, k, row, h, n, si),
-            5 => combine::<5>(s, k, row, h, n, si),
-            _ => combine::<6>(s, k, row, h, n, si),
+            1 => combine::<1>(s, k, row, h, n, first_row, si),
+            2 => combine::<2>(s, k, row, h, n, first_row, si),
+            3 => combine::<3>(s, k, row, h, n, first_row, si),
+            4 => combine::<4>(s, k, row, h, n, first_row, si),
+            5 => combine::<5>(s, k, row, h, n, first_row, si),
+            _ => combine::<6>(s, k, row, h, n, first_row, si),
         }
         let (before, rest) = k.split_at_mut(i);
         let _ = before;
-        stage(i, thrust).derivative(thrust, si, n, &mut rest[0]);
+        stage(i, thrust).derivative(thrust, si, n, x_row, &mut rest[0]);
     }
 }
 
