@@ -325,7 +325,7 @@ impl Flight {
         let last = Cell::new(None::<Forces>);
         let mut start = [0.0; 3];
         let mut start_command = 0.0;
-        // Scratch space of the sensitivities, only when they are on (21 kB: zeroed once per
+        // Scratch space of the sensitivities, only when they are on (22 kB: zeroed once per
         // call, not per step).
         let mut work = p.sensitivities.then(tangent::Work::new);
         // What the right-hand side saw at every stage of the step being taken, and the
@@ -436,7 +436,7 @@ impl Flight {
             let mut error = s.error;
             if let Some(w) = work.as_mut() {
                 tangent::step(p, &mode, &s, &record.borrow().forces, &self.tangent.s, w);
-                let rtol_s = (1e6 * rtol).min(1e-2);
+                let rtol_s = tangent::tolerance(rtol);
                 error = error.max(tangent::error(p, h, &self.tangent.s, rtol_s, w));
             }
             if error > 1.0 {
