@@ -434,7 +434,8 @@ impl Flight {
             // oscillates where the state may be smooth: with the state's error alone a[6]'s
             // was 1.7 % off at rel_tol 1e-10, tests/sensitivities.rs).
             let mut error = s.error;
-            if let Some(w) = work.as_mut() {
+            // (A step the state's error rejects is not taken through them.)
+            if let Some(w) = work.as_mut().filter(|_| s.error <= 1.0) {
                 tangent::step(p, &mode, &s, &record.borrow().forces, &self.tangent.s, w);
                 let rtol_s = tangent::tolerance(rtol);
                 error = error.max(tangent::error(p, h, &self.tangent.s, rtol_s, w));

@@ -139,24 +139,31 @@ pub fn linearize(p: &Params, mode: &Mode, f: &Forces, y: &State) -> Linearizatio
         Phase::Pad | Phase::Ended => {}
         Phase::Free => {
             lin.moves = 1.0;
-            let alpha = (f.thrust * ca - f.drag) / m;
-            let beta = (f.thrust * sa + f.lift) / m;
+            // Reciprocals once: a dozen divisions were most of this function's time.
+            let inv_m = 1.0 / m;
+            let alpha = (f.thrust * ca - f.drag) * inv_m;
+            let beta = (f.thrust * sa + f.lift) * inv_m;
+            // The coefficients of u u', n n', n u', u n' in d(accel)/d(v_a).
+            let (cuu, cnn, cnu, cun) = if v > 0.0 {
+                let inv_v = 1.0 / v;
+                (
+                    -slopes.d_v * inv_m,
+                    alpha * inv_v,
+                    slopes.l_v * inv_m,
+                    -beta * inv_v,
+                )
+            } else {
+                (0.0, 0.0, 0.0, 0.0)
+            };
             for r in 0..2 {
                 // d(accel_r)/d(v_a), columns vx and vz.
                 let dv: [f64; 2] = std::array::from_fn(|c| {
-                    if v > 0.0 {
-                        -slopes.d_v / m * u[r] * u[c]
-                            + alpha / v * n[r] * n[c]
-                            + slopes.l_v / m * n[r] * u[c]
-                            - beta / v * u[r] * n[c]
-                    } else {
-                        0.0
-                    }
+                    cuu * u[r] * u[c] + cnn * n[r] * n[c] + cnu * n[r] * u[c] + cun * u[r] * n[c]
                 });
-                let dz = -slopes.d_z / m * u[r] + slopes.l_z / m * n[r] - dv[0] * slopes.wind;
-                lin.accel[r] = [dz, dv[0], dv[1], -(alpha * u[r] + beta * n[r]) / m];
-                lin.thrust[r] = (ca * u[r] + sa * n[r]) / m;
-                lin.cd[r] = -slopes.d_cd / m * u[r];
+                let dz = (-slopes.d_z * u[r] + slopes.l_z * n[r]) * inv_m - dv[0] * slopes.wind;
+                lin.accel[r] = [dz, dv[0], dv[1], -(alpha * u[r] + beta * n[r]) * inv_m];
+                lin.thrust[r] = (ca * u[r] + sa * n[r]) * inv_m;
+                lin.cd[r] = -slopes.d_cd * inv_m * u[r];
             }
         }
         Phase::Rail => {
