@@ -4,9 +4,11 @@
 //! Between events S follows the variational equations dS/dt = J S + df/dp, with J and df/dp
 //! from `linearization.rs`; every thrust parameter acts through the delivered thrust alone,
 //! so df/dp = (df/dF) (dF/dp) with dF/dp from `thrust::gradient`. They are taken through the
-//! very Runge-Kutta stages of each accepted state step (`integrator::tangent_step`): S is then
-//! the derivative of the computed flight for the step sizes the controller chose, and the
-//! state's integration is the same with sensitivities on or off. At an event whose time
+//! very Runge-Kutta stages of each state step ([`step`], with the tableau of
+//! `integrator.rs`): S is then the derivative of the computed flight for the step sizes the
+//! controller chose. Their own error estimate ([`error`], [`tolerance`]) joins the state's in
+//! the step-size control, so the steps (and h_max, within the integrator's accuracy) differ
+//! from a flight without sensitivities. At an event whose time
 //! tau moves with the parameters (lift-off from the pad, rail exit, flame-out, the apogee
 //! stop) the right-hand side jumps from f- to f+ and S jumps by (f- - f+) dtau/dp (see
 //! `Flight::jump`); an event at a fixed time (burn end, a table point) moves nothing. At the
