@@ -68,7 +68,7 @@ pub const TABLEAU: [[f64; STAGES - 1]; STAGES - 1] = [
     [A71, 0.0, A73, A74, A75, A76],
 ];
 
-/// The error estimate's weights per stage: h sum_i ERROR_WEIGHTS[i] k_i.
+/// The error estimate's weights per stage: the estimate is h sum over stages i of `ERROR_WEIGHTS[i] k_i`.
 pub const ERROR_WEIGHTS: [f64; STAGES] = [E1, 0.0, E3, E4, E5, E6, E7];
 
 /// The continuous extension's last coefficient's weights per stage (see [`Step::at`]).
