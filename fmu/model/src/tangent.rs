@@ -313,8 +313,8 @@ fn step_body(
 /// The relative tolerance of the sensitivities' error control for the state's `rtol`:
 /// 1e6 rtol, at most 1e-2. Looser than the state's because only h_max's derivatives are
 /// published and an optimizer needs them to a few digits: at the default rel_tol 1e-8 the 25
-/// derivatives are within 1e-5 of the largest and the flight takes 65 steps (93 with a cap of
-/// 1e-4, 52 without sensitivities); at 1e-13, 1e-7, and the central-difference tests agree to
+/// derivatives are within 2.4e-5 of the largest and the flight takes 65 steps (93 with a cap
+/// of 1e-4, 52 without sensitivities); at 1e-13, 1e-7, and the central-difference tests agree to
 /// 1e-6 (tests/sensitivities.rs, docs/sensitivities.md).
 pub fn tolerance(rtol: f64) -> f64 {
     (1e6 * rtol).min(1e-2)
