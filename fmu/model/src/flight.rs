@@ -398,6 +398,9 @@ impl Flight {
             if !k1_valid {
                 f(self.t, &self.y, &mut k1);
                 k1_forces = last.get();
+                if let Some(w) = work.as_mut() {
+                    w.restart();
+                }
                 self.stats.rhs_evaluations += 1;
                 k1_valid = true;
                 start = quantities(&self.y);
@@ -492,8 +495,9 @@ impl Flight {
                 let t_new = if to_limit { t_limit } else { self.t + h };
                 self.accept(p, mode, &s, t_new, work.as_ref())?;
                 k1 = s.k_new;
-                if p.sensitivities {
+                if let Some(w) = work.as_mut() {
                     k1_forces = record.borrow().forces[integrator::STAGES - 1];
+                    w.next_step();
                 }
                 if to_limit && t_limit < t_end {
                     k1_valid = false; // burn end or table point: the right-hand side changes

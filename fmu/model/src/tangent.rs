@@ -48,6 +48,10 @@ pub struct Work {
     stage: Lanes,
     /// dF/dp at the current stage (lanes beyond those in use stay 0).
     thrust: [f64; LANES],
+    /// `k[0]` holds dS/dt at the start of the step about to be taken: after an accepted step
+    /// it is that step's last stage (FSAL, [`Work::next_step`]); after a rejected one it is
+    /// still right. [`Work::restart`] says it is not (a new start: an event, a jump).
+    start_valid: bool,
 }
 
 impl Work {
@@ -56,7 +60,20 @@ impl Work {
             k: [[[0.0; LANES]; ROWS]; STAGES],
             stage: [[0.0; LANES]; ROWS],
             thrust: [0.0; LANES],
+            start_valid: false,
         }
+    }
+
+    /// The next step starts where the last one taken by [`step`] ended, in the same mode:
+    /// its first stage is that step's last (FSAL), as for the state.
+    pub fn next_step(&mut self) {
+        self.k[0] = self.k[STAGES - 1];
+        self.start_valid = true;
+    }
+
+    /// The next step starts afresh (its first stage is evaluated).
+    pub fn restart(&mut self) {
+        self.start_valid = false;
     }
 
     /// S at the end of the last [`step`] (FSAL: its last stage).
@@ -277,6 +294,7 @@ fn step_body(
         k,
         stage: si,
         thrust,
+        start_valid,
     } = work;
     let stage = |i: usize, thrust: &mut [f64; LANES]| {
         let t = step.t + STAGE_TIMES[i] * step.h;
@@ -293,7 +311,10 @@ fn step_body(
     if !x_row {
         si[ROW_X] = s[ROW_X];
     }
-    stage(0, thrust).derivative(thrust, s, n, x_row, &mut k[0]);
+    if !*start_valid {
+        stage(0, thrust).derivative(thrust, s, n, x_row, &mut k[0]);
+        *start_valid = true;
+    }
     for i in 1..STAGES {
         let row = &TABLEAU[i - 1];
         match i {
