@@ -31,11 +31,12 @@ along with the flight, the derivatives of its state with respect to its paramete
 ``dh_max_da0``, ``dh_max_da[i]``, ``dh_max_db[i]`` (m/N) beside ``h_max``.  So the one flight of
 a candidate gives SLSQP both the apogee and its gradient (``jac=``), read with the same
 ``fmi2GetReal``; tests/python/test_sensitivities.py checks these outputs against central
-differences to 1e-5.  On the paper's case this takes 26 times fewer flights than differencing
-(74 against 1923, the same optimum; with ``--harmonics 12`` 121 against 9537).  A flight with
-sensitivities costs 7 to 8 times one without (0.47 against 0.062 ms here: the FMU integrates the
-derivatives for all its sensitivity parameters), so the wall time falls less than the flights
-(0.22 against 0.36 s at best on the paper's case, 0.65 against 3.8 s with n = 12): with the
+differences to 1e-5.  On the paper's case this takes 28 times fewer flights than differencing
+(84 against 2368, the same optimum, 0.34 against 0.91 s; measured on the FMU of issue 9's final
+tree; an earlier build gave 74 against 1923, and with ``--harmonics 12`` 121 against 9537).  A
+flight with sensitivities costs 4 to 5 times one without (docs/sensitivities.md: the FMU
+integrates the derivatives for all its sensitivity parameters), so the wall time falls less
+than the flights: with the
 FMU's gradient SLSQP's own QP solves, over ~500 linear constraint rows, take most of it.  One subtlety: on the fuel
 equality (a0 = m_fuel g Isp / t_burn with omega = 2 pi / t_burn) the propellant runs out exactly
 at t_burn, where the apogee has a kink in a0 (more a0 flames out earlier, less leaves fuel), and
