@@ -16,19 +16,46 @@ pub fn command(p: &Params, t: f64, harmonics: usize) -> f64 {
     }
 }
 
-/// Eq. 2.1 with up to 12 harmonics. cos(i x) and sin(i x) come from the angle-addition
-/// recurrence: one sin_cos per call instead of 24.
+/// The angle-addition step from (cos(i x), sin(i x)) to harmonic i + 1, given (cos x, sin x):
+/// one sin_cos serves all the harmonics. (An iterator over the harmonics cost 23 % more
+/// instructions in command + gradient + rate, callgrind.)
+#[inline(always)]
+fn next_harmonic((c, s): (f64, f64), (c1, s1): (f64, f64)) -> (f64, f64) {
+    (c * c1 - s * s1, s * c1 + c * s1)
+}
+
+/// The table's segment holding `t`: the index k of the point at or after it and the weight
+/// of that point, t = (1 - w) t[k-1] + w t[k]; `None` outside the table.
+#[inline]
+fn table_segment(p: &Params, t: f64) -> Option<(usize, f64)> {
+    let n = parameter_count_of_table(p);
+    let ts = &p.table_t[..n];
+    if n < 2 || t < ts[0] || t > ts[n - 1] {
+        return None;
+    }
+    // First point at or beyond t; the table is short, a linear scan is as fast as bisection.
+    let k = ts.iter().position(|&tk| tk >= t).unwrap_or(n - 1).max(1);
+    Some((k, (t - ts[k - 1]) / (ts[k] - ts[k - 1])))
+}
+
+/// Points in use in the thrust table.
+#[inline]
+fn parameter_count_of_table(p: &Params) -> usize {
+    p.table_n.clamp(0, TABLE_POINTS as i32) as usize
+}
+
+/// Eq. 2.1 with up to 12 harmonics.
 #[inline]
 pub fn fourier(p: &Params, t: f64, harmonics: usize) -> f64 {
     if harmonics == 0 {
         return p.a0; // a constant: no sin_cos (the neutral curve; 10 % of its flight)
     }
     let (s1, c1) = (p.omega * t).sin_cos();
-    let (mut s, mut c) = (s1, c1);
+    let (mut c, mut s) = (c1, s1);
     let mut f = p.a0;
     for i in 0..harmonics.min(HARMONICS) {
         f += p.a[i] * c + p.b[i] * s;
-        (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+        (c, s) = next_harmonic((c, s), (c1, s1));
     }
     f
 }
@@ -44,15 +71,8 @@ pub fn harmonics_in_use(p: &Params) -> usize {
 /// Linear interpolation of the first `table_n` points; zero outside them.
 #[inline]
 pub fn table(p: &Params, t: f64) -> f64 {
-    let n = p.table_n as usize;
-    let (ts, fs) = (&p.table_t[..n], &p.table_f[..n]);
-    if n == 0 || t < ts[0] || t > ts[n - 1] {
-        return 0.0;
-    }
-    // First point at or beyond t; the table is short, a linear scan is as fast as bisection.
-    let k = ts.iter().position(|&tk| tk >= t).unwrap_or(n - 1).max(1);
-    let w = (t - ts[k - 1]) / (ts[k] - ts[k - 1]);
-    fs[k - 1] + w * (fs[k] - fs[k - 1])
+    let fs = &p.table_f;
+    table_segment(p, t).map_or(0.0, |(k, w)| fs[k - 1] + w * (fs[k] - fs[k - 1]))
 }
 
 /// The times the motor can push, s: the table's span (outside it the command is zero, and
@@ -72,7 +92,7 @@ pub fn window(p: &Params) -> std::ops::Range<f64> {
 pub fn parameter_count(p: &Params) -> usize {
     match p.thrust_model {
         ThrustModel::Fourier => 1 + 2 * HARMONICS,
-        ThrustModel::Table => p.table_n.clamp(0, TABLE_POINTS as i32) as usize,
+        ThrustModel::Table => parameter_count_of_table(p),
         ThrustModel::Input => 0,
     }
 }
@@ -86,25 +106,20 @@ pub fn gradient(p: &Params, t: f64, out: &mut [f64]) {
     match p.thrust_model {
         ThrustModel::Fourier => {
             let (s1, c1) = (p.omega * t).sin_cos();
-            let (mut s, mut c) = (s1, c1);
+            let (mut c, mut s) = (c1, s1);
             out[0] = 1.0;
             for i in 0..HARMONICS {
                 out[1 + i] = c;
                 out[1 + HARMONICS + i] = s;
-                (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+                (c, s) = next_harmonic((c, s), (c1, s1));
             }
         }
         ThrustModel::Table => {
-            let n = parameter_count(p);
-            out[..n].fill(0.0);
-            let ts = &p.table_t[..n];
-            if n == 0 || t < ts[0] || t > ts[n - 1] {
-                return;
+            out[..parameter_count_of_table(p)].fill(0.0);
+            if let Some((k, w)) = table_segment(p, t) {
+                out[k - 1] = 1.0 - w;
+                out[k] = w;
             }
-            let k = ts.iter().position(|&tk| tk >= t).unwrap_or(n - 1).max(1);
-            let w = (t - ts[k - 1]) / (ts[k] - ts[k - 1]);
-            out[k - 1] = 1.0 - w;
-            out[k] = w;
         }
         ThrustModel::Input => {}
     }
@@ -115,22 +130,17 @@ pub fn rate(p: &Params, t: f64, harmonics: usize) -> f64 {
     match p.thrust_model {
         ThrustModel::Fourier => {
             let (s1, c1) = (p.omega * t).sin_cos();
-            let (mut s, mut c) = (s1, c1);
+            let (mut c, mut s) = (c1, s1);
             let mut r = 0.0;
             for i in 0..harmonics.min(HARMONICS) {
                 r += (i + 1) as f64 * p.omega * (p.b[i] * c - p.a[i] * s);
-                (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+                (c, s) = next_harmonic((c, s), (c1, s1));
             }
             r
         }
         ThrustModel::Table => {
-            let n = parameter_count(p);
-            let (ts, fs) = (&p.table_t[..n], &p.table_f[..n]);
-            if n < 2 || t < ts[0] || t > ts[n - 1] {
-                return 0.0;
-            }
-            let k = ts.iter().position(|&tk| tk >= t).unwrap_or(n - 1).max(1);
-            (fs[k] - fs[k - 1]) / (ts[k] - ts[k - 1])
+            let (ts, fs) = (&p.table_t, &p.table_f);
+            table_segment(p, t).map_or(0.0, |(k, _)| (fs[k] - fs[k - 1]) / (ts[k] - ts[k - 1]))
         }
         ThrustModel::Input => 0.0,
     }
