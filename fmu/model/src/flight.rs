@@ -563,7 +563,6 @@ impl Flight {
         use tangent::{ROW_M, ROW_VZ, ROW_X, ROW_Z};
         let s = &self.tangent.s;
         let (sg0, cg0) = (mode.angles.sin_gamma0, mode.angles.cos_gamma0);
-        let n = tangent::lanes(p);
         // dg/dt along the flight, and dg/dy S + dg/dp per lane.
         let (rate, dg): (f64, [f64; LANES]) = match event {
             Event::Liftoff => {
@@ -577,7 +576,8 @@ impl Flight {
                 } else {
                     0.0
                 };
-                let g_f = tangent::thrust_gradient(p, self.t, lin.delivers, n);
+                let mut g_f = [0.0; LANES];
+                tangent::thrust_gradient(p, self.t, lin.delivers, &mut g_f);
                 let rate = ca * (f_rate / m - f.thrust * before[M] / (m * m));
                 let dg =
                     std::array::from_fn(|l| ca * (g_f[l] / m - f.thrust * s[ROW_M][l] / (m * m)));

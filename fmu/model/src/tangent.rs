@@ -145,15 +145,17 @@ impl Gradient {
     }
 }
 
-/// dF/dp (delivered thrust) per lane at time `t` where the linearization says whether the
-/// thrust follows the command; lane 0 (CD) is 0.
+/// dF/dp (delivered thrust) per thrust lane at time `t` into `out` (lanes 1..`lanes(p)`):
+/// the command's gradient where the thrust follows the command (`delivers`, from the
+/// linearization), else 0. Lane 0 (CD) is not written.
 #[inline]
-pub fn thrust_gradient(p: &Params, t: f64, delivers: bool, lanes: usize) -> [f64; LANES] {
-    let mut g = [0.0; LANES];
+pub fn thrust_gradient(p: &Params, t: f64, delivers: bool, out: &mut [f64; LANES]) {
+    let n = lanes(p);
     if delivers {
-        thrust::gradient(p, t, &mut g[1..lanes]);
+        thrust::gradient(p, t, &mut out[1..n]);
+    } else {
+        out[1..n].fill(0.0);
     }
-    g
 }
 
 /// What the variational equations need at one stage: the partial derivatives, and dF/dp
@@ -172,12 +174,7 @@ impl Stage {
         thrust: &mut [f64; LANES],
     ) -> Self {
         let lin = linearization::linearize(p, mode, forces, y);
-        let n = lanes(p);
-        if lin.delivers {
-            thrust::gradient(p, t, &mut thrust[1..n]);
-        } else {
-            thrust[1..n].fill(0.0);
-        }
+        thrust_gradient(p, t, lin.delivers, thrust);
         Self { lin }
     }
 
