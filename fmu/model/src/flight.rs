@@ -3,7 +3,7 @@
 //! table Mach numbers, thrust table points, impact),
 //! apogee location, and the outputs. Plain data (`Copy`): a saved state is a copy of it.
 
-use std::cell::{Cell, RefCell};
+use std::cell::RefCell;
 
 use crate::atmosphere::{layer_base, layer_of, LAYERS};
 use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
@@ -118,14 +118,38 @@ struct StepEnds {
     command: [f64; integrator::STAGES],
 }
 
-/// What the right-hand side saw at each stage of the step being taken: the thrust command,
-/// and with sensitivities the forces (their partial derivatives need them; recomputing them
-/// cost a pow per stage); `next` is the stage the next evaluation fills.
+/// The forces of the right-hand side's evaluations at each stage of the step being taken:
+/// the last one gives the maxima's values at a step's end without another evaluation
+/// (peaks.rs), the thrust commands the series' zero crossings, and the sensitivities need
+/// them all (recomputing them cost a pow per stage). `next` is the stage the next
+/// evaluation fills (evaluations beyond the step's stages, such as `initial_step`'s trial,
+/// go to the last slot).
 #[derive(Default)]
 struct StageRecord {
     forces: [Option<Forces>; integrator::STAGES],
-    command: [f64; integrator::STAGES],
     next: usize,
+}
+
+impl StageRecord {
+    fn note(&mut self, forces: Forces) {
+        self.forces[self.next.min(integrator::STAGES - 1)] = Some(forces);
+        self.next += 1;
+    }
+
+    /// Before a step: its first stage is k1, whose forces are `k1`.
+    fn begin_step(&mut self, k1: Forces) {
+        (self.forces[0], self.next) = (Some(k1), 1);
+    }
+
+    /// The forces of the last evaluation.
+    fn last(&self) -> Forces {
+        let i = self.next.clamp(1, integrator::STAGES) - 1;
+        self.forces[i].expect("set by the last evaluation")
+    }
+
+    fn commands(&self) -> [f64; integrator::STAGES] {
+        self.forces.map(|f| f.map_or(0.0, |f| f.command))
+    }
 }
 
 /// A state event: something changes where its function crosses zero.
@@ -319,17 +343,11 @@ impl Flight {
         let mut k1_valid = false;
         let mut rejected = false;
         let mut steps = 0u64;
-        // The forces of the last right-hand-side evaluation: after a step, those at its end
-        // (the FSAL stage); they give the maxima's values at the step ends without another
-        // evaluation (peaks.rs).
-        let last = Cell::new(None::<Forces>);
         let mut start = [0.0; 3];
-        let mut start_command = 0.0;
         // Scratch space of the sensitivities, only when they are on (22 kB: zeroed once per
         // call, not per step).
         let mut work = p.sensitivities.then(tangent::Work::new);
-        // What the right-hand side saw at every stage of the step being taken, and the
-        // forces of k1.
+        // The forces at every stage of the step being taken, and those of k1.
         let record = RefCell::new(StageRecord::default());
         let mut k1_forces = None::<Forces>;
         loop {
@@ -376,35 +394,23 @@ impl Flight {
             }
             let mut f = |t: f64, y: &State, dy: &mut State| {
                 let forces = dynamics::rhs_and_forces(p, mode, t, y, dy).1;
-                last.set(Some(forces));
-                let r = &mut *record.borrow_mut();
-                let i = r.next.min(integrator::STAGES - 1);
-                r.command[i] = forces.command;
-                if p.sensitivities {
-                    r.forces[i] = Some(forces);
-                }
-                r.next += 1;
+                record.borrow_mut().note(forces);
             };
-            // Before a step: its first stage is k1.
-            let begin_step = |k1_forces: Option<Forces>, k1_command: f64| {
-                let r = &mut *record.borrow_mut();
-                (r.forces[0], r.command[0], r.next) = (k1_forces, k1_command, 1);
+            let begin_step = |k1_forces: Option<Forces>| {
+                record
+                    .borrow_mut()
+                    .begin_step(k1_forces.expect("k1 is evaluated before any step"));
             };
-            let quantities = |y: &State| {
-                let forces = last.get().expect("set by the last evaluation");
-                peaks::quantities(&mode, &forces, y)
-            };
-            let command = || last.get().expect("set by the last evaluation").command;
+            let quantities = |y: &State| peaks::quantities(&mode, &record.borrow().last(), y);
             if !k1_valid {
                 f(self.t, &self.y, &mut k1);
-                k1_forces = last.get();
+                k1_forces = Some(record.borrow().last());
                 if let Some(w) = work.as_mut() {
                     w.restart();
                 }
                 self.stats.rhs_evaluations += 1;
                 k1_valid = true;
                 start = quantities(&self.y);
-                start_command = command();
                 if self.resync_cd(p, start[1]) {
                     k1_valid = false;
                     continue;
@@ -430,7 +436,7 @@ impl Flight {
             if !to_limit && (h.is_nan() || h <= 1e-14 * (1.0 + self.t.abs())) {
                 return Err(FlightError::StepSizeUnderflow { t: self.t, h });
             }
-            begin_step(k1_forces, start_command);
+            begin_step(k1_forces);
             let s = integrator::step(&mut f, self.t, &self.y, &k1, h, &tol);
             self.stats.rhs_evaluations += 6;
             // With sensitivities, their error counts too (a higher harmonic's sensitivity
@@ -456,16 +462,15 @@ impl Flight {
                 continue;
             }
             let end = quantities(&s.y_new);
-            let end_command = command();
             let ends = StepEnds {
                 mach: (start[1], end[1]),
-                command: record.borrow().command,
+                command: record.borrow().commands(),
             };
             if let Some((theta, event)) = self.first_event(p, mode, &s, &ends) {
                 // Take the step again, exactly to the event, so the state there has the
                 // method's full order; keep the controller's proposal for after it.
                 let h_event = theta * h;
-                begin_step(k1_forces, start_command);
+                begin_step(k1_forces);
                 let s_event = integrator::step(&mut f, self.t, &self.y, &k1, h_event, &tol);
                 self.stats.rhs_evaluations += 6;
                 let end = quantities(&s_event.y_new);
@@ -491,12 +496,11 @@ impl Flight {
                 };
                 self.peaks.over_step(p, &mode, &s, start, end);
                 start = end;
-                start_command = end_command;
                 let t_new = if to_limit { t_limit } else { self.t + h };
                 self.accept(p, mode, &s, t_new, work.as_ref())?;
                 k1 = s.k_new;
+                k1_forces = record.borrow().forces[integrator::STAGES - 1];
                 if let Some(w) = work.as_mut() {
-                    k1_forces = record.borrow().forces[integrator::STAGES - 1];
                     w.next_step();
                 }
                 if to_limit && t_limit < t_end {
