@@ -790,8 +790,8 @@ fn fix_checksum(bytes: &mut [u8]) {
     bytes[n..].copy_from_slice(&h.to_le_bytes());
 }
 
-/// The header of a serialized state (fmu/src/fmi2/snapshot.rs, version 5).
-const HEADER: &[u8; 12] = b"R3DOFSTA\x05\x00\x00\x00";
+/// The header of a serialized state (fmu/src/fmi2/snapshot.rs, version 6).
+const HEADER: &[u8; 12] = b"R3DOFSTA\x06\x00\x00\x00";
 
 /// Words of the flight's sensitivities at the end of a state (5 rows of S and dh_max/dp,
 /// 68 lanes each: fmu/model/src/tangent.rs).
@@ -811,13 +811,13 @@ fn parameter_count() -> usize {
         .count()
 }
 
-/// Offsets of the fields of a serialized state (snapshot.rs, version 5): real-valued words
+/// Offsets of the fields of a serialized state (snapshot.rs, version 6): real-valued words
 /// and words that hold a flag, a count or an enumeration.
 fn layout(n: usize) -> (Vec<usize>, Vec<usize>) {
     let params = parameter_count();
     let flight = 7 + params; // state, 5 times, ended; the parameters
     assert_eq!(
-        word(flight + 24 + TANGENT_WORDS) + 8,
+        word(flight + 26 + TANGENT_WORDS) + 8,
         n,
         "the serialized layout changed"
     );
@@ -830,7 +830,9 @@ fn layout(n: usize) -> (Vec<usize>, Vec<usize>) {
     flags.extend((flight + 14..flight + 17).map(word)); // the work counters
     reals.extend((flight + 17..flight + 21).map(word)); // q_max, mach_max, g_load_max, v_rail
     flags.extend((flight + 21..flight + 24).map(word)); // landed, wind and CD segments
-    reals.extend((flight + 24..flight + 24 + TANGENT_WORDS).map(word)); // sensitivities
+    // The step-size controller's last step and error (both 0, or both positive).
+    reals.extend((flight + 24..flight + 26).map(word));
+    reals.extend((flight + 26..flight + 26 + TANGENT_WORDS).map(word)); // sensitivities
     (reals, flags)
 }
 

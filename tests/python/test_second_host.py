@@ -30,7 +30,10 @@ def fmi_sim() -> str:
 def fly_fmi_sim(fmu: str, tmp_path: Path, start: dict[str, float]) -> dict[str, float]:
     """Run fmi-sim's co-simulation to impact; return the last output row."""
     out = tmp_path / "fmi_sim.csv"
-    args = [fmi_sim(), "--model", fmu, "-o", str(out), "co-simulation", "-f", "200", "--step", "0.1"]
+    # fmi-sim communicates at its output points: with --step 0.1 alone it stepped every 0.05 s
+    # (2,113 rows to impact), with --output-interval 0.1 too every 0.1 s, as fmpy below.
+    args = [fmi_sim(), "--model", fmu, "-o", str(out), "co-simulation", "-f", "200", "--step", "0.1",
+            "--output-interval", "0.1"]
     for name, value in start.items():
         args += ["--init-values", f"{name}={value}"]
     subprocess.run(args, check=True, capture_output=True, timeout=120)
@@ -52,11 +55,13 @@ def test_fmi_sim_flies_the_fmu_like_fmpy(fmu_path, tmp_path, case):
     last = fly_fmi_sim(fmu_path, tmp_path, start)
     result = simulate_fmu(fmu_path, stop_time=200, output_interval=0.1, start_values=start,
                           output=["h_max", "t_apogee"])
-    # Same library, same parameters, same integrator tolerance: the apogee depends on neither
-    # host's communication step (it is located on the dense output), so the two agree to
-    # rounding, and both stop at the same ground impact.
+    # Same library, parameters, integrator tolerance and communication grid: the two hosts drive
+    # the same integrator steps, so they agree to rounding (measured: 1.6e-11 m and 1e-14 s on
+    # the default case), and both stop at the same ground impact. A communication point ends an
+    # integrator step, so on different grids they would differ by the integrator's error
+    # instead (fmi-sim at 0.05 s against fmpy at 0.1 s: 7.5e-7 m and 1.4e-9 s at rel_tol 1e-8).
     assert last["apogee_reached"] is True
-    assert abs(last["h_max"] - result["h_max"][-1]) < 1e-6, (last["h_max"], result["h_max"][-1])
-    assert abs(last["t_apogee"] - result["t_apogee"][-1]) < 1e-9
+    assert abs(last["h_max"] - result["h_max"][-1]) < 1e-8, (last["h_max"], result["h_max"][-1])
+    assert abs(last["t_apogee"] - result["t_apogee"][-1]) < 1e-11
     assert abs(last["time"] - result["time"][-1]) < 1e-6, "both end at ground impact"
     assert last["h"] == 0.0

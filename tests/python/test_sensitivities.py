@@ -12,7 +12,7 @@ or less (what is left is mostly the flame-out time, located to ~1e-13 s).
 
 The reference for each parameter p is the central difference D(d) = (h(p + d) - h(p - d)) / 2d
 with its d^2 error extrapolated away (Richardson): R(d) = (4 D(d/2) - D(d)) / 3.  "Two step
-sizes": R(delta) is the reference, and R(delta/2) must agree with it to STEPS_AGREE = 2e-6 of
+sizes": R(delta) is the reference, and R(delta/2) must agree with it to STEPS_AGREE = 3e-6 of
 the scale below, which bounds what is left of truncation and noise in R(delta) well below the
 tolerance.  The FMU's s_p = d h_max / d p must then satisfy
 
@@ -30,8 +30,10 @@ series move with the coefficients and h_max curves 30x more than on smooth ones)
 flame-out curve the smallest derivatives (4e-5 m/N) carry ~1e-5 of noise at steps of 2 N.
 With the extrapolation the steps are delta = 16 N on the Fourier curves (R(16 N) and R(8 N)
 agree to 4e-8 of the scale on smooth curves, 8e-7 on the clipped one that flames out), 8 N on
-the clipped one with fuel left (2e-8), 32 N on the flame-out one (1.2e-6: its noise shrinks
-with the step, its truncation is gone), 8 N on the tables (2e-11), 4e-4 in CD.  No step reaches
+the clipped one with fuel left (2e-8), 32 N on the flame-out one (2.1e-6 on a[12], 1.3e-6 with
+the standard step-size controller before issue 9's predictive one: h_max's noise at 1e-14, about
+1e-9 m per flight, over steps of 16 N; larger steps would reach the kink), 8 N on the tables
+(2e-11), 4e-4 in CD.  No step reaches
 a kink: the impulse stays KINK_MARGIN steps x t_burn away from the propellant's running out
 exactly at t_burn, and the clipped series' extremes KINK_MARGIN steps away from zero.
 
@@ -79,9 +81,10 @@ REL_TOL = 1e-13  # integrator tolerance of the flights that read the FMU's deriv
 OPTIMIZER_REL_TOL = 1e-9  # examples/optimize_fmpy.py's (and the Rust optimizer's)
 ON_OFF_FLOOR_M = 1e-9  # at rel_tol 1e-12 (scaled with the tolerance): test_h_max_with_sensitivities_on
 REFERENCE_NOISE_M = 1e-8  # the order of h_max's noise at FD_REL_TOL: test_h_max_with_sensitivities_on
+TOL_FACTORS = (0.7, 0.85, 1.0, 1.2, 1.4)  # of the tolerance, in test_h_max_with_sensitivities_on
 FD_REL_TOL = 1e-14  # of the flights of the central differences: the FMU's tightest (module docstring)
 AGREE = 1e-5  # FMU derivative vs the extrapolated difference, relative (module docstring)
-STEPS_AGREE = 2e-6  # the extrapolated differences of step delta and delta/2 among themselves
+STEPS_AGREE = 3e-6  # the extrapolated differences of step delta and delta/2 among themselves
 FLOOR = 1e-3  # of the largest derivative of the same unit (module docstring)
 KINK_MARGIN = 3.0  # steps: a change d of one coefficient moves the impulse by at most d t_burn, F by d
 CD_STEP = 4e-4  # delta of CD
@@ -410,24 +413,29 @@ def test_sensitivities_off(name, cases, inst):
 def test_h_max_with_sensitivities_on(name, tol, cases, inst):
     """With sensitivities on, h_max is not bit-identical to the flight without on every case
     (docs/sensitivities.md: their own error control changes the state's steps); it must stay
-    as accurate: its error against a flight at FD_REL_TOL within twice the error without
-    sensitivities (or ON_OFF_FLOOR_M x tol / 1e-12, the order of these flights' integration
-    error, should that be near zero by chance).  Measured: identical on the smooth curves without
-    a rail; elsewhere the two differ by up to 3.6e-8 m at 1e-12 and 1.0e-5 m at 1e-9 (the clipped
-    curve that flames out, whose error is then 1.1x and 0.9x the one without); the largest ratio
-    is 2.1x, of a 7e-10 m error (CD(Mach) table at 1e-12), under the floor of 2e-9 m."""
+    as accurate. On a curve with kinks the error scatters with the step sequence rather than
+    following the tolerance (the clipped curve that flames out, at rel_tol 0.5e-9 to 2e-9: 3e-6 to
+    1.2e-4 m off without sensitivities, 3e-6 to 1.6e-4 m with, both signs; at exactly 1e-9,
+    1.6e-5 m without and 8.2e-5 m with), so one flight each is no measure: the largest error
+    with sensitivities over the tolerances TOL_FACTORS x tol must be within twice the largest
+    without (or ON_OFF_FLOOR_M x tol / 1e-12, the order of these flights' integration error,
+    should that be near zero by chance; or twice REFERENCE_NOISE_M). Measured otherwise:
+    identical on the smooth curves without a rail."""
     case = cases[name]
     ref = h_max(inst, case.start)
-    off = inst.fly_to_apogee({**case.start, "rel_tol": tol}, ["h_max"])["h_max"]
-    on = inst.fly_to_apogee({**case.start, "rel_tol": tol, "sensitivities": True}, ["h_max"])["h_max"]
+
+    def worst(sensitivities: bool) -> float:
+        return max(abs(inst.fly_to_apogee({**case.start, "rel_tol": f * tol, "sensitivities": sensitivities},
+                                          ["h_max"])["h_max"] - ref) for f in TOL_FACTORS)
+
+    off, on = worst(False), worst(True)
     # At rel_tol 1e-13 both errors are at the level of the reference's own noise (flights at
-    # 1e-14 vary by ~1e-9 m with the step sequence): the clipped curve that flames out was
-    # 7.8e-9 m off with sensitivities, 1.2e-9 m without.
-    bound = 2.0 * max(abs(off - ref), ON_OFF_FLOOR_M * tol / 1e-12, REFERENCE_NOISE_M)
-    print(f"\n{name} at rel_tol {tol:g}: on - off {on - off:+.3e} m, off - ref {off - ref:+.3e} m, "
-          f"on - ref {on - ref:+.3e} m{'  (bit-identical)' if on == off else ''}")
-    assert abs(on - ref) <= bound, f"{name} at rel_tol {tol:g}: h_max with sensitivities {on - ref:+.3e} m off, " \
-                                   f"without {off - ref:+.3e} m"
+    # 1e-14 vary by ~1e-9 m with the step sequence).
+    bound = 2.0 * max(off, ON_OFF_FLOOR_M * tol / 1e-12, REFERENCE_NOISE_M)
+    print(f"\n{name} at rel_tol {tol:g} x {TOL_FACTORS}: largest error {on:.3e} m with sensitivities, "
+          f"{off:.3e} m without")
+    assert on <= bound, f"{name} at rel_tol {tol:g} x {TOL_FACTORS}: h_max with sensitivities up to {on:.3e} m " \
+                        f"off, without up to {off:.3e} m"
 
 
 def test_default_is_off(rocket_fmu, inst):

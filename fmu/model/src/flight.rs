@@ -183,6 +183,9 @@ pub struct Flight {
     pub layer: usize,
     /// Step size the controller proposes next; 0 before the first step.
     pub h_next: f64,
+    /// The step-size controller's history (kept across calls of `advance`, so that a host's
+    /// communication points change only the steps they shorten).
+    pub controller: integrator::Controller,
     /// Highest altitude so far and when it was reached.
     pub h_max: f64,
     pub t_h_max: f64,
@@ -213,6 +216,7 @@ impl Flight {
             flamed_out: false,
             layer: layer_of(dynamics::isa_altitude(p, 0.0)),
             h_next: 0.0,
+            controller: integrator::Controller::default(),
             h_max: 0.0,
             t_h_max: 0.0,
             apogee_reached: false,
@@ -255,14 +259,13 @@ impl Flight {
 
     /// The end of the current smooth stretch in time: burn end or a table point.
     fn time_limit(&self, p: &Params, t_end: f64) -> f64 {
-        let mut limit = t_end;
-        if self.t < p.t_burn {
-            limit = limit.min(p.t_burn);
+        // After a flame-out the motor stays off: t_burn and the table's points change
+        // nothing (a neutral curve flames out within rounding before t_burn, and the limit
+        // then cost a step of 4e-15 s).
+        if self.flamed_out || self.t >= p.t_burn {
+            return t_end;
         }
-        if !self.flamed_out && self.t < p.t_burn {
-            limit = limit.min(thrust::next_breakpoint(p, self.t));
-        }
-        limit
+        t_end.min(p.t_burn).min(thrust::next_breakpoint(p, self.t))
     }
 
     /// Lift off now if the thrust already exceeds the weight (checked at every step start,
@@ -451,7 +454,7 @@ impl Flight {
             }
             if error > 1.0 {
                 self.stats.rejected_steps += 1;
-                self.h_next = integrator::next_step_size(h, error, true);
+                self.h_next = self.controller.rejected(h, error);
                 rejected = true;
                 if self.h_next < 1e-14 * (1.0 + self.t.abs()) {
                     return Err(FlightError::StepSizeUnderflow {
@@ -481,18 +484,20 @@ impl Flight {
                 }
                 self.accept(p, mode, &s_event, self.t + h_event, work.as_ref())?;
                 self.apply(p, event);
+                self.controller.forget();
                 if p.sensitivities {
                     self.jump(p, mode, event, &s_event.k_new, angles, harmonics);
                 }
                 k1_valid = false;
             } else {
-                let h_proposed = integrator::next_step_size(h, error, rejected);
                 // A step shortened to meet a time limit says nothing about the step the
-                // solution allows: keep the larger proposal.
+                // solution allows: keep the larger proposal, and the controller's history
+                // of the steps it chose.
                 self.h_next = if to_limit {
+                    let h_proposed = integrator::next_step_size(h, error, rejected);
                     self.h_next.max(h_proposed)
                 } else {
-                    h_proposed
+                    self.controller.accepted(h, error, rejected)
                 };
                 self.peaks.over_step(p, &mode, &s, start, end);
                 start = end;
@@ -505,6 +510,7 @@ impl Flight {
                 }
                 if to_limit && t_limit < t_end {
                     k1_valid = false; // burn end or table point: the right-hand side changes
+                    self.controller.forget();
                 }
             }
             rejected = false;
@@ -776,7 +782,7 @@ impl Flight {
     }
 
     /// Number of words of [`Flight::to_words`].
-    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 7 + TANGENT_WORDS;
+    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 7 + 2 + TANGENT_WORDS;
 
     /// The flight as numbers (a saved state written to bytes). Counts and flags are exact in
     /// an f64.
@@ -784,6 +790,7 @@ impl Flight {
         let mut w = [0.0; Self::WORDS];
         w[0] = self.t;
         w[1..1 + N].copy_from_slice(&self.y);
+        let [last_h, last_error] = self.controller.to_words();
         let rest = [
             self.phase as u8 as f64,
             self.flamed_out as u8 as f64,
@@ -802,6 +809,8 @@ impl Flight {
             self.landed as u8 as f64,
             self.wind_segment as f64,
             self.cd_segment as f64,
+            last_h,
+            last_error,
         ];
         w[1 + N..1 + N + rest.len()].copy_from_slice(&rest);
         let tangent = &mut w[Self::WORDS - TANGENT_WORDS..];
@@ -855,6 +864,7 @@ impl Flight {
             landed: flag(r[14], "landed")?,
             wind_segment: whole(r[15], "wind segment", (WIND_POINTS + 1) as f64)? as usize,
             cd_segment: whole(r[16], "CD table segment", (CD_TABLE_POINTS + 1) as f64)? as usize,
+            controller: integrator::Controller::from_words([r[17], r[18]])?,
             tangent: {
                 let words = &w[Self::WORDS - TANGENT_WORDS..];
                 let lanes = |k: usize| -> [f64; LANES] {

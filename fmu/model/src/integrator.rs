@@ -250,6 +250,73 @@ pub fn next_step_size(h: f64, error: f64, after_rejection: bool) -> f64 {
     }
 }
 
+/// The step-size controller of a run of accepted steps: Gustafsson's predictive controller
+/// (K. Gustafsson, ACM TOMS 20, 1994; the form of Hairer & Wanner's RADAU5) once two steps
+/// in a row were accepted, [`next_step_size`] otherwise.
+///
+/// The predictive rule h_new = 0.9 h (h / h_prev) (err_prev / err)^(1/5) (1 / err)^(1/5)
+/// keeps growing the step while the error stays below 1. The standard rule sees only the
+/// last error, and where the solution's time scale grows with t (the launch transient: the
+/// flight direction turns relative to a speed that grows a thousandfold in 0.1 s) it settles
+/// at steps of 0.65 t with the error at 0.05 of the tolerance: the default flight took 18
+/// steps to t = 0.1 s with it, 11 to t = 0.15 s with this one, 305 right-hand sides in all
+/// against 358 (rel_tol 1e-8; apogee error 0.9 um against 3.9 um). docs/integrator.md has the
+/// other vehicles (`fmu/model/examples/accuracy_sweep.rs`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Controller {
+    /// Size and scaled error of the last accepted step, while the next step continues it.
+    last: Option<(f64, f64)>,
+}
+
+impl Controller {
+    /// The step size after an accepted step of size `h` and scaled error `error`;
+    /// `after_rejection`: a step of the same start was rejected before it.
+    #[inline]
+    pub fn accepted(&mut self, h: f64, error: f64, after_rejection: bool) -> f64 {
+        // The error floor keeps the ratio finite when a step is exact to rounding.
+        let floored = error.max(1e-4);
+        let h_new = match self.last {
+            Some((h_prev, err_prev)) if !after_rejection => {
+                // (err_prev / err^2)^(1/5) as one exp and one ln, as in `next_step_size`.
+                let ratio = err_prev / (floored * floored);
+                h * (0.9 * (h / h_prev) * (0.2 * ratio.ln()).exp()).clamp(0.2, 10.0)
+            }
+            _ => next_step_size(h, error, after_rejection),
+        };
+        self.last = Some((h, floored));
+        h_new
+    }
+
+    /// The step size to retry with after a rejected step of size `h` and error `error`.
+    #[inline]
+    pub fn rejected(&self, h: f64, error: f64) -> f64 {
+        next_step_size(h, error, true)
+    }
+
+    /// The next step does not continue the last one (it starts at an event or where the
+    /// right-hand side changes): the history says nothing about it.
+    #[inline]
+    pub fn forget(&mut self) {
+        self.last = None;
+    }
+
+    /// The history as two numbers for a saved state: (0, 0) when there is none.
+    pub fn to_words(&self) -> [f64; 2] {
+        self.last.map_or([0.0; 2], |(h, e)| [h, e])
+    }
+
+    /// The controller of [`Controller::to_words`].
+    pub fn from_words([h, e]: [f64; 2]) -> Result<Self, String> {
+        match (h, e) {
+            (0.0, 0.0) => Ok(Self { last: None }),
+            (h, e) if h > 0.0 && e > 0.0 => Ok(Self { last: Some((h, e)) }),
+            _ => Err(format!(
+                "the step-size controller's last step {h} s with error {e} is not possible"
+            )),
+        }
+    }
+}
+
 /// Starting step size (Hairer's `hinit`): makes the first explicit Euler step's estimated
 /// error about the tolerance, from f at the start and at one trial point.
 pub fn initial_step<const N: usize, F>(
@@ -361,6 +428,93 @@ mod tests {
         let s = step(&mut oscillator, 0.0, &[1.0, 0.0], &k, 0.3, &tol);
         assert_eq!(s.at(0.0), [1.0, 0.0]);
         assert!((s.at(1.0)[0] - s.y_new[0]).abs() < 1e-15);
+    }
+
+    /// Adaptive integration from 0 to `t_end` with `controller` (or, without it, the
+    /// standard rule alone): the end state and the number of accepted steps.
+    fn integrate_adaptive<F>(
+        f: &mut F,
+        y0: [f64; 2],
+        t_end: f64,
+        tol: &Tolerance<2>,
+        mut controller: Option<Controller>,
+    ) -> ([f64; 2], usize)
+    where
+        F: FnMut(f64, &[f64; 2], &mut [f64; 2]),
+    {
+        let (mut t, mut y) = (0.0, y0);
+        let mut k = [0.0; 2];
+        f(t, &y, &mut k);
+        let mut h = initial_step(f, t, &y, &k, tol, 1.0);
+        let (mut rejected, mut steps) = (false, 0);
+        while t < t_end {
+            let hs = h.min(t_end - t);
+            let s = step(f, t, &y, &k, hs, tol);
+            if s.error <= 1.0 {
+                (t, y, k) = (t + hs, s.y_new, s.k_new);
+                h = match controller.as_mut() {
+                    Some(c) => c.accepted(hs, s.error, rejected),
+                    None => next_step_size(hs, s.error, rejected),
+                };
+                (rejected, steps) = (false, steps + 1);
+            } else {
+                h = next_step_size(hs, s.error, true);
+                rejected = true;
+            }
+        }
+        (y, steps)
+    }
+
+    /// An angle turning at 1e-3 / (tau + t), 1e-3 ln(1 + t / tau): a time scale that grows
+    /// with t (the launch transient's kind). The predictive controller gets there in fewer steps than the
+    /// standard rule, within the tolerance.
+    #[test]
+    fn predictive_controller_follows_a_growing_time_scale() {
+        let tau = 1e-5;
+        // A speed v = tau + t and an angle turning at 1e-3 / v, weighted together as the
+        // flight's velocity is.
+        let mut f = |_t: f64, y: &[f64; 2], dy: &mut [f64; 2]| {
+            dy[0] = 1.0;
+            dy[1] = 1e-3 / y[0];
+        };
+        let tol = Tolerance {
+            rtol: 1e-8,
+            atol: [1e-8 * tau; 2],
+            group: [0, 0],
+        };
+        let exact = 1e-3 * (1.0 + 1.0 / tau).ln();
+        let (y_std, n_std) = integrate_adaptive(&mut f, [tau, 0.0], 1.0, &tol, None);
+        let (y_pred, n_pred) =
+            integrate_adaptive(&mut f, [tau, 0.0], 1.0, &tol, Some(Controller::default()));
+        assert!(
+            // 61 against 73 when written.
+            (n_pred as f64) < 0.9 * n_std as f64,
+            "{n_pred} steps against {n_std}"
+        );
+        for y in [y_std, y_pred] {
+            assert!((y[1] - exact).abs() < 100.0 * 1e-8, "{} vs {exact}", y[1]);
+        }
+    }
+
+    /// On a problem of constant time scale (the oscillator over 10 periods) the predictive
+    /// controller meets the tolerance as the standard one does, in about as many steps.
+    #[test]
+    fn predictive_controller_meets_the_tolerance() {
+        for rtol in [1e-6, 1e-8, 1e-10] {
+            let tol = Tolerance::componentwise(rtol, [rtol; 2]);
+            let t_end = 20.0 * std::f64::consts::PI;
+            let (y, n) = integrate_adaptive(
+                &mut oscillator,
+                [1.0, 0.0],
+                t_end,
+                &tol,
+                Some(Controller::default()),
+            );
+            let (_, n_std) = integrate_adaptive(&mut oscillator, [1.0, 0.0], t_end, &tol, None);
+            let e = (y[0] - 1.0).abs().max(y[1].abs());
+            assert!(e < 200.0 * rtol, "rtol {rtol}: error {e}");
+            assert!((n as f64) < 1.2 * n_std as f64, "{n} steps against {n_std}");
+        }
     }
 
     #[test]

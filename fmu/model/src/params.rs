@@ -163,10 +163,10 @@ impl Default for Params {
             skin_friction: false,
             geopotential: false,
             end_at_apogee: false,
-            // The default rocket's apogee is then 4.2 um from the converged one (rel_tol 1e-13),
-            // and within 25 um for a series with harmonics, skin friction, and wind with a
-            // CD(Mach) table on a rail at a 1400 m site; twice as fast as 1e-10 (0.43 um).
-            // docs/integrator.md.
+            // The default rocket's apogee is then 1.4 um from the converged one (rel_tol 1e-13),
+            // and within 15 um for a series with harmonics, skin friction, and wind with a
+            // CD(Mach) table on a rail at a 1400 m site; 2.3 times fewer right-hand sides than
+            // 1e-10 (0.5 um). docs/integrator.md.
             rel_tol: 1e-8,
             thrust_model: ThrustModel::Fourier,
             a0: neutral,
