@@ -830,7 +830,7 @@ fn layout(n: usize) -> (Vec<usize>, Vec<usize>) {
     flags.extend((flight + 14..flight + 17).map(word)); // the work counters
     reals.extend((flight + 17..flight + 21).map(word)); // q_max, mach_max, g_load_max, v_rail
     flags.extend((flight + 21..flight + 24).map(word)); // landed, wind and CD segments
-    // The step-size controller's last step and error (both 0, or both positive).
+                                                        // The step-size controller's last step and error (both 0, or both positive).
     reals.extend((flight + 24..flight + 26).map(word));
     reals.extend((flight + 26..flight + 26 + TANGENT_WORDS).map(word)); // sensitivities
     (reals, flags)

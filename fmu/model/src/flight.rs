@@ -455,6 +455,13 @@ impl Flight {
             if error > 1.0 {
                 self.stats.rejected_steps += 1;
                 self.h_next = self.controller.rejected(h, error);
+                if let Some(theta) = self.apogee_inside(p, mode, &s) {
+                    // The flight ends at the apogee: no need to retry beyond just past it.
+                    // What lies beyond (the velocity's turn through its smallest size) is
+                    // what such a step's error estimate pays for, and the flight never uses
+                    // it.
+                    self.h_next = self.h_next.min(1.05 * theta * h);
+                }
                 rejected = true;
                 if self.h_next < 1e-14 * (1.0 + self.t.abs()) {
                     return Err(FlightError::StepSizeUnderflow {
@@ -555,6 +562,13 @@ impl Flight {
             self.tangent.h_max = self.tangent.s[tangent::ROW_Z];
         }
         Ok(())
+    }
+
+    /// With `end_at_apogee`, where in the step `s` (a fraction of it) the apogee lies, if it
+    /// does: the vertical velocity crosses zero downwards in free flight.
+    fn apogee_inside(&self, p: &Params, mode: Mode, s: &Step<N>) -> Option<f64> {
+        let crosses = mode.phase == Phase::Free && self.y[VZ] > 0.0 && s.y_new[VZ] <= 0.0;
+        (p.end_at_apogee && crosses).then(|| find_root(|th| s.at(th)[VZ], self.y[VZ], s.y_new[VZ]))
     }
 
     /// The sensitivities' jump at an event just applied whose time tau moves with the
@@ -1018,6 +1032,20 @@ mod tests {
         }
         assert!((whole.h_max - chopped.h_max).abs() < 1e-5);
         assert!((whole.t_h_max - chopped.t_h_max).abs() < 1e-7);
+    }
+
+    #[test]
+    fn a_step_rejected_across_the_apogee_is_retried_to_just_past_it() {
+        // The default rocket at rel_tol 1e-8: the step over the apogee fails three times with
+        // the controller's sizes alone (6 rejected steps in all), once with the retry (4);
+        // the apogee stays as accurate (1.1 um from the converged one).
+        let p = Params {
+            end_at_apogee: true,
+            ..Params::default()
+        };
+        let f = fly(&p, 1e-8);
+        assert!(f.stats.rejected_steps <= 4, "{:?}", f.stats);
+        assert!((f.h_max - fly(&p, 1e-13).h_max).abs() < 5e-6);
     }
 
     #[test]
