@@ -119,6 +119,20 @@ impl Rng {
 
 // The paper's Fourier series -------------------------------------------------------------------
 
+/// (cos k x, sin k x) for k = 1..=n by the angle-addition recurrence from one `sin_cos`: the
+/// optimizer evaluates the series at a few thousand times per SQP iteration (the grid of
+/// thrust constraints and the search for the curve's extremes), and with two libm calls per
+/// harmonic these were 15 % of `apogee optimize`'s time (perf, paper case). The recurrence's
+/// rounding grows with k: within 1.4e-14 of libm's values for 12 harmonics over 12 periods
+/// (the test below).
+fn harmonics(x: f64, n: usize) -> impl Iterator<Item = (f64, f64)> {
+    let (s1, c1) = x.sin_cos();
+    std::iter::successors(Some((c1, s1)), move |&(c, s)| {
+        Some((c * c1 - s * s1, s * c1 + c * s1))
+    })
+    .take(n)
+}
+
 /// F(t) = a0 + sum a_i cos(i w t) + b_i sin(i w t) on [0, t_burn]; z = (a0, a_1..a_n,
 /// b_1..b_n) / F_neutral.
 pub struct Fourier {
@@ -171,10 +185,9 @@ impl Fourier {
         let n = self.harmonics;
         let s = self.scale();
         let mut row = vec![s; 2 * n + 1];
-        for i in 1..=n {
-            let x = i as f64 * self.omega * t;
-            row[i] = s * x.cos();
-            row[n + i] = s * x.sin();
+        for (i, (c, sn)) in harmonics(self.omega * t, n).enumerate() {
+            row[1 + i] = s * c;
+            row[n + 1 + i] = s * sn;
         }
         row
     }
@@ -274,7 +287,11 @@ impl Formulation for Fourier {
     }
 
     fn thrust(&self, z: &[f64], t: f64) -> f64 {
-        self.basis(t).iter().zip(z).map(|(b, z)| b * z).sum()
+        let n = self.harmonics;
+        let series = harmonics(self.omega * t, n)
+            .enumerate()
+            .fold(z[0], |f, (i, (c, sn))| f + z[1 + i] * c + z[n + 1 + i] * sn);
+        self.scale() * series
     }
 
     fn window(&self, _z: &[f64]) -> f64 {
@@ -550,6 +567,21 @@ impl Formulation for DualThrust {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn harmonic_recurrence_matches_libm() {
+        // Twelve harmonics over twelve periods of the paper's omega: the recurrence's rounding.
+        let w = 2.0 * std::f64::consts::PI / 6.16;
+        let mut worst = 0.0_f64;
+        for j in 0..=1000 {
+            let x = w * 12.0 * j as f64 / 1000.0;
+            for (k, (c, s)) in harmonics(x, 12).enumerate() {
+                let kx = (k + 1) as f64 * x;
+                worst = worst.max((c - kx.cos()).abs()).max((s - kx.sin()).abs());
+            }
+        }
+        assert!(worst < 1e-13, "{worst:e}");
+    }
 
     fn integral(f: &dyn Formulation, z: &[f64]) -> f64 {
         let w = f.window(z);
