@@ -559,7 +559,11 @@ impl Flight {
         if self.y[Z] > self.h_max {
             self.h_max = self.y[Z];
             self.t_h_max = self.t;
-            self.tangent.h_max = self.tangent.s[tangent::ROW_Z];
+            // (Only with sensitivities: the 544-byte copy at every step of the ascent was 1 %
+            // of a plain flight's instructions.)
+            if sens.is_some() {
+                self.tangent.h_max = self.tangent.s[tangent::ROW_Z];
+            }
         }
         Ok(())
     }
