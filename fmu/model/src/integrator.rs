@@ -165,7 +165,11 @@ fn combine<const N: usize, const J: usize>(
 }
 
 /// One DOPRI5 step. `k1` is f(t, y); the right-hand side is called six times.
-#[inline]
+///
+/// Always inlined: returned from a call, the 700-byte `Step` was copied out (callgrind: 1.2 %
+/// of the default flight's instructions; criterion: the FMU in process 20.4 to 20.6 us median
+/// before, 19.5 after).
+#[inline(always)]
 pub fn step<const N: usize, F>(
     f: &mut F,
     t: f64,
