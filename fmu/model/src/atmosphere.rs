@@ -7,8 +7,6 @@
 //! continuous, finite and monotone at any altitude, which is what a flight that leaves the
 //! atmosphere needs: density falls below 1e-20 kg/m3 by about 500 km and never becomes NaN.
 
-use std::sync::LazyLock;
-
 /// Standard gravity used by the atmosphere's hydrostatic equation (not the flight's `g`).
 pub const G0: f64 = 9.80665;
 /// Specific gas constant of air, R* / M0 = 8314.32 / 28.9644 J/(kg K).
@@ -29,16 +27,21 @@ const P0: f64 = 101_325.0;
 /// Number of layers (the last one is the isothermal extension above 84 852 m).
 pub const LAYERS: usize = BASE_H.len();
 
-/// Base temperature and pressure of each layer, computed once from the lapse rates so the
-/// profile is continuous to rounding.
-static BASES: LazyLock<[(f64, f64); LAYERS]> = LazyLock::new(|| {
-    let mut bases = [(T0, P0); LAYERS];
-    for i in 1..LAYERS {
-        let (t_b, p_b) = bases[i - 1];
-        bases[i] = layer_state(t_b, p_b, LAPSE[i - 1], BASE_H[i] - BASE_H[i - 1]);
-    }
-    bases
-});
+/// Base temperature (K) and pressure (Pa) of each layer: the lapse rates integrated from sea
+/// level by [`layer_state`], layer by layer, so the profile is continuous to rounding
+/// (`bases_are_the_lapse_rates_integrated` recomputes them). A table rather than a value
+/// computed on first use: the check of a lazily computed one at every right-hand side was
+/// 1 % of a flight's instructions (callgrind).
+const BASES: [(f64, f64); LAYERS] = [
+    (T0, P0),
+    (216.64999999999998, 22632.063973462926),
+    (216.64999999999998, 5474.888669677776),
+    (228.64999999999998, 868.0186847552287),
+    (270.65, 110.90630555496607),
+    (270.65, 66.93887311868737),
+    (214.64999999999998, 3.9564204280407314),
+    (186.94599999999997, 0.3733835899762156),
+];
 
 /// Temperature and pressure `dh` metres above the base of a layer with lapse rate `lapse`.
 #[inline]
@@ -147,6 +150,18 @@ pub fn geopotential_slope(z: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bases_are_the_lapse_rates_integrated() {
+        let mut base = (T0, P0);
+        assert_eq!(BASES[0], base);
+        for i in 1..LAYERS {
+            base = layer_state(base.0, base.1, LAPSE[i - 1], BASE_H[i] - BASE_H[i - 1]);
+            // Within a few ulp (another libm's exp and ln may round differently).
+            assert!(rel(BASES[i].0, base.0) < 1e-15, "T of layer {i}: {base:?}");
+            assert!(rel(BASES[i].1, base.1) < 4e-15, "p of layer {i}: {base:?}");
+        }
+    }
 
     #[test]
     fn log_slopes_match_central_differences() {
