@@ -31,10 +31,11 @@ along with the flight, the derivatives of its state with respect to its paramete
 ``dh_max_da0``, ``dh_max_da[i]``, ``dh_max_db[i]`` (m/N) beside ``h_max``.  So the one flight of
 a candidate gives SLSQP both the apogee and its gradient (``jac=``), read with the same
 ``fmi2GetReal``; tests/python/test_sensitivities.py checks these outputs against central
-differences to 1e-5.  On the paper's case this takes 28 times fewer flights than differencing
-(84 against 2368, the same optimum, 0.34 against 0.91 s; measured on the FMU of issue 9's final
-tree; an earlier build gave 74 against 1923, and with ``--harmonics 12`` 121 against 9537).  A
-flight with sensitivities costs 4 to 5 times one without (docs/sensitivities.md: the FMU
+differences to 1e-5.  On the paper's case this takes 30 times fewer flights than differencing
+(77 against 2290, the same optimum 13014.931 m, 0.15 against 0.38 s; measured on the FMU of
+2026-12-15, after the step-size controller of docs/integrator.md; an earlier build gave 84
+against 2368 in 0.34 against 0.91 s, and with ``--harmonics 12`` 121 against 9537).  A
+flight with sensitivities costs about 5 times one without (docs/sensitivities.md: the FMU
 integrates the derivatives for all its sensitivity parameters), so the wall time falls less
 than the flights: with the
 FMU's gradient SLSQP's own QP solves, over ~500 linear constraint rows, take most of it.  One subtlety: on the fuel

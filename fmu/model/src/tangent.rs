@@ -330,10 +330,12 @@ fn step_body(
 
 /// The relative tolerance of the sensitivities' error control for the state's `rtol`:
 /// 1e6 rtol, at most 1e-2. Looser than the state's because only h_max's derivatives are
-/// published and an optimizer needs them to a few digits: at the default rel_tol 1e-8 the 25
-/// derivatives are within 2.4e-5 of the largest and the flight takes 65 steps (93 with a cap
-/// of 1e-4, 52 without sensitivities); at 1e-13, 1e-7, and the central-difference tests agree to
-/// 1e-6 (tests/sensitivities.rs, docs/sensitivities.md).
+/// published and an optimizer needs them to a few digits: at the default rel_tol 1e-8 the
+/// thrust derivatives are within 7.9e-5 of the largest (the paper's rocket at 0.99 of the
+/// neutral a0, against rel_tol 1e-13; `examples/accuracy_sweep.rs --sensitivities`) and the
+/// default flight takes 57 steps (40 without sensitivities); 3e6 rtol gave 2e-4 for 5 % fewer
+/// right-hand sides, 1e7 8e-3 for 8 %. At 1e-13 the tolerance is 1e-7, and the
+/// central-difference tests agree to 1e-6 (tests/sensitivities.rs, docs/sensitivities.md).
 pub fn tolerance(rtol: f64) -> f64 {
     (1e6 * rtol).min(1e-2)
 }
