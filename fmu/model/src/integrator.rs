@@ -470,8 +470,8 @@ mod tests {
     }
 
     /// An angle turning at 1e-3 / (tau + t), 1e-3 ln(1 + t / tau): a time scale that grows
-    /// with t (the launch transient's kind). The predictive controller gets there in fewer steps than the
-    /// standard rule, within the tolerance.
+    /// with t (the launch transient's kind). The predictive controller gets there in fewer
+    /// steps than the standard rule, within the tolerance.
     #[test]
     fn predictive_controller_follows_a_growing_time_scale() {
         let tau = 1e-5;
@@ -527,23 +527,8 @@ mod tests {
         // global error follows the tolerance (within a factor set by the error growth).
         for rtol in [1e-6, 1e-8, 1e-10] {
             let tol = Tolerance::componentwise(rtol, [rtol; 2]);
-            let (mut t, mut y, t_end) = (0.0, [1.0, 0.0], 20.0 * std::f64::consts::PI);
-            let mut k = [0.0; 2];
-            oscillator(t, &y, &mut k);
-            let mut h = initial_step(&mut oscillator, t, &y, &k, &tol, 1.0);
-            let mut rejected = false;
-            while t < t_end {
-                let hs = h.min(t_end - t);
-                let s = step(&mut oscillator, t, &y, &k, hs, &tol);
-                if s.error <= 1.0 {
-                    (t, y, k) = (t + hs, s.y_new, s.k_new);
-                    h = next_step_size(hs, s.error, rejected);
-                    rejected = false;
-                } else {
-                    h = next_step_size(hs, s.error, true);
-                    rejected = true;
-                }
-            }
+            let t_end = 20.0 * std::f64::consts::PI;
+            let (y, _) = integrate_adaptive(&mut oscillator, [1.0, 0.0], t_end, &tol, None);
             let e = (y[0] - 1.0).abs().max(y[1].abs());
             assert!(
                 e < 200.0 * rtol && e > 1e-3 * rtol,
