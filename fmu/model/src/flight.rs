@@ -459,8 +459,9 @@ impl Flight {
                     // The flight ends at the apogee: no need to retry beyond just past it.
                     // What lies beyond (the velocity's turn through its smallest size) is
                     // what such a step's error estimate pays for, and the flight never uses
-                    // it.
-                    self.h_next = self.h_next.min(1.05 * theta * h);
+                    // it. (At least 1e-3 of the step: an apogee within rounding of the step's
+                    // start must not make the retry too short to move the time.)
+                    self.h_next = self.h_next.min((1.05 * theta * h).max(1e-3 * h));
                 }
                 rejected = true;
                 if self.h_next < 1e-14 * (1.0 + self.t.abs()) {
