@@ -455,7 +455,7 @@ impl Flight {
             if error > 1.0 {
                 self.stats.rejected_steps += 1;
                 self.h_next = self.controller.rejected(h, error);
-                if let Some(theta) = self.apogee_inside(p, mode, &s) {
+                if let Some(theta) = self.apogee_inside(mode, &s).filter(|_| p.end_at_apogee) {
                     // The flight ends at the apogee: no need to retry beyond just past it.
                     // What lies beyond (the velocity's turn through its smallest size) is
                     // what such a step's error estimate pays for, and the flight never uses
@@ -540,8 +540,7 @@ impl Flight {
         if !s.y_new.iter().all(|v| v.is_finite()) {
             return Err(FlightError::NotFinite { t: self.t });
         }
-        if mode.phase == Phase::Free && self.y[VZ] > 0.0 && s.y_new[VZ] <= 0.0 {
-            let theta = find_root(|th| s.at(th)[VZ], self.y[VZ], s.y_new[VZ]);
+        if let Some(theta) = self.apogee_inside(mode, s) {
             let h_top = s.at(theta)[Z];
             if h_top > self.h_max {
                 self.h_max = h_top;
@@ -569,11 +568,12 @@ impl Flight {
         Ok(())
     }
 
-    /// With `end_at_apogee`, where in the step `s` (a fraction of it) the apogee lies, if it
-    /// does: the vertical velocity crosses zero downwards in free flight.
-    fn apogee_inside(&self, p: &Params, mode: Mode, s: &Step<N>) -> Option<f64> {
+    /// Where in the step `s` from the current state (a fraction of it) an apogee lies, if one
+    /// does: the vertical velocity crosses zero downwards in free flight, located on the
+    /// step's continuous extension.
+    fn apogee_inside(&self, mode: Mode, s: &Step<N>) -> Option<f64> {
         let crosses = mode.phase == Phase::Free && self.y[VZ] > 0.0 && s.y_new[VZ] <= 0.0;
-        (p.end_at_apogee && crosses).then(|| find_root(|th| s.at(th)[VZ], self.y[VZ], s.y_new[VZ]))
+        crosses.then(|| find_root(|th| s.at(th)[VZ], self.y[VZ], s.y_new[VZ]))
     }
 
     /// The sensitivities' jump at an event just applied whose time tau moves with the
