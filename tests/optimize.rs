@@ -290,23 +290,28 @@ fn optimize_cli(args: &[&str]) -> serde_json::Value {
     j
 }
 
+/// The apogee, the flights and those of them with sensitivities of an `apogee optimize` run's
+/// JSON, which must have used the FMU's gradients.
+fn on_fmu_gradients(j: &serde_json::Value, what: &str) -> (f64, u64, u64) {
+    let apogee = j["apogee_m"].as_f64().unwrap();
+    let flights = j["flights"].as_u64().unwrap();
+    let gradient_flights = j["gradient_flights"].as_u64().unwrap();
+    println!("{what}: {apogee:.4} m, {flights} flights ({gradient_flights} with gradients)");
+    assert_eq!(
+        j["gradients"]["method"], "fmu sensitivities",
+        "{}",
+        j["gradients"]
+    );
+    (apogee, flights, gradient_flights)
+}
+
 /// The paper's case as `apogee optimize` runs it by default, on the FMU's gradients: the
 /// same optimum as with central differences (13014.930 m in 6,453 flights) in at most 700
 /// flights, every one counted, those with sensitivities among them.
 #[test]
 fn the_papers_case_on_the_fmus_gradients_takes_at_most_700_flights() {
     let j = optimize_cli(&[]);
-    let (apogee, flights) = (
-        j["apogee_m"].as_f64().unwrap(),
-        j["flights"].as_u64().unwrap(),
-    );
-    let gradient_flights = j["gradient_flights"].as_u64().unwrap();
-    println!("paper case: {apogee:.4} m, {flights} flights ({gradient_flights} with gradients)");
-    assert_eq!(
-        j["gradients"]["method"], "fmu sensitivities",
-        "{}",
-        j["gradients"]
-    );
+    let (apogee, flights, gradient_flights) = on_fmu_gradients(&j, "paper case");
     assert!((apogee - 13014.931).abs() < 0.05, "apogee {apogee}");
     assert!(flights <= 700, "{flights} flights");
     assert!(0 < gradient_flights && gradient_flights < flights);
@@ -325,22 +330,12 @@ fn the_papers_case_on_the_fmus_gradients_takes_at_most_700_flights() {
 /// The free formulation (61 nodes over 5 t_burn) by default on the FMU's gradients: its
 /// optimum in at most 6000 flights. Central differences reach 13380.857 m in 44,862
 /// flights; the exact gradients take another path through this flat problem to another
-/// local optimum (5 mm lower with the FMU of b46bf67, 5 cm with an earlier one), hence the
-/// wider tolerance.
+/// local optimum (5 mm lower with the FMU of b46bf67, 5 cm with an earlier one, 16.5 cm with
+/// the predictive step-size controller: 13380.692 m), hence the wider tolerance.
 #[test]
 fn the_free_formulation_on_the_fmus_gradients_takes_at_most_6000_flights() {
     let j = optimize_cli(&["--formulation", "free"]);
-    let (apogee, flights) = (
-        j["apogee_m"].as_f64().unwrap(),
-        j["flights"].as_u64().unwrap(),
-    );
-    let gradient_flights = j["gradient_flights"].as_u64().unwrap();
-    println!("free: {apogee:.4} m, {flights} flights ({gradient_flights} with gradients)");
-    assert_eq!(
-        j["gradients"]["method"], "fmu sensitivities",
-        "{}",
-        j["gradients"]
-    );
+    let (apogee, flights, gradient_flights) = on_fmu_gradients(&j, "free");
     assert!(j["improvement_pct"].as_f64().unwrap() > 4.5, "{apogee}");
     assert!((apogee - 13380.857).abs() < 0.5, "apogee {apogee}");
     assert!(flights <= 6000, "{flights} flights");
