@@ -455,7 +455,9 @@ impl Flight {
             if error > 1.0 {
                 self.stats.rejected_steps += 1;
                 self.h_next = self.controller.rejected(h, error);
-                if let Some(theta) = self.apogee_inside(mode, &s).filter(|_| p.end_at_apogee) {
+                // (The root only when the flight ends there.)
+                let apogee = p.end_at_apogee.then(|| self.apogee_inside(mode, &s));
+                if let Some(theta) = apogee.flatten() {
                     // The flight ends at the apogee: no need to retry beyond just past it.
                     // What lies beyond (the velocity's turn through its smallest size) is
                     // what such a step's error estimate pays for, and the flight never uses
