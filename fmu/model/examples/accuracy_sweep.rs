@@ -55,21 +55,17 @@ fn vehicles() -> Vec<(&'static str, Params)> {
     ]
 }
 
-fn fly(p: &Params, rtol: f64) -> Flight {
+/// One flight to apogee, with the sensitivities when `sens`.
+fn fly(p: &Params, rtol: f64, sens: bool) -> Flight {
     let p = Params {
         end_at_apogee: true,
-        sensitivities: SENSITIVITIES.with(|s| *s),
+        sensitivities: sens,
         ..*p
     };
     let mut f = Flight::new(&p);
     f.advance(&p, rtol, 1e4)
         .expect("the flight reaches its apogee");
     f
-}
-
-thread_local! {
-    /// `--sensitivities`: fly with them, and give the gradient's error too.
-    static SENSITIVITIES: bool = std::env::args().any(|a| a == "--sensitivities");
 }
 
 /// The published derivatives of h_max, in one list.
@@ -100,7 +96,8 @@ fn main() {
     } else {
         rtols
     };
-    let sens = SENSITIVITIES.with(|s| *s);
+    // `--sensitivities`: fly with them, and give the gradient's error too.
+    let sens = std::env::args().any(|a| a == "--sensitivities");
     print!("vehicle | rel_tol | RHS evaluations | accepted | rejected | apogee m | error m");
     println!(
         "{}",
@@ -117,14 +114,14 @@ fn main() {
             // (docs/sensitivities.md).
             p.a0 *= 0.99;
         }
-        let reference = fly(&p, 1e-13);
+        let reference = fly(&p, 1e-13, sens);
         let g_ref = gradient(&reference, &p);
         // CD's derivative on its own scale, the thrust parameters' on their largest.
         let largest = g_ref[2..]
             .iter()
             .fold(g_ref[0].abs(), |a: f64, b| a.max(b.abs()));
         for &rtol in &rtols {
-            let f = fly(&p, rtol);
+            let f = fly(&p, rtol, sens);
             print!(
                 "{name} | {rtol:e} | {} | {} | {} | {:.6} | {:.2e}",
                 f.stats.rhs_evaluations,
