@@ -445,16 +445,25 @@ impl Flight {
             // With sensitivities, their error counts too (a higher harmonic's sensitivity
             // oscillates where the state may be smooth: with the state's error alone a[6]'s
             // was 1.7 % off at rel_tol 1e-10, tests/sensitivities.rs).
-            let mut error = s.error;
             // (A step the state's error rejects is not taken through them.)
+            let mut sens_error = None;
             if let Some(w) = work.as_mut().filter(|_| s.error <= 1.0) {
                 tangent::step(p, &mode, &s, &record.borrow().forces, &self.tangent.s, w);
                 let rtol_s = tangent::tolerance(rtol);
-                error = error.max(tangent::error(p, h, &self.tangent.s, rtol_s, w));
+                sens_error = Some(tangent::error(p, h, &self.tangent.s, rtol_s, w));
             }
+            let error = s.error.max(sens_error.unwrap_or(0.0));
+            // Each error proposes a step size, the smaller one is taken: the state's through
+            // the controller (whose history is the state's errors), the sensitivities' by
+            // their own rule (`tangent::next_step_size`).
+            let sens_limit = |h_state: f64, rejected: bool| {
+                sens_error.map_or(h_state, |e| {
+                    h_state.min(tangent::next_step_size(h, e, rejected))
+                })
+            };
             if error > 1.0 {
                 self.stats.rejected_steps += 1;
-                self.h_next = self.controller.rejected(h, error);
+                self.h_next = sens_limit(self.controller.rejected(h, s.error), true);
                 // (The root only when the flight ends there.)
                 let apogee = p.end_at_apogee.then(|| self.apogee_inside(mode, &s));
                 if let Some(theta) = apogee.flatten() {
@@ -507,7 +516,7 @@ impl Flight {
                     let h_proposed = integrator::next_step_size(h, error, rejected);
                     self.h_next.max(h_proposed)
                 } else {
-                    self.controller.accepted(h, error, rejected)
+                    sens_limit(self.controller.accepted(h, s.error, rejected), rejected)
                 };
                 self.peaks.over_step(p, &mode, &s, start, end);
                 start = end;

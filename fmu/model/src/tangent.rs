@@ -46,12 +46,112 @@ pub type Lanes = [[f64; LANES]; ROWS];
 pub struct Work {
     k: [Lanes; STAGES],
     stage: Lanes,
-    /// dF/dp at the current stage (lanes beyond those in use stay 0).
+    /// dF/dp at the current stage (lanes beyond those in use stay 0); the series' basis
+    /// unclipped while [`Forcing`] is on.
     thrust: [f64; LANES],
     /// `k[0]` holds dS/dt at the start of the step about to be taken: after an accepted step
     /// it is that step's last stage (FSAL, [`Work::next_step`]); after a rejected one it is
     /// still right. [`Work::restart`] says it is not (a new start: an event, a jump).
     start_valid: bool,
+    forcing: Forcing,
+    /// The lanes [`step`] takes (those in use, padded to a multiple of 4).
+    lanes: usize,
+    /// The mass row of `k[0]`, and of the last stage, is zero: with the closed-form forcing
+    /// on, S's mass row is all in G and the stages need not combine it.
+    start_mass_zero: bool,
+    last_mass_zero: bool,
+}
+
+/// The part of the thrust lanes' forcing integrated in closed form over the current step.
+///
+/// A harmonic's lane is forced by b(t) cos(i omega t), with b = df/dF: for the twelfth
+/// harmonic of the paper's burn that oscillates with a period of half a second, where the
+/// state (a constant thrust, say) may allow steps of a second. Over a step from t0, with
+/// b0 = b(t0), the steps take S~ = S - G instead of S, where
+///
+///   G = (b0_vx Psi, b0_vz Psi, b0_vx Phi, b0_vz Phi, b0_m Phi)   (rows x, z, vx, vz, m)
+///
+/// and Phi, Psi are the basis integrated once and twice from t0 (`thrust::basis_integrals`,
+/// exact). G(t0) = 0, so S~ = S at the step's start, and S = S~ + G at every stage. S~ is
+/// forced by (b(t) - b0) phi(t) and J G alone: b moves slowly (the mass, the flight path),
+/// and J G is 1 / (i omega) of the forcing; the mass row, whose b is constant, is then
+/// exact. The Runge-Kutta stages are those of the state's step, for S~: S is a consistent
+/// approximation of the variational equations' solution of the method's order (no longer
+/// the exact derivative of the computed flight).
+struct Forcing {
+    /// b0 = d(dvx/dt, dvz/dt, dm/dt)/dF at the step's start; zero when off (the table, the
+    /// input, a motor that does not deliver there, omega = 0).
+    b0: [f64; 3],
+    on: bool,
+    /// The basis at the step's start.
+    basis0: [f64; LANES],
+    /// Phi and Psi at the current stage.
+    phi: [f64; LANES],
+    psi: [f64; LANES],
+    /// 1 / (i omega), i = 1..12.
+    inverse_frequency: [f64; HARMONICS],
+    /// b at the last stage where the thrust delivers there (else 0): the next step's b0.
+    b_last: [f64; 3],
+}
+
+impl Forcing {
+    fn off() -> Self {
+        Self {
+            b0: [0.0; 3],
+            on: false,
+            basis0: [0.0; LANES],
+            phi: [0.0; LANES],
+            psi: [0.0; LANES],
+            inverse_frequency: [0.0; HARMONICS],
+            b_last: [0.0; 3],
+        }
+    }
+
+    /// b where the thrust delivers, else 0.
+    fn b(p: &Params, lin: &linearization::Linearization) -> [f64; 3] {
+        let series = p.thrust_model == ThrustModel::Fourier && p.omega > 0.0;
+        if series && lin.delivers {
+            [lin.thrust[0], lin.thrust[1], lin.mass_thrust]
+        } else {
+            [0.0; 3]
+        }
+    }
+
+    /// A step that starts afresh, at a point with linearization `lin` and the basis `basis`.
+    fn start(&mut self, p: &Params, lin: &linearization::Linearization, basis: &[f64; LANES]) {
+        self.b0 = Self::b(p, lin);
+        self.on = self.b0 != [0.0; 3];
+        (self.phi, self.psi) = ([0.0; LANES], [0.0; LANES]);
+        self.basis0 = *basis;
+        if p.thrust_model == ThrustModel::Fourier && p.omega > 0.0 {
+            self.inverse_frequency = std::array::from_fn(|i| 1.0 / ((i + 1) as f64 * p.omega));
+        }
+    }
+
+    /// Phi and Psi at `tau` into the step (the basis there in `basis`).
+    #[inline(always)]
+    fn integrate(&mut self, p: &Params, basis: &[f64; LANES], tau: f64) {
+        let n = lanes(p);
+        thrust::basis_integrals(
+            &self.basis0[1..n],
+            &basis[1..n],
+            &self.inverse_frequency,
+            tau,
+            &mut self.phi[1..n],
+            &mut self.psi[1..n],
+        );
+    }
+
+    /// The forcing's coefficient at a stage with linearization `lin`: b - b0.
+    fn coefficient(&self, p: &Params, lin: &linearization::Linearization) -> [f64; 3] {
+        let b = Self::b(p, lin);
+        if self.on || b != [0.0; 3] {
+            std::array::from_fn(|r| b[r] - self.b0[r])
+        } else {
+            // Off, and the lane forcing as the table's or input's: b dF/dp.
+            [lin.thrust[0], lin.thrust[1], lin.mass_thrust]
+        }
+    }
 }
 
 impl Work {
@@ -61,14 +161,44 @@ impl Work {
             stage: [[0.0; LANES]; ROWS],
             thrust: [0.0; LANES],
             start_valid: false,
+            forcing: Forcing::off(),
+            lanes: LANES,
+            start_mass_zero: false,
+            last_mass_zero: false,
         }
     }
 
     /// The next step starts where the last one taken by [`step`] ended, in the same mode:
     /// its first stage is that step's last (FSAL), as for the state.
     pub fn next_step(&mut self) {
-        self.k[0] = self.k[STAGES - 1];
+        let n = self.lanes;
+        let (first, rest) = self.k.split_at_mut(1);
+        for (first, last) in first[0].iter_mut().zip(&rest[STAGES - 2]) {
+            first[..n].copy_from_slice(&last[..n]);
+        }
         self.start_valid = true;
+        // k[0] was dS~/dt with the step's G; the next step's G starts from zero there, with
+        // b0 the last stage's b: dS~/dt differs by the step's dG/dt and the change of b0.
+        self.start_mass_zero = self.last_mass_zero;
+        let f = &mut self.forcing;
+        if f.on || f.b_last != [0.0; 3] {
+            let [kx, kz, kvx, kvz, km] = &mut self.k[0];
+            let (phi, basis) = (&f.phi, &self.thrust);
+            let d: [f64; 3] = std::array::from_fn(|r| f.b0[r] - f.b_last[r]);
+            self.start_mass_zero &= d[2] == 0.0;
+            for l in 0..n {
+                kx[l] += f.b0[0] * phi[l];
+                kz[l] += f.b0[1] * phi[l];
+                kvx[l] += d[0] * basis[l];
+                kvz[l] += d[1] * basis[l];
+                km[l] += d[2] * basis[l];
+            }
+            f.b0 = f.b_last;
+            f.on = f.b0 != [0.0; 3];
+            f.basis0[..n].copy_from_slice(&basis[..n]);
+            f.phi[..n].fill(0.0);
+            f.psi[..n].fill(0.0);
+        }
     }
 
     /// The next step starts afresh (its first stage is evaluated).
@@ -165,55 +295,84 @@ struct Stage {
 }
 
 impl Stage {
+    /// `basis`: write the series' basis unclipped (the closed-form forcing is on), not dF/dp;
+    /// `Some(true)`: it is there already (the stage before was at the same time).
     fn at(
         p: &Params,
         mode: &Mode,
         t: f64,
         y: &State,
         forces: &Forces,
+        basis: Option<bool>,
         thrust: &mut [f64; LANES],
     ) -> Self {
         let lin = linearization::linearize(p, mode, forces, y);
-        thrust_gradient(p, t, lin.delivers, thrust);
+        match basis {
+            Some(true) => {}
+            Some(false) => thrust_gradient(p, t, true, thrust),
+            None => thrust_gradient(p, t, lin.delivers, thrust),
+        }
         Self { lin }
     }
 
-    /// dS/dt = J S + (df/dF) dF/dp (+ df/dCD in the CD lane) for the sensitivities `s`,
-    /// over `n` lanes (a multiple of 4: the padding lanes are 0 and stay 0).
+    /// dS~/dt = J S + (b - b0) dF/dp - (the position rows) b0 Phi (+ df/dCD in the CD lane)
+    /// at the stage values `s` over `n` lanes (a multiple of 4: the padding lanes are 0 and
+    /// stay 0); `coefficient` is b - b0 (`Forcing::coefficient`). With `CLOSED` (the
+    /// closed-form forcing `f` is on) `s` holds S~ and is left holding S = S~ + G; without,
+    /// S~ = S. The x row (needed only on the rail, for the rail exit's jump) with `x_row`.
     #[inline(always)]
-    /// The x row (needed only on the rail, for the rail exit's jump) with `x_row`.
-    fn derivative(&self, thrust: &[f64; LANES], s: &Lanes, n: usize, x_row: bool, k: &mut Lanes) {
+    #[allow(clippy::too_many_arguments)]
+    fn derivative<const CLOSED: bool>(
+        &self,
+        thrust: &[f64; LANES],
+        coefficient: [f64; 3],
+        f: &Forcing,
+        s: &mut Lanes,
+        n: usize,
+        x_row: bool,
+        k: &mut Lanes,
+    ) {
         let lin = &self.lin;
+        let moves = lin.moves;
         let [kx, kz, kvx, kvz, km] = k;
-        let [_, sz, svx, svz, sm] = s;
+        let [sx, sz, svx, svz, sm] = s;
+        let (b0, phi, psi) = (f.b0, &f.phi[..n], &f.psi[..n]);
+        // d(S - G)/dt = moves S_v - b0 Phi = moves S~_v + (moves - 1) b0 Phi: the second
+        // term only where the rocket stops moving (against the rail's foot) while it burns.
+        let (gx, gz) = ((moves - 1.0) * b0[0], (moves - 1.0) * b0[1]);
         if x_row {
-            for (kx, svx) in kx[..n].iter_mut().zip(&svx[..n]) {
-                *kx = lin.moves * svx;
+            for l in 0..n {
+                kx[l] = moves * svx[l];
+                if CLOSED {
+                    kx[l] += gx * phi[l];
+                    sx[l] += b0[0] * psi[l];
+                }
             }
         }
-        let (j, b, g) = (&lin.accel, &lin.thrust, &thrust[..n]);
-        let (sz, svx, svz, sm) = (&sz[..n], &svx[..n], &svz[..n], &sm[..n]);
+        let (j, c, g) = (&lin.accel, coefficient, &thrust[..n]);
+        let (sz, svx, svz, sm) = (&mut sz[..n], &mut svx[..n], &mut svz[..n], &mut sm[..n]);
         for l in 0..n {
-            kz[l] = lin.moves * svz[l];
-            kvx[l] = j[0][0] * sz[l]
-                + j[0][1] * svx[l]
-                + j[0][2] * svz[l]
-                + j[0][3] * sm[l]
-                + b[0] * g[l];
-            kvz[l] = j[1][0] * sz[l]
-                + j[1][1] * svx[l]
-                + j[1][2] * svz[l]
-                + j[1][3] * sm[l]
-                + b[1] * g[l];
-            km[l] = lin.mass_thrust * g[l];
+            let (mut z, mut vx, mut vz, mut m) = (sz[l], svx[l], svz[l], sm[l]);
+            kz[l] = moves * vz;
+            if CLOSED {
+                kz[l] += gz * phi[l];
+                z += b0[1] * psi[l];
+                vx += b0[0] * phi[l];
+                vz += b0[1] * phi[l];
+                m += b0[2] * phi[l];
+                (sz[l], svx[l], svz[l], sm[l]) = (z, vx, vz, m);
+            }
+            kvx[l] = j[0][0] * z + j[0][1] * vx + j[0][2] * vz + j[0][3] * m + c[0] * g[l];
+            kvz[l] = j[1][0] * z + j[1][1] * vx + j[1][2] * vz + j[1][3] * m + c[1] * g[l];
+            km[l] = c[2] * g[l];
         }
         kvx[CD_LANE] += lin.cd[0];
         kvz[CD_LANE] += lin.cd[1];
     }
 }
 
-/// out = s + h sum_j row[j] k[j], row by row over the lanes in use: the stage values of the
-/// tableau row `row` (`J` its nonzero coefficients).
+/// out = s + h sum_j row[j] k[j], row by row (`rows`) over the lanes in use: the stage
+/// values of the tableau row `row` (`J` its nonzero coefficients).
 #[inline(always)]
 fn combine<const J: usize>(
     s: &Lanes,
@@ -221,11 +380,11 @@ fn combine<const J: usize>(
     row: &[f64],
     h: f64,
     n: usize,
-    first_row: usize,
+    rows: std::ops::Range<usize>,
     out: &mut Lanes,
 ) {
     let c: [f64; J] = std::array::from_fn(|j| h * row[j]);
-    for r in first_row..ROWS {
+    for r in rows {
         let ks: [&[f64]; J] = std::array::from_fn(|j| &k[j][r][..n]);
         let (o, s) = (&mut out[r][..n], &s[r][..n]);
         for l in 0..n {
@@ -292,13 +451,18 @@ fn step_body(
         stage: si,
         thrust,
         start_valid,
+        forcing,
+        lanes: lanes_taken,
+        start_mass_zero,
+        last_mass_zero,
     } = work;
-    let stage = |i: usize, thrust: &mut [f64; LANES]| {
+    *lanes_taken = n;
+    let stage = |i: usize, basis: Option<bool>, thrust: &mut [f64; LANES]| {
         let t = step.t + STAGE_TIMES[i] * step.h;
         let y = &step.stages[i];
         // The forces the state's step computed there (recomputed if it did not say).
         let f = forces[i].unwrap_or_else(|| dynamics::forces(p, *mode, t, y));
-        Stage::at(p, mode, t, y, &f, thrust)
+        Stage::at(p, mode, t, y, &f, basis, thrust)
     };
     let h = step.h;
     // S's x row matters only on the rail (its exit's time depends on it); elsewhere it is
@@ -309,22 +473,54 @@ fn step_body(
         si[ROW_X] = s[ROW_X];
     }
     if !*start_valid {
-        stage(0, thrust).derivative(thrust, s, n, x_row, &mut k[0]);
+        // The basis at the start, unclipped, in case the closed form is on.
+        let series = p.thrust_model == ThrustModel::Fourier;
+        let at = stage(0, series.then_some(false), thrust);
+        forcing.start(p, &at.lin, thrust);
+        if !forcing.on {
+            thrust_gradient(p, step.t, at.lin.delivers, thrust);
+        }
+        // (A copy of S as the first stage's values: only after an event.)
+        *si = *s;
+        let c = forcing.coefficient(p, &at.lin);
+        at.derivative::<false>(thrust, c, forcing, si, n, x_row, &mut k[0]);
         *start_valid = true;
+        *start_mass_zero = c[2] == 0.0;
     }
+    // While the mass rows of the stages so far are zero, the stage's mass row is S's.
+    let mut mass_zero = *start_mass_zero;
     for i in 1..STAGES {
         let row = &TABLEAU[i - 1];
+        let rows = first_row..if mass_zero { ROW_M } else { ROWS };
         match i {
-            1 => combine::<1>(s, k, row, h, n, first_row, si),
-            2 => combine::<2>(s, k, row, h, n, first_row, si),
-            3 => combine::<3>(s, k, row, h, n, first_row, si),
-            4 => combine::<4>(s, k, row, h, n, first_row, si),
-            5 => combine::<5>(s, k, row, h, n, first_row, si),
-            _ => combine::<6>(s, k, row, h, n, first_row, si),
+            1 => combine::<1>(s, k, row, h, n, rows, si),
+            2 => combine::<2>(s, k, row, h, n, rows, si),
+            3 => combine::<3>(s, k, row, h, n, rows, si),
+            4 => combine::<4>(s, k, row, h, n, rows, si),
+            5 => combine::<5>(s, k, row, h, n, rows, si),
+            _ => combine::<6>(s, k, row, h, n, rows, si),
         }
-        let (before, rest) = k.split_at_mut(i);
-        let _ = before;
-        stage(i, thrust).derivative(thrust, si, n, x_row, &mut rest[0]);
+        if mass_zero {
+            si[ROW_M][..n].copy_from_slice(&s[ROW_M][..n]);
+        }
+        let (_, rest) = k.split_at_mut(i);
+        // The last two stages are both at the step's end: their basis and integrals agree.
+        let same_time = STAGE_TIMES[i] == STAGE_TIMES[i - 1];
+        let at = stage(i, forcing.on.then_some(same_time), thrust);
+        let c = forcing.coefficient(p, &at.lin);
+        if forcing.on {
+            if !same_time {
+                forcing.integrate(p, thrust, STAGE_TIMES[i] * h);
+            }
+            at.derivative::<true>(thrust, c, forcing, si, n, x_row, &mut rest[0]);
+        } else {
+            at.derivative::<false>(thrust, c, forcing, si, n, x_row, &mut rest[0]);
+        }
+        mass_zero &= c[2] == 0.0;
+        if i == STAGES - 1 {
+            forcing.b_last = Forcing::b(p, &at.lin);
+            *last_mass_zero = c[2] == 0.0;
+        }
     }
 }
 
@@ -337,7 +533,26 @@ fn step_body(
 /// right-hand sides, 1e7 8e-3 for 8 %. At 1e-13 the tolerance is 1e-7, and the
 /// central-difference tests agree to 1e-6 (tests/sensitivities.rs, docs/sensitivities.md).
 pub fn tolerance(rtol: f64) -> f64 {
-    (1e6 * rtol).min(1e-2)
+    (3e5 * rtol).min(1e-2)
+}
+
+/// The step size the sensitivities' error `error` (scaled to their tolerance) proposes after
+/// a step of size `h`: the elementary rule h (0.8 / error)^(1/5), within 0.2 h and 10 h (at
+/// most h after a rejection). Their safety factor is 0.8, not the state's 0.9: the error of
+/// a harmonic's lane whose forcing the step does not resolve varies with the phase, not
+/// only with h, and the state's predictive controller, fed with it, had the default flight
+/// reject 5 steps in the burn (2 with this rule; `examples/accuracy_sweep.rs`).
+pub fn next_step_size(h: f64, error: f64, after_rejection: bool) -> f64 {
+    let fac = if error == 0.0 {
+        10.0
+    } else {
+        (0.8 * (-0.2 * error.ln()).exp()).clamp(0.2, 10.0)
+    };
+    if after_rejection {
+        h * fac.min(1.0)
+    } else {
+        h * fac
+    }
 }
 
 /// The error estimate of the sensitivities' step from `s` (after [`step`]), on the scale
@@ -363,46 +578,76 @@ unsafe fn error_avx2(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f
 }
 
 #[inline(always)]
+#[allow(clippy::needless_range_loop)] // lane l of several arrays, in chunks of 4 (a vector)
 fn error_body(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f64 {
-    let n = lanes(p).next_multiple_of(4);
-    let s_new = work.end();
-    // The size of each lane's position and velocity vectors (rows x, z and vx, vz), the
-    // larger of the step's two ends.
-    let size = |a: usize, b: usize| -> [f64; LANES] {
-        let mut out = [0.0; LANES];
-        for l in 0..n {
-            let start = s[a][l] * s[a][l] + s[b][l] * s[b][l];
-            let end = s_new[a][l] * s_new[a][l] + s_new[b][l] * s_new[b][l];
-            out[l] = start.max(end).sqrt();
-        }
-        out
-    };
-    let sizes = [size(ROW_X, ROW_Z), size(ROW_VX, ROW_VZ)];
-    let mut sum = [0.0; LANES];
-    for (row, size) in [ROW_Z, ROW_VZ].into_iter().zip(&sizes) {
-        // Floors: 1e-3 of the largest lane of each kind (CD, thrust parameters). With 1e-2
-        // the default flight took 144 steps instead of 156 at rel_tol 1e-10, but a clipped
-        // curve that flames out had derivatives 1e-3 of the largest 2.5e-5 of it off
-        // (tests/python/test_sensitivities.py).
-        let thrust_floor = 1e-3 * size[1..n].iter().fold(0.0, |a: f64, &b| a.max(b));
-        let floors = [1e-3 * size[CD_LANE], thrust_floor];
-        let w: [f64; STAGES] = ERROR_WEIGHTS.map(|e| h * e);
-        let ks: [&[f64]; STAGES] = std::array::from_fn(|j| &work.k[j][row][..n]);
-        for l in 0..n {
-            let mut e = 0.0;
-            for j in 0..STAGES {
-                e += w[j] * ks[j][l];
+    const V: usize = 4;
+    let n = lanes(p).next_multiple_of(V);
+    let (s_new, k) = (work.end(), &work.k);
+    // 1 for the thrust lanes, 0 for CD's: the floors differ by kind.
+    let thrust = |l: usize| f64::from(u8::from(l != CD_LANE));
+    // The size of each lane's position and velocity vectors (rows x, z and vx, vz): the
+    // largest component at either end of the step; and the largest thrust lane's.
+    let mut sizes = [[0.0; LANES]; 2];
+    let mut largest = [[0.0f64; V]; 2];
+    for (g, (a, b)) in [(ROW_X, ROW_Z), (ROW_VX, ROW_VZ)].into_iter().enumerate() {
+        for c in 0..n / V {
+            for i in 0..V {
+                let l = c * V + i;
+                let start = s[a][l].abs().max(s[b][l].abs());
+                let end = s_new[a][l].abs().max(s_new[b][l].abs());
+                let size = start.max(end);
+                sizes[g][l] = size;
+                largest[g][i] = at_least(largest[g][i], size * thrust(l));
             }
-            let scale = rtol * (size[l] + floors[(l != CD_LANE) as usize]) + f64::MIN_POSITIVE;
-            sum[l] += (e / scale) * (e / scale);
         }
     }
-    let worst = sum[..n].iter().fold(0.0, |a: f64, &b| a.max(b));
-    let error = (worst / 2.0).sqrt();
+    // Floors: 1e-3 of the largest lane of each kind (CD, thrust parameters). With 1e-2 the
+    // default flight took 144 steps instead of 156 at rel_tol 1e-10, but a clipped curve that
+    // flames out had derivatives 1e-3 of the largest 2.5e-5 of it off
+    // (tests/python/test_sensitivities.py).
+    let floors = largest.map(|m| 1e-3 * m.into_iter().fold(0.0, at_least));
+    let w: [f64; STAGES] = ERROR_WEIGHTS.map(|e| h * e);
+    let mut worst = [0.0f64; V];
+    for c in 0..n / V {
+        // (The lanes innermost, so that they make the vector.)
+        let mut e = [[0.0; V]; 2];
+        for (j, k) in k.iter().enumerate() {
+            for (e, row) in e.iter_mut().zip([ROW_Z, ROW_VZ]) {
+                for i in 0..V {
+                    e[i] += w[j] * k[row][c * V + i];
+                }
+            }
+        }
+        for i in 0..V {
+            let l = c * V + i;
+            let mut q = 0.0;
+            for (g, e) in e.iter().enumerate() {
+                let size = sizes[g][l];
+                let floor = thrust(l) * floors[g] + (1.0 - thrust(l)) * 1e-3 * size;
+                let e = e[i] / (rtol * (size + floor) + f64::MIN_POSITIVE);
+                q += e * e;
+            }
+            worst[i] = at_least(worst[i], q);
+        }
+    }
+    // (The sum of squares over the two rows, the largest over the lanes; NaN stays NaN.)
+    let error = (worst.into_iter().fold(0.0, at_least) / 2.0).sqrt();
     if error.is_nan() {
         f64::INFINITY
     } else {
         error
+    }
+}
+
+/// The larger of `a` and `b`, `b` if it is NaN: a compare and a blend, which run in vectors
+/// (a fold of `f64::max` over the lanes was a chain of scalar compares, a third of [`error`]'s
+/// time under perf).
+#[inline(always)]
+fn at_least(a: f64, b: f64) -> f64 {
+    if b <= a {
+        a
+    } else {
+        b
     }
 }
 
@@ -416,9 +661,26 @@ pub fn height_at(
     work: &Work,
 ) -> [f64; LANES] {
     let (k, h, t1) = (&work.k, step.h, 1.0 - theta);
+    // The interpolant is S~'s; S = S~ + G, with G's height row b0_vz Psi (`Forcing`).
+    let f = &work.forcing;
+    let mut psi = [0.0; LANES];
+    if f.on {
+        let (mut basis, mut phi) = ([0.0; LANES], [0.0; LANES]);
+        let n = lanes(p);
+        thrust::gradient(p, step.t + theta * h, &mut basis[1..n]);
+        thrust::basis_integrals(
+            &f.basis0[1..n],
+            &basis[1..n],
+            &f.inverse_frequency,
+            theta * h,
+            &mut phi[1..n],
+            &mut psi[1..n],
+        );
+    }
     let mut out = [0.0; LANES];
     for (l, out) in out.iter_mut().enumerate().take(lanes(p)) {
-        let (y0, y1) = (s[ROW_Z][l], work.end()[ROW_Z][l]);
+        let y0 = s[ROW_Z][l];
+        let y1 = work.end()[ROW_Z][l] - f.b0[1] * f.psi[l];
         let dy = y1 - y0;
         let bspl = h * k[0][ROW_Z][l] - dy;
         let r4 = dy - h * k[STAGES - 1][ROW_Z][l] - bspl;
@@ -426,7 +688,7 @@ pub fn height_at(
             * (0..STAGES)
                 .map(|j| DENSE_WEIGHTS[j] * k[j][ROW_Z][l])
                 .sum::<f64>();
-        *out = y0 + theta * (dy + t1 * (bspl + theta * (r4 + t1 * r5)));
+        *out = y0 + theta * (dy + t1 * (bspl + theta * (r4 + t1 * r5))) + f.b0[1] * psi[l];
     }
     out
 }

@@ -125,6 +125,45 @@ pub fn gradient(p: &Params, t: f64, out: &mut [f64]) {
     }
 }
 
+/// The series' basis integrated once and twice from `t0` to `t0 + tau`, in the order of
+/// [`gradient`]: `dphi` = int_t0^t phi and `dpsi` = int_t0^t dphi, in closed form from the
+/// basis at the two ends (`start` at t0, `now` at t, both from [`gradient`]) and
+/// `inverse_frequency[i]` = 1 / ((i + 1) omega). What `tangent.rs` takes out of the
+/// sensitivities' forcing so that the steps need not resolve the harmonics.
+#[inline(always)]
+pub fn basis_integrals(
+    start: &[f64],
+    now: &[f64],
+    inverse_frequency: &[f64; HARMONICS],
+    tau: f64,
+    dphi: &mut [f64],
+    dpsi: &mut [f64],
+) {
+    const H: usize = HARMONICS;
+    dphi[0] = tau;
+    dpsi[0] = 0.5 * tau * tau;
+    // Split into the cos and the sin halves as fixed-size arrays, so that the loop runs in
+    // vectors.
+    let halves = |x: &[f64]| -> [[f64; H]; 2] {
+        std::array::from_fn(|half| std::array::from_fn(|i| x[1 + half * H + i]))
+    };
+    let ([c0, s0], [c1, s1]) = (halves(start), halves(now));
+    let mut out = [[0.0; H]; 4];
+    for i in 0..H {
+        let r = inverse_frequency[i];
+        let (dc, ds) = (c1[i] - c0[i], s1[i] - s0[i]);
+        // cos: int = sin / (k omega); sin: int = -cos / (k omega).
+        out[0][i] = r * ds;
+        out[1][i] = -r * (r * dc + tau * s0[i]);
+        out[2][i] = -r * dc;
+        out[3][i] = r * (tau * c0[i] - r * ds);
+    }
+    dphi[1..1 + H].copy_from_slice(&out[0]);
+    dpsi[1..1 + H].copy_from_slice(&out[1]);
+    dphi[1 + H..1 + 2 * H].copy_from_slice(&out[2]);
+    dpsi[1 + H..1 + 2 * H].copy_from_slice(&out[3]);
+}
+
 /// dF/dt of the command at `t`, N/s (the table's slope on the segment holding `t`).
 pub fn rate(p: &Params, t: f64, harmonics: usize) -> f64 {
     match p.thrust_model {
