@@ -10,6 +10,7 @@
 //! - `single_flight/fmu_in_process_sensitivities/<rtol>`: the in-process flight with
 //!   `sensitivities = true`, reading the 25 gradient outputs of the Fourier coefficients in
 //!   the same fmi2GetReal (the optimizer's gradient flight), at 1e-8 (the default) and 1e-10;
+//! - `single_flight/rust_model_sensitivities/<rtol>`: the same without FMI;
 //! - `long_burn/.../same_fuel`: the same for a burn 10x as long (t_burn 61.6 s) with the same
 //!   propellant (a0 = m_fuel g Isp / t_burn, omega = 2 pi / t_burn), rel_tol 1e-10. The
 //!   thrust (339 N) is then below the lift-off weight (340 N) until 0.57 s of propellant is
@@ -159,6 +160,19 @@ fn benches(c: &mut Criterion) {
                 b.iter(|| {
                     fl.fly_reading(black_box(&vrs), black_box(&values), &gradient)
                         .expect("flight")
+                })
+            },
+        );
+        let with = Params {
+            sensitivities: true,
+            ..p
+        };
+        group.bench_function(
+            BenchmarkId::new("rust_model_sensitivities", format!("{rtol:e}")),
+            |b| {
+                b.iter(|| {
+                    let f = model_flight(black_box(&with), black_box(rtol));
+                    f.outputs(&with).dh_max
                 })
             },
         );

@@ -43,6 +43,7 @@ pub type Lanes = [[f64; LANES]; ROWS];
 
 /// Scratch space of [`step`]: the stage derivatives and the stage values. Kept across steps
 /// by the caller: it is large (22 kB), and zeroing it per step would cost more than the step.
+#[repr(align(64))]
 pub struct Work {
     k: [Lanes; STAGES],
     stage: Lanes,
@@ -146,7 +147,7 @@ impl Forcing {
     fn coefficient(&self, p: &Params, lin: &linearization::Linearization) -> [f64; 3] {
         let b = Self::b(p, lin);
         if self.on || b != [0.0; 3] {
-            std::array::from_fn(|r| b[r] - self.b0[r])
+            [b[0] - self.b0[0], b[1] - self.b0[1], b[2] - self.b0[2]]
         } else {
             // Off, and the lane forcing as the table's or input's: b dF/dp.
             [lin.thrust[0], lin.thrust[1], lin.mass_thrust]
@@ -184,7 +185,7 @@ impl Work {
         if f.on || f.b_last != [0.0; 3] {
             let [kx, kz, kvx, kvz, km] = &mut self.k[0];
             let (phi, basis) = (&f.phi, &self.thrust);
-            let d: [f64; 3] = std::array::from_fn(|r| f.b0[r] - f.b_last[r]);
+            let d = [0, 1, 2].map(|r| f.b0[r] - f.b_last[r]);
             self.start_mass_zero &= d[2] == 0.0;
             for l in 0..n {
                 kx[l] += f.b0[0] * phi[l];
@@ -220,6 +221,7 @@ impl Default for Work {
 
 /// The sensitivities of a flight.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(align(64))]
 pub struct Tangent {
     /// S: d(state row) / d(lane), now.
     pub s: Lanes,
@@ -383,16 +385,21 @@ fn combine<const J: usize>(
     rows: std::ops::Range<usize>,
     out: &mut Lanes,
 ) {
-    let c: [f64; J] = std::array::from_fn(|j| h * row[j]);
+    // (Plain loops over the fixed-size arrays, not `array::from_fn` of slices: in the FMU's
+    // build, with whole-program LTO, those were not inlined, and the loop below then ran
+    // with bounds checks and without vectors: 30 % more instructions in this kernel.)
+    let mut c = [0.0; J];
+    for j in 0..J {
+        c[j] = h * row[j];
+    }
+    let n = n.min(LANES);
     for r in rows {
-        let ks: [&[f64]; J] = std::array::from_fn(|j| &k[j][r][..n]);
-        let (o, s) = (&mut out[r][..n], &s[r][..n]);
         for l in 0..n {
-            let mut acc = s[l];
+            let mut acc = s[r][l];
             for j in 0..J {
-                acc += c[j] * ks[j][l];
+                acc += c[j] * k[j][r][l];
             }
-            o[l] = acc;
+            out[r][l] = acc;
         }
     }
 }
@@ -605,8 +612,14 @@ fn error_body(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f64 {
     // default flight took 144 steps instead of 156 at rel_tol 1e-10, but a clipped curve that
     // flames out had derivatives 1e-3 of the largest 2.5e-5 of it off
     // (tests/python/test_sensitivities.py).
-    let floors = largest.map(|m| 1e-3 * m.into_iter().fold(0.0, at_least));
-    let w: [f64; STAGES] = ERROR_WEIGHTS.map(|e| h * e);
+    let mut floors = [0.0; 2];
+    for (floor, m) in floors.iter_mut().zip(&largest) {
+        *floor = 1e-3 * at_least(at_least(m[0], m[1]), at_least(m[2], m[3]));
+    }
+    let mut w = [0.0; STAGES];
+    for (w, e) in w.iter_mut().zip(ERROR_WEIGHTS) {
+        *w = h * e;
+    }
     let mut worst = [0.0f64; V];
     for c in 0..n / V {
         // (The lanes innermost, so that they make the vector.)

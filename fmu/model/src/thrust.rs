@@ -142,12 +142,13 @@ pub fn basis_integrals(
     const H: usize = HARMONICS;
     dphi[0] = tau;
     dpsi[0] = 0.5 * tau * tau;
-    // Split into the cos and the sin halves as fixed-size arrays, so that the loop runs in
-    // vectors.
-    let halves = |x: &[f64]| -> [[f64; H]; 2] {
-        std::array::from_fn(|half| std::array::from_fn(|i| x[1 + half * H + i]))
-    };
-    let ([c0, s0], [c1, s1]) = (halves(start), halves(now));
+    // The cos and the sin halves as fixed-size arrays, so that the loop runs in vectors.
+    fn half(x: &[f64], k: usize) -> &[f64; HARMONICS] {
+        x[1 + k * HARMONICS..1 + (k + 1) * HARMONICS]
+            .try_into()
+            .expect("12 harmonics")
+    }
+    let (c0, s0, c1, s1) = (half(start, 0), half(start, 1), half(now, 0), half(now, 1));
     let mut out = [[0.0; H]; 4];
     for i in 0..H {
         let r = inverse_frequency[i];
