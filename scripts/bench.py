@@ -616,6 +616,10 @@ def run(args, model: RocketFMU):
             inproc[("sensitivities", rtol)] = crit[k]
             add(f"FMU in process with sensitivities (criterion), rel_tol {rtol:g}", crit[k],
                 None, False, rtol=rtol, kind="sensitivities")
+        k = f"single_flight/rust_model_sensitivities/{rtol:.0e}".replace("e-0", "e-")
+        if k in crit and rtol in errs:
+            add(f"Rust model with sensitivities, no FMI (criterion), rel_tol {rtol:g}", crit[k],
+                None, False, rtol=rtol, kind="rust_model_sensitivities")
     thr_path = OUT / "throughput.json"
     res["throughput"] = json.loads(thr_path.read_text()) if thr_path.is_file() else None
     res["missing"] = ([NO_CRITERION] if not inproc else []) + ([NO_THROUGHPUT] if res["throughput"] is None else [])

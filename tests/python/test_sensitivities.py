@@ -2,9 +2,9 @@
 central differences of ``h_max`` flown through fmpy with the same FMU.
 
 Every flight ends at the apogee (``end_at_apogee``).  The FMU's derivatives are read from a
-flight at rel_tol = REL_TOL (1e-13: the derivatives' own error control runs at 1e6 rel_tol,
-fmu/model/src/tangent.rs (tolerance), and at 1e-12 a clipped curve's small ones were 1.2e-5 of the
-largest off, at 1e-13 a few 1e-6); the differences fly with sensitivities off at
+flight at rel_tol = REL_TOL (1e-13: the derivatives' own error control runs at 3e5 rel_tol,
+fmu/model/src/tangent.rs (tolerance); when it ran at 1e6 rel_tol, at 1e-12 a clipped curve's small
+ones were 1.2e-5 of the largest off, at 1e-13 a few 1e-6); the differences fly with sensitivities off at
 FD_REL_TOL = 1e-14, the FMU's tightest: at 1e-12 the flights that clip the series or flame out
 carry about 2e-8 m of integrator noise in h_max (the step sequence changes with the
 parameters), which over steps of 1 N is 1e-5 of the smaller derivatives; at 1e-14 it is 1e-9 m

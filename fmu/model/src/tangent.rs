@@ -5,10 +5,12 @@
 //! from `linearization.rs`; every thrust parameter acts through the delivered thrust alone,
 //! so df/dp = (df/dF) (dF/dp) with dF/dp from `thrust::gradient`. They are taken through the
 //! very Runge-Kutta stages of each state step ([`step`], with the tableau of
-//! `integrator.rs`): S is then the derivative of the computed flight for the step sizes the
-//! controller chose. Their own error estimate ([`error`], [`tolerance`]) joins the state's in
-//! the step-size control, so the steps (and h_max, within the integrator's accuracy) differ
-//! from a flight without sensitivities. At an event whose time
+//! `integrator.rs`), the series' harmonics with their forcing integrated in closed form over
+//! the step (`Forcing`): S is a solution of the variational equations of the method's
+//! order, no longer the derivative of the computed flight. Their own error estimate
+//! ([`error`], [`tolerance`]) proposes a step size of its own ([`next_step_size`]) beside the
+//! state's, and the smaller one is taken, so the steps (and h_max, within the integrator's
+//! accuracy) differ from a flight without sensitivities. At an event whose time
 //! tau moves with the parameters (lift-off from the pad, rail exit, flame-out, the apogee
 //! stop) the right-hand side jumps from f- to f+ and S jumps by (f- - f+) dtau/dp (see
 //! `Flight::jump`); an event at a fixed time (burn end, a table point) moves nothing. At the
@@ -532,13 +534,14 @@ fn step_body(
 }
 
 /// The relative tolerance of the sensitivities' error control for the state's `rtol`:
-/// 1e6 rtol, at most 1e-2. Looser than the state's because only h_max's derivatives are
-/// published and an optimizer needs them to a few digits: at the default rel_tol 1e-8 the
-/// thrust derivatives are within 7.9e-5 of the largest (the paper's rocket at 0.99 of the
-/// neutral a0, against rel_tol 1e-13; `examples/accuracy_sweep.rs --sensitivities`) and the
-/// default flight takes 57 steps (40 without sensitivities); 3e6 rtol gave 2e-4 for 5 % fewer
-/// right-hand sides, 1e7 8e-3 for 8 %. At 1e-13 the tolerance is 1e-7, and the
-/// central-difference tests agree to 1e-6 (tests/sensitivities.rs, docs/sensitivities.md).
+/// 3e5 rtol, at most 1e-2. Looser than the state's because only h_max's derivatives are
+/// published and an optimizer needs them to a few digits. Measured with
+/// `examples/accuracy_sweep.rs --sensitivities` (the paper's rocket at 0.99 of the neutral a0,
+/// against rel_tol 1e-13) at the default rel_tol 1e-8: the thrust derivatives within 5.4e-5
+/// of the largest in 48 steps (40 without sensitivities); 5e5 rtol gave 7.5e-5 in 45 steps,
+/// 1e6 5.2e-4 in 44. Before the closed-form forcing, 1e6 rtol gave 7.9e-5 in 56 steps. At
+/// 1e-13 the tolerance is 3e-8, and the central-difference tests agree to 1e-6
+/// (tests/sensitivities.rs, docs/sensitivities.md).
 pub fn tolerance(rtol: f64) -> f64 {
     (3e5 * rtol).min(1e-2)
 }

@@ -12,8 +12,9 @@ use rocket3dof_model::{Flight, Outcome, Params, ThrustModel};
 /// apogee's rounding at the tolerance (~1e-8 m) was 3e-5 of a small derivative; a clipped
 /// series' plain central difference with 5 N steps was 1.6e-5 off by truncation (its
 /// difference quotients at 1, 5 and 20 N differ in the 5th digit), 6e-7 with 1 N. The
-/// sensitivities' own tolerance is 1e6 rel_tol (tangent::tolerance): at rel_tol 1e-12 a clipped
-/// series' dh_max/db[11] (1e-3 of the largest) was 1.3e-5 of the largest off, at 1e-13 4e-6.
+/// sensitivities' own tolerance is 3e5 rel_tol (tangent::tolerance); at 1e6 rel_tol, at rel_tol
+/// 1e-12 a clipped series' dh_max/db[11] (1e-3 of the largest) was 1.3e-5 of the largest off,
+/// at 1e-13 4e-6.
 const RTOL: f64 = 1e-13;
 const FD_RTOL: f64 = 1e-14;
 const FD_STEP: f64 = 4.0;
