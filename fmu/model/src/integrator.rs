@@ -241,11 +241,17 @@ where
 /// the PI term: safety 0.9, growth limited to [0.2, 10], no growth right after a rejection).
 #[inline]
 pub fn next_step_size(h: f64, error: f64, after_rejection: bool) -> f64 {
+    elementary_step_size(0.9, h, error, after_rejection)
+}
+
+/// The elementary rule h (safety / error)^(1/5) with the limits of [`next_step_size`].
+#[inline]
+pub fn elementary_step_size(safety: f64, h: f64, error: f64, after_rejection: bool) -> f64 {
     let fac = if error == 0.0 {
         10.0
     } else {
         // error^-0.2 as exp(-0.2 ln(error)): a third of pow's instructions, once a step.
-        (0.9 * (-0.2 * error.ln()).exp()).clamp(0.2, 10.0)
+        (safety * (-0.2 * error.ln()).exp()).clamp(0.2, 10.0)
     };
     if after_rejection {
         h * fac.min(1.0)

@@ -44,7 +44,7 @@ pub type StageForces = [Option<Forces>; STAGES];
 pub type Lanes = [[f64; LANES]; ROWS];
 
 /// Scratch space of [`step`]: the stage derivatives and the stage values. Kept across steps
-/// by the caller: it is large (22 kB), and zeroing it per step would cost more than the step.
+/// by the caller: it is large (24 kB), and zeroing it per step would cost more than the step.
 #[repr(align(64))]
 pub struct Work {
     k: [Lanes; STAGES],
@@ -68,8 +68,8 @@ pub struct Work {
 /// The part of the thrust lanes' forcing integrated in closed form over the current step.
 ///
 /// A harmonic's lane is forced by b(t) cos(i omega t), with b = df/dF: for the twelfth
-/// harmonic of the paper's burn that oscillates with a period of half a second, where the
-/// state (a constant thrust, say) may allow steps of a second. Over a step from t0, with
+/// harmonic of the paper's burn that oscillates with a period of 0.51 s, where the default
+/// flight's steps in the burn are 0.3 to 0.5 s long. Over a step from t0, with
 /// b0 = b(t0), the steps take S~ = S - G instead of S, where
 ///
 ///   G = (b0_vx Psi, b0_vz Psi, b0_vx Phi, b0_vz Phi, b0_m Phi)   (rows x, z, vx, vz, m)
@@ -548,21 +548,12 @@ pub fn tolerance(rtol: f64) -> f64 {
 
 /// The step size the sensitivities' error `error` (scaled to their tolerance) proposes after
 /// a step of size `h`: the elementary rule h (0.8 / error)^(1/5), within 0.2 h and 10 h (at
-/// most h after a rejection). Their safety factor is 0.8, not the state's 0.9: the error of
+/// most h after a rejection; `integrator::elementary_step_size`). Their safety factor is 0.8, not the state's 0.9: the error of
 /// a harmonic's lane whose forcing the step does not resolve varies with the phase, not
 /// only with h, and the state's predictive controller, fed with it, had the default flight
 /// reject 5 steps in the burn (2 with this rule; `examples/accuracy_sweep.rs`).
 pub fn next_step_size(h: f64, error: f64, after_rejection: bool) -> f64 {
-    let fac = if error == 0.0 {
-        10.0
-    } else {
-        (0.8 * (-0.2 * error.ln()).exp()).clamp(0.2, 10.0)
-    };
-    if after_rejection {
-        h * fac.min(1.0)
-    } else {
-        h * fac
-    }
+    crate::integrator::elementary_step_size(0.8, h, error, after_rejection)
 }
 
 /// The error estimate of the sensitivities' step from `s` (after [`step`]), on the scale

@@ -271,6 +271,65 @@ mod tests {
         }
     }
 
+    /// The closed-form integrals of the basis against Simpson's rule on the basis itself
+    /// (the once-integrated one by Simpson on the closed form of the first integral).
+    #[test]
+    fn basis_integrals_match_quadrature() {
+        let p = Params::default();
+        let n = parameter_count(&p);
+        let inverse: [f64; HARMONICS] = std::array::from_fn(|i| 1.0 / ((i + 1) as f64 * p.omega));
+        let basis = |t: f64| {
+            let mut b = [0.0; 1 + 2 * HARMONICS];
+            gradient(&p, t, &mut b);
+            b
+        };
+        let integrals = |t0: f64, tau: f64| {
+            let (mut dphi, mut dpsi) = ([0.0; 1 + 2 * HARMONICS], [0.0; 1 + 2 * HARMONICS]);
+            basis_integrals(
+                &basis(t0),
+                &basis(t0 + tau),
+                &inverse,
+                tau,
+                &mut dphi,
+                &mut dpsi,
+            );
+            (dphi, dpsi)
+        };
+        let simpson = |f: &dyn Fn(f64) -> f64, a: f64, b: f64| {
+            let m = 2000;
+            let h = (b - a) / m as f64;
+            (0..=m)
+                .map(|i| {
+                    let w = if i == 0 || i == m {
+                        1.0
+                    } else {
+                        [2.0, 4.0][i % 2]
+                    };
+                    w * f(a + i as f64 * h)
+                })
+                .sum::<f64>()
+                * h
+                / 3.0
+        };
+        for (t0, tau) in [(0.0, 0.4), (1.3, 0.05), (4.9, 1.2), (2.2, 1e-4)] {
+            let (dphi, dpsi) = integrals(t0, tau);
+            for k in 0..n {
+                let phi = simpson(&|t| basis(t)[k], t0, t0 + tau);
+                let psi = simpson(&|t| integrals(t0, t - t0).0[k], t0, t0 + tau);
+                assert!(
+                    (dphi[k] - phi).abs() < 1e-10,
+                    "Phi {k} {t0} {tau}: {} vs {phi}",
+                    dphi[k]
+                );
+                assert!(
+                    (dpsi[k] - psi).abs() < 1e-10,
+                    "Psi {k} {t0} {tau}: {} vs {psi}",
+                    dpsi[k]
+                );
+            }
+        }
+    }
+
     #[test]
     fn table_interpolates_and_is_zero_outside() {
         let mut p = Params {
