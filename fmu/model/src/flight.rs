@@ -347,7 +347,7 @@ impl Flight {
         let mut rejected = false;
         let mut steps = 0u64;
         let mut start = [0.0; 3];
-        // Scratch space of the sensitivities, only when they are on (22 kB: zeroed once per
+        // Scratch space of the sensitivities, only when they are on (24 kB: zeroed once per
         // call, not per step).
         let mut work = p.sensitivities.then(tangent::Work::new);
         // The forces at every stage of the step being taken, and those of k1.

@@ -110,10 +110,14 @@ impl Forcing {
         }
     }
 
+    /// The closed form is for the series' basis (with a frequency to integrate).
+    fn applies(p: &Params) -> bool {
+        p.thrust_model == ThrustModel::Fourier && p.omega > 0.0
+    }
+
     /// b where the thrust delivers, else 0.
     fn b(p: &Params, lin: &linearization::Linearization) -> [f64; 3] {
-        let series = p.thrust_model == ThrustModel::Fourier && p.omega > 0.0;
-        if series && lin.delivers {
+        if Self::applies(p) && lin.delivers {
             [lin.thrust[0], lin.thrust[1], lin.mass_thrust]
         } else {
             [0.0; 3]
@@ -126,7 +130,7 @@ impl Forcing {
         self.on = self.b0 != [0.0; 3];
         (self.phi, self.psi) = ([0.0; LANES], [0.0; LANES]);
         self.basis0 = *basis;
-        if p.thrust_model == ThrustModel::Fourier && p.omega > 0.0 {
+        if Self::applies(p) {
             self.inverse_frequency = std::array::from_fn(|i| 1.0 / ((i + 1) as f64 * p.omega));
         }
     }
@@ -134,15 +138,14 @@ impl Forcing {
     /// Phi and Psi at `tau` into the step (the basis there in `basis`).
     #[inline(always)]
     fn integrate(&mut self, p: &Params, basis: &[f64; LANES], tau: f64) {
-        let n = lanes(p);
-        thrust::basis_integrals(
-            &self.basis0[1..n],
-            &basis[1..n],
-            &self.inverse_frequency,
-            tau,
-            &mut self.phi[1..n],
-            &mut self.psi[1..n],
-        );
+        let Self {
+            basis0,
+            inverse_frequency,
+            phi,
+            psi,
+            ..
+        } = self;
+        integrals(p, basis0, inverse_frequency, basis, tau, phi, psi);
     }
 
     /// The forcing's coefficient at a stage with linearization `lin`: b - b0.
@@ -292,6 +295,40 @@ pub fn thrust_gradient(p: &Params, t: f64, delivers: bool, out: &mut [f64; LANES
     }
 }
 
+/// Phi and Psi (into `phi`, `psi`) of the thrust lanes at `tau` into a step whose basis was
+/// `basis0` at its start and is `basis` there (`thrust::basis_integrals`).
+#[inline(always)]
+fn integrals(
+    p: &Params,
+    basis0: &[f64; LANES],
+    inverse_frequency: &[f64; HARMONICS],
+    basis: &[f64; LANES],
+    tau: f64,
+    phi: &mut [f64; LANES],
+    psi: &mut [f64; LANES],
+) {
+    let n = lanes(p);
+    thrust::basis_integrals(
+        &basis0[1..n],
+        &basis[1..n],
+        inverse_frequency,
+        tau,
+        &mut phi[1..n],
+        &mut psi[1..n],
+    );
+}
+
+/// What a stage writes into the thrust lanes' dF/dp.
+#[derive(Clone, Copy)]
+enum Basis {
+    /// dF/dp of the delivered thrust (0 where the motor does not deliver).
+    Delivered,
+    /// The series' basis, unclipped (the closed-form forcing is on).
+    Unclipped,
+    /// Nothing: the stage before was at the same time and wrote the unclipped basis.
+    Kept,
+}
+
 /// What the variational equations need at one stage: the partial derivatives, and dF/dp
 /// (written into `thrust`, the lanes in use).
 struct Stage {
@@ -299,22 +336,21 @@ struct Stage {
 }
 
 impl Stage {
-    /// `basis`: write the series' basis unclipped (the closed-form forcing is on), not dF/dp;
-    /// `Some(true)`: it is there already (the stage before was at the same time).
+    /// `basis`: what to write into `thrust`.
     fn at(
         p: &Params,
         mode: &Mode,
         t: f64,
         y: &State,
         forces: &Forces,
-        basis: Option<bool>,
+        basis: Basis,
         thrust: &mut [f64; LANES],
     ) -> Self {
         let lin = linearization::linearize(p, mode, forces, y);
         match basis {
-            Some(true) => {}
-            Some(false) => thrust_gradient(p, t, true, thrust),
-            None => thrust_gradient(p, t, lin.delivers, thrust),
+            Basis::Kept => {}
+            Basis::Unclipped => thrust_gradient(p, t, true, thrust),
+            Basis::Delivered => thrust_gradient(p, t, lin.delivers, thrust),
         }
         Self { lin }
     }
@@ -466,7 +502,7 @@ fn step_body(
         last_mass_zero,
     } = work;
     *lanes_taken = n;
-    let stage = |i: usize, basis: Option<bool>, thrust: &mut [f64; LANES]| {
+    let stage = |i: usize, basis: Basis, thrust: &mut [f64; LANES]| {
         let t = step.t + STAGE_TIMES[i] * step.h;
         let y = &step.stages[i];
         // The forces the state's step computed there (recomputed if it did not say).
@@ -482,11 +518,17 @@ fn step_body(
         si[ROW_X] = s[ROW_X];
     }
     if !*start_valid {
-        // The basis at the start, unclipped, in case the closed form is on.
-        let series = p.thrust_model == ThrustModel::Fourier;
-        let at = stage(0, series.then_some(false), thrust);
+        // The basis at the start, unclipped, in case the closed form is on (it is not where
+        // the motor does not deliver: then dF/dp, which is 0).
+        let applies = Forcing::applies(p);
+        let basis = if applies {
+            Basis::Unclipped
+        } else {
+            Basis::Delivered
+        };
+        let at = stage(0, basis, thrust);
         forcing.start(p, &at.lin, thrust);
-        if !forcing.on {
+        if applies && !forcing.on {
             thrust_gradient(p, step.t, at.lin.delivers, thrust);
         }
         // (A copy of S as the first stage's values: only after an event.)
@@ -515,7 +557,12 @@ fn step_body(
         let (_, rest) = k.split_at_mut(i);
         // The last two stages are both at the step's end: their basis and integrals agree.
         let same_time = STAGE_TIMES[i] == STAGE_TIMES[i - 1];
-        let at = stage(i, forcing.on.then_some(same_time), thrust);
+        let basis = match (forcing.on, same_time) {
+            (false, _) => Basis::Delivered,
+            (true, false) => Basis::Unclipped,
+            (true, true) => Basis::Kept,
+        };
+        let at = stage(i, basis, thrust);
         let c = forcing.coefficient(p, &at.lin);
         if forcing.on {
             if !same_time {
@@ -673,15 +720,16 @@ pub fn height_at(
     let mut psi = [0.0; LANES];
     if f.on {
         let (mut basis, mut phi) = ([0.0; LANES], [0.0; LANES]);
-        let n = lanes(p);
-        thrust::gradient(p, step.t + theta * h, &mut basis[1..n]);
-        thrust::basis_integrals(
-            &f.basis0[1..n],
-            &basis[1..n],
+        thrust_gradient(p, step.t + theta * h, true, &mut basis);
+        let tau = theta * h;
+        integrals(
+            p,
+            &f.basis0,
             &f.inverse_frequency,
-            theta * h,
-            &mut phi[1..n],
-            &mut psi[1..n],
+            &basis,
+            tau,
+            &mut phi,
+            &mut psi,
         );
     }
     let mut out = [0.0; LANES];
