@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{e29bcc6f-090b-b32b-9944-ad38991ba638}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{2f9bd8fc-ea08-4b1a-f455-c3cc1ce3c533}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -78,7 +78,7 @@
     <ScalarVariable name="m_fuel" valueReference="1" description="propellant mass; must be less than m0" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" start="10.84" min="0" max="10000000"/>
     </ScalarVariable>
-    <ScalarVariable name="Isp" valueReference="2" description="specific impulse; mdot = F / (g Isp)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Isp" valueReference="2" description="specific impulse; mdot = F / (g0 Isp)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" start="196.5" min="0" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="t_burn" valueReference="3" description="burn window: thrust acts for 0 &lt;= t &lt; t_burn while propellant remains" causality="parameter" variability="tunable" initial="exact">
@@ -102,7 +102,10 @@
     <ScalarVariable name="alpha_T" valueReference="9" description="thrust angle to the velocity vector" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0" min="-1.5707963267948966" max="1.5707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="10" description="gravity (constant), also in mdot = F / (g Isp)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="g" valueReference="10" description="gravity (constant)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s2" start="9.81" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="g0" valueReference="393" description="standard gravity of the specific impulse: exhaust velocity g0 Isp, mdot = F / (g0 Isp) (the paper&apos;s 9.81; not the flight&apos;s g)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" start="9.81" min="0" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="gamma0" valueReference="11" description="launch flight-path angle" causality="parameter" variability="fixed" initial="exact">
@@ -1254,7 +1257,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="278"/>
       <Unknown index="279"/>
       <Unknown index="280"/>
       <Unknown index="281"/>
@@ -1370,9 +1372,9 @@
       <Unknown index="391"/>
       <Unknown index="392"/>
       <Unknown index="393"/>
+      <Unknown index="394"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="278"/>
       <Unknown index="279"/>
       <Unknown index="280"/>
       <Unknown index="281"/>
@@ -1488,6 +1490,7 @@
       <Unknown index="391"/>
       <Unknown index="392"/>
       <Unknown index="393"/>
+      <Unknown index="394"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -7,15 +7,19 @@ use crate::curves::{self, flyable, Fit, FourierSeries, STEP_WIDTH};
 use crate::sqp::Constraints;
 use crate::variables::{Value, Variables};
 
-/// The vehicle data the host needs: lift-off mass, propellant, specific impulse, gravity and
-/// burn window. The FMU's start values of `m0`, `m_fuel`, `Isp`, `g`, `t_burn` give the
-/// paper's vehicle (Table 1): `Vehicle::from_defaults`.
+/// The vehicle data the host needs: lift-off mass, propellant, specific impulse, gravity,
+/// the specific impulse's standard gravity and burn window. The FMU's start values of `m0`,
+/// `m_fuel`, `Isp`, `g`, `g0`, `t_burn` give the paper's vehicle (Table 1):
+/// `Vehicle::from_defaults`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Vehicle {
     pub m0: f64,
     pub m_fuel: f64,
     pub isp: f64,
+    /// Gravity of the flight, m/s2 (the weight).
     pub g: f64,
+    /// Standard gravity of the specific impulse, m/s2: exhaust velocity g0 Isp.
+    pub g0: f64,
     pub t_burn: f64,
 }
 
@@ -28,6 +32,7 @@ impl Vehicle {
         m_fuel: 10.84,
         isp: 196.5,
         g: 9.81,
+        g0: 9.81,
         t_burn: 6.16,
     };
 
@@ -39,13 +44,15 @@ impl Vehicle {
             m_fuel: start("m_fuel")?,
             isp: start("Isp")?,
             g: start("g")?,
+            // An FMU built before `g0` was its own parameter used `g` for it.
+            g0: start("g0").or_else(|_| start("g"))?,
             t_burn: start("t_burn")?,
         })
     }
 
     /// Total impulse of the propellant, N s.
     pub fn impulse(&self) -> f64 {
-        self.m_fuel * self.g * self.isp
+        self.m_fuel * self.g0 * self.isp
     }
 
     /// The constant thrust that burns the propellant in t_burn, N.
@@ -696,6 +703,7 @@ mod tests {
             m_fuel: 12.0,
             isp: 210.0,
             g: 9.8,
+            g0: 9.8,
             t_burn: 5.0,
         };
         assert_eq!(v, want);

@@ -204,7 +204,7 @@ pub fn report(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> String {
         s.fuel_used_kg, vehicle.m_fuel
     );
     let excess = impulse - fuel;
-    let (kg, pct) = (excess / (vehicle.g * vehicle.isp), 100.0 * excess / fuel);
+    let (kg, pct) = (excess / (vehicle.g0 * vehicle.isp), 100.0 * excess / fuel);
     if kg > FUEL_TOLERANCE_KG {
         let _ = writeln!(
             out,
@@ -345,6 +345,7 @@ mod tests {
         m_fuel: 10.0,
         isp: 200.0,
         g: 10.0,
+        g0: 10.0,
         t_burn: 5.0,
     };
     const SIZES: Sizes = Sizes {

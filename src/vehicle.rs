@@ -275,7 +275,7 @@ pub fn with_motor(
     let v = Vehicle {
         m0: dry + h.total_mass_kg,
         m_fuel: h.prop_mass_kg,
-        isp: impulse / (h.prop_mass_kg * base.g),
+        isp: impulse / (h.prop_mass_kg * base.g0),
         t_burn: points[points.len() - 1].0,
         ..*base
     };
@@ -337,13 +337,14 @@ fn real(setup: &[(String, Value)], name: &str) -> Option<f64> {
     })
 }
 
-/// The vehicle with the Real values `setup` gives for m0, m_fuel, Isp, g and t_burn.
+/// The vehicle with the Real values `setup` gives for m0, m_fuel, Isp, g, g0 and t_burn.
 fn vehicle_of(base: Vehicle, setup: &[(String, Value)]) -> Vehicle {
     Vehicle {
         m0: real(setup, "m0").unwrap_or(base.m0),
         m_fuel: real(setup, "m_fuel").unwrap_or(base.m_fuel),
         isp: real(setup, "Isp").unwrap_or(base.isp),
         g: real(setup, "g").unwrap_or(base.g),
+        g0: real(setup, "g0").unwrap_or(base.g0),
         t_burn: real(setup, "t_burn").unwrap_or(base.t_burn),
     }
 }
@@ -467,8 +468,13 @@ pub fn resolve(
         ("m_fuel", vehicle.m_fuel),
         ("Isp", vehicle.isp),
         ("g", vehicle.g),
+        ("g0", vehicle.g0),
         ("t_burn", vehicle.t_burn),
     ] {
+        // (An FMU built before `g0` was its own parameter has none.)
+        if variables.get(name).is_err() {
+            continue;
+        }
         before.push((name.into(), x.into()));
     }
     if let Some(rail) = cli.rail_length {
@@ -629,7 +635,7 @@ mod tests {
         let (v, notes) = with_motor(&base, c.eng.as_ref().unwrap(), &c.points, f.dry_mass).unwrap();
         assert_eq!((v.m0, v.m_fuel, v.t_burn), (15.5, 2.0, 4.5));
         // (0, 0) is prepended: 0.5 * 0.5 * 1000 + 3.5 * 1000 + 0.5 * 0.5 * 1000 = 4000 N s.
-        assert!((v.isp * 2.0 * base.g - 4000.0).abs() < 1e-9, "{}", v.isp);
+        assert!((v.isp * 2.0 * base.g0 - 4000.0).abs() < 1e-9, "{}", v.isp);
         assert!(notes.iter().all(|n| !n.contains("no dry mass")));
         let (v, notes) = with_motor(&base, c.eng.as_ref().unwrap(), &c.points, None).unwrap();
         assert!((v.m0 - (34.68 - 10.84 + 3.5)).abs() < 1e-12);

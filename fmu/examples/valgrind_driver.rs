@@ -79,7 +79,7 @@ fn instantiate(cb: &CallbackFunctions, logging: bool) -> Component {
 }
 
 fn vr(name: &str) -> u32 {
-    vars::by_name(name).unwrap().position as u32
+    vars::by_name(name).unwrap().vr()
 }
 
 fn check(s: Status, want: Status, what: &str) {
@@ -100,7 +100,7 @@ fn init(c: Component) {
 
 fn set(c: Component, name: &str, x: f64) {
     let v = vars::by_name(name).unwrap();
-    let r = v.position as u32;
+    let r = v.vr();
     let s = unsafe {
         match v.var.ty {
             Type::Real => fmi2SetReal(c, &r, 1, &x),
@@ -115,7 +115,7 @@ fn set(c: Component, name: &str, x: f64) {
 fn read_outputs(c: Component) -> f64 {
     let reals: Vec<u32> = vars::scalars()
         .filter(|s| s.var.kind == Kind::Output && s.var.ty == Type::Real)
-        .map(|s| s.position as u32)
+        .map(|s| s.vr())
         .collect();
     let mut x = vec![0.0; reals.len()];
     unsafe {

@@ -213,7 +213,7 @@ fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
 fn write_variable(w: &mut Writer<Vec<u8>>, s: Scalar) -> io::Result<()> {
     let v = s.var;
     let (name, description) = (s.name(), s.description());
-    let vr = s.position.to_string();
+    let vr = s.vr().to_string();
     let (causality, variability, initial) = attributes(v.kind, v.ty);
     let mut attrs = vec![
         ("name", name.as_str()),
@@ -310,7 +310,7 @@ mod tests {
             let needle = format!(
                 "<ScalarVariable name=\"{}\" valueReference=\"{}\"",
                 s.name(),
-                s.position
+                s.vr()
             );
             assert_eq!(xml.matches(&needle).count(), 1, "{}", s.name());
         }

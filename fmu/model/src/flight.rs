@@ -41,6 +41,24 @@ pub enum Outcome {
     Ended,
 }
 
+/// Why a flight ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum End {
+    /// Ground impact (with `after_impact = end`; with `rest` the flight goes on in time).
+    Impact,
+    /// The apogee, with `end_at_apogee`.
+    Apogee,
+}
+
+impl std::fmt::Display for End {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(match self {
+            End::Impact => "ground impact",
+            End::Apogee => "apogee (end_at_apogee)",
+        })
+    }
+}
+
 /// Why the integration could not continue.
 #[derive(Clone, Debug, PartialEq)]
 pub enum FlightError {
@@ -794,6 +812,32 @@ impl Flight {
                 }
             }
         }
+    }
+
+    /// Why the flight is over, once it is.
+    pub fn end(&self) -> Option<End> {
+        match self.phase {
+            Phase::Ended if self.landed => Some(End::Impact),
+            Phase::Ended => Some(End::Apogee),
+            _ => None,
+        }
+    }
+
+    /// Whether the parameters may change from `old` to `new` in the middle of this flight:
+    /// they must be consistent with each other, and propellant already burned cannot be
+    /// taken back (a lower `m_fuel` would put the mass below the new dry mass). The message
+    /// names the variables and the rule.
+    pub fn retune(&self, old: &Params, new: &Params) -> Result<(), String> {
+        new.check_consistency()?;
+        let burned = self.burned(new);
+        if new.m_fuel < old.m_fuel && new.m_fuel < burned {
+            return Err(format!(
+                "m_fuel = {} kg must not be less than the {burned} kg of propellant already \
+                 burned",
+                new.m_fuel
+            ));
+        }
+        Ok(())
     }
 
     /// Mass now, kg.

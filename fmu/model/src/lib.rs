@@ -31,5 +31,5 @@ pub mod thrust;
 pub mod vars;
 pub mod wind;
 
-pub use flight::{Flight, FlightError, Outcome, Outputs, Stats};
+pub use flight::{End, Flight, FlightError, Outcome, Outputs, Stats};
 pub use params::{AfterImpact, DragModel, Params, ThrustModel};

@@ -70,8 +70,12 @@ pub struct Params {
     pub cl: f64,
     /// Thrust angle to the velocity vector, rad.
     pub alpha_t: f64,
-    /// Gravity, m/s2 (also the g of mdot = F / (g Isp)).
+    /// Gravity, m/s2.
     pub g: f64,
+    /// Standard gravity of the specific impulse, m/s2: the exhaust velocity is g0 Isp and
+    /// mdot = F / (g0 Isp). Its own parameter, so that varying the flight's `g` leaves the
+    /// motor alone.
+    pub g0: f64,
     /// Launch flight-path angle, rad.
     pub gamma0: f64,
     /// Launch speed, m/s (the paper's small start value that avoids the 1/V singularity).
@@ -126,9 +130,9 @@ pub const PAPER_ISP: f64 = 196.5;
 pub const PAPER_T_BURN: f64 = 6.16;
 pub const PAPER_G: f64 = 9.81;
 
-/// The constant thrust that burns `m_fuel` in `t_burn`: m_fuel g Isp / t_burn.
-pub fn neutral_thrust(m_fuel: f64, g: f64, isp: f64, t_burn: f64) -> f64 {
-    m_fuel * g * isp / t_burn
+/// The constant thrust that burns `m_fuel` in `t_burn`: m_fuel g0 Isp / t_burn.
+pub fn neutral_thrust(m_fuel: f64, g0: f64, isp: f64, t_burn: f64) -> f64 {
+    m_fuel * g0 * isp / t_burn
 }
 
 impl Default for Params {
@@ -157,6 +161,7 @@ impl Default for Params {
             cl: 0.0,
             alpha_t: 0.0,
             g: PAPER_G,
+            g0: PAPER_G,
             gamma0: 89.99_f64.to_radians(),
             v0: 1e-3,
             rail_length: 0.0,
@@ -197,9 +202,9 @@ impl Params {
         self.m0 - self.m_fuel
     }
 
-    /// Effective exhaust velocity g Isp, m/s.
+    /// Effective exhaust velocity g0 Isp, m/s.
     pub fn exhaust_velocity(&self) -> f64 {
-        self.g * self.isp
+        self.g0 * self.isp
     }
 
     /// The rules that tie several parameters together (single values are checked when set).

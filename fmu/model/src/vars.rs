@@ -134,6 +134,11 @@ pub enum Access {
 
 /// One row of the table: a scalar (`len` 1) or an array `name[1..len]`.
 pub struct Variable {
+    /// The value reference of the first scalar; an array's element `k` (0-based) has
+    /// `vr + k`. Fixed: hosts save set-ups by value reference, so a variable keeps its
+    /// number for good (`modelDescription/value_references.csv` holds the published ones,
+    /// a test holds the table to it) and a new variable takes a number never used before.
+    pub vr: u32,
     pub name: &'static str,
     pub len: usize,
     pub ty: Type,
@@ -206,10 +211,11 @@ macro_rules! output {
     };
 }
 
-/// The table's rows, in index order.
+/// The table's rows, in the order of the model description.
 macro_rules! row {
-    ($name:literal, $len:expr, $ty:expr, $kind:ident, $unit:expr, $rule:expr, $access:expr, $description:literal) => {
+    ($vr:literal, $name:literal, $len:expr, $ty:expr, $kind:ident, $unit:expr, $rule:expr, $access:expr, $description:literal) => {
         Variable {
+            vr: $vr,
             name: $name,
             len: $len,
             ty: $ty,
@@ -234,78 +240,80 @@ const BIG: f64 = 1e9;
 
 use Type::{Boolean, Integer, Real};
 
-/// Every variable, in index order: parameters, the input, then the outputs. One row per
-/// line: name, length, type, kind, unit, rule, field, description.
+/// Every variable, in the order of the model description: parameters, the input, then the
+/// outputs. One row per line: value reference, name, length, type, kind, unit, rule, field,
+/// description.
 #[rustfmt::skip]
 pub const VARIABLES: &[Variable] = &[
-    row!("m0", 1, Real, FixedParameter, KG, positive(1e7), param!(m0), "lift-off mass (with propellant)"),
-    row!("m_fuel", 1, Real, TunableParameter, KG, range(0.0, 1e7), param!(m_fuel), "propellant mass; must be less than m0"),
-    row!("Isp", 1, Real, TunableParameter, S, positive(1e5), param!(isp), "specific impulse; mdot = F / (g Isp)"),
-    row!("t_burn", 1, Real, TunableParameter, S, positive(1e5), param!(t_burn), "burn window: thrust acts for 0 <= t < t_burn while propellant remains"),
-    row!("S_ref", 1, Real, TunableParameter, Some("m2"), range(0.0, 1e3), param!(s_ref), "aerodynamic reference area"),
-    row!("d", 1, Real, TunableParameter, M, positive(1e3), param!(d), "body diameter (skin-friction wetted area pi d L)"),
-    row!("L", 1, Real, TunableParameter, M, positive(1e3), param!(l), "body length (skin-friction Reynolds number)"),
-    row!("CD", 1, Real, TunableParameter, None, range(0.0, 1e3), param!(cd), "drag coefficient, D = q S_ref CD"),
-    row!("CL", 1, Real, TunableParameter, None, range(-1e3, 1e3), param!(cl), "lift coefficient, L = q S_ref CL"),
-    row!("alpha_T", 1, Real, TunableParameter, RAD, range(-PI / 2.0, PI / 2.0), param!(alpha_t), "thrust angle to the velocity vector"),
-    row!("g", 1, Real, TunableParameter, Some("m/s2"), positive(1e3), param!(g), "gravity (constant), also in mdot = F / (g Isp)"),
-    row!("gamma0", 1, Real, FixedParameter, RAD, range(0.0, PI), param!(gamma0), "launch flight-path angle"),
-    row!("V0", 1, Real, FixedParameter, MPS, range(0.0, 1e4), param!(v0), "speed at lift-off (the paper's small start value)"),
-    row!("rail_length", 1, Real, FixedParameter, M, range(0.0, 1e4), param!(rail_length), "launch rail length; 0 for none"),
-    row!("skin_friction", 1, Boolean, TunableParameter, None, Rule::None, param!(skin_friction), "add skin-friction drag (paper eq. 2.8 to 2.10)"),
-    row!("geopotential", 1, Boolean, TunableParameter, None, Rule::None, param!(geopotential), "convert geometric altitude to geopotential before the ISA (as JSBSim); false: altitude enters the ISA as geopotential (as MATLAB atmosisa)"),
-    row!("end_at_apogee", 1, Boolean, TunableParameter, None, Rule::None, param!(end_at_apogee), "end the flight at apogee, as at ground impact"),
-    row!("rel_tol", 1, Real, TunableParameter, None, range(1e-14, 1e-2), param!(rel_tol), "integrator relative tolerance when the host's experiment defines none"),
-    row!("thrust_model", 1, Type::Enumeration(ThrustModel::TYPE), FixedParameter, None, Rule::None, param!(thrust_model), "how the thrust is given"),
-    row!("a0", 1, Real, TunableParameter, N, range(-BIG, BIG), param!(a0), "Fourier constant term (default: the neutral thrust m_fuel g Isp / t_burn of Table 1)"),
-    row!("a", HARMONICS, Real, TunableParameter, N, range(-BIG, BIG), param!(a[]), "Fourier cosine coefficient of harmonic {}"),
-    row!("b", HARMONICS, Real, TunableParameter, N, range(-BIG, BIG), param!(b[]), "Fourier sine coefficient of harmonic {}"),
-    row!("omega", 1, Real, TunableParameter, Some("rad/s"), range(0.0, 1e6), param!(omega), "Fourier fundamental frequency (default 2 pi / t_burn of Table 1)"),
-    row!("table_n", 1, Integer, TunableParameter, None, range(2.0, TABLE_POINTS as f64), param!(table_n), "number of thrust table points in use"),
-    row!("table_t", TABLE_POINTS, Real, TunableParameter, S, range(0.0, 1e5), param!(table_t[]), "thrust table time {}; increasing over the first table_n points"),
-    row!("table_F", TABLE_POINTS, Real, TunableParameter, N, range(0.0, BIG), param!(table_f[]), "thrust table value {}"),
-    row!("drag_model", 1, Type::Enumeration(DragModel::TYPE), FixedParameter, None, Rule::None, param!(drag_model), "how the drag coefficient is given"),
-    row!("cd_table_n", 1, Integer, TunableParameter, None, range(2.0, CD_TABLE_POINTS as f64), param!(cd_table_n), "number of CD(Mach) table points in use for drag_model = mach_table"),
-    row!("cd_table_mach", CD_TABLE_POINTS, Real, TunableParameter, None, range(0.0, 100.0), param!(cd_table_mach[]), "CD table Mach number {} (of the air-relative speed); strictly increasing over the first cd_table_n points"),
-    row!("cd_table_cd", CD_TABLE_POINTS, Real, TunableParameter, None, range(0.0, 1e3), param!(cd_table_cd[]), "CD table drag coefficient {}; linear between points, constant beyond the ends"),
-    row!("h0", 1, Real, FixedParameter, M, range(-5e3, 3e4), param!(h0), "launch-site elevation above sea level; the ISA is evaluated at h0 + h (within the ISA 1976 range from -5 km; at most 30 km, a balloon launch)"),
-    row!("wind_n", 1, Integer, TunableParameter, None, range(0.0, WIND_POINTS as f64), param!(wind_n), "number of wind profile points in use; 0: calm air"),
-    row!("wind_h", WIND_POINTS, Real, TunableParameter, M, range(0.0, 1e5), param!(wind_h[]), "wind profile height {} above the pad; strictly increasing over the first wind_n points"),
-    row!("wind_speed", WIND_POINTS, Real, TunableParameter, MPS, range(-200.0, 200.0), param!(wind_speed[]), "horizontal wind at profile point {}, positive blowing towards +r; linear in height between points, constant beyond the ends"),
-    row!("after_impact", 1, Type::Enumeration(AfterImpact::TYPE), FixedParameter, None, Rule::None, param!(after_impact), "what happens at ground impact"),
-    row!("sensitivities", 1, Boolean, FixedParameter, None, Rule::None, param!(sensitivities), "integrate the forward sensitivities beside the flight and publish dh_max_da0, dh_max_da, dh_max_db, dh_max_dtable_F, dh_max_dCD"),
-    row!("F_in", 1, Real, Input, N, range(-BIG, BIG), param!(f_in), "thrust input for thrust_model = input; negative values deliver no thrust"),
-    row!("h", 1, Real, Output, M, Rule::None, output!(h), "height above the launch pad"),
-    row!("r", 1, Real, Output, M, Rule::None, output!(r), "downrange distance"),
-    row!("V", 1, Real, Output, MPS, Rule::None, output!(v), "speed"),
-    row!("gamma", 1, Real, Output, RAD, Rule::None, output!(gamma), "flight-path angle"),
-    row!("vx", 1, Real, Output, MPS, Rule::None, output!(vx), "horizontal velocity"),
-    row!("vz", 1, Real, Output, MPS, Rule::None, output!(vz), "vertical velocity"),
-    row!("m", 1, Real, Output, KG, Rule::None, output!(m), "mass"),
-    row!("F", 1, Real, Output, N, Rule::None, output!(f), "delivered thrust"),
-    row!("D", 1, Real, Output, N, Rule::None, output!(d), "drag"),
-    row!("q", 1, Real, Output, Some("Pa"), Rule::None, output!(q), "dynamic pressure of the air-relative speed"),
-    row!("rho", 1, Real, Output, Some("kg/m3"), Rule::None, output!(rho), "air density"),
-    row!("mach", 1, Real, Output, None, Rule::None, output!(mach), "Mach number of the air-relative speed"),
-    row!("accel", 1, Real, Output, Some("m/s2"), Rule::None, output!(accel), "rate of change of speed dV/dt"),
-    row!("h_max", 1, Real, Output, M, Rule::None, output!(h_max), "highest altitude so far (apogee once apogee_reached), located by root finding"),
-    row!("t_apogee", 1, Real, Output, S, Rule::None, output!(t_apogee), "time of h_max"),
-    row!("apogee_reached", 1, Boolean, Output, None, Rule::None, output!(apogee_reached), "the vertical velocity has crossed zero downwards"),
-    row!("fuel_used", 1, Real, Output, KG, Rule::None, output!(fuel_used), "propellant burned"),
-    row!("fuel_remaining", 1, Real, Output, KG, Rule::None, output!(fuel_remaining), "propellant left"),
-    row!("impulse", 1, Real, Output, Some("N.s"), Rule::None, output!(impulse), "total impulse delivered"),
-    row!("negative_impulse", 1, Real, Output, Some("N.s"), Rule::None, output!(negative_impulse), "integral of the negative part of the thrust command over the burn (not delivered)"),
-    row!("altitude", 1, Real, Output, M, Rule::None, output!(altitude), "altitude above sea level, h0 + h"),
-    row!("q_max", 1, Real, Output, Some("Pa"), Rule::None, output!(q_max), "largest dynamic pressure so far"),
-    row!("mach_max", 1, Real, Output, None, Rule::None, output!(mach_max), "largest Mach number so far"),
-    row!("g_load_max", 1, Real, Output, None, Rule::None, output!(g_load_max), "largest |thrust + aerodynamic force| / (m * 9.80665) so far: what an accelerometer in the payload reads, rail and pad reactions excluded"),
-    row!("v_rail", 1, Real, Output, MPS, Rule::None, output!(v_rail), "speed at rail exit (without a rail: at lift-off); 0 before"),
-    row!("landed", 1, Boolean, Output, None, Rule::None, output!(landed), "the vehicle has hit the ground (with after_impact = rest it stays there)"),
-    row!("dh_max_da0", 1, Real, Output, M_PER_N, Rule::None, output!(dh_max.a0), "d h_max / d a0 with sensitivities on (0 otherwise), valid once apogee_reached"),
-    row!("dh_max_da", HARMONICS, Real, Output, M_PER_N, Rule::None, output!(dh_max.a[]), "d h_max / d a[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
-    row!("dh_max_db", HARMONICS, Real, Output, M_PER_N, Rule::None, output!(dh_max.b[]), "d h_max / d b[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
-    row!("dh_max_dtable_F", TABLE_POINTS, Real, Output, M_PER_N, Rule::None, output!(dh_max.table_f[]), "d h_max / d table_F[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
-    row!("dh_max_dCD", 1, Real, Output, M, Rule::None, output!(dh_max.cd), "d h_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table), valid once apogee_reached"),
+    row!(0, "m0", 1, Real, FixedParameter, KG, positive(1e7), param!(m0), "lift-off mass (with propellant)"),
+    row!(1, "m_fuel", 1, Real, TunableParameter, KG, range(0.0, 1e7), param!(m_fuel), "propellant mass; must be less than m0"),
+    row!(2, "Isp", 1, Real, TunableParameter, S, positive(1e5), param!(isp), "specific impulse; mdot = F / (g0 Isp)"),
+    row!(3, "t_burn", 1, Real, TunableParameter, S, positive(1e5), param!(t_burn), "burn window: thrust acts for 0 <= t < t_burn while propellant remains"),
+    row!(4, "S_ref", 1, Real, TunableParameter, Some("m2"), range(0.0, 1e3), param!(s_ref), "aerodynamic reference area"),
+    row!(5, "d", 1, Real, TunableParameter, M, positive(1e3), param!(d), "body diameter (skin-friction wetted area pi d L)"),
+    row!(6, "L", 1, Real, TunableParameter, M, positive(1e3), param!(l), "body length (skin-friction Reynolds number)"),
+    row!(7, "CD", 1, Real, TunableParameter, None, range(0.0, 1e3), param!(cd), "drag coefficient, D = q S_ref CD"),
+    row!(8, "CL", 1, Real, TunableParameter, None, range(-1e3, 1e3), param!(cl), "lift coefficient, L = q S_ref CL"),
+    row!(9, "alpha_T", 1, Real, TunableParameter, RAD, range(-PI / 2.0, PI / 2.0), param!(alpha_t), "thrust angle to the velocity vector"),
+    row!(10, "g", 1, Real, TunableParameter, Some("m/s2"), positive(1e3), param!(g), "gravity (constant)"),
+    row!(393, "g0", 1, Real, TunableParameter, Some("m/s2"), positive(1e3), param!(g0), "standard gravity of the specific impulse: exhaust velocity g0 Isp, mdot = F / (g0 Isp) (the paper's 9.81; not the flight's g)"),
+    row!(11, "gamma0", 1, Real, FixedParameter, RAD, range(0.0, PI), param!(gamma0), "launch flight-path angle"),
+    row!(12, "V0", 1, Real, FixedParameter, MPS, range(0.0, 1e4), param!(v0), "speed at lift-off (the paper's small start value)"),
+    row!(13, "rail_length", 1, Real, FixedParameter, M, range(0.0, 1e4), param!(rail_length), "launch rail length; 0 for none"),
+    row!(14, "skin_friction", 1, Boolean, TunableParameter, None, Rule::None, param!(skin_friction), "add skin-friction drag (paper eq. 2.8 to 2.10)"),
+    row!(15, "geopotential", 1, Boolean, TunableParameter, None, Rule::None, param!(geopotential), "convert geometric altitude to geopotential before the ISA (as JSBSim); false: altitude enters the ISA as geopotential (as MATLAB atmosisa)"),
+    row!(16, "end_at_apogee", 1, Boolean, TunableParameter, None, Rule::None, param!(end_at_apogee), "end the flight at apogee, as at ground impact"),
+    row!(17, "rel_tol", 1, Real, TunableParameter, None, range(1e-14, 1e-2), param!(rel_tol), "integrator relative tolerance when the host's experiment defines none"),
+    row!(18, "thrust_model", 1, Type::Enumeration(ThrustModel::TYPE), FixedParameter, None, Rule::None, param!(thrust_model), "how the thrust is given"),
+    row!(19, "a0", 1, Real, TunableParameter, N, range(-BIG, BIG), param!(a0), "Fourier constant term (default: the neutral thrust m_fuel g Isp / t_burn of Table 1)"),
+    row!(20, "a", HARMONICS, Real, TunableParameter, N, range(-BIG, BIG), param!(a[]), "Fourier cosine coefficient of harmonic {}"),
+    row!(32, "b", HARMONICS, Real, TunableParameter, N, range(-BIG, BIG), param!(b[]), "Fourier sine coefficient of harmonic {}"),
+    row!(44, "omega", 1, Real, TunableParameter, Some("rad/s"), range(0.0, 1e6), param!(omega), "Fourier fundamental frequency (default 2 pi / t_burn of Table 1)"),
+    row!(45, "table_n", 1, Integer, TunableParameter, None, range(2.0, TABLE_POINTS as f64), param!(table_n), "number of thrust table points in use"),
+    row!(46, "table_t", TABLE_POINTS, Real, TunableParameter, S, range(0.0, 1e5), param!(table_t[]), "thrust table time {}; increasing over the first table_n points"),
+    row!(110, "table_F", TABLE_POINTS, Real, TunableParameter, N, range(0.0, BIG), param!(table_f[]), "thrust table value {}"),
+    row!(174, "drag_model", 1, Type::Enumeration(DragModel::TYPE), FixedParameter, None, Rule::None, param!(drag_model), "how the drag coefficient is given"),
+    row!(175, "cd_table_n", 1, Integer, TunableParameter, None, range(2.0, CD_TABLE_POINTS as f64), param!(cd_table_n), "number of CD(Mach) table points in use for drag_model = mach_table"),
+    row!(176, "cd_table_mach", CD_TABLE_POINTS, Real, TunableParameter, None, range(0.0, 100.0), param!(cd_table_mach[]), "CD table Mach number {} (of the air-relative speed); strictly increasing over the first cd_table_n points"),
+    row!(208, "cd_table_cd", CD_TABLE_POINTS, Real, TunableParameter, None, range(0.0, 1e3), param!(cd_table_cd[]), "CD table drag coefficient {}; linear between points, constant beyond the ends"),
+    row!(240, "h0", 1, Real, FixedParameter, M, range(-5e3, 3e4), param!(h0), "launch-site elevation above sea level; the ISA is evaluated at h0 + h (within the ISA 1976 range from -5 km; at most 30 km, a balloon launch)"),
+    row!(241, "wind_n", 1, Integer, TunableParameter, None, range(0.0, WIND_POINTS as f64), param!(wind_n), "number of wind profile points in use; 0: calm air"),
+    row!(242, "wind_h", WIND_POINTS, Real, TunableParameter, M, range(0.0, 1e5), param!(wind_h[]), "wind profile height {} above the pad; strictly increasing over the first wind_n points"),
+    row!(258, "wind_speed", WIND_POINTS, Real, TunableParameter, MPS, range(-200.0, 200.0), param!(wind_speed[]), "horizontal wind at profile point {}, positive blowing towards +r; linear in height between points, constant beyond the ends"),
+    row!(274, "after_impact", 1, Type::Enumeration(AfterImpact::TYPE), FixedParameter, None, Rule::None, param!(after_impact), "what happens at ground impact"),
+    row!(275, "sensitivities", 1, Boolean, FixedParameter, None, Rule::None, param!(sensitivities), "integrate the forward sensitivities beside the flight and publish dh_max_da0, dh_max_da, dh_max_db, dh_max_dtable_F, dh_max_dCD"),
+    row!(276, "F_in", 1, Real, Input, N, range(-BIG, BIG), param!(f_in), "thrust input for thrust_model = input; negative values deliver no thrust"),
+    row!(277, "h", 1, Real, Output, M, Rule::None, output!(h), "height above the launch pad"),
+    row!(278, "r", 1, Real, Output, M, Rule::None, output!(r), "downrange distance"),
+    row!(279, "V", 1, Real, Output, MPS, Rule::None, output!(v), "speed"),
+    row!(280, "gamma", 1, Real, Output, RAD, Rule::None, output!(gamma), "flight-path angle"),
+    row!(281, "vx", 1, Real, Output, MPS, Rule::None, output!(vx), "horizontal velocity"),
+    row!(282, "vz", 1, Real, Output, MPS, Rule::None, output!(vz), "vertical velocity"),
+    row!(283, "m", 1, Real, Output, KG, Rule::None, output!(m), "mass"),
+    row!(284, "F", 1, Real, Output, N, Rule::None, output!(f), "delivered thrust"),
+    row!(285, "D", 1, Real, Output, N, Rule::None, output!(d), "drag"),
+    row!(286, "q", 1, Real, Output, Some("Pa"), Rule::None, output!(q), "dynamic pressure of the air-relative speed"),
+    row!(287, "rho", 1, Real, Output, Some("kg/m3"), Rule::None, output!(rho), "air density"),
+    row!(288, "mach", 1, Real, Output, None, Rule::None, output!(mach), "Mach number of the air-relative speed"),
+    row!(289, "accel", 1, Real, Output, Some("m/s2"), Rule::None, output!(accel), "rate of change of speed dV/dt"),
+    row!(290, "h_max", 1, Real, Output, M, Rule::None, output!(h_max), "highest altitude so far (apogee once apogee_reached), located by root finding"),
+    row!(291, "t_apogee", 1, Real, Output, S, Rule::None, output!(t_apogee), "time of h_max"),
+    row!(292, "apogee_reached", 1, Boolean, Output, None, Rule::None, output!(apogee_reached), "the vertical velocity has crossed zero downwards"),
+    row!(293, "fuel_used", 1, Real, Output, KG, Rule::None, output!(fuel_used), "propellant burned"),
+    row!(294, "fuel_remaining", 1, Real, Output, KG, Rule::None, output!(fuel_remaining), "propellant left"),
+    row!(295, "impulse", 1, Real, Output, Some("N.s"), Rule::None, output!(impulse), "total impulse delivered"),
+    row!(296, "negative_impulse", 1, Real, Output, Some("N.s"), Rule::None, output!(negative_impulse), "integral of the negative part of the thrust command over the burn (not delivered)"),
+    row!(297, "altitude", 1, Real, Output, M, Rule::None, output!(altitude), "altitude above sea level, h0 + h"),
+    row!(298, "q_max", 1, Real, Output, Some("Pa"), Rule::None, output!(q_max), "largest dynamic pressure so far"),
+    row!(299, "mach_max", 1, Real, Output, None, Rule::None, output!(mach_max), "largest Mach number so far"),
+    row!(300, "g_load_max", 1, Real, Output, None, Rule::None, output!(g_load_max), "largest |thrust + aerodynamic force| / (m * 9.80665) so far: what an accelerometer in the payload reads, rail and pad reactions excluded"),
+    row!(301, "v_rail", 1, Real, Output, MPS, Rule::None, output!(v_rail), "speed at rail exit (without a rail: at lift-off); 0 before"),
+    row!(302, "landed", 1, Boolean, Output, None, Rule::None, output!(landed), "the vehicle has hit the ground (with after_impact = rest it stays there)"),
+    row!(303, "dh_max_da0", 1, Real, Output, M_PER_N, Rule::None, output!(dh_max.a0), "d h_max / d a0 with sensitivities on (0 otherwise), valid once apogee_reached"),
+    row!(304, "dh_max_da", HARMONICS, Real, Output, M_PER_N, Rule::None, output!(dh_max.a[]), "d h_max / d a[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
+    row!(316, "dh_max_db", HARMONICS, Real, Output, M_PER_N, Rule::None, output!(dh_max.b[]), "d h_max / d b[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
+    row!(328, "dh_max_dtable_F", TABLE_POINTS, Real, Output, M_PER_N, Rule::None, output!(dh_max.table_f[]), "d h_max / d table_F[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
+    row!(392, "dh_max_dCD", 1, Real, Output, M, Rule::None, output!(dh_max.cd), "d h_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table), valid once apogee_reached"),
 ];
 
 /// Index of the first scalar of each row, and (last) the number of scalars.
@@ -324,6 +332,44 @@ const fn starts() -> [usize; ROWS + 1] {
 
 /// Number of scalars.
 pub const COUNT: usize = STARTS[ROWS];
+
+/// One past the largest value reference.
+pub const VR_END: usize = vr_end();
+
+const fn vr_end() -> usize {
+    let (mut end, mut i) = (0, 0);
+    while i < ROWS {
+        let e = VARIABLES[i].vr as usize + VARIABLES[i].len;
+        if e > end {
+            end = e;
+        }
+        i += 1;
+    }
+    end
+}
+
+/// No scalar at this value reference.
+const NONE: u16 = u16::MAX;
+
+/// The row of each value reference ([`NONE`] where there is none). Built at compile time,
+/// which also refuses a table in which two scalars share a value reference.
+const ROW_OF_VR: [u16; VR_END] = row_of_vr();
+
+const fn row_of_vr() -> [u16; VR_END] {
+    let mut out = [NONE; VR_END];
+    let mut i = 0;
+    while i < ROWS {
+        let mut k = 0;
+        while k < VARIABLES[i].len {
+            let vr = VARIABLES[i].vr as usize + k;
+            assert!(out[vr] == NONE, "two scalars share a value reference");
+            out[vr] = i as u16;
+            k += 1;
+        }
+        i += 1;
+    }
+    out
+}
 
 /// Number of scalars that are not outputs (parameters and inputs): what a saved state of
 /// the parameters holds.
@@ -345,11 +391,16 @@ const fn settable_count() -> usize {
 pub struct Scalar {
     pub var: &'static Variable,
     pub index: usize,
-    /// Position in the flat list.
+    /// Position in the flat list (the model description's order).
     pub position: usize,
 }
 
 impl Scalar {
+    /// The value reference.
+    pub fn vr(&self) -> u32 {
+        self.var.vr + self.index as u32
+    }
+
     /// The name: `m0`, or `a[3]` for element 2 of row `a`.
     pub fn name(&self) -> String {
         if self.var.len == 1 {
@@ -376,6 +427,21 @@ pub fn by_position(position: usize) -> Option<Scalar> {
         var: &VARIABLES[row],
         index: position - STARTS[row],
         position,
+    })
+}
+
+/// The scalar of a value reference.
+pub fn by_vr(vr: u32) -> Option<Scalar> {
+    let row = *ROW_OF_VR.get(vr as usize)?;
+    if row == NONE {
+        return None;
+    }
+    let row = row as usize;
+    let index = (vr - VARIABLES[row].vr) as usize;
+    Some(Scalar {
+        var: &VARIABLES[row],
+        index,
+        position: STARTS[row] + index,
     })
 }
 
@@ -510,6 +576,33 @@ mod tests {
         ] {
             assert!(by_name(bad).is_none(), "{bad}");
         }
+    }
+
+    /// Hosts save set-ups by value reference: every published one stays what it was.
+    #[test]
+    fn published_value_references_never_change() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../modelDescription/value_references.csv"
+        );
+        let list = std::fs::read_to_string(path).expect("modelDescription/value_references.csv");
+        let mut published = 0;
+        for line in list.lines().skip(1) {
+            let (name, vr) = line.split_once(',').expect("name,valueReference");
+            let vr: u32 = vr.parse().expect("a number");
+            let s = by_name(name).unwrap_or_else(|| panic!("{name} was published and is gone"));
+            assert_eq!(s.vr(), vr, "{name} was published with value reference {vr}");
+            assert_eq!(by_vr(vr).unwrap().name(), name);
+            published += 1;
+        }
+        assert!(
+            published >= 393,
+            "the list holds the 393 scalars of the first FMU"
+        );
+        for s in scalars() {
+            assert_eq!(by_vr(s.vr()).unwrap().position, s.position, "{}", s.name());
+        }
+        assert!(by_vr(VR_END as u32).is_none());
     }
 
     #[test]

@@ -186,11 +186,11 @@ impl Instance {
     }
 
     fn variable(&self, vr: u32, ty: CType, f: Function) -> Result<Scalar, Fmi2Error> {
-        let s = vars::by_position(vr as usize).ok_or_else(|| {
+        let s = vars::by_vr(vr).ok_or_else(|| {
             self.error(&format!(
-                "{}: value reference {vr} does not exist (valid: 0 to {})",
+                "{}: value reference {vr} does not exist (the model description lists the \
+                 valid ones)",
                 f.name(),
-                vars::COUNT - 1
             ))
         })?;
         if !ty.takes(s.var.ty) {
@@ -237,21 +237,11 @@ impl Instance {
                 .map_err(|e| self.error(&format!("{}: {e}", f.name())))?;
         }
         if self.sim.state == State::StepComplete {
-            // Between steps the parameters must also be consistent with each other.
-            params
-                .check_consistency()
+            // Between steps the flight says what may change.
+            self.sim
+                .flight
+                .retune(&self.sim.params, &params)
                 .map_err(|e| self.error(&format!("{}: {e}; nothing was changed", f.name())))?;
-            // Propellant already burned cannot be taken back: a lower m_fuel would put the
-            // mass below the new dry mass (negative fuel_remaining).
-            let burned = self.sim.flight.burned(&params);
-            if params.m_fuel < self.sim.params.m_fuel && params.m_fuel < burned {
-                return Err(self.error(&format!(
-                    "{}: m_fuel = {} kg must not be less than the {burned} kg of propellant \
-                     already burned; nothing was changed",
-                    f.name(),
-                    params.m_fuel
-                )));
-            }
         }
         self.sim.params = params;
         Ok(())
@@ -331,11 +321,7 @@ impl Instance {
                 self.sim.last_successful_time = t_end;
                 self.sim.ended = true;
                 self.sim.state = State::StepFailed;
-                let what = if self.sim.flight.altitude() > 0.0 {
-                    "apogee (end_at_apogee)"
-                } else {
-                    "ground impact"
-                };
+                let what = self.sim.flight.end().expect("the flight has ended");
                 if self.log.enabled(Category::Events) {
                     self.log.log(
                         Status::Discard,

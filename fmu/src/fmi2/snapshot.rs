@@ -13,7 +13,7 @@ use super::sim::{Sim, State};
 
 const MAGIC: &[u8; 8] = b"R3DOFSTA";
 /// Bump when the layout changes; older bytes are then refused with a clear message.
-pub const VERSION: u32 = 6;
+pub const VERSION: u32 = 7;
 /// state, start_time, stop_time, tolerance, time, last_successful_time, ended.
 const SIM_WORDS: usize = 7;
 const HEADER: usize = MAGIC.len() + 4;
