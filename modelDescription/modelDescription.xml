@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{2f9bd8fc-ea08-4b1a-f455-c3cc1ce3c533}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{4fd86d10-f432-7464-5ada-90ccb6da71b7}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="12">
+  <ModelExchange modelIdentifier="Rocket3DOF" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -31,6 +32,9 @@
     </Unit>
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="kg/s">
+      <BaseUnit kg="1" s="-1"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -1254,6 +1258,24 @@
     <ScalarVariable name="dh_max_dCD" valueReference="392" description="d h_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="der(r)" valueReference="394" description="time derivative of the state r" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="280"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(h)" valueReference="395" description="time derivative of the state h" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="279"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vx)" valueReference="396" description="time derivative of the state vx" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="283"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vz)" valueReference="397" description="time derivative of the state vz" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="284"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(m)" valueReference="398" description="time derivative of the state m (propellant flow)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="kg/s" derivative="285"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(negative_impulse)" valueReference="399" description="time derivative of the state negative_impulse" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="298"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1374,6 +1396,14 @@
       <Unknown index="393"/>
       <Unknown index="394"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="279"/>
       <Unknown index="280"/>
@@ -1491,6 +1521,12 @@
       <Unknown index="392"/>
       <Unknown index="393"/>
       <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -248,7 +248,10 @@ fn every_parameter_and_input_with_hostile_values() {
     let mut tally: BTreeMap<&str, usize> = BTreeMap::new();
     let mut failures = Vec::new();
     let mut lines = Vec::new();
-    for v in model_variables().iter().filter(|v| v.causality != "output") {
+    for v in model_variables()
+        .iter()
+        .filter(|v| matches!(v.causality.as_str(), "parameter" | "input"))
+    {
         let tunable = v.variability == "tunable" || v.causality == "input";
         for x in values_for(v) {
             let mut outcomes = vec![("before init", try_before_initialization(v, x))];
@@ -289,7 +292,7 @@ fn every_parameter_and_input_with_hostile_values() {
     // The integrator can only fail for values at the extremes of their ranges: name them
     // here so that a new one is noticed (each has a logged reason; see README/notes).
     for f in &failures {
-        let known = ["g = ", "Isp = ", "m0 = ", "rel_tol = "];
+        let known = ["g = ", "g0 = ", "Isp = ", "m0 = ", "rel_tol = "];
         assert!(
             known.iter().any(|k| f.starts_with(k)),
             "unexpected integrator failure: {f}"

@@ -1337,10 +1337,6 @@ fn instantiate_variants() {
         "NULL instanceName",
     );
     refused(
-        inst(name.as_ptr(), 0, guid.as_ptr(), res.as_ptr(), &cb),
-        "model exchange",
-    );
-    refused(
         inst(name.as_ptr(), 7, guid.as_ptr(), res.as_ptr(), &cb),
         "fmuType 7",
     );
@@ -1362,19 +1358,23 @@ fn instantiate_variants() {
     let messages = log.since(n0);
     assert_eq!(
         messages.len(),
-        5,
+        4,
         "one logged reason per refusal: {messages:?}"
     );
     assert!(messages
         .iter()
         .all(|m| m.status == ERROR as i32 && m.text.contains("fmi2Instantiate")));
-    assert!(messages[3].text.contains("GUID"));
-    // Accepted: NULL resource location, no callbacks at all, a NULL logger, an empty name,
+    assert!(messages[2].text.contains("GUID"));
+    // Accepted: model exchange (fmuType 0), NULL resource location, no callbacks at all, a NULL logger, an empty name,
     // visible = true, and 1,000 instances alive at once.
     let ok = |c: Component, what: &str| {
         assert!(!c.is_null(), "{what}: refused");
         unsafe { fmi2FreeInstance(c) };
     };
+    ok(
+        inst(name.as_ptr(), 0, guid.as_ptr(), res.as_ptr(), &cb),
+        "model exchange",
+    );
     ok(
         inst(name.as_ptr(), CO_SIMULATION, guid.as_ptr(), null(), &cb),
         "NULL resources",

@@ -72,13 +72,18 @@ fn real() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn n_vars() -> u32 {
-    model_variables().len() as u32
+/// One past the largest value reference.
+fn vr_end() -> u32 {
+    model_variables()
+        .iter()
+        .map(|v| v.vr + 1)
+        .max()
+        .unwrap_or(0)
 }
 
 fn value_reference() -> impl Strategy<Value = u32> {
     prop_oneof![
-        12 => 0..n_vars(),
+        12 => 0..vr_end(),
         1 => Just(9999u32),
         1 => any::<u32>(),
     ]
@@ -337,7 +342,8 @@ impl Host {
         let vr_ok = |vrs: &[u32], ty: &[Ty]| {
             vrs.iter().all(|vr| {
                 model_variables()
-                    .get(*vr as usize)
+                    .iter()
+                    .find(|v| v.vr == *vr)
                     .is_some_and(|v| ty.contains(&v.ty))
             })
         };
@@ -717,7 +723,7 @@ fn prefix(k: usize) -> Vec<Op> {
         1 => vec![setup, Op::Enter],
         2 => vec![setup, Op::Enter, Op::Exit],
         3 => vec![setup, Op::Enter, Op::Exit, step(5.0)],
-        4 => vec![set("g", 1e-300), setup, Op::Enter, Op::Exit, step(1.0)], // Error
+        4 => vec![set("g0", 1e-300), setup, Op::Enter, Op::Exit, step(1.0)], // Error
         _ => vec![
             Op::SetBoolean {
                 vrs: vec![vr("end_at_apogee")],
@@ -807,17 +813,17 @@ fn word(k: usize) -> usize {
 fn parameter_count() -> usize {
     model_variables()
         .iter()
-        .filter(|v| v.causality != "output")
+        .filter(|v| matches!(v.causality.as_str(), "parameter" | "input"))
         .count()
 }
 
-/// Offsets of the fields of a serialized state (snapshot.rs, version 6): real-valued words
+/// Offsets of the fields of a serialized state (snapshot.rs, version 7): real-valued words
 /// and words that hold a flag, a count or an enumeration.
 fn layout(n: usize) -> (Vec<usize>, Vec<usize>) {
     let params = parameter_count();
     let flight = 7 + params; // state, 5 times, ended; the parameters
     assert_eq!(
-        word(flight + 26 + TANGENT_WORDS) + 8,
+        word(flight + 27 + TANGENT_WORDS) + 8,
         n,
         "the serialized layout changed"
     );
@@ -832,7 +838,8 @@ fn layout(n: usize) -> (Vec<usize>, Vec<usize>) {
     flags.extend((flight + 21..flight + 24).map(word)); // landed, wind and CD segments
                                                         // The step-size controller's last step and error (both 0, or both positive).
     reals.extend((flight + 24..flight + 26).map(word));
-    reals.extend((flight + 26..flight + 26 + TANGENT_WORDS).map(word)); // sensitivities
+    reals.push(word(flight + 26)); // t_event
+    reals.extend((flight + 27..flight + 27 + TANGENT_WORDS).map(word)); // sensitivities
     (reals, flags)
 }
 

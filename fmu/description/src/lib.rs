@@ -32,6 +32,17 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
 pub const DEFAULT_STOP_TIME: f64 = 150.0;
 pub const DEFAULT_STEP_SIZE: f64 = 0.05;
 
+/// The model-exchange capability flags, as declared.
+pub const MODEL_EXCHANGE_CAPABILITIES: &[(&str, bool)] = &[
+    ("needsExecutionTool", false),
+    ("completedIntegratorStepNotNeeded", false),
+    ("canBeInstantiatedOnlyOncePerProcess", false),
+    ("canNotUseMemoryManagementFunctions", true),
+    ("canGetAndSetFMUstate", true),
+    ("canSerializeFMUstate", true),
+    ("providesDirectionalDerivative", false),
+];
+
 /// The co-simulation capability flags, as declared.
 pub const CAPABILITIES: &[(&str, bool)] = &[
     ("needsExecutionTool", false),

@@ -12,7 +12,12 @@ use rocket3dof_model::vars::{
 };
 use rocket3dof_model::Params;
 
-use crate::{CAPABILITIES, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, LOG_CATEGORIES, MODEL_IDENTIFIER};
+use rocket3dof_model::hybrid::{INDICATORS, STATE_NAMES};
+
+use crate::{
+    CAPABILITIES, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, LOG_CATEGORIES,
+    MODEL_EXCHANGE_CAPABILITIES, MODEL_IDENTIFIER,
+};
 
 /// The GUID of this interface: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
 pub fn guid() -> String {
@@ -60,6 +65,7 @@ fn attributes(kind: Kind, ty: Type) -> (&'static str, &'static str, Option<&'sta
         Kind::Input => ("input", "continuous", None),
         Kind::Output if ty == Type::Real => ("output", "continuous", Some("calculated")),
         Kind::Output => ("output", "discrete", Some("calculated")),
+        Kind::Local => ("local", "continuous", Some("calculated")),
     }
 }
 
@@ -84,6 +90,7 @@ fn write(guid: &str) -> io::Result<String> {
     let stop = number(DEFAULT_STOP_TIME);
     let step = number(DEFAULT_STEP_SIZE);
     let tolerance = number(Params::default().rel_tol);
+    let indicators = INDICATORS.to_string();
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
@@ -98,9 +105,16 @@ fn write(guid: &str) -> io::Result<String> {
             ("version", version),
             ("generationTool", tool.as_str()),
             ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
+            ("numberOfEventIndicators", indicators.as_str()),
         ])
         .write_inner_content(|w| {
+            let me = MODEL_EXCHANGE_CAPABILITIES
+                .iter()
+                .map(|(name, flag)| (*name, if *flag { "true" } else { "false" }));
+            w.create_element("ModelExchange")
+                .with_attribute(("modelIdentifier", MODEL_IDENTIFIER))
+                .with_attributes(me)
+                .write_empty()?;
             let mut co = vec![("modelIdentifier", MODEL_IDENTIFIER)];
             for (name, flag) in CAPABILITIES {
                 co.push((name, if *flag { "true" } else { "false" }));
@@ -237,6 +251,9 @@ fn write_variable(w: &mut Writer<Vec<u8>>, s: Scalar) -> io::Result<()> {
     if let Some((_, display, _)) = DISPLAY_UNITS.iter().find(|(u, _, _)| Some(*u) == v.unit) {
         inner.push(("displayUnit", display.to_string()));
     }
+    if let Some(state) = state_of_derivative(s) {
+        inner.push(("derivative", (state.position + 1).to_string()));
+    }
     if let Some(start) = vars::start(s) {
         inner.push((
             "start",
@@ -269,17 +286,40 @@ fn write_variable(w: &mut Writer<Vec<u8>>, s: Scalar) -> io::Result<()> {
     Ok(())
 }
 
+/// The state whose derivative `s` is: `der(h)` is the derivative of `h`.
+fn state_of_derivative(s: Scalar) -> Option<Scalar> {
+    let name = s.var.name.strip_prefix("der(")?.strip_suffix(')')?;
+    STATE_NAMES.contains(&name).then(|| vars::by_name(name))?
+}
+
 fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     // ModelStructure indices are 1-based positions in ModelVariables.
+    let index = |s: Scalar| (s.position + 1).to_string();
     let outputs: Vec<String> = vars::scalars()
         .filter(|s| s.var.kind == Kind::Output)
-        .map(|s| (s.position + 1).to_string())
+        .map(index)
         .collect();
+    // In the states' order, as fmi2GetDerivatives gives them.
+    let derivatives: Vec<String> = STATE_NAMES
+        .iter()
+        .map(|name| {
+            let der = vars::by_name(&format!("der({name})")).expect("declared in the table");
+            index(der)
+        })
+        .collect();
+    // Outputs, then the derivatives (the states are outputs): all calculated.
+    let mut initial = outputs.clone();
+    initial.extend(derivatives.iter().cloned());
+    initial.sort_by_key(|i| i.parse::<usize>().expect("a number"));
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
-            for section in ["Outputs", "InitialUnknowns"] {
+            for (section, list) in [
+                ("Outputs", &outputs),
+                ("Derivatives", &derivatives),
+                ("InitialUnknowns", &initial),
+            ] {
                 w.create_element(section).write_inner_content(|w| {
-                    for index in &outputs {
+                    for index in list {
                         w.create_element("Unknown")
                             .with_attribute(("index", index.as_str()))
                             .write_empty()?;
@@ -315,7 +355,8 @@ mod tests {
             assert_eq!(xml.matches(&needle).count(), 1, "{}", s.name());
         }
         // The FMI 2.0 schema rejects an empty <Derivatives/>.
-        assert!(!xml.contains("<Derivatives"));
+        assert!(!xml.contains("<Derivatives/>"));
+        assert!(xml.contains(&format!("numberOfEventIndicators=\"{INDICATORS}\"")));
     }
 
     /// The reviewed copy in modelDescription/ must equal the generated XML. After a

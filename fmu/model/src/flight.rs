@@ -7,6 +7,7 @@ use std::cell::RefCell;
 
 use crate::atmosphere::{layer_base, layer_of, LAYERS};
 use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
+use crate::hybrid::Milestone;
 use crate::integrator::{self, Step, Tolerance};
 use crate::params::{AfterImpact, DragModel, Params, ThrustModel, CD_TABLE_POINTS, WIND_POINTS};
 use crate::peaks::{self, Peaks};
@@ -127,6 +128,8 @@ pub struct Outputs {
     pub landed: bool,
     /// dh_max/dp, with `sensitivities` on (zero otherwise).
     pub dh_max: tangent::Gradient,
+    /// The state's time derivatives (`hybrid::STATE_NAMES`); zero once the flight has ended.
+    pub der: State,
 }
 
 /// Values of a step that the event search would otherwise evaluate again: the Mach number at
@@ -221,6 +224,12 @@ pub struct Flight {
     pub cd_segment: usize,
     /// The sensitivities dy/dp and dh_max/dp (`tangent.rs`); zero unless `sensitivities`.
     pub tangent: Tangent,
+    /// Time of the last event a Model Exchange host let the flight handle (`hybrid.rs`):
+    /// there, between events, the motor is on or off as it was at that time, as the
+    /// standard's frozen relations require (a host evaluates the right-hand side at a time
+    /// event's time before it handles the event). Unused by co-simulation, which holds the
+    /// whole mode over each step.
+    pub t_event: f64,
 }
 
 impl Flight {
@@ -245,6 +254,7 @@ impl Flight {
             wind_segment: wind::segment_of(p, 0.0),
             cd_segment: 0,
             tangent: Tangent::default(),
+            t_event: 0.0,
         }
         .with_cd_segment(p)
     }
@@ -266,13 +276,18 @@ impl Flight {
     fn mode_with(&self, p: &Params, angles: dynamics::Angles, harmonics: usize) -> Mode {
         Mode {
             phase: self.phase,
-            thrust_on: !self.flamed_out && self.t < p.t_burn && thrust::window(p).contains(&self.t),
+            thrust_on: self.thrust_on_at(p, self.t),
             layer: self.layer,
             angles,
             harmonics,
             wind_segment: self.wind_segment,
             cd_segment: self.cd_segment,
         }
+    }
+
+    /// The motor may burn at time `t`: inside the burn window, propellant left.
+    pub(crate) fn thrust_on_at(&self, p: &Params, t: f64) -> bool {
+        !self.flamed_out && t < p.t_burn && thrust::window(p).contains(&t)
     }
 
     /// The end of the current smooth stretch in time: burn end or a table point.
@@ -288,12 +303,13 @@ impl Flight {
 
     /// Lift off now if the thrust already exceeds the weight (checked at every step start,
     /// so a host may change the thrust parameters before the first step).
-    fn check_liftoff_now(&mut self, p: &Params) {
+    fn check_liftoff_now(&mut self, p: &Params, log: &mut impl FnMut(Milestone)) {
         if self.phase == Phase::Pad {
             let mode = self.mode(p);
             let f = dynamics::forces(p, mode, self.t, &self.y);
             if dynamics::liftoff_margin(p, &mode, &f, self.y[M]) > 0.0 {
                 self.lift_off(p);
+                log(Milestone::Liftoff { t: self.t });
             }
         }
     }
@@ -326,7 +342,7 @@ impl Flight {
         fresh.map(|k| self.cd_segment = k).is_some()
     }
 
-    fn lift_off(&mut self, p: &Params) {
+    pub(crate) fn lift_off(&mut self, p: &Params) {
         self.phase = if p.rail_length > 0.0 {
             Phase::Rail
         } else {
@@ -335,7 +351,7 @@ impl Flight {
         };
     }
 
-    fn ground_speed(&self) -> f64 {
+    pub(crate) fn ground_speed(&self) -> f64 {
         (self.y[VX] * self.y[VX] + self.y[VZ] * self.y[VZ]).sqrt()
     }
 
@@ -344,6 +360,17 @@ impl Flight {
     /// time too, so the outputs are those of the impact) and every later `advance` has
     /// reached its time.
     pub fn advance(&mut self, p: &Params, rtol: f64, t_end: f64) -> Result<Outcome, FlightError> {
+        self.advance_logged(p, rtol, t_end, &mut |_| {})
+    }
+
+    /// [`Flight::advance`], reporting every flight event to `log` once, in time order.
+    pub fn advance_logged(
+        &mut self,
+        p: &Params,
+        rtol: f64,
+        t_end: f64,
+        log: &mut impl FnMut(Milestone),
+    ) -> Result<Outcome, FlightError> {
         // Absolute floors per component (m, m, m/s, m/s, kg, N s). The velocity floor is
         // scaled by the launch speed: just after lift-off vx is V0 cos(gamma0) ~ 1.7e-7 m/s
         // and its direction is still turning fast, so a 1e-10 m/s floor let the launch
@@ -386,9 +413,10 @@ impl Flight {
                 // The tank is empty already (m_fuel = 0, or a restored state): no thrust.
                 // The flame-out event only sees the mass cross the dry mass.
                 self.flamed_out = true;
+                log(Milestone::FlameOut { t: self.t });
             }
             let phase_before = self.phase;
-            self.check_liftoff_now(p);
+            self.check_liftoff_now(p, log);
             if self.resync_layer(p) | self.resync_wind(p) {
                 k1_valid = false;
             }
@@ -519,8 +547,8 @@ impl Flight {
                     let forces = record.borrow().forces;
                     tangent::step(p, &mode, &s_event, &forces, &self.tangent.s, w);
                 }
-                self.accept(p, mode, &s_event, self.t + h_event, work.as_ref())?;
-                self.apply(p, event);
+                self.accept(p, mode, &s_event, self.t + h_event, work.as_ref(), log)?;
+                self.apply(p, event, log);
                 self.controller.forget();
                 if p.sensitivities {
                     self.jump(p, mode, event, &s_event.k_new, angles, harmonics);
@@ -539,7 +567,10 @@ impl Flight {
                 self.peaks.over_step(p, &mode, &s, start, end);
                 start = end;
                 let t_new = if to_limit { t_limit } else { self.t + h };
-                self.accept(p, mode, &s, t_new, work.as_ref())?;
+                self.accept(p, mode, &s, t_new, work.as_ref(), log)?;
+                if to_limit && t_limit == p.t_burn && !self.flamed_out {
+                    log(Milestone::BurnEnd { t: self.t });
+                }
                 k1 = s.k_new;
                 k1_forces = record.borrow().forces[integrator::STAGES - 1];
                 if let Some(w) = work.as_mut() {
@@ -565,6 +596,7 @@ impl Flight {
         s: &Step<N>,
         t_new: f64,
         sens: Option<&tangent::Work>,
+        log: &mut impl FnMut(Milestone),
     ) -> Result<(), FlightError> {
         if !s.y_new.iter().all(|v| v.is_finite()) {
             return Err(FlightError::NotFinite { t: self.t });
@@ -577,6 +609,12 @@ impl Flight {
                 if let Some(w) = sens {
                     self.tangent.h_max = tangent::height_at(p, s, &self.tangent.s, theta, w);
                 }
+            }
+            if !self.apogee_reached {
+                log(Milestone::Apogee {
+                    t: self.t + theta * s.h,
+                    h: h_top,
+                });
             }
             self.apogee_reached = true;
         }
@@ -787,29 +825,51 @@ impl Flight {
         best
     }
 
-    fn apply(&mut self, p: &Params, event: Event) {
+    fn apply(&mut self, p: &Params, event: Event, log: &mut impl FnMut(Milestone)) {
+        let t = self.t;
         match event {
-            Event::Liftoff => self.lift_off(p),
+            Event::Liftoff => {
+                self.lift_off(p);
+                log(Milestone::Liftoff { t });
+            }
             Event::RailExit => {
                 self.phase = Phase::Free;
                 self.v_rail = self.ground_speed();
+                log(Milestone::RailExit {
+                    t,
+                    speed: self.v_rail,
+                });
             }
-            Event::FlameOut => self.flamed_out = true,
+            Event::FlameOut => {
+                self.flamed_out = true;
+                log(Milestone::FlameOut { t });
+            }
             Event::Layer(i) => self.layer = i,
             Event::Wind(k) => self.wind_segment = k,
             Event::Mach(k) => self.cd_segment = k,
             Event::ThrustZero => {}
             Event::Impact => {
+                log(Milestone::Impact {
+                    t,
+                    speed: self.ground_speed(),
+                    rest: p.after_impact == AfterImpact::Rest,
+                });
                 self.phase = Phase::Ended;
                 self.landed = true;
                 self.y[Z] = 0.0;
             }
             Event::Apogee => {
                 self.phase = Phase::Ended;
-                self.apogee_reached = true;
                 if self.y[Z] >= self.h_max {
                     (self.h_max, self.t_h_max) = (self.y[Z], self.t);
                 }
+                if !self.apogee_reached {
+                    log(Milestone::Apogee {
+                        t: self.t_h_max,
+                        h: self.h_max,
+                    });
+                }
+                self.apogee_reached = true;
             }
         }
     }
@@ -856,7 +916,7 @@ impl Flight {
     }
 
     /// Number of words of [`Flight::to_words`].
-    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 7 + 2 + TANGENT_WORDS;
+    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 7 + 2 + 1 + TANGENT_WORDS;
 
     /// The flight as numbers (a saved state written to bytes). Counts and flags are exact in
     /// an f64.
@@ -885,6 +945,7 @@ impl Flight {
             self.cd_segment as f64,
             last_h,
             last_error,
+            self.t_event,
         ];
         w[1 + N..1 + N + rest.len()].copy_from_slice(&rest);
         let tangent = &mut w[Self::WORDS - TANGENT_WORDS..];
@@ -939,6 +1000,7 @@ impl Flight {
             wind_segment: whole(r[15], "wind segment", (WIND_POINTS + 1) as f64)? as usize,
             cd_segment: whole(r[16], "CD table segment", (CD_TABLE_POINTS + 1) as f64)? as usize,
             controller: integrator::Controller::from_words([r[17], r[18]])?,
+            t_event: r[19],
             tangent: {
                 let words = &w[Self::WORDS - TANGENT_WORDS..];
                 let lanes = |k: usize| -> [f64; LANES] {
@@ -973,6 +1035,9 @@ impl Flight {
         let mode = self.mode(p);
         let mut dy = [0.0; N];
         let accel = dynamics::rhs(p, mode, self.t, &self.y, &mut dy);
+        if self.phase == Phase::Ended {
+            dy = [0.0; N];
+        }
         let f = dynamics::forces(p, mode, self.t, &self.y);
         let fuel_used = p.m0 - self.y[M];
         Outputs {
@@ -1003,6 +1068,7 @@ impl Flight {
             v_rail: self.v_rail,
             landed: self.landed,
             dh_max: tangent::Gradient::of(p, &self.tangent),
+            der: dy,
         }
     }
 }

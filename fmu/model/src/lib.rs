@@ -7,6 +7,8 @@
 //! - [`piecewise`]: the linear tables (wind, CD) held to a segment between events.
 //! - [`peaks`]: the maxima of q, Mach number and g-load, located inside steps.
 //! - [`integrator`], [`flight`]: the Runge-Kutta pair and the flight loop with its events.
+//! - [`hybrid`]: the same flight for a host's own integrator (Model Exchange): states,
+//!   derivatives, event indicators, time events and the action at an event.
 //! - [`linearization`], [`tangent`]: the right-hand side's partial derivatives and the
 //!   forward sensitivities dy/dp and dh_max/dp carried beside the state.
 //! - [`vars`]: the one table of the model's variables (names, types, units, rules, access),
@@ -20,6 +22,7 @@ pub mod atmosphere;
 pub mod dynamics;
 pub mod enumeration;
 pub mod flight;
+pub mod hybrid;
 pub mod integrator;
 pub mod linearization;
 pub mod params;

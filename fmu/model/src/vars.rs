@@ -12,6 +12,7 @@
 
 use std::f64::consts::PI;
 
+use crate::dynamics;
 pub use crate::enumeration::{Enumerated, Enumeration, Item};
 use crate::params::{
     AfterImpact, DragModel, Params, ThrustModel, CD_TABLE_POINTS, HARMONICS, TABLE_POINTS,
@@ -41,6 +42,19 @@ pub enum Kind {
     Input,
     /// A result of the flight.
     Output,
+    /// A value of the model a host may read that is not one of its results: the states'
+    /// derivatives.
+    Local,
+}
+
+impl Kind {
+    /// A host may set it (a parameter or an input).
+    pub const fn is_settable(self) -> bool {
+        matches!(
+            self,
+            Kind::FixedParameter | Kind::TunableParameter | Kind::Input
+        )
+    }
 }
 
 /// What a value must satisfy. Real and Integer rows also declare it as their min/max.
@@ -168,6 +182,7 @@ pub const UNITS: &[(&str, [i32; 4])] = &[
     ("N.s", [1, 1, -1, 0]),
     ("Pa", [1, -1, -2, 0]),
     ("kg/m3", [1, -3, 0, 0]),
+    ("kg/s", [1, 0, -1, 0]),
     ("rad", [0, 0, 0, 1]),
     ("rad/s", [0, 0, -1, 1]),
     ("m/N", [-1, 0, 2, 0]),
@@ -208,6 +223,9 @@ macro_rules! output {
     };
     ($field:ident . $part:ident[]) => {
         Access::Output(|o, i| Field::value(&o.$field.$part[i]))
+    };
+    ($field:ident[$k:expr]) => {
+        Access::Output(|o, _| Field::value(&o.$field[$k]))
     };
 }
 
@@ -314,6 +332,12 @@ pub const VARIABLES: &[Variable] = &[
     row!(316, "dh_max_db", HARMONICS, Real, Output, M_PER_N, Rule::None, output!(dh_max.b[]), "d h_max / d b[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
     row!(328, "dh_max_dtable_F", TABLE_POINTS, Real, Output, M_PER_N, Rule::None, output!(dh_max.table_f[]), "d h_max / d table_F[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
     row!(392, "dh_max_dCD", 1, Real, Output, M, Rule::None, output!(dh_max.cd), "d h_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table), valid once apogee_reached"),
+    row!(394, "der(r)", 1, Real, Local, MPS, Rule::None, output!(der[dynamics::X]), "time derivative of the state r"),
+    row!(395, "der(h)", 1, Real, Local, MPS, Rule::None, output!(der[dynamics::Z]), "time derivative of the state h"),
+    row!(396, "der(vx)", 1, Real, Local, Some("m/s2"), Rule::None, output!(der[dynamics::VX]), "time derivative of the state vx"),
+    row!(397, "der(vz)", 1, Real, Local, Some("m/s2"), Rule::None, output!(der[dynamics::VZ]), "time derivative of the state vz"),
+    row!(398, "der(m)", 1, Real, Local, Some("kg/s"), Rule::None, output!(der[dynamics::M]), "time derivative of the state m (propellant flow)"),
+    row!(399, "der(negative_impulse)", 1, Real, Local, N, Rule::None, output!(der[dynamics::NEG_IMPULSE]), "time derivative of the state negative_impulse"),
 ];
 
 /// Index of the first scalar of each row, and (last) the number of scalars.
@@ -378,7 +402,7 @@ pub const SETTABLE_COUNT: usize = settable_count();
 const fn settable_count() -> usize {
     let (mut n, mut i) = (0, 0);
     while i < ROWS {
-        if !matches!(VARIABLES[i].kind, Kind::Output) {
+        if VARIABLES[i].kind.is_settable() {
             n += VARIABLES[i].len;
         }
         i += 1;
@@ -544,7 +568,10 @@ pub fn set(s: Scalar, p: &mut Params, value: Value) -> Result<(), String> {
     check(s, value)?;
     match s.var.access {
         Access::Param { set, .. } => set(p, s.index, value),
-        Access::Output(_) => Err(format!("{} is an output and cannot be set", s.name())),
+        Access::Output(_) => Err(format!(
+            "{} is computed by the model and cannot be set",
+            s.name()
+        )),
     }
 }
 
@@ -620,7 +647,7 @@ mod tests {
             let p = Params::default();
             crate::Flight::new(&p).outputs(&p)
         };
-        for s in scalars().filter(|s| s.var.kind != Kind::Output) {
+        for s in scalars().filter(|s| s.var.kind.is_settable()) {
             let mut p = Params::default();
             let value = match s.var.ty {
                 Type::Real => Value::Real(match s.var.rule {

@@ -1,5 +1,5 @@
-//! The exported FMI 2.0 functions: every common and co-simulation function (fmpy resolves
-//! them all at load). Each one names itself with its `Function` token, goes through
+//! The exported FMI 2.0 functions: every common, co-simulation and model-exchange function
+//! (fmpy resolves them all at load). Each one names itself with its `Function` token, goes through
 //! `call::guarded` (instance lookup, state check, panic catch, status), turns its pointers
 //! into slices and calls the safe `Instance`.
 
@@ -9,12 +9,11 @@
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use rocket3dof_description::MODEL_IDENTIFIER;
 use rocket3dof_model::vars::Value;
 
 use super::call::{guarded, handle, Handle};
 use super::function::Function;
-use super::instance::{CType, Instance};
+use super::instance::{CType, Instance, Interface};
 use super::logger::{Category, Logger};
 use super::sim::Sim;
 use super::status::{Fmi2Error, Fmi2Result};
@@ -89,17 +88,21 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 return std::ptr::null_mut();
             }
         };
-        if fmu_type != CO_SIMULATION {
-            log_without_instance(
-                functions,
-                &name,
-                &format!(
-                    "fmi2Instantiate: fmuType = {fmu_type} is not supported: {MODEL_IDENTIFIER} \
-                     is a co-simulation FMU (fmi2CoSimulation = 1)"
-                ),
-            );
-            return std::ptr::null_mut();
-        }
+        let interface = match fmu_type {
+            MODEL_EXCHANGE => Interface::ModelExchange,
+            CO_SIMULATION => Interface::CoSimulation,
+            _ => {
+                log_without_instance(
+                    functions,
+                    &name,
+                    &format!(
+                        "fmi2Instantiate: fmuType = {fmu_type} is neither fmi2ModelExchange (0) \
+                         nor fmi2CoSimulation (1)"
+                    ),
+                );
+                return std::ptr::null_mut();
+            }
+        };
         let given = if fmu_guid.is_null() {
             None
         } else {
@@ -121,7 +124,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             None => (None, std::ptr::null_mut()),
         };
         let log = Logger::new(logger, environment, &name, logging_on != FALSE);
-        Box::into_raw(Box::new(Handle::new(Instance::new(log)))) as Component
+        Box::into_raw(Box::new(Handle::new(Instance::new(log, interface)))) as Component
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
@@ -581,4 +584,132 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
             "fmi2GetStringStatus: fmi2PendingStatus is never available: doStep is synchronous",
         ))
     })
+}
+
+// Model exchange ----------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: Component) -> Status {
+    guarded(c, Function::EnterEventMode, |inst| inst.enter_event_mode())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(c: Component, info: *mut EventInfo) -> Status {
+    let f = Function::NewDiscreteStates;
+    guarded(c, f, |inst| match info.as_mut() {
+        None => Err(null_argument(inst, f, "fmi2EventInfo")),
+        Some(info) => inst.new_discrete_states(info),
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Component) -> Status {
+    guarded(c, Function::EnterContinuousTimeMode, |inst| {
+        inst.enter_continuous_time_mode()
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: Component,
+    _no_set_fmu_state_prior_to_current_point: Boolean,
+    enter_event_mode: *mut Boolean,
+    terminate_simulation: *mut Boolean,
+) -> Status {
+    let f = Function::CompletedIntegratorStep;
+    guarded(c, f, |inst| {
+        let (Some(enter), Some(terminate)) =
+            (enter_event_mode.as_mut(), terminate_simulation.as_mut())
+        else {
+            return Err(null_argument(
+                inst,
+                f,
+                "enterEventMode or terminateSimulation",
+            ));
+        };
+        inst.completed_integrator_step()?;
+        // Every event is a state or time event the host locates: none at a step's end.
+        (*enter, *terminate) = (FALSE, FALSE);
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: Component, time: Real) -> Status {
+    guarded(c, Function::SetTime, |inst| inst.set_time(time))
+}
+
+/// A model-exchange call that reads or writes an array of `n` reals.
+unsafe fn me_array(
+    c: Component,
+    f: Function,
+    what: &str,
+    p: *mut Real,
+    n: usize,
+    body: impl FnOnce(&mut Instance, &mut [Real]) -> Fmi2Result,
+) -> Status {
+    guarded(c, f, |inst| match slice_mut(p, n) {
+        None => Err(null_argument(inst, f, what)),
+        Some(values) => body(inst, values),
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: Component,
+    x: *const Real,
+    nx: usize,
+) -> Status {
+    let f = Function::SetContinuousStates;
+    guarded(c, f, |inst| match slice(x, nx) {
+        None => Err(null_argument(inst, f, "x")),
+        Some(x) => inst.set_continuous_states(x),
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(c: Component, dx: *mut Real, nx: usize) -> Status {
+    me_array(
+        c,
+        Function::GetDerivatives,
+        "derivatives",
+        dx,
+        nx,
+        |i, v| i.get_derivatives(v),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(c: Component, z: *mut Real, ni: usize) -> Status {
+    me_array(
+        c,
+        Function::GetEventIndicators,
+        "eventIndicators",
+        z,
+        ni,
+        |i, v| i.get_event_indicators(v),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(c: Component, x: *mut Real, nx: usize) -> Status {
+    me_array(c, Function::GetContinuousStates, "x", x, nx, |i, v| {
+        i.get_continuous_states(v)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: Component,
+    x_nominal: *mut Real,
+    nx: usize,
+) -> Status {
+    me_array(
+        c,
+        Function::GetNominalsOfContinuousStates,
+        "x_nominal",
+        x_nominal,
+        nx,
+        |i, v| i.get_nominals(v),
+    )
 }

@@ -1,7 +1,11 @@
 //! The FMI functions that act on an instance, each declared once with its C name and the
-//! states in which the standard allows it (FMI 2.0.4, the co-simulation table in 4.2.4):
-//! the one token a call carries for its state check and its messages.
+//! states in which the standard allows it (FMI 2.0.4: the co-simulation table in 4.2.4 and
+//! the model-exchange table in 3.2.3; the two share the common functions, and their states
+//! other than Instantiated, InitializationMode, Terminated and Error are disjoint, so one
+//! set of states per function serves both): the one token a call carries for its state check
+//! and its messages.
 
+use super::instance::Interface;
 use super::sim::State;
 
 const INST: u8 = State::Instantiated.bit();
@@ -10,10 +14,17 @@ const STEP: u8 = State::StepComplete.bit();
 const FAIL: u8 = State::StepFailed.bit();
 const TERM: u8 = State::Terminated.bit();
 const ERR: u8 = State::Error.bit();
-const ANY: u8 = INST | INIT | STEP | FAIL | TERM | ERR;
-const GET: u8 = INIT | STEP | FAIL | TERM | ERR;
-const SET: u8 = INST | INIT | STEP;
+const EVENT: u8 = State::EventMode.bit();
+const CONT: u8 = State::ContinuousTimeMode.bit();
+const ANY: u8 = INST | INIT | STEP | FAIL | TERM | ERR | EVENT | CONT;
+const GET: u8 = INIT | STEP | FAIL | TERM | ERR | EVENT | CONT;
+/// In continuous-time mode only inputs (fmi2SetReal: continuous ones) may be set; the
+/// instance checks which variable (`Instance::settable`).
+const SET_REAL: u8 = INST | INIT | STEP | EVENT | CONT;
+const SET: u8 = INST | INIT | STEP | EVENT;
 const STATUS: u8 = STEP | FAIL | TERM;
+/// Where a model-exchange instance can give its states, derivatives and indicators.
+const ME_GET: u8 = INIT | EVENT | CONT | TERM | ERR;
 
 macro_rules! functions {
     ($($variant:ident $name:literal $allowed:expr;)*) => {
@@ -47,13 +58,13 @@ functions! {
     SetupExperiment "fmi2SetupExperiment" INST;
     EnterInitializationMode "fmi2EnterInitializationMode" INST;
     ExitInitializationMode "fmi2ExitInitializationMode" INIT;
-    Terminate "fmi2Terminate" STEP | FAIL;
+    Terminate "fmi2Terminate" STEP | FAIL | EVENT | CONT;
     Reset "fmi2Reset" ANY;
     GetReal "fmi2GetReal" GET;
     GetInteger "fmi2GetInteger" GET;
     GetBoolean "fmi2GetBoolean" GET;
     GetString "fmi2GetString" GET;
-    SetReal "fmi2SetReal" SET;
+    SetReal "fmi2SetReal" SET_REAL;
     SetInteger "fmi2SetInteger" SET;
     SetBoolean "fmi2SetBoolean" SET;
     SetString "fmi2SetString" SET;
@@ -64,7 +75,8 @@ functions! {
     SerializeFmuState "fmi2SerializeFMUstate" ANY;
     DeSerializeFmuState "fmi2DeSerializeFMUstate" ANY;
     GetDirectionalDerivative "fmi2GetDirectionalDerivative" GET;
-    SetRealInputDerivatives "fmi2SetRealInputDerivatives" SET;
+    // Co-simulation.
+    SetRealInputDerivatives "fmi2SetRealInputDerivatives" INST | INIT | STEP;
     GetRealOutputDerivatives "fmi2GetRealOutputDerivatives" STEP | FAIL | TERM | ERR;
     DoStep "fmi2DoStep" STEP;
     // Only in stepInProgress, which never happens: doStep is synchronous.
@@ -74,10 +86,48 @@ functions! {
     GetIntegerStatus "fmi2GetIntegerStatus" STATUS;
     GetBooleanStatus "fmi2GetBooleanStatus" STATUS;
     GetStringStatus "fmi2GetStringStatus" STATUS;
+    // Model exchange.
+    EnterEventMode "fmi2EnterEventMode" EVENT | CONT;
+    NewDiscreteStates "fmi2NewDiscreteStates" EVENT;
+    EnterContinuousTimeMode "fmi2EnterContinuousTimeMode" EVENT;
+    CompletedIntegratorStep "fmi2CompletedIntegratorStep" CONT;
+    SetTime "fmi2SetTime" EVENT | CONT;
+    SetContinuousStates "fmi2SetContinuousStates" CONT;
+    GetDerivatives "fmi2GetDerivatives" EVENT | CONT | TERM | ERR;
+    GetEventIndicators "fmi2GetEventIndicators" ME_GET;
+    GetContinuousStates "fmi2GetContinuousStates" ME_GET;
+    GetNominalsOfContinuousStates "fmi2GetNominalsOfContinuousStates" INST | EVENT | CONT | TERM | ERR;
 }
 
 impl Function {
     pub fn allows(self, state: State) -> bool {
         self.allowed() & state.bit() != 0
+    }
+
+    /// The interface type a function belongs to; None for the common functions.
+    pub fn interface(self) -> Option<Interface> {
+        use Function::*;
+        match self {
+            SetRealInputDerivatives
+            | GetRealOutputDerivatives
+            | DoStep
+            | CancelStep
+            | GetStatus
+            | GetRealStatus
+            | GetIntegerStatus
+            | GetBooleanStatus
+            | GetStringStatus => Some(Interface::CoSimulation),
+            EnterEventMode
+            | NewDiscreteStates
+            | EnterContinuousTimeMode
+            | CompletedIntegratorStep
+            | SetTime
+            | SetContinuousStates
+            | GetDerivatives
+            | GetEventIndicators
+            | GetContinuousStates
+            | GetNominalsOfContinuousStates => Some(Interface::ModelExchange),
+            _ => None,
+        }
     }
 }

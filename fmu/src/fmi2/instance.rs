@@ -6,9 +6,10 @@
 
 use std::ffi::CStr;
 
+use rocket3dof_model::hybrid::Milestone;
 use rocket3dof_model::text::num;
 use rocket3dof_model::vars::{self, Kind, Scalar, Type, Value};
-use rocket3dof_model::{AfterImpact, Flight, FlightError, Outcome, Outputs};
+use rocket3dof_model::{Flight, FlightError, Outcome, Outputs};
 
 use super::function::Function;
 use super::logger::{Category, Logger};
@@ -37,8 +38,26 @@ impl CType {
     }
 }
 
+/// The interface an instance was created for (fmi2Instantiate's fmuType).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
+}
+
+impl Interface {
+    /// The states of its state machine.
+    pub fn states(self) -> &'static [State] {
+        match self {
+            Interface::ModelExchange => &State::MODEL_EXCHANGE,
+            Interface::CoSimulation => &State::CO_SIMULATION,
+        }
+    }
+}
+
 pub struct Instance {
     pub log: Logger,
+    pub interface: Interface,
     pub sim: Sim,
     /// FMU states handed to the host, owned here: freed by fmi2FreeFMUstate or, for those a
     /// host never freed, when the instance is dropped.
@@ -55,9 +74,10 @@ impl Drop for Instance {
 }
 
 impl Instance {
-    pub fn new(log: Logger) -> Self {
+    pub fn new(log: Logger, interface: Interface) -> Self {
         Self {
             log,
+            interface,
             sim: Sim::default(),
             snapshots: Vec::new(),
         }
@@ -77,10 +97,19 @@ impl Instance {
             let message = format!("{} in state {:?}", f.name(), self.sim.state);
             self.log.log(Status::Ok, Category::Calls, &message);
         }
+        if let Some(other) = f.interface().filter(|i| *i != self.interface) {
+            return Err(self.error(&format!(
+                "{} is a function of {other:?}; this instance was instantiated for {:?}",
+                f.name(),
+                self.interface
+            )));
+        }
         if f.allows(self.sim.state) {
             return Ok(());
         }
-        let allowed: Vec<String> = State::ALL
+        let allowed: Vec<String> = self
+            .interface
+            .states()
             .iter()
             .filter(|s| f.allows(**s))
             .map(|s| format!("{s:?}"))
@@ -150,17 +179,28 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Fmi2Result {
-        self.sim.params.check_consistency().map_err(|e| {
+        let p = self.sim.params;
+        let refused = |e: &str| {
             self.error(&format!(
                 "fmi2ExitInitializationMode: {e}; the instance stays in initialization mode"
             ))
-        })?;
-        let p = self.sim.params;
+        };
+        p.check_consistency().map_err(|e| refused(&e))?;
+        if self.interface == Interface::ModelExchange && p.sensitivities {
+            return Err(refused(
+                "sensitivities = true is available in co-simulation only (the sensitivities \
+                 are integrated beside the flight by the FMU's own integrator); instantiate \
+                 the FMU for co-simulation, or set sensitivities = false",
+            ));
+        }
         self.sim.flight = Flight::new(&p);
         self.sim.time = self.sim.start_time;
         self.sim.last_successful_time = self.sim.start_time;
         self.sim.ended = false;
-        self.sim.state = State::StepComplete;
+        self.sim.state = match self.interface {
+            Interface::CoSimulation => State::StepComplete,
+            Interface::ModelExchange => State::EventMode,
+        };
         Ok(())
     }
 
@@ -236,8 +276,8 @@ impl Instance {
             vars::set(s, &mut params, *value)
                 .map_err(|e| self.error(&format!("{}: {e}", f.name())))?;
         }
-        if self.sim.state == State::StepComplete {
-            // Between steps the flight says what may change.
+        if matches!(self.sim.state, State::StepComplete | State::EventMode) {
+            // During the flight the flight says what may change.
             self.sim
                 .flight
                 .retune(&self.sim.params, &params)
@@ -248,20 +288,29 @@ impl Instance {
     }
 
     fn settable(&self, s: Scalar, f: Function) -> Fmi2Result {
+        use State::{ContinuousTimeMode, InitializationMode, Instantiated};
         let ok = match (s.var.kind, self.sim.state) {
-            (Kind::Output, _) => false,
-            (Kind::Input | Kind::TunableParameter, _) => true,
-            (Kind::FixedParameter, State::StepComplete) => false,
-            (Kind::FixedParameter, _) => true,
+            (Kind::Output | Kind::Local, _) => false,
+            (Kind::Input, _) => true,
+            (Kind::TunableParameter, ContinuousTimeMode) => false,
+            (Kind::TunableParameter, _) => true,
+            (Kind::FixedParameter, Instantiated | InitializationMode) => true,
+            (Kind::FixedParameter, _) => false,
         };
         if ok {
             return Ok(());
         }
-        let why = if s.var.kind == Kind::Output {
-            "it is an output"
-        } else {
-            "it is a fixed parameter: set it before fmi2ExitInitializationMode, or call \
-             fmi2Reset first"
+        let why = match (s.var.kind, self.sim.state) {
+            (Kind::Output, _) => "it is an output",
+            (Kind::Local, _) => "it is computed by the model",
+            (Kind::TunableParameter, _) => {
+                "in continuous-time mode only inputs can change: set a tunable parameter in \
+                 event mode (fmi2EnterEventMode)"
+            }
+            _ => {
+                "it is a fixed parameter: set it before fmi2ExitInitializationMode, or call \
+                 fmi2Reset first"
+            }
         };
         Err(self.error(&format!(
             "{}: {} cannot be set now: {why}",
@@ -297,18 +346,17 @@ impl Instance {
         } else {
             p.rel_tol
         };
-        // The flight before the step, for the event log only (a copy of 3.5 kB).
-        let before = self
-            .log
-            .enabled(Category::Events)
-            .then_some(self.sim.flight);
-        let result = self
-            .sim
-            .flight
-            .advance(&p, rtol, t_end - self.sim.start_time);
-        if let Some(before) = &before {
-            self.log_events(before);
-        }
+        let t_flight = t_end - self.sim.start_time;
+        let result = if self.log.enabled(Category::Events) {
+            let (log, t0) = (&self.log, self.sim.start_time);
+            self.sim
+                .flight
+                .advance_logged(&p, rtol, t_flight, &mut |m: Milestone| {
+                    log.log(Status::Ok, Category::Events, &m.after(t0).to_string());
+                })
+        } else {
+            self.sim.flight.advance(&p, rtol, t_flight)
+        };
         match result {
             Ok(Outcome::Reached) => {
                 self.sim.time = t_end;
@@ -337,13 +385,13 @@ impl Instance {
             Err(e) => {
                 self.sim.state = State::Error;
                 // Values at the far ends of their ranges (g or Isp near 1e-300, m0 near
-                // 1e-300 kg) overflow the mass flow F / (g Isp) or the acceleration F / m:
+                // 1e-300 kg) overflow the mass flow F / (g0 Isp) or the acceleration F / m:
                 // say which quantities, since the integrator cannot.
                 let hint = match e {
                     FlightError::TooManySteps { .. } => String::new(),
                     _ => format!(
                         "; the equations overflow double precision for these parameters \
-                         (exhaust velocity g * Isp = {} m/s, m0 = {} kg, m_fuel = {} kg)",
+                         (exhaust velocity g0 * Isp = {} m/s, m0 = {} kg, m_fuel = {} kg)",
                         num(p.exhaust_velocity()),
                         num(p.m0),
                         num(p.m_fuel)
@@ -354,51 +402,6 @@ impl Instance {
                      fmi2Reset, or fmi2SetFMUstate to a saved state, to go on"
                 )))
             }
-        }
-    }
-
-    fn log_events(&self, before: &Flight) {
-        let after = &self.sim.flight;
-        let t0 = self.sim.start_time;
-        if before.phase != after.phase {
-            self.log.log(
-                Status::Ok,
-                Category::Events,
-                &format!(
-                    "phase {:?} -> {:?} by t = {} s",
-                    before.phase,
-                    after.phase,
-                    t0 + after.t
-                ),
-            );
-        }
-        if !before.flamed_out && after.flamed_out {
-            self.log.log(
-                Status::Ok,
-                Category::Events,
-                "flame-out: the propellant is gone",
-            );
-        }
-        if !before.apogee_reached && after.apogee_reached {
-            self.log.log(
-                Status::Ok,
-                Category::Events,
-                &format!(
-                    "apogee h_max = {} m at t = {} s",
-                    after.h_max,
-                    t0 + after.t_h_max
-                ),
-            );
-        }
-        if !before.landed && after.landed && self.sim.params.after_impact == AfterImpact::Rest {
-            self.log.log(
-                Status::Ok,
-                Category::Events,
-                &format!(
-                    "ground impact at t = {} s: the vehicle rests there (after_impact = rest)",
-                    t0 + after.t
-                ),
-            );
         }
     }
 
@@ -479,7 +482,15 @@ impl Instance {
     }
 
     pub fn set_fmu_state(&mut self, p: *mut Sim) -> Fmi2Result {
-        self.sim = *self.saved(p, Function::SetFmuState)?;
+        let saved = *self.saved(p, Function::SetFmuState)?;
+        if !self.interface.states().contains(&saved.state) {
+            return Err(self.error(&format!(
+                "fmi2SetFMUstate: the state was saved in {:?}, a state of the other interface \
+                 type; this instance is {:?}",
+                saved.state, self.interface
+            )));
+        }
+        self.sim = saved;
         Ok(())
     }
 

@@ -4,8 +4,9 @@
 
 use rocket3dof_model::{Flight, Params};
 
-/// The states of the FMI 2.0 co-simulation state machine (section 4.2.4) that an instance
-/// can be in. (stepInProgress and stepCanceled never occur: doStep is synchronous.)
+/// The states of the FMI 2.0 state machines that an instance can be in: co-simulation
+/// (section 4.2.4; stepInProgress and stepCanceled never occur: doStep is synchronous) and
+/// model exchange (section 3.2.3). The first four and the last two belong to both.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum State {
     Instantiated = 0,
@@ -14,14 +15,38 @@ pub enum State {
     StepFailed = 3,
     Terminated = 4,
     Error = 5,
+    EventMode = 6,
+    ContinuousTimeMode = 7,
 }
 
 impl State {
-    pub const ALL: [State; 6] = [
+    pub const ALL: [State; 8] = [
         State::Instantiated,
         State::InitializationMode,
         State::StepComplete,
         State::StepFailed,
+        State::Terminated,
+        State::Error,
+        State::EventMode,
+        State::ContinuousTimeMode,
+    ];
+
+    /// The states of co-simulation.
+    pub const CO_SIMULATION: [State; 6] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+    ];
+
+    /// The states of model exchange.
+    pub const MODEL_EXCHANGE: [State; 6] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::EventMode,
+        State::ContinuousTimeMode,
         State::Terminated,
         State::Error,
     ];

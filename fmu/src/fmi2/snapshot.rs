@@ -6,7 +6,7 @@
 //! [`SIM_WORDS`], every parameter and input of the table in index order, the flight's
 //! `Flight::WORDS`; then an FNV-1a checksum (8) of all that precedes it.
 
-use rocket3dof_model::vars::{self, Kind, Type, Value};
+use rocket3dof_model::vars::{self, Type, Value};
 use rocket3dof_model::Flight;
 
 use super::sim::{Sim, State};
@@ -28,7 +28,7 @@ fn checksum(bytes: &[u8]) -> u64 {
 }
 
 fn settable() -> impl Iterator<Item = vars::Scalar> {
-    vars::scalars().filter(|s| s.var.kind != Kind::Output)
+    vars::scalars().filter(|s| s.var.kind.is_settable())
 }
 
 /// Write `sim` into `buf`, which has exactly [`SIZE`] bytes.

@@ -55,3 +55,15 @@ pub struct CallbackFunctions {
     pub step_finished: StepFinished,
     pub component_environment: ComponentEnvironment,
 }
+
+/// fmi2EventInfo
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: Boolean,
+    pub terminate_simulation: Boolean,
+    pub nominals_of_continuous_states_changed: Boolean,
+    pub values_of_continuous_states_changed: Boolean,
+    pub next_event_time_defined: Boolean,
+    pub next_event_time: Real,
+}
