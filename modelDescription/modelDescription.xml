@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{4fd86d10-f432-7464-5ada-90ccb6da71b7}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="12">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{0a57aed3-954f-0888-d878-29442fba3e55}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="12">
   <ModelExchange modelIdentifier="Rocket3DOF" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -136,7 +136,7 @@
     <ScalarVariable name="thrust_model" valueReference="18" description="how the thrust is given" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ThrustModel" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="a0" valueReference="19" description="Fourier constant term (default: the neutral thrust m_fuel g Isp / t_burn of Table 1)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="a0" valueReference="19" description="Fourier constant term (default: the neutral thrust m_fuel g0 Isp / t_burn of Table 1)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="3392.189707792208" min="-1e9" max="1e9"/>
     </ScalarVariable>
     <ScalarVariable name="a[1]" valueReference="20" description="Fourier cosine coefficient of harmonic 1" causality="parameter" variability="tunable" initial="exact">

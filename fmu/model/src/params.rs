@@ -1,7 +1,14 @@
 //! The vehicle, launch, thrust and solver data of one flight, with the paper's Table 1 as the
-//! default. Plain data: a saved state of a flight is a copy of it.
+//! default. Plain data: a saved state of a flight is a copy of it. Each parameter is declared
+//! once, in [`parameters!`]: its field, default and row of the table of variables.
+
+use std::f64::consts::PI;
 
 use crate::enumerated;
+use crate::enumeration::Enumerated;
+use crate::vars::units::{BIG, KG, M, MPS, N, RAD, S};
+use crate::vars::{positive, range, Access, Kind, Rule, Slot, Type, Variable};
+use Type::{Boolean, Integer, Real};
 
 /// Highest harmonic of the Fourier thrust series.
 pub const HARMONICS: usize = 12;
@@ -49,80 +56,6 @@ enumerated! {
     }
 }
 
-/// Everything a flight depends on.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Params {
-    /// Lift-off mass, kg.
-    pub m0: f64,
-    /// Propellant mass, kg.
-    pub m_fuel: f64,
-    /// Specific impulse, s.
-    pub isp: f64,
-    /// Burn window: thrust acts only for 0 <= t < t_burn, s.
-    pub t_burn: f64,
-    /// Aerodynamic reference area, m2.
-    pub s_ref: f64,
-    /// Body diameter, m (skin-friction wetted area).
-    pub d: f64,
-    /// Body length, m (skin-friction Reynolds number and wetted area).
-    pub l: f64,
-    pub cd: f64,
-    pub cl: f64,
-    /// Thrust angle to the velocity vector, rad.
-    pub alpha_t: f64,
-    /// Gravity, m/s2.
-    pub g: f64,
-    /// Standard gravity of the specific impulse, m/s2: the exhaust velocity is g0 Isp and
-    /// mdot = F / (g0 Isp). Its own parameter, so that varying the flight's `g` leaves the
-    /// motor alone.
-    pub g0: f64,
-    /// Launch flight-path angle, rad.
-    pub gamma0: f64,
-    /// Launch speed, m/s (the paper's small start value that avoids the 1/V singularity).
-    pub v0: f64,
-    /// Launch rail length, m; 0 for none.
-    pub rail_length: f64,
-    /// Add eq. 2.8-2.10 skin friction to the drag.
-    pub skin_friction: bool,
-    /// Convert geometric altitude to geopotential before the ISA (as JSBSim does); off: the
-    /// altitude enters the ISA as geopotential, as the paper's MATLAB `atmosisa(h)`.
-    pub geopotential: bool,
-    /// End the flight at apogee, as at ground impact: an
-    /// optimizer that only needs the apogee skips the descent.
-    pub end_at_apogee: bool,
-    /// Relative tolerance of the integrator when the host does not set one.
-    pub rel_tol: f64,
-    pub thrust_model: ThrustModel,
-    pub a0: f64,
-    pub a: [f64; HARMONICS],
-    pub b: [f64; HARMONICS],
-    /// Fundamental angular frequency of the series, rad/s.
-    pub omega: f64,
-    /// Points in use in the thrust table.
-    pub table_n: i32,
-    pub table_t: [f64; TABLE_POINTS],
-    pub table_f: [f64; TABLE_POINTS],
-    /// Thrust input for the `Input` model, N.
-    pub f_in: f64,
-    pub drag_model: DragModel,
-    /// Points in use in the CD(Mach) table.
-    pub cd_table_n: i32,
-    pub cd_table_mach: [f64; CD_TABLE_POINTS],
-    pub cd_table_cd: [f64; CD_TABLE_POINTS],
-    /// Launch-site elevation above sea level, m: the ISA is evaluated at h0 + h.
-    pub h0: f64,
-    /// Points in use in the wind profile; 0 for calm air.
-    pub wind_n: i32,
-    /// Heights above the pad of the wind profile's points, m.
-    pub wind_h: [f64; WIND_POINTS],
-    /// Horizontal wind speed at each point, m/s, positive blowing towards +r.
-    pub wind_speed: [f64; WIND_POINTS],
-    pub after_impact: AfterImpact,
-    /// Integrate the forward sensitivities of the flight beside it (`tangent.rs`) and
-    /// publish dh_max/dp for the thrust parameters and CD.
-    pub sensitivities: bool,
-}
-
 /// Table 1 of the paper.
 pub const PAPER_M0: f64 = 34.68;
 pub const PAPER_M_FUEL: f64 = 10.84;
@@ -131,69 +64,180 @@ pub const PAPER_T_BURN: f64 = 6.16;
 pub const PAPER_G: f64 = 9.81;
 
 /// The constant thrust that burns `m_fuel` in `t_burn`: m_fuel g0 Isp / t_burn.
-pub fn neutral_thrust(m_fuel: f64, g0: f64, isp: f64, t_burn: f64) -> f64 {
+pub const fn neutral_thrust(m_fuel: f64, g0: f64, isp: f64, t_burn: f64) -> f64 {
     m_fuel * g0 * isp / t_burn
 }
 
-impl Default for Params {
-    fn default() -> Self {
-        let neutral = neutral_thrust(PAPER_M_FUEL, PAPER_G, PAPER_ISP, PAPER_T_BURN);
-        let mut table_t = [0.0; TABLE_POINTS];
-        let mut table_f = [0.0; TABLE_POINTS];
-        table_t[1] = PAPER_T_BURN;
-        table_f[0] = neutral;
-        table_f[1] = neutral;
-        let cd = 0.24059;
-        let mut cd_table_mach = [0.0; CD_TABLE_POINTS];
-        let mut cd_table_cd = [0.0; CD_TABLE_POINTS];
-        cd_table_mach[1] = 1.0;
-        cd_table_cd[0] = cd;
-        cd_table_cd[1] = cd;
-        Self {
-            m0: PAPER_M0,
-            m_fuel: PAPER_M_FUEL,
-            isp: PAPER_ISP,
-            t_burn: PAPER_T_BURN,
-            s_ref: 0.01348,
-            d: 0.131,
-            l: 3.0,
-            cd,
-            cl: 0.0,
-            alpha_t: 0.0,
-            g: PAPER_G,
-            g0: PAPER_G,
-            gamma0: 89.99_f64.to_radians(),
-            v0: 1e-3,
-            rail_length: 0.0,
-            skin_friction: false,
-            geopotential: false,
-            end_at_apogee: false,
-            // The default rocket's apogee is then 1.4 um from the converged one (rel_tol 1e-13),
-            // and within 15 um for a series with harmonics, skin friction, and wind with a
-            // CD(Mach) table on a rail at a 1400 m site; 2.3 times fewer right-hand sides than
-            // 1e-10 (0.5 um). docs/integrator.md.
-            rel_tol: 1e-8,
-            thrust_model: ThrustModel::Fourier,
-            a0: neutral,
-            a: [0.0; HARMONICS],
-            b: [0.0; HARMONICS],
-            omega: 2.0 * std::f64::consts::PI / PAPER_T_BURN,
-            table_n: 2,
-            table_t,
-            table_f,
-            f_in: 0.0,
-            drag_model: DragModel::Constant,
-            cd_table_n: 2,
-            cd_table_mach,
-            cd_table_cd,
-            h0: 0.0,
-            wind_n: 0,
-            wind_h: std::array::from_fn(|k| 1000.0 * k as f64),
-            wind_speed: [0.0; WIND_POINTS],
-            after_impact: AfterImpact::End,
-            sensitivities: false,
+/// The neutral thrust of Table 1, N.
+const NEUTRAL: f64 = neutral_thrust(PAPER_M_FUEL, PAPER_G, PAPER_ISP, PAPER_T_BURN);
+/// The drag coefficient of Table 1.
+const PAPER_CD: f64 = 0.24059;
+
+/// A table whose first two points are `a` and `b`, the rest zero.
+fn two_points<const N: usize>(a: f64, b: f64) -> [f64; N] {
+    let mut out = [0.0; N];
+    (out[0], out[1]) = (a, b);
+    out
+}
+
+/// Declares each parameter and the input once: the field of [`Params`] with its
+/// documentation and its default (the paper's Table 1), then its row of the model's table of
+/// variables (`vars.rs`): value reference, name, length, type, kind, unit, rule, the
+/// description a host shows (`{}` stands for an array element's 1-based index). Adding a
+/// parameter the physics reads is a declaration here and the physics that reads it:
+/// the model description, get/set, its rule, FMU states and the GUID follow.
+macro_rules! parameters {
+    ($(
+        $(#[$meta:meta])*
+        $field:ident: $ty:ty = $default:expr,
+            $vr:literal, $name:literal, $len:expr, $vty:expr, $kind:ident, $unit:expr, $rule:expr, $desc:literal;
+    )*) => {
+        /// Everything a flight depends on.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Params {
+            $($(#[$meta])* pub $field: $ty,)*
         }
-    }
+
+        impl Default for Params {
+            /// Table 1 of the paper.
+            fn default() -> Self {
+                Self { $($field: $default,)* }
+            }
+        }
+
+        /// The rows of the parameters and the input, in declaration order.
+        pub const PARAMETERS: &[Variable] = &[$(
+            Variable {
+                vr: $vr,
+                name: $name,
+                len: $len,
+                ty: $vty,
+                kind: Kind::$kind,
+                unit: $unit,
+                rule: $rule,
+                description: $desc,
+                access: Access::Param {
+                    get: |p, i| Slot::get_slot(&p.$field, i),
+                    set: |p, i, v| Slot::set_slot(&mut p.$field, i, v),
+                },
+            },
+        )*];
+    };
+}
+
+#[rustfmt::skip]
+parameters! {
+    /// Lift-off mass, kg.
+    m0: f64 = PAPER_M0,
+        0, "m0", 1, Real, FixedParameter, KG, positive(1e7), "lift-off mass (with propellant)";
+    /// Propellant mass, kg.
+    m_fuel: f64 = PAPER_M_FUEL,
+        1, "m_fuel", 1, Real, TunableParameter, KG, range(0.0, 1e7), "propellant mass; must be less than m0";
+    /// Specific impulse, s.
+    isp: f64 = PAPER_ISP,
+        2, "Isp", 1, Real, TunableParameter, S, positive(1e5), "specific impulse; mdot = F / (g0 Isp)";
+    /// Burn window: thrust acts only for 0 <= t < t_burn, s.
+    t_burn: f64 = PAPER_T_BURN,
+        3, "t_burn", 1, Real, TunableParameter, S, positive(1e5), "burn window: thrust acts for 0 <= t < t_burn while propellant remains";
+    /// Aerodynamic reference area, m2.
+    s_ref: f64 = 0.01348,
+        4, "S_ref", 1, Real, TunableParameter, Some("m2"), range(0.0, 1e3), "aerodynamic reference area";
+    /// Body diameter, m (skin-friction wetted area).
+    d: f64 = 0.131,
+        5, "d", 1, Real, TunableParameter, M, positive(1e3), "body diameter (skin-friction wetted area pi d L)";
+    /// Body length, m (skin-friction Reynolds number and wetted area).
+    l: f64 = 3.0,
+        6, "L", 1, Real, TunableParameter, M, positive(1e3), "body length (skin-friction Reynolds number)";
+    cd: f64 = PAPER_CD,
+        7, "CD", 1, Real, TunableParameter, None, range(0.0, 1e3), "drag coefficient, D = q S_ref CD";
+    cl: f64 = 0.0,
+        8, "CL", 1, Real, TunableParameter, None, range(-1e3, 1e3), "lift coefficient, L = q S_ref CL";
+    /// Thrust angle to the velocity vector, rad.
+    alpha_t: f64 = 0.0,
+        9, "alpha_T", 1, Real, TunableParameter, RAD, range(-PI / 2.0, PI / 2.0), "thrust angle to the velocity vector";
+    /// Gravity, m/s2.
+    g: f64 = PAPER_G,
+        10, "g", 1, Real, TunableParameter, Some("m/s2"), positive(1e3), "gravity (constant)";
+    /// Standard gravity of the specific impulse, m/s2: the exhaust velocity is g0 Isp and
+    /// mdot = F / (g0 Isp). Its own parameter, so that varying the flight's `g` leaves the
+    /// motor alone.
+    g0: f64 = PAPER_G,
+        393, "g0", 1, Real, TunableParameter, Some("m/s2"), positive(1e3), "standard gravity of the specific impulse: exhaust velocity g0 Isp, mdot = F / (g0 Isp) (the paper's 9.81; not the flight's g)";
+    /// Launch flight-path angle, rad.
+    gamma0: f64 = 89.99_f64.to_radians(),
+        11, "gamma0", 1, Real, FixedParameter, RAD, range(0.0, PI), "launch flight-path angle";
+    /// Launch speed, m/s (the paper's small start value that avoids the 1/V singularity).
+    v0: f64 = 1e-3,
+        12, "V0", 1, Real, FixedParameter, MPS, range(0.0, 1e4), "speed at lift-off (the paper's small start value)";
+    /// Launch rail length, m; 0 for none.
+    rail_length: f64 = 0.0,
+        13, "rail_length", 1, Real, FixedParameter, M, range(0.0, 1e4), "launch rail length; 0 for none";
+    /// Add eq. 2.8-2.10 skin friction to the drag.
+    skin_friction: bool = false,
+        14, "skin_friction", 1, Boolean, TunableParameter, None, Rule::None, "add skin-friction drag (paper eq. 2.8 to 2.10)";
+    /// Convert geometric altitude to geopotential before the ISA (as JSBSim does); off: the
+    /// altitude enters the ISA as geopotential, as the paper's MATLAB `atmosisa(h)`.
+    geopotential: bool = false,
+        15, "geopotential", 1, Boolean, TunableParameter, None, Rule::None, "convert geometric altitude to geopotential before the ISA (as JSBSim); false: altitude enters the ISA as geopotential (as MATLAB atmosisa)";
+    /// End the flight at apogee, as at ground impact: an
+    /// optimizer that only needs the apogee skips the descent.
+    end_at_apogee: bool = false,
+        16, "end_at_apogee", 1, Boolean, TunableParameter, None, Rule::None, "end the flight at apogee, as at ground impact";
+    /// Relative tolerance of the integrator when the host does not set one. The default
+    /// rocket's apogee is then 1.4 um from the converged one (rel_tol 1e-13), and within
+    /// 15 um for a series with harmonics, skin friction, and wind with a CD(Mach) table on a
+    /// rail at a 1400 m site; 2.3 times fewer right-hand sides than 1e-10 (0.5 um).
+    /// docs/integrator.md.
+    rel_tol: f64 = 1e-8,
+        17, "rel_tol", 1, Real, TunableParameter, None, range(1e-14, 1e-2), "integrator relative tolerance when the host's experiment defines none";
+    thrust_model: ThrustModel = ThrustModel::Fourier,
+        18, "thrust_model", 1, Type::Enumeration(ThrustModel::TYPE), FixedParameter, None, Rule::None, "how the thrust is given";
+    a0: f64 = NEUTRAL,
+        19, "a0", 1, Real, TunableParameter, N, range(-BIG, BIG), "Fourier constant term (default: the neutral thrust m_fuel g0 Isp / t_burn of Table 1)";
+    a: [f64; HARMONICS] = [0.0; HARMONICS],
+        20, "a", HARMONICS, Real, TunableParameter, N, range(-BIG, BIG), "Fourier cosine coefficient of harmonic {}";
+    b: [f64; HARMONICS] = [0.0; HARMONICS],
+        32, "b", HARMONICS, Real, TunableParameter, N, range(-BIG, BIG), "Fourier sine coefficient of harmonic {}";
+    /// Fundamental angular frequency of the series, rad/s.
+    omega: f64 = 2.0 * std::f64::consts::PI / PAPER_T_BURN,
+        44, "omega", 1, Real, TunableParameter, Some("rad/s"), range(0.0, 1e6), "Fourier fundamental frequency (default 2 pi / t_burn of Table 1)";
+    /// Points in use in the thrust table.
+    table_n: i32 = 2,
+        45, "table_n", 1, Integer, TunableParameter, None, range(2.0, TABLE_POINTS as f64), "number of thrust table points in use";
+    table_t: [f64; TABLE_POINTS] = two_points(0.0, PAPER_T_BURN),
+        46, "table_t", TABLE_POINTS, Real, TunableParameter, S, range(0.0, 1e5), "thrust table time {}; increasing over the first table_n points";
+    table_f: [f64; TABLE_POINTS] = two_points(NEUTRAL, NEUTRAL),
+        110, "table_F", TABLE_POINTS, Real, TunableParameter, N, range(0.0, BIG), "thrust table value {}";
+    drag_model: DragModel = DragModel::Constant,
+        174, "drag_model", 1, Type::Enumeration(DragModel::TYPE), FixedParameter, None, Rule::None, "how the drag coefficient is given";
+    /// Points in use in the CD(Mach) table.
+    cd_table_n: i32 = 2,
+        175, "cd_table_n", 1, Integer, TunableParameter, None, range(2.0, CD_TABLE_POINTS as f64), "number of CD(Mach) table points in use for drag_model = mach_table";
+    cd_table_mach: [f64; CD_TABLE_POINTS] = two_points(0.0, 1.0),
+        176, "cd_table_mach", CD_TABLE_POINTS, Real, TunableParameter, None, range(0.0, 100.0), "CD table Mach number {} (of the air-relative speed); strictly increasing over the first cd_table_n points";
+    cd_table_cd: [f64; CD_TABLE_POINTS] = two_points(PAPER_CD, PAPER_CD),
+        208, "cd_table_cd", CD_TABLE_POINTS, Real, TunableParameter, None, range(0.0, 1e3), "CD table drag coefficient {}; linear between points, constant beyond the ends";
+    /// Launch-site elevation above sea level, m: the ISA is evaluated at h0 + h.
+    h0: f64 = 0.0,
+        240, "h0", 1, Real, FixedParameter, M, range(-5e3, 3e4), "launch-site elevation above sea level; the ISA is evaluated at h0 + h (within the ISA 1976 range from -5 km; at most 30 km, a balloon launch)";
+    /// Points in use in the wind profile; 0 for calm air.
+    wind_n: i32 = 0,
+        241, "wind_n", 1, Integer, TunableParameter, None, range(0.0, WIND_POINTS as f64), "number of wind profile points in use; 0: calm air";
+    /// Heights above the pad of the wind profile's points, m.
+    wind_h: [f64; WIND_POINTS] = std::array::from_fn(|k| 1000.0 * k as f64),
+        242, "wind_h", WIND_POINTS, Real, TunableParameter, M, range(0.0, 1e5), "wind profile height {} above the pad; strictly increasing over the first wind_n points";
+    /// Horizontal wind speed at each point, m/s, positive blowing towards +r.
+    wind_speed: [f64; WIND_POINTS] = [0.0; WIND_POINTS],
+        258, "wind_speed", WIND_POINTS, Real, TunableParameter, MPS, range(-200.0, 200.0), "horizontal wind at profile point {}, positive blowing towards +r; linear in height between points, constant beyond the ends";
+    after_impact: AfterImpact = AfterImpact::End,
+        274, "after_impact", 1, Type::Enumeration(AfterImpact::TYPE), FixedParameter, None, Rule::None, "what happens at ground impact";
+    /// Integrate the forward sensitivities of the flight beside it (`tangent.rs`) and
+    /// publish dh_max/dp for the thrust parameters and CD.
+    sensitivities: bool = false,
+        275, "sensitivities", 1, Boolean, FixedParameter, None, Rule::None, "integrate the forward sensitivities beside the flight and publish dh_max_da0, dh_max_da, dh_max_db, dh_max_dtable_F, dh_max_dCD";
+    /// Thrust input for the `Input` model, N.
+    f_in: f64 = 0.0,
+        276, "F_in", 1, Real, Input, N, range(-BIG, BIG), "thrust input for thrust_model = input; negative values deliver no thrust";
 }
 
 impl Params {

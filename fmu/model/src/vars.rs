@@ -1,10 +1,10 @@
-//! The one table of the model's variables. Every name a host sees, its type, unit, rule,
-//! description and the field it reads or writes are declared once, in [`VARIABLES`]; the
-//! rest follows from it:
+//! The one table of the model's variables. Every name a host sees, its value reference, type,
+//! unit, rule, description and the field it reads or writes are declared once, in
+//! [`VARIABLES`] (the parameters with their fields and defaults in `params.rs`, the outputs
+//! here); the rest follows from it:
 //!
 //! - the flat list of scalars ([`scalars`]): an array row `a` of length 12 is the scalars
-//!   `a[1]` .. `a[12]`, and a scalar's position in that list is its index (a host's value
-//!   reference);
+//!   `a[1]` .. `a[12]`, whose value references follow the row's own ([`Variable::vr`]);
 //! - reading and writing by index ([`get`], [`set`]), with the rule checked on every write;
 //! - the start values (the default [`Params`]) and the description a host interface writes.
 //!
@@ -14,10 +14,7 @@ use std::f64::consts::PI;
 
 use crate::dynamics;
 pub use crate::enumeration::{Enumerated, Enumeration, Item};
-use crate::params::{
-    AfterImpact, DragModel, Params, ThrustModel, CD_TABLE_POINTS, HARMONICS, TABLE_POINTS,
-    WIND_POINTS,
-};
+use crate::params::{Params, HARMONICS, PARAMETERS, TABLE_POINTS};
 use crate::text::num;
 use crate::Outputs;
 
@@ -66,7 +63,7 @@ pub enum Rule {
     Range { min: f64, max: f64, above_min: bool },
 }
 
-const fn range(min: f64, max: f64) -> Rule {
+pub(crate) const fn range(min: f64, max: f64) -> Rule {
     Rule::Range {
         min,
         max,
@@ -74,7 +71,7 @@ const fn range(min: f64, max: f64) -> Rule {
     }
 }
 
-const fn positive(max: f64) -> Rule {
+pub(crate) const fn positive(max: f64) -> Rule {
     Rule::Range {
         min: 0.0,
         max,
@@ -135,6 +132,33 @@ impl Field for bool {
     }
 }
 
+/// A field of [`Params`] by element: a scalar ([`Field`]) ignores the index, an array takes
+/// element `i`.
+pub trait Slot {
+    fn get_slot(&self, i: usize) -> Value;
+    fn set_slot(&mut self, i: usize, v: Value) -> Result<(), String>;
+}
+
+impl<T: Field> Slot for T {
+    fn get_slot(&self, _: usize) -> Value {
+        self.value()
+    }
+    fn set_slot(&mut self, _: usize, v: Value) -> Result<(), String> {
+        *self = T::from_value(v)?;
+        Ok(())
+    }
+}
+
+impl<const LEN: usize> Slot for [f64; LEN] {
+    fn get_slot(&self, i: usize) -> Value {
+        self[i].value()
+    }
+    fn set_slot(&mut self, i: usize, v: Value) -> Result<(), String> {
+        self[i] = f64::from_value(v)?;
+        Ok(())
+    }
+}
+
 /// The access functions of a row: the field behind each of its scalars (`usize` is the
 /// index within an array row, 0 for a scalar row).
 #[derive(Clone, Copy)]
@@ -147,6 +171,7 @@ pub enum Access {
 }
 
 /// One row of the table: a scalar (`len` 1) or an array `name[1..len]`.
+#[derive(Clone, Copy)]
 pub struct Variable {
     /// The value reference of the first scalar; an array's element `k` (0-based) has
     /// `vr + k`. Fixed: hosts save set-ups by value reference, so a variable keeps its
@@ -191,28 +216,6 @@ pub const UNITS: &[(&str, [i32; 4])] = &[
 /// Display units: (unit, display unit, factor from unit to display unit).
 pub const DISPLAY_UNITS: &[(&str, &str, f64)] = &[("rad", "deg", 180.0 / PI)];
 
-/// Access to a field of `Params`: `param!(m0)` for a scalar, `param!(a[])` for an array.
-macro_rules! param {
-    ($field:ident) => {
-        Access::Param {
-            get: |p, _| Field::value(&p.$field),
-            set: |p, _, v| {
-                p.$field = Field::from_value(v)?;
-                Ok(())
-            },
-        }
-    };
-    ($field:ident[]) => {
-        Access::Param {
-            get: |p, i| Field::value(&p.$field[i]),
-            set: |p, i, v| {
-                p.$field[i] = Field::from_value(v)?;
-                Ok(())
-            },
-        }
-    };
-}
-
 /// Access to a field of `Outputs`.
 macro_rules! output {
     ($field:ident) => {
@@ -246,61 +249,45 @@ macro_rules! row {
     };
 }
 
-const KG: Option<&str> = Some("kg");
-const M: Option<&str> = Some("m");
-const S: Option<&str> = Some("s");
-const N: Option<&str> = Some("N");
-const RAD: Option<&str> = Some("rad");
-const MPS: Option<&str> = Some("m/s");
-const M_PER_N: Option<&str> = Some("m/N");
-/// Bound of the thrust coefficients, N: far beyond any motor, far below overflow.
-const BIG: f64 = 1e9;
+/// The units of the rows, and the bound of the thrust coefficients.
+pub(crate) mod units {
+    pub const KG: Option<&str> = Some("kg");
+    pub const M: Option<&str> = Some("m");
+    pub const S: Option<&str> = Some("s");
+    pub const N: Option<&str> = Some("N");
+    pub const RAD: Option<&str> = Some("rad");
+    pub const MPS: Option<&str> = Some("m/s");
+    pub const M_PER_N: Option<&str> = Some("m/N");
+    /// Bound of the thrust coefficients, N: far beyond any motor, far below overflow.
+    pub const BIG: f64 = 1e9;
+}
 
-use Type::{Boolean, Integer, Real};
+use units::{KG, M, MPS, M_PER_N, N, RAD, S};
 
-/// Every variable, in the order of the model description: parameters, the input, then the
-/// outputs. One row per line: value reference, name, length, type, kind, unit, rule, field,
-/// description.
+use Type::{Boolean, Real};
+
+/// Every variable, in the order of the model description: the parameters and the input
+/// (declared with their fields in `params.rs`), then the outputs.
+pub const VARIABLES: &[Variable] = &ALL;
+
+const ALL: [Variable; PARAMETERS.len() + OUTPUTS.len()] = concat(PARAMETERS, OUTPUTS);
+
+/// `a` then `b`.
+const fn concat<const C: usize>(a: &[Variable], b: &[Variable]) -> [Variable; C] {
+    assert!(a.len() + b.len() == C);
+    let mut out = [a[0]; C];
+    let mut i = 0;
+    while i < C {
+        out[i] = if i < a.len() { a[i] } else { b[i - a.len()] };
+        i += 1;
+    }
+    out
+}
+
+/// The outputs and the states' derivatives. One row per line: value reference, name,
+/// length, type, kind, unit, rule, field of `Outputs`, description.
 #[rustfmt::skip]
-pub const VARIABLES: &[Variable] = &[
-    row!(0, "m0", 1, Real, FixedParameter, KG, positive(1e7), param!(m0), "lift-off mass (with propellant)"),
-    row!(1, "m_fuel", 1, Real, TunableParameter, KG, range(0.0, 1e7), param!(m_fuel), "propellant mass; must be less than m0"),
-    row!(2, "Isp", 1, Real, TunableParameter, S, positive(1e5), param!(isp), "specific impulse; mdot = F / (g0 Isp)"),
-    row!(3, "t_burn", 1, Real, TunableParameter, S, positive(1e5), param!(t_burn), "burn window: thrust acts for 0 <= t < t_burn while propellant remains"),
-    row!(4, "S_ref", 1, Real, TunableParameter, Some("m2"), range(0.0, 1e3), param!(s_ref), "aerodynamic reference area"),
-    row!(5, "d", 1, Real, TunableParameter, M, positive(1e3), param!(d), "body diameter (skin-friction wetted area pi d L)"),
-    row!(6, "L", 1, Real, TunableParameter, M, positive(1e3), param!(l), "body length (skin-friction Reynolds number)"),
-    row!(7, "CD", 1, Real, TunableParameter, None, range(0.0, 1e3), param!(cd), "drag coefficient, D = q S_ref CD"),
-    row!(8, "CL", 1, Real, TunableParameter, None, range(-1e3, 1e3), param!(cl), "lift coefficient, L = q S_ref CL"),
-    row!(9, "alpha_T", 1, Real, TunableParameter, RAD, range(-PI / 2.0, PI / 2.0), param!(alpha_t), "thrust angle to the velocity vector"),
-    row!(10, "g", 1, Real, TunableParameter, Some("m/s2"), positive(1e3), param!(g), "gravity (constant)"),
-    row!(393, "g0", 1, Real, TunableParameter, Some("m/s2"), positive(1e3), param!(g0), "standard gravity of the specific impulse: exhaust velocity g0 Isp, mdot = F / (g0 Isp) (the paper's 9.81; not the flight's g)"),
-    row!(11, "gamma0", 1, Real, FixedParameter, RAD, range(0.0, PI), param!(gamma0), "launch flight-path angle"),
-    row!(12, "V0", 1, Real, FixedParameter, MPS, range(0.0, 1e4), param!(v0), "speed at lift-off (the paper's small start value)"),
-    row!(13, "rail_length", 1, Real, FixedParameter, M, range(0.0, 1e4), param!(rail_length), "launch rail length; 0 for none"),
-    row!(14, "skin_friction", 1, Boolean, TunableParameter, None, Rule::None, param!(skin_friction), "add skin-friction drag (paper eq. 2.8 to 2.10)"),
-    row!(15, "geopotential", 1, Boolean, TunableParameter, None, Rule::None, param!(geopotential), "convert geometric altitude to geopotential before the ISA (as JSBSim); false: altitude enters the ISA as geopotential (as MATLAB atmosisa)"),
-    row!(16, "end_at_apogee", 1, Boolean, TunableParameter, None, Rule::None, param!(end_at_apogee), "end the flight at apogee, as at ground impact"),
-    row!(17, "rel_tol", 1, Real, TunableParameter, None, range(1e-14, 1e-2), param!(rel_tol), "integrator relative tolerance when the host's experiment defines none"),
-    row!(18, "thrust_model", 1, Type::Enumeration(ThrustModel::TYPE), FixedParameter, None, Rule::None, param!(thrust_model), "how the thrust is given"),
-    row!(19, "a0", 1, Real, TunableParameter, N, range(-BIG, BIG), param!(a0), "Fourier constant term (default: the neutral thrust m_fuel g Isp / t_burn of Table 1)"),
-    row!(20, "a", HARMONICS, Real, TunableParameter, N, range(-BIG, BIG), param!(a[]), "Fourier cosine coefficient of harmonic {}"),
-    row!(32, "b", HARMONICS, Real, TunableParameter, N, range(-BIG, BIG), param!(b[]), "Fourier sine coefficient of harmonic {}"),
-    row!(44, "omega", 1, Real, TunableParameter, Some("rad/s"), range(0.0, 1e6), param!(omega), "Fourier fundamental frequency (default 2 pi / t_burn of Table 1)"),
-    row!(45, "table_n", 1, Integer, TunableParameter, None, range(2.0, TABLE_POINTS as f64), param!(table_n), "number of thrust table points in use"),
-    row!(46, "table_t", TABLE_POINTS, Real, TunableParameter, S, range(0.0, 1e5), param!(table_t[]), "thrust table time {}; increasing over the first table_n points"),
-    row!(110, "table_F", TABLE_POINTS, Real, TunableParameter, N, range(0.0, BIG), param!(table_f[]), "thrust table value {}"),
-    row!(174, "drag_model", 1, Type::Enumeration(DragModel::TYPE), FixedParameter, None, Rule::None, param!(drag_model), "how the drag coefficient is given"),
-    row!(175, "cd_table_n", 1, Integer, TunableParameter, None, range(2.0, CD_TABLE_POINTS as f64), param!(cd_table_n), "number of CD(Mach) table points in use for drag_model = mach_table"),
-    row!(176, "cd_table_mach", CD_TABLE_POINTS, Real, TunableParameter, None, range(0.0, 100.0), param!(cd_table_mach[]), "CD table Mach number {} (of the air-relative speed); strictly increasing over the first cd_table_n points"),
-    row!(208, "cd_table_cd", CD_TABLE_POINTS, Real, TunableParameter, None, range(0.0, 1e3), param!(cd_table_cd[]), "CD table drag coefficient {}; linear between points, constant beyond the ends"),
-    row!(240, "h0", 1, Real, FixedParameter, M, range(-5e3, 3e4), param!(h0), "launch-site elevation above sea level; the ISA is evaluated at h0 + h (within the ISA 1976 range from -5 km; at most 30 km, a balloon launch)"),
-    row!(241, "wind_n", 1, Integer, TunableParameter, None, range(0.0, WIND_POINTS as f64), param!(wind_n), "number of wind profile points in use; 0: calm air"),
-    row!(242, "wind_h", WIND_POINTS, Real, TunableParameter, M, range(0.0, 1e5), param!(wind_h[]), "wind profile height {} above the pad; strictly increasing over the first wind_n points"),
-    row!(258, "wind_speed", WIND_POINTS, Real, TunableParameter, MPS, range(-200.0, 200.0), param!(wind_speed[]), "horizontal wind at profile point {}, positive blowing towards +r; linear in height between points, constant beyond the ends"),
-    row!(274, "after_impact", 1, Type::Enumeration(AfterImpact::TYPE), FixedParameter, None, Rule::None, param!(after_impact), "what happens at ground impact"),
-    row!(275, "sensitivities", 1, Boolean, FixedParameter, None, Rule::None, param!(sensitivities), "integrate the forward sensitivities beside the flight and publish dh_max_da0, dh_max_da, dh_max_db, dh_max_dtable_F, dh_max_dCD"),
-    row!(276, "F_in", 1, Real, Input, N, range(-BIG, BIG), param!(f_in), "thrust input for thrust_model = input; negative values deliver no thrust"),
+const OUTPUTS: &[Variable] = &[
     row!(277, "h", 1, Real, Output, M, Rule::None, output!(h), "height above the launch pad"),
     row!(278, "r", 1, Real, Output, M, Rule::None, output!(r), "downrange distance"),
     row!(279, "V", 1, Real, Output, MPS, Rule::None, output!(v), "speed"),
