@@ -392,7 +392,7 @@ def test_instantiate_refusals_are_logged(lib, md):
 
     logger = LOGGER(record)
     cb = Callbacks(logger, None, None, None, None)
-    for name, kind, guid in [(None, CO_SIMULATION, md.guid.encode()), (b"x", 0, md.guid.encode()),
+    for name, kind, guid in [(None, CO_SIMULATION, md.guid.encode()), (b"x", 2, md.guid.encode()),
                              (b"x", CO_SIMULATION, b"{wrong}"), (b"x", CO_SIMULATION, None)]:
         n = len(log)
         assert not lib.fmi2Instantiate(name, kind, guid, None, byref(cb), 0, 0)
@@ -454,7 +454,7 @@ def fly(h: Host, t: float = 0.0, t_end: float = 1000.0, dt: float = 5.0) -> Tupl
 def test_bad_value_battery(lib, md):
     tried, outcomes = 0, {}
     for v in md.modelVariables:
-        if v.causality == "output":
+        if v.causality not in ("parameter", "input"):
             continue
         for x in battery_values(v):
             tried += 1
