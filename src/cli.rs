@@ -171,7 +171,7 @@ pub struct SimulateArgs {
 /// (the paper's rocket) < the vehicle file < these options < `--set`.
 #[derive(Args)]
 pub struct VehicleArgs {
-    /// Vehicle file (TOML, README "Vehicle files"); default: the paper's rocket
+    /// Vehicle file (TOML, docs/vehicles.md); default: the paper's rocket
     /// (examples/vehicles/paper.toml).
     #[arg(long, value_name = "FILE")]
     pub vehicle: Option<PathBuf>,

@@ -2,7 +2,7 @@
 //! command line's vehicle options and `--set NAME=VALUE`. `resolve` turns them into FMU
 //! set-up values by name (typed through `variables.rs`) and the host's `Vehicle`, in the
 //! documented order of precedence: FMU defaults < vehicle file < command-line options <
-//! `--set`. The schema is in README.md ("Vehicle files") and examples/vehicles/*.toml.
+//! `--set`. The schema is in docs/vehicles.md and examples/vehicles/*.toml.
 
 use std::path::{Path, PathBuf};
 

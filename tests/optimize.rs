@@ -117,7 +117,7 @@ fn free_timing_and_boost_sustain_beat_the_fourier_v() {
 }
 
 /// Residuals of Goddard's singular-arc condition D (1 + V/c) = m g along the sustain arc of
-/// the boost-sustain optimum (printed for the README; asserted loosely: a constant sustain
+/// the boost-sustain optimum (printed for docs/optimizer.md; asserted loosely: a constant sustain
 /// can only follow the singular arc on average).
 #[test]
 fn boost_sustain_optimum_sits_near_goddards_singular_arc() {
@@ -421,7 +421,7 @@ fn the_fmus_gradient_agrees_with_central_differences() {
     }
 }
 
-/// The paper's absolute figures (README, "What the paper's figures show"): its Table 1 with
+/// The paper's absolute figures (docs/optimizer.md, "What the paper's figures show"): its Table 1 with
 /// the skin friction of its eq. 2.8-2.10 (examples/vehicles/paper-skin-friction.toml) flies
 /// the neutral curve to the paper's 9351 m, and the paper's own optimization (n = 6, peak 2x
 /// neutral) reaches at least the 9588 m it reports.

@@ -38,7 +38,7 @@ fn the_paper_vehicle_file_flies_exactly_the_default() {
     let plain = ok(&["simulate"]);
     let file = ok(&["simulate", "--vehicle", &example("paper.toml")]);
     assert_eq!(plain, file);
-    // With skin friction: the paper's own 9351 m (README.md, "Results").
+    // With skin friction: the paper's own 9351 m (docs/optimizer.md, "Results (measured)").
     let out = ok(&[
         "simulate",
         "--vehicle",

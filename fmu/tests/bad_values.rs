@@ -290,7 +290,7 @@ fn every_parameter_and_input_with_hostile_values() {
         println!("  {f}");
     }
     // The integrator can only fail for values at the extremes of their ranges: name them
-    // here so that a new one is noticed (each has a logged reason; see README/notes).
+    // here so that a new one is noticed (each has a logged reason; see docs/robustness.md).
     for f in &failures {
         let known = ["g = ", "g0 = ", "Isp = ", "m0 = ", "rel_tol = "];
         assert!(

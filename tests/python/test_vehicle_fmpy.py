@@ -8,7 +8,7 @@ issue 11 asks: the apogee within 0.05 m, the impact range within 0.5 m, the maxi
 (`q_max`, `mach_max`, `g_load_max`) within 0.1 %, and `v_rail` and `altitude`.
 
 Also the paper's absolute figures: with skin friction on, the neutral apogee is within 2 m of
-the paper's 9351 m (README, "What this shows about the paper").
+the paper's 9351 m (docs/optimizer.md, "What the paper's figures show").
 """
 
 from __future__ import annotations
