@@ -421,10 +421,11 @@ fn the_fmus_gradient_agrees_with_central_differences() {
     }
 }
 
-/// The paper's absolute figures (docs/optimizer.md, "What the paper's figures show"): its Table 1 with
-/// the skin friction of its eq. 2.8-2.10 (examples/vehicles/paper-skin-friction.toml) flies
-/// the neutral curve to the paper's 9351 m, and the paper's own optimization (n = 6, peak 2x
-/// neutral) reaches at least the 9588 m it reports.
+/// The paper's absolute figures (docs/optimizer.md, "What the paper's figures show"): its
+/// Table 1 with the skin friction of its eq. 2.8-2.10
+/// (examples/vehicles/paper-skin-friction.toml) flies the neutral curve to the paper's
+/// 9351 m, and the paper's own optimization (n = 6, peak 2x neutral) reaches at least the
+/// 9588 m it reports.
 #[test]
 fn with_skin_friction_the_papers_absolute_figures_come_back() {
     let vehicle = concat!(
