@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{0a57aed3-954f-0888-d878-29442fba3e55}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="12">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{707281bd-3778-e3b6-bf98-6b172be6b892}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="12">
   <ModelExchange modelIdentifier="Rocket3DOF" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -1276,6 +1276,12 @@
     <ScalarVariable name="der(negative_impulse)" valueReference="399" description="time derivative of the state negative_impulse" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="298"/>
     </ScalarVariable>
+    <ScalarVariable name="t_impact" valueReference="400" description="time of ground contact (0 before)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_impact" valueReference="401" description="speed at ground contact (0 before)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1395,6 +1401,8 @@
       <Unknown index="392"/>
       <Unknown index="393"/>
       <Unknown index="394"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
     </Outputs>
     <Derivatives>
       <Unknown index="395"/>
@@ -1527,6 +1535,8 @@
       <Unknown index="398"/>
       <Unknown index="399"/>
       <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,7 +8,8 @@ side by side in one run with fmpy's `simulate_fmu` (the way a user flies it):
 - FMI 3.0 co-simulation and model exchange, when target/fmu/Rocket3DOF-fmi3.fmu exists.
 
 Each archive is extracted once; the figure is the median of `--repeats` whole
-`simulate_fmu` calls (instantiate, initialize, fly, free), with h_max and its difference to
+`simulate_fmu` calls (reading the model description, instantiate, initialize, fly, free: for
+co-simulation the reading is most of it), with h_max and its difference to
 the co-simulation flight at rel_tol 1e-13. Ratios are against FMI 2.0 co-simulation at its
 default tolerance in the same run.
 
@@ -57,11 +58,14 @@ def main() -> None:
     dirs = {2: extract(str(FMU2))}
     if FMU3.exists():
         dirs[3] = extract(str(FMU3))
-    reference = fly(dirs[2], "CoSimulation", start_values={"rel_tol": 1e-13})
+    # (simulate_fmu passes its relative_tolerance to fmi2SetupExperiment, which the FMU's
+    # integrator takes before its rel_tol parameter.)
+    reference = fly(dirs[2], "CoSimulation", relative_tolerance=1e-13)
     cases = [
-        ("FMI 2.0 co-simulation, rel_tol 1e-8 (default)", 2, "CoSimulation", {}),
+        ("FMI 2.0 co-simulation, rel_tol 1e-8 (default)", 2, "CoSimulation",
+         {"relative_tolerance": 1e-8}),
         ("FMI 2.0 co-simulation, rel_tol 1e-10", 2, "CoSimulation",
-         {"start_values": {"rel_tol": 1e-10}}),
+         {"relative_tolerance": 1e-10}),
         ("FMI 2.0 model exchange, fmpy CVode rtol 1e-10", 2, "ModelExchange",
          {"solver": "CVode", "relative_tolerance": 1e-10, "output_interval": STOP}),
         ("FMI 2.0 model exchange, fmpy CVode rtol 1e-6", 2, "ModelExchange",
@@ -69,7 +73,8 @@ def main() -> None:
     ]
     if 3 in dirs:
         cases += [
-            ("FMI 3.0 co-simulation, rel_tol 1e-8 (default)", 3, "CoSimulation", {}),
+            ("FMI 3.0 co-simulation, rel_tol 1e-8 (default)", 3, "CoSimulation",
+             {"relative_tolerance": 1e-8}),
             ("FMI 3.0 model exchange, fmpy CVode rtol 1e-10", 3, "ModelExchange",
              {"solver": "CVode", "relative_tolerance": 1e-10, "output_interval": STOP}),
         ]

@@ -823,7 +823,7 @@ fn layout(n: usize) -> (Vec<usize>, Vec<usize>) {
     let params = parameter_count();
     let flight = 7 + params; // state, 5 times, ended; the parameters
     assert_eq!(
-        word(flight + 27 + TANGENT_WORDS) + 8,
+        word(flight + 29 + TANGENT_WORDS) + 8,
         n,
         "the serialized layout changed"
     );
@@ -838,8 +838,8 @@ fn layout(n: usize) -> (Vec<usize>, Vec<usize>) {
     flags.extend((flight + 21..flight + 24).map(word)); // landed, wind and CD segments
                                                         // The step-size controller's last step and error (both 0, or both positive).
     reals.extend((flight + 24..flight + 26).map(word));
-    reals.push(word(flight + 26)); // t_event
-    reals.extend((flight + 27..flight + 27 + TANGENT_WORDS).map(word)); // sensitivities
+    reals.extend((flight + 26..flight + 29).map(word)); // t_event, t_impact, v_impact
+    reals.extend((flight + 29..flight + 29 + TANGENT_WORDS).map(word)); // sensitivities
     (reals, flags)
 }
 

@@ -126,10 +126,25 @@ pub struct Outputs {
     pub g_load_max: f64,
     pub v_rail: f64,
     pub landed: bool,
+    /// Time of ground contact and the speed then; 0 before.
+    pub t_impact: f64,
+    pub v_impact: f64,
     /// dh_max/dp, with `sensitivities` on (zero otherwise).
     pub dh_max: tangent::Gradient,
     /// The state's time derivatives (`hybrid::STATE_NAMES`); zero once the flight has ended.
     pub der: State,
+}
+
+impl Outputs {
+    /// At rest on the ground: no speed and no forces (the position, the maxima and the
+    /// impact's time and speed stay).
+    fn at_rest_if(mut self, rest: bool) -> Self {
+        if rest {
+            (self.f, self.d, self.q, self.mach, self.accel) = (0.0, 0.0, 0.0, 0.0, 0.0);
+            (self.v, self.vx, self.vz, self.gamma) = (0.0, 0.0, 0.0, 0.0);
+        }
+        self
+    }
 }
 
 /// Values of a step that the event search would otherwise evaluate again: the Mach number at
@@ -219,6 +234,9 @@ pub struct Flight {
     pub v_rail: f64,
     /// The vehicle has hit the ground.
     pub landed: bool,
+    /// Time of ground contact (since ignition) and the speed then; 0 before.
+    pub t_impact: f64,
+    pub v_impact: f64,
     /// Wind profile segment and CD table segment the wind and CD formulas are held to.
     pub wind_segment: usize,
     pub cd_segment: usize,
@@ -251,6 +269,8 @@ impl Flight {
             peaks: Peaks::default(),
             v_rail: 0.0,
             landed: false,
+            t_impact: 0.0,
+            v_impact: 0.0,
             wind_segment: wind::segment_of(p, 0.0),
             cd_segment: 0,
             tangent: Tangent::default(),
@@ -854,9 +874,7 @@ impl Flight {
                     speed: self.ground_speed(),
                     rest: p.after_impact == AfterImpact::Rest,
                 });
-                self.phase = Phase::Ended;
-                self.landed = true;
-                self.y[Z] = 0.0;
+                self.touch_down(p);
             }
             Event::Apogee => {
                 self.phase = Phase::Ended;
@@ -916,7 +934,7 @@ impl Flight {
     }
 
     /// Number of words of [`Flight::to_words`].
-    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 7 + 2 + 1 + TANGENT_WORDS;
+    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 7 + 2 + 3 + TANGENT_WORDS;
 
     /// The flight as numbers (a saved state written to bytes). Counts and flags are exact in
     /// an f64.
@@ -946,6 +964,8 @@ impl Flight {
             last_h,
             last_error,
             self.t_event,
+            self.t_impact,
+            self.v_impact,
         ];
         w[1 + N..1 + N + rest.len()].copy_from_slice(&rest);
         let tangent = &mut w[Self::WORDS - TANGENT_WORDS..];
@@ -1001,6 +1021,8 @@ impl Flight {
             cd_segment: whole(r[16], "CD table segment", (CD_TABLE_POINTS + 1) as f64)? as usize,
             controller: integrator::Controller::from_words([r[17], r[18]])?,
             t_event: r[19],
+            t_impact: r[20],
+            v_impact: r[21],
             tangent: {
                 let words = &w[Self::WORDS - TANGENT_WORDS..];
                 let lanes = |k: usize| -> [f64; LANES] {
@@ -1067,8 +1089,24 @@ impl Flight {
             g_load_max: self.peaks.g_load_max,
             v_rail: self.v_rail,
             landed: self.landed,
+            t_impact: self.t_impact,
+            v_impact: self.v_impact,
             dh_max: tangent::Gradient::of(p, &self.tangent),
             der: dy,
+        }
+        .at_rest_if(self.landed && p.after_impact == AfterImpact::Rest)
+    }
+
+    /// Ground contact: the vehicle is on the ground, and with `after_impact = rest` at rest
+    /// there (the speed at contact is kept in `v_impact`).
+    pub(crate) fn touch_down(&mut self, p: &Params) {
+        self.phase = Phase::Ended;
+        self.landed = true;
+        self.t_impact = self.t;
+        self.v_impact = self.ground_speed();
+        self.y[Z] = 0.0;
+        if p.after_impact == AfterImpact::Rest {
+            (self.y[VX], self.y[VZ]) = (0.0, 0.0);
         }
     }
 }

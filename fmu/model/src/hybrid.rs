@@ -329,9 +329,7 @@ impl Flight {
             }
             if self.phase == Phase::Free && self.y[VZ] < 0.0 && self.ahead(p).y[Z] <= 0.0 {
                 let speed = self.ground_speed();
-                self.phase = Phase::Ended;
-                self.landed = true;
-                self.y[Z] = 0.0;
+                self.touch_down(p);
                 states_changed = true;
                 log(Milestone::Impact {
                     t,

@@ -68,6 +68,10 @@ pub const fn neutral_thrust(m_fuel: f64, g0: f64, isp: f64, t_burn: f64) -> f64 
     m_fuel * g0 * isp / t_burn
 }
 
+/// Without a rail, how far the wind at the pad may turn the air-relative flight path from
+/// the launch angle at lift-off (`Params::check_launch`), degrees.
+pub const MAX_LIFTOFF_TURN_DEG: f64 = 5.0;
+
 /// The neutral thrust of Table 1, N.
 const NEUTRAL: f64 = neutral_thrust(PAPER_M_FUEL, PAPER_G, PAPER_ISP, PAPER_T_BURN);
 /// The drag coefficient of Table 1.
@@ -249,6 +253,35 @@ impl Params {
     /// Effective exhaust velocity g0 Isp, m/s.
     pub fn exhaust_velocity(&self) -> f64 {
         self.g0 * self.isp
+    }
+
+    /// The rule for the start of a flight: without a rail, the thrust follows the
+    /// air-relative velocity from lift-off on, and at lift-off that is V0 along gamma0 minus
+    /// the wind at the pad. A wind comparable to V0 (the paper's 1e-3 m/s) would point the
+    /// thrust along the ground and end the flight at once; rather than fly that, the start
+    /// is refused unless the air-relative flight path at lift-off is within
+    /// `MAX_LIFTOFF_TURN_DEG` of gamma0. A rail (`rail_length`) holds the launch angle until
+    /// the vehicle is fast, as real launchers do.
+    pub fn check_launch(&self) -> Result<(), String> {
+        let w = crate::wind::speed_at(self, 0.0);
+        if self.rail_length > 0.0 || w == 0.0 {
+            return Ok(());
+        }
+        let (s, c) = self.gamma0.sin_cos();
+        let (ax, az) = (self.v0 * c - w, self.v0 * s);
+        let turn = (az.atan2(ax) - self.gamma0).abs().to_degrees();
+        if turn.is_finite() && turn <= MAX_LIFTOFF_TURN_DEG {
+            return Ok(());
+        }
+        Err(format!(
+            "the wind at the pad (wind_speed at h = 0: {} m/s) with V0 = {} m/s and \
+             rail_length = 0 turns the air-relative flight path {turn:.1} deg from gamma0 at \
+             lift-off (at most {MAX_LIFTOFF_TURN_DEG} deg): the thrust follows the \
+             air-relative velocity, so the rocket would be flown into the ground at once; \
+             set rail_length > 0 (the rail holds the launch angle until the vehicle is fast)",
+            crate::text::num(w),
+            crate::text::num(self.v0)
+        ))
     }
 
     /// The rules that tie several parameters together (single values are checked when set).

@@ -325,6 +325,8 @@ const OUTPUTS: &[Variable] = &[
     row!(397, "der(vz)", 1, Real, Local, Some("m/s2"), Rule::None, output!(der[dynamics::VZ]), "time derivative of the state vz"),
     row!(398, "der(m)", 1, Real, Local, Some("kg/s"), Rule::None, output!(der[dynamics::M]), "time derivative of the state m (propellant flow)"),
     row!(399, "der(negative_impulse)", 1, Real, Local, N, Rule::None, output!(der[dynamics::NEG_IMPULSE]), "time derivative of the state negative_impulse"),
+    row!(400, "t_impact", 1, Real, Output, S, Rule::None, output!(t_impact), "time of ground contact (0 before)"),
+    row!(401, "v_impact", 1, Real, Output, MPS, Rule::None, output!(v_impact), "speed at ground contact (0 before)"),
 ];
 
 /// Index of the first scalar of each row, and (last) the number of scalars.

@@ -186,6 +186,7 @@ impl Instance {
             ))
         };
         p.check_consistency().map_err(|e| refused(&e))?;
+        p.check_launch().map_err(|e| refused(&e))?;
         if self.interface == Interface::ModelExchange && p.sensitivities {
             return Err(refused(
                 "sensitivities = true is available in co-simulation only (the sensitivities \
