@@ -10,6 +10,10 @@
 mod xml;
 #[cfg(feature = "xml")]
 pub use xml::{guid, xml};
+#[cfg(feature = "xml")]
+mod xml3;
+#[cfg(feature = "xml")]
+pub use xml3::{instantiation_token, xml3};
 
 /// The FMI model identifier: the name of the shared library in `binaries/linux64/`.
 pub const MODEL_IDENTIFIER: &str = "Rocket3DOF";
@@ -43,4 +47,29 @@ pub const CAPABILITIES: &[(&str, bool)] = &[
     ("canGetAndSetFMUstate", true),
     ("canSerializeFMUstate", true),
     ("providesDirectionalDerivative", false),
+];
+
+/// FMI 3.0: the value reference of the independent variable `time`. Not a row of the model's
+/// table (it is no parameter or output of the flight); chosen far above the table's value
+/// references so that no future variable takes it: rows take numbers below 100000.
+pub const TIME_VR: u32 = 100_000;
+
+const _: () = assert!(
+    TIME_VR as usize >= rocket3dof_model::vars::VR_END,
+    "TIME_VR collides with the table of variables"
+);
+
+/// FMI 3.0 co-simulation capability attributes, as declared (hasEventMode is left out: it
+/// defaults to false, so hosts must not use Event Mode).
+pub const CAPABILITIES_FMI3: &[(&str, &str)] = &[
+    ("needsExecutionTool", "false"),
+    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+    ("canGetAndSetFMUState", "true"),
+    ("canSerializeFMUState", "true"),
+    ("providesDirectionalDerivatives", "false"),
+    ("providesAdjointDerivatives", "false"),
+    ("canHandleVariableCommunicationStepSize", "true"),
+    ("maxOutputDerivativeOrder", "0"),
+    ("providesIntermediateUpdate", "false"),
+    ("mightReturnEarlyFromDoStep", "false"),
 ];

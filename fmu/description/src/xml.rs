@@ -17,6 +17,12 @@ use crate::{CAPABILITIES, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, LOG_CATEGORIES, 
 /// The GUID of this interface: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
 pub fn guid() -> String {
     let xml = write("").expect("writing XML to memory");
+    braced_hash(&xml)
+}
+
+/// `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`: the FNV-1a hash of `xml` (the GUID, and the FMI
+/// 3.0 instantiation token).
+pub(crate) fn braced_hash(xml: &str) -> String {
     let hex = format!("{:032x}", fnv1a_128(xml.as_bytes()));
     format!(
         "{{{}-{}-{}-{}-{}}}",
@@ -42,7 +48,7 @@ fn fnv1a_128(bytes: &[u8]) -> u128 {
         .fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
 }
 
-fn number(x: f64) -> String {
+pub(crate) fn number(x: f64) -> String {
     // Rust's shortest round-trip representation; exponent form for very small or large.
     if x != 0.0 && (x.abs() < 1e-4 || x.abs() >= 1e9) {
         format!("{x:e}")
@@ -52,7 +58,10 @@ fn number(x: f64) -> String {
 }
 
 /// FMI causality, variability and initial of a row's kind and type.
-fn attributes(kind: Kind, ty: Type) -> (&'static str, &'static str, Option<&'static str>) {
+pub(crate) fn attributes(
+    kind: Kind,
+    ty: Type,
+) -> (&'static str, &'static str, Option<&'static str>) {
     match kind {
         Kind::FixedParameter => ("parameter", "fixed", Some("exact")),
         Kind::TunableParameter => ("parameter", "tunable", Some("exact")),
@@ -64,7 +73,7 @@ fn attributes(kind: Kind, ty: Type) -> (&'static str, &'static str, Option<&'sta
 }
 
 /// The enumeration types of the table, each once, in order of first use.
-fn enumerations() -> Vec<&'static Enumeration> {
+pub(crate) fn enumerations() -> Vec<&'static Enumeration> {
     let mut out: Vec<&'static Enumeration> = Vec::new();
     for v in VARIABLES {
         if let Type::Enumeration(e) = v.ty {
@@ -147,7 +156,7 @@ fn write(guid: &str) -> io::Result<String> {
     Ok(xml)
 }
 
-fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+pub(crate) fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     w.create_element("UnitDefinitions")
         .write_inner_content(|w| {
             for (name, exponents) in UNITS {

@@ -1,0 +1,267 @@
+//! The FMI 3.0 modelDescription.xml (co-simulation), written with quick-xml from the same
+//! table of variables as the FMI 2.0 one, and its instantiation token: a hash of that XML
+//! with an empty token, as the FMI 2.0 GUID is.
+//!
+//! What differs from FMI 2.0: typed elements (`Float64`, `Int32`, `Boolean`, `Enumeration`);
+//! a row of the table with more than one element is one array variable (`<Dimension
+//! start="len"/>`, start values as a space-separated list) named without an index, whose
+//! value reference is the row's `vr` (its first FMI 2.0 element's); one `independent`
+//! variable `time` ([`TIME_VR`]); ModelStructure by value reference.
+
+use std::io;
+
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+use rocket3dof_model::vars::{self, Kind, Rule, Type, Value, Variable, DISPLAY_UNITS, VARIABLES};
+use rocket3dof_model::Params;
+
+use crate::xml::{attributes, braced_hash, enumerations, number, write_units};
+use crate::{
+    CAPABILITIES_FMI3, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, LOG_CATEGORIES, MODEL_IDENTIFIER,
+    TIME_VR,
+};
+
+/// The instantiation token of this interface: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+pub fn instantiation_token() -> String {
+    braced_hash(&write("").expect("writing XML to memory"))
+}
+
+/// The complete FMI 3.0 modelDescription.xml.
+pub fn xml3() -> String {
+    write(&instantiation_token()).expect("writing XML to memory")
+}
+
+fn write(token: &str) -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let version = env!("CARGO_PKG_VERSION");
+    let tool = format!("rocket3dof {version} (Rust, quick-xml)");
+    let stop = number(DEFAULT_STOP_TIME);
+    let step = number(DEFAULT_STEP_SIZE);
+    let tolerance = number(Params::default().rel_tol);
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "3.0"),
+            ("modelName", MODEL_IDENTIFIER),
+            ("instantiationToken", token),
+            (
+                "description",
+                "3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA \
+                 1976 atmosphere; thrust from a Fourier series, a table or an input \
+                 (Abdulkerim 2022)",
+            ),
+            ("version", version),
+            ("generationTool", tool.as_str()),
+            ("variableNamingConvention", "structured"),
+        ])
+        .write_inner_content(|w| {
+            let mut co = vec![("modelIdentifier", MODEL_IDENTIFIER)];
+            co.extend(CAPABILITIES_FMI3.iter().copied());
+            w.create_element("CoSimulation")
+                .with_attributes(co)
+                .write_empty()?;
+            write_units(w)?;
+            w.create_element("TypeDefinitions")
+                .write_inner_content(|w| {
+                    for e in enumerations() {
+                        w.create_element("EnumerationType")
+                            .with_attribute(("name", e.name))
+                            .write_inner_content(|w| {
+                                for item in e.items {
+                                    let value = item.value.to_string();
+                                    w.create_element("Item")
+                                        .with_attributes([
+                                            ("name", item.name),
+                                            ("value", value.as_str()),
+                                            ("description", item.description),
+                                        ])
+                                        .write_empty()?;
+                                }
+                                Ok(())
+                            })?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (name, description) in LOG_CATEGORIES {
+                    w.create_element("Category")
+                        .with_attributes([("name", *name), ("description", *description)])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            w.create_element("DefaultExperiment")
+                .with_attributes([
+                    ("startTime", "0"),
+                    ("stopTime", stop.as_str()),
+                    ("tolerance", tolerance.as_str()),
+                    ("stepSize", step.as_str()),
+                ])
+                .write_empty()?;
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    let vr = TIME_VR.to_string();
+                    w.create_element("Float64")
+                        .with_attributes([
+                            ("name", "time"),
+                            ("valueReference", vr.as_str()),
+                            ("description", "simulation time"),
+                            ("causality", "independent"),
+                            ("variability", "continuous"),
+                            ("unit", "s"),
+                        ])
+                        .write_empty()?;
+                    for v in VARIABLES {
+                        write_variable(w, v)?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("ModelStructure")
+                .write_inner_content(|w| {
+                    for element in ["Output", "InitialUnknown"] {
+                        for v in VARIABLES.iter().filter(|v| v.kind == Kind::Output) {
+                            let vr = v.vr.to_string();
+                            w.create_element(element)
+                                .with_attribute(("valueReference", vr.as_str()))
+                                .write_empty()?;
+                        }
+                    }
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    let mut xml = String::from_utf8(w.into_inner()).expect("UTF-8");
+    xml.push('\n');
+    Ok(xml)
+}
+
+/// A row's description: an array's says `k` for the element index.
+fn description(v: &Variable) -> String {
+    if v.len == 1 {
+        v.description.to_string()
+    } else {
+        format!("{} (k = 1..{})", v.description.replace("{}", "k"), v.len)
+    }
+}
+
+/// One row of the table as one FMI 3.0 variable: a scalar, or an array of `len` elements.
+fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
+    let vr = v.vr.to_string();
+    let description = description(v);
+    let (causality, variability, initial) = attributes(v.kind, v.ty);
+    let mut attrs: Vec<(&str, String)> = vec![
+        ("name", v.name.to_string()),
+        ("valueReference", vr),
+        ("description", description),
+        ("causality", causality.to_string()),
+        ("variability", variability.to_string()),
+    ];
+    if let Some(initial) = initial {
+        attrs.push(("initial", initial.to_string()));
+    }
+    let element = match v.ty {
+        Type::Real => "Float64",
+        Type::Integer => "Int32",
+        Type::Boolean => "Boolean",
+        Type::Enumeration(e) => {
+            attrs.push(("declaredType", e.name.to_string()));
+            "Enumeration"
+        }
+    };
+    if let Some(unit) = v.unit {
+        attrs.push(("unit", unit.to_string()));
+    }
+    if let Some((_, display, _)) = DISPLAY_UNITS.iter().find(|(u, _, _)| Some(*u) == v.unit) {
+        attrs.push(("displayUnit", display.to_string()));
+    }
+    let starts: Option<Vec<String>> = (0..v.len)
+        .map(|k| {
+            let s = vars::by_vr(v.vr + k as u32).expect("every element has a value reference");
+            vars::start(s).map(|x| match x {
+                Value::Real(x) => number(x),
+                Value::Integer(i) => i.to_string(),
+                Value::Boolean(b) => b.to_string(),
+            })
+        })
+        .collect();
+    if let Some(starts) = starts {
+        attrs.push(("start", starts.join(" ")));
+    }
+    match (v.rule, v.ty) {
+        (Rule::Range { min, max, .. }, Type::Real) => {
+            attrs.push(("min", number(min)));
+            attrs.push(("max", number(max)));
+        }
+        (Rule::Range { min, max, .. }, Type::Integer) => {
+            attrs.push(("min", (min as i64).to_string()));
+            attrs.push(("max", (max as i64).to_string()));
+        }
+        _ => {}
+    }
+    let start = w
+        .create_element(element)
+        .with_attributes(attrs.iter().map(|(k, x)| (*k, x.as_str())));
+    if v.len == 1 {
+        start.write_empty()?;
+    } else {
+        let len = v.len.to_string();
+        start.write_inner_content(|w| {
+            w.create_element("Dimension")
+                .with_attribute(("start", len.as_str()))
+                .write_empty()?;
+            Ok(())
+        })?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn token_is_a_hash_of_the_xml_and_embedded_in_it() {
+        let token = instantiation_token();
+        assert_eq!(token.len(), 38);
+        assert!(xml3().contains(&format!("instantiationToken=\"{token}\"")));
+        assert_ne!(token, crate::guid(), "the two interfaces are two XMLs");
+    }
+
+    #[test]
+    fn every_row_is_one_variable_with_the_rows_value_reference() {
+        let xml = xml3();
+        for v in VARIABLES {
+            let needle = format!("name=\"{}\" valueReference=\"{}\"", v.name, v.vr);
+            assert_eq!(xml.matches(&needle).count(), 1, "{}", v.name);
+        }
+        assert_eq!(xml.matches("causality=\"independent\"").count(), 1);
+        assert_eq!(
+            xml.matches("<Dimension start=").count(),
+            VARIABLES.iter().filter(|v| v.len > 1).count()
+        );
+        assert!(xml.contains("name=\"a\" valueReference=\"20\""));
+        assert!(!xml.contains("name=\"a[1]\""));
+        assert!(!xml.contains("ScalarVariable"));
+    }
+
+    /// The reviewed copy in modelDescription/ must equal the generated XML. After a
+    /// deliberate interface change: `UPDATE_MODEL_DESCRIPTION=1 cargo test -p
+    /// rocket3dof-description`.
+    #[test]
+    fn reviewed_copy_equals_the_generated_xml() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../modelDescription/modelDescription-fmi3.xml");
+        let generated = xml3();
+        if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+            std::fs::write(&path, &generated).expect("write the reviewed copy");
+        }
+        let reviewed =
+            std::fs::read_to_string(&path).expect("modelDescription/modelDescription-fmi3.xml");
+        assert!(
+            reviewed == generated,
+            "modelDescription/modelDescription-fmi3.xml differs from the generated XML: \
+             review the change, then run UPDATE_MODEL_DESCRIPTION=1 cargo test -p \
+             rocket3dof-description"
+        );
+    }
+}
