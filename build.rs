@@ -1,5 +1,7 @@
-//! Packages the FMU: `target/fmu/Rocket3DOF.fmu` with `modelDescription.xml` and
-//! `binaries/linux64/Rocket3DOF.so`.
+//! Packages the FMU: `target/fmu/Rocket3DOF.fmu` (FMI 2.0) with `modelDescription.xml` and
+//! `binaries/linux64/Rocket3DOF.so`, and `target/fmu/Rocket3DOF-fmi3.fmu` (FMI 3.0) with the
+//! FMI 3.0 `modelDescription.xml` and the same library as `binaries/x86_64-linux/Rocket3DOF.so`
+//! (it exports both interfaces' functions).
 //!
 //! The FMU crate (`fmu/`) is built by a nested `cargo build -p rocket3dof --profile fmu
 //! --message-format=json` into a target directory of its own under OUT_DIR, and the files
@@ -36,8 +38,15 @@ fn main() {
     let fmu_dir = target.join("fmu");
     fs::create_dir_all(&fmu_dir).expect("create target/fmu");
     let fmu = fmu_dir.join(format!("{identifier}.fmu"));
-    package(&fmu, &xml, identifier, &built.library).expect("write the .fmu");
+    package(&fmu, &xml, identifier, &built.library, "linux64").expect("write the .fmu");
     println!("cargo:rustc-env=ROCKET3DOF_FMU={}", fmu.display());
+    let xml3 =
+        fs::read_to_string(&built.xml3).unwrap_or_else(|e| panic!("{}: {e}", built.xml3.display()));
+    let identifier3 = model_identifier(&xml3);
+    let fmu3 = fmu_dir.join(format!("{identifier3}-fmi3.fmu"));
+    package(&fmu3, &xml3, identifier3, &built.library, "x86_64-linux")
+        .expect("write the FMI 3.0 .fmu");
+    println!("cargo:rustc-env=ROCKET3DOF_FMU3={}", fmu3.display());
 }
 
 /// The `modelIdentifier` the XML declares for co-simulation: the library's name in the
@@ -63,6 +72,8 @@ fn env(name: &str) -> String {
 struct Built {
     library: PathBuf,
     xml: PathBuf,
+    /// The FMI 3.0 modelDescription.xml, beside the FMI 2.0 one.
+    xml3: PathBuf,
 }
 
 /// `cargo build -p rocket3dof --profile fmu` into `target_dir`; the cdylib and the XML as
@@ -116,14 +127,23 @@ fn build_fmu_crate(root: &Path, target_dir: &Path) -> Built {
             _ => {}
         }
     }
+    let xml: PathBuf = xml.expect("cargo reported the FMU crate's build script");
     Built {
         library: library.expect("cargo reported the FMU's cdylib"),
-        xml: xml.expect("cargo reported the FMU crate's build script"),
+        xml3: xml.with_file_name("modelDescription-fmi3.xml"),
+        xml,
     }
 }
 
 /// Write the archive to a temporary name, then rename: a reader never sees half an FMU.
-fn package(fmu: &Path, xml: &str, identifier: &str, library: &Path) -> std::io::Result<()> {
+/// `platform`: the binaries folder, `linux64` (FMI 2.0) or `x86_64-linux` (FMI 3.0).
+fn package(
+    fmu: &Path,
+    xml: &str,
+    identifier: &str,
+    library: &Path,
+    platform: &str,
+) -> std::io::Result<()> {
     let partial = fmu.with_extension("fmu.partial");
     let mut zip = zip::ZipWriter::new(File::create(&partial)?);
     let options = SimpleFileOptions::default()
@@ -132,9 +152,9 @@ fn package(fmu: &Path, xml: &str, identifier: &str, library: &Path) -> std::io::
     zip.start_file("modelDescription.xml", options)?;
     zip.write_all(xml.as_bytes())?;
     zip.add_directory("binaries/", options)?;
-    zip.add_directory("binaries/linux64/", options)?;
+    zip.add_directory(format!("binaries/{platform}/"), options)?;
     zip.start_file(
-        format!("binaries/linux64/{identifier}.so"),
+        format!("binaries/{platform}/{identifier}.so"),
         options.unix_permissions(0o755),
     )?;
     zip.write_all(&fs::read(library)?)?;

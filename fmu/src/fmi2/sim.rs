@@ -1,8 +1,25 @@
 //! Everything that makes up one instance's simulation: the state-machine state, the
 //! parameters, the flight and the experiment's times. Plain data (`Copy`): an FMU state is
-//! a copy of it.
+//! a copy of it. Shared by both interfaces: `Sim` is FMI 2.0's, `Sim<fmi3::sim::State>`
+//! FMI 3.0's; only the set of state-machine states differs ([`Machine`]).
+
+use std::fmt::Debug;
 
 use rocket3dof_model::{Flight, Params};
+
+/// The states of one interface's state machine, as a [`Sim`] holds them and a serialized FMU
+/// state stores them.
+pub trait Machine: Copy + Debug + PartialEq + Eq + 'static {
+    /// The state after instantiation (and fmi2Reset / fmi3Reset).
+    const INITIAL: Self;
+    /// The first bytes of a serialized FMU state of this interface, so that one interface
+    /// refuses the other's bytes.
+    const MAGIC: &'static [u8; 8];
+    /// "FMI 2.0" or "FMI 3.0", for messages.
+    const INTERFACE: &'static str;
+    fn code(self) -> u8;
+    fn from_code(code: u8) -> Option<Self>;
+}
 
 /// The states of the FMI 2.0 co-simulation state machine (section 4.2.4) that an instance
 /// can be in. (stepInProgress and stepCanceled never occur: doStep is synchronous.)
@@ -36,9 +53,21 @@ impl State {
     }
 }
 
+impl Machine for State {
+    const INITIAL: Self = State::Instantiated;
+    const MAGIC: &'static [u8; 8] = b"R3DOFSTA";
+    const INTERFACE: &'static str = "FMI 2.0";
+    fn code(self) -> u8 {
+        self as u8
+    }
+    fn from_code(code: u8) -> Option<Self> {
+        Self::from_u8(code)
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Sim {
-    pub state: State,
+pub struct Sim<S: Machine = State> {
+    pub state: S,
     pub params: Params,
     pub flight: Flight,
     pub start_time: f64,
@@ -50,15 +79,16 @@ pub struct Sim {
     pub time: f64,
     /// The end of the last successful step (after a Discard: the impact time).
     pub last_successful_time: f64,
-    /// The flight has ended (ground impact): fmi2GetBooleanStatus(fmi2Terminated).
+    /// The flight has ended (ground impact): fmi2GetBooleanStatus(fmi2Terminated); FMI 3.0's
+    /// fmi3DoStep said terminateSimulation.
     pub ended: bool,
 }
 
-impl Default for Sim {
+impl<S: Machine> Default for Sim<S> {
     fn default() -> Self {
         let params = Params::default();
         Self {
-            state: State::Instantiated,
+            state: S::INITIAL,
             params,
             flight: Flight::new(&params),
             start_time: 0.0,

@@ -9,14 +9,18 @@
 use rocket3dof_model::vars::{self, Kind, Type, Value};
 use rocket3dof_model::Flight;
 
-use super::sim::{Sim, State};
+#[cfg(test)]
+use super::sim::State;
+use super::sim::{Machine, Sim};
 
-const MAGIC: &[u8; 8] = b"R3DOFSTA";
+/// The magic number is the interface's ([`Machine::MAGIC`]): FMI 2.0 `R3DOFSTA`, FMI 3.0
+/// `R3DOF3ST`; the layout is the same.
+const MAGIC_LEN: usize = 8;
 /// Bump when the layout changes; older bytes are then refused with a clear message.
 pub const VERSION: u32 = 7;
 /// state, start_time, stop_time, tolerance, time, last_successful_time, ended.
 const SIM_WORDS: usize = 7;
-const HEADER: usize = MAGIC.len() + 4;
+const HEADER: usize = MAGIC_LEN + 4;
 const WORDS: usize = SIM_WORDS + vars::SETTABLE_COUNT + Flight::WORDS;
 /// Bytes of a serialized state.
 pub const SIZE: usize = HEADER + 8 * WORDS + 8;
@@ -32,10 +36,10 @@ fn settable() -> impl Iterator<Item = vars::Scalar> {
 }
 
 /// Write `sim` into `buf`, which has exactly [`SIZE`] bytes.
-pub fn encode(sim: &Sim, buf: &mut [u8]) {
+pub fn encode<S: Machine>(sim: &Sim<S>, buf: &mut [u8]) {
     let mut words = Vec::with_capacity(WORDS);
     words.extend([
-        sim.state as u8 as f64,
+        sim.state.code() as f64,
         sim.start_time,
         sim.stop_time,
         sim.tolerance,
@@ -47,8 +51,8 @@ pub fn encode(sim: &Sim, buf: &mut [u8]) {
     words.extend(settable().map(|s| vars::get(s, &sim.params, &outputs).as_f64()));
     words.extend(sim.flight.to_words());
     debug_assert_eq!(words.len(), WORDS);
-    buf[..MAGIC.len()].copy_from_slice(MAGIC);
-    buf[MAGIC.len()..HEADER].copy_from_slice(&VERSION.to_le_bytes());
+    buf[..MAGIC_LEN].copy_from_slice(S::MAGIC);
+    buf[MAGIC_LEN..HEADER].copy_from_slice(&VERSION.to_le_bytes());
     for (k, w) in words.iter().enumerate() {
         buf[HEADER + 8 * k..HEADER + 8 * (k + 1)].copy_from_slice(&w.to_le_bytes());
     }
@@ -57,11 +61,14 @@ pub fn encode(sim: &Sim, buf: &mut [u8]) {
 }
 
 /// Read a state written by [`encode`]; any inconsistency is an error naming what is wrong.
-pub fn decode(bytes: &[u8]) -> Result<Sim, String> {
-    if bytes.len() < HEADER || &bytes[..MAGIC.len()] != MAGIC {
-        return Err("these bytes are not a Rocket3DOF FMU state (wrong magic number)".into());
+pub fn decode<S: Machine>(bytes: &[u8]) -> Result<Sim<S>, String> {
+    if bytes.len() < HEADER || &bytes[..MAGIC_LEN] != S::MAGIC {
+        return Err(format!(
+            "these bytes are not a Rocket3DOF {} FMU state (wrong magic number)",
+            S::INTERFACE
+        ));
     }
-    let version = u32::from_le_bytes(bytes[MAGIC.len()..HEADER].try_into().expect("4 bytes"));
+    let version = u32::from_le_bytes(bytes[MAGIC_LEN..HEADER].try_into().expect("4 bytes"));
     if version != VERSION {
         return Err(format!(
             "the serialized state has layout version {version}; this FMU reads version {VERSION}"
@@ -82,8 +89,8 @@ pub fn decode(bytes: &[u8]) -> Result<Sim, String> {
         .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")));
     let mut next = move || words.next().expect("SIZE holds WORDS words");
     let state = next();
-    let state = (state.fract() == 0.0 && (0.0..6.0).contains(&state))
-        .then(|| State::from_u8(state as u8))
+    let state = (state.fract() == 0.0 && (0.0..256.0).contains(&state))
+        .then(|| S::from_code(state as u8))
         .flatten()
         .ok_or_else(|| format!("the serialized state holds an unknown instance state {state}"))?;
     let [start, stop, tol, time, last, ended] = std::array::from_fn(|_| next());
@@ -154,7 +161,7 @@ mod tests {
         let mut buf = vec![0; SIZE];
         encode(&sim, &mut buf);
         let mut a: Flight = sim.flight;
-        let mut b: Flight = decode(&buf).unwrap().flight;
+        let mut b: Flight = decode::<State>(&buf).unwrap().flight;
         a.advance(&sim.params, 1e-10, 60.0).unwrap();
         b.advance(&sim.params, 1e-10, 60.0).unwrap();
         assert_eq!(a, b);
@@ -164,6 +171,7 @@ mod tests {
     fn damaged_bytes_are_refused_with_a_reason() {
         let mut buf = vec![0; SIZE];
         encode(&flown(), &mut buf);
+        let decode = decode::<State>;
         assert!(decode(&buf[..buf.len() - 1]).unwrap_err().contains("bytes"));
         let mut bad = buf.clone();
         bad[40] ^= 1;

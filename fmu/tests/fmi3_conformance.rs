@@ -1,0 +1,1120 @@
+//! The FMI 3.0 co-simulation interface, called in process through its exports (the same code
+//! as the packaged .so). The expected table is written here from the standard (FMI 3.0.2,
+//! sections 2.3 "State Machine and Semantics" and 4.2.1 "State Machine for Co-Simulation"),
+//! independently of the FMU's own `fmi3::function` table:
+//!
+//! - a provided function that the standard allows in the state, called with valid
+//!   arguments, returns fmi3OK and takes the documented transition;
+//! - any other call returns fmi3Error with a logged reason and leaves the instance
+//!   Terminated ("If any function called in super state FMU State Settable returns
+//!   fmi3Error, the FMU enters state Terminated");
+//! - functions of Model Exchange, Scheduled Execution, Event Mode, clocks, configuration and
+//!   derivatives are not provided: fmi3Error in every state, with the reason.
+//!
+//! Then bad values through the setters, the end of the flight, parallel instances and FMU
+//! states. The states this FMU can be in: Instantiated, Initialization Mode, Step Mode,
+//! Terminated (it declares no Event Mode, clocks, structural parameters or intermediate
+//! update).
+
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::ptr::{null, null_mut};
+use std::sync::Mutex;
+
+use rocket3dof::fmi3::api::*;
+use rocket3dof::fmi3::types::{FmuStatePtr, Instance, Status};
+use rocket3dof::INSTANTIATION_TOKEN;
+
+const OK: Status = Status::Ok;
+const ERROR: Status = Status::Error;
+
+// Value references of the FMI 3.0 model description (modelDescription-fmi3.xml).
+const M0: u32 = 0;
+const ISP: u32 = 2;
+const CD: u32 = 7;
+const SKIN_FRICTION: u32 = 14;
+const END_AT_APOGEE: u32 = 16;
+const THRUST_MODEL: u32 = 18;
+const A0: u32 = 19;
+const A: u32 = 20;
+const B: u32 = 32;
+const TABLE_N: u32 = 45;
+const TABLE_T: u32 = 46;
+const TABLE_F: u32 = 110;
+const WIND_N: u32 = 241;
+const H: u32 = 277;
+const H_MAX: u32 = 290;
+const T_APOGEE: u32 = 291;
+const LANDED: u32 = 302;
+const TIME: u32 = 100_000;
+
+#[derive(Default)]
+struct Log(Mutex<Vec<(Status, String, String)>>);
+
+unsafe extern "C" fn record(
+    env: *mut c_void,
+    status: Status,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    let text = |p: *const c_char| {
+        if p.is_null() {
+            "<NULL>".to_string()
+        } else {
+            CStr::from_ptr(p).to_string_lossy().into_owned()
+        }
+    };
+    if let Some(log) = (env as *const Log).as_ref() {
+        log.0
+            .lock()
+            .unwrap()
+            .push((status, text(category), text(message)));
+    }
+}
+
+/// The states, as the standard names them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum St {
+    Instantiated,
+    InitializationMode,
+    StepMode,
+    Terminated,
+}
+
+const STATES: [St; 4] = [
+    St::Instantiated,
+    St::InitializationMode,
+    St::StepMode,
+    St::Terminated,
+];
+
+struct Fmu {
+    c: Instance,
+    log: Box<Log>,
+}
+
+unsafe impl Send for Fmu {}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi3FreeInstance(self.c) };
+    }
+}
+
+fn token() -> CString {
+    CString::new(INSTANTIATION_TOKEN).unwrap()
+}
+
+fn instantiate(log: &Log, event_mode_used: bool, token: &CStr) -> Instance {
+    let name = CString::new("rocket").unwrap();
+    unsafe {
+        fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            null(),
+            false,
+            true,
+            event_mode_used,
+            false,
+            null(),
+            0,
+            log as *const Log as *mut c_void,
+            Some(record),
+            None,
+        )
+    }
+}
+
+impl Fmu {
+    fn new() -> Self {
+        let log = Box::<Log>::default();
+        let c = instantiate(&log, false, &token());
+        assert!(!c.is_null());
+        Fmu { c, log }
+    }
+
+    fn messages(&self) -> Vec<String> {
+        self.log
+            .0
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|m| m.2.clone())
+            .collect()
+    }
+
+    fn last_error(&self) -> String {
+        let log = self.log.0.lock().unwrap();
+        log.iter()
+            .rev()
+            .find(|m| m.0 == ERROR)
+            .map(|m| m.2.clone())
+            .unwrap_or_default()
+    }
+
+    fn errors(&self) -> usize {
+        self.log
+            .0
+            .lock()
+            .unwrap()
+            .iter()
+            .filter(|m| m.0 == ERROR)
+            .count()
+    }
+
+    fn set_f64(&self, vrs: &[u32], values: &[f64]) -> Status {
+        unsafe {
+            fmi3SetFloat64(
+                self.c,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+                values.len(),
+            )
+        }
+    }
+
+    fn get_f64(&self, vrs: &[u32], n: usize) -> (Status, Vec<f64>) {
+        let mut out = vec![f64::NAN; n];
+        let s = unsafe { fmi3GetFloat64(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n) };
+        (s, out)
+    }
+
+    fn f64(&self, vr: u32) -> f64 {
+        let (s, v) = self.get_f64(&[vr], 1);
+        assert_eq!(s, OK, "{}", self.last_error());
+        v[0]
+    }
+
+    fn set_i32(&self, vr: u32, v: i32) -> Status {
+        unsafe { fmi3SetInt32(self.c, &vr, 1, &v, 1) }
+    }
+
+    fn set_i64(&self, vr: u32, v: i64) -> Status {
+        unsafe { fmi3SetInt64(self.c, &vr, 1, &v, 1) }
+    }
+
+    fn set_bool(&self, vr: u32, v: bool) -> Status {
+        unsafe { fmi3SetBoolean(self.c, &vr, 1, &v, 1) }
+    }
+
+    fn get_bool(&self, vr: u32) -> bool {
+        let mut v = false;
+        let s = unsafe { fmi3GetBoolean(self.c, &vr, 1, &mut v, 1) };
+        assert_eq!(s, OK, "{}", self.last_error());
+        v
+    }
+
+    fn enter(&self) -> Status {
+        unsafe { fmi3EnterInitializationMode(self.c, false, 0.0, 0.0, false, 0.0) }
+    }
+
+    fn exit(&self) -> Status {
+        unsafe { fmi3ExitInitializationMode(self.c) }
+    }
+
+    fn initialize(&self) {
+        assert_eq!(self.enter(), OK, "{}", self.last_error());
+        assert_eq!(self.exit(), OK, "{}", self.last_error());
+    }
+
+    /// doStep: (status, terminateSimulation, lastSuccessfulTime).
+    fn step(&self, t: f64, h: f64) -> (Status, bool, f64) {
+        let (mut event, mut terminate, mut early, mut last) = (true, false, true, f64::NAN);
+        let s = unsafe {
+            fmi3DoStep(
+                self.c,
+                t,
+                h,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+        };
+        if s == OK {
+            assert!(!event, "no event handling without Event Mode");
+            assert!(!early, "no early return: earlyReturnAllowed was false");
+        }
+        (s, terminate, last)
+    }
+
+    /// Fly with communication step `h` until terminateSimulation; the end time.
+    fn fly(&self, h: f64) -> f64 {
+        let mut t = 0.0;
+        for _ in 0..100_000 {
+            let (s, end, last) = self.step(t, h);
+            assert_eq!(s, OK, "{}", self.last_error());
+            if end {
+                assert!(last < t + h && last > t, "{last} within ({t}, {}]", t + h);
+                return last;
+            }
+            assert_eq!(last, t + h);
+            t += h;
+        }
+        panic!("the flight never ended");
+    }
+
+    fn drive(&self, st: St) {
+        match st {
+            St::Instantiated => {}
+            St::InitializationMode => assert_eq!(self.enter(), OK),
+            St::StepMode => {
+                self.initialize();
+                assert_eq!(self.step(0.0, 1.0).0, OK, "{}", self.last_error());
+            }
+            St::Terminated => {
+                self.drive(St::StepMode);
+                assert_eq!(unsafe { fmi3Terminate(self.c) }, OK);
+            }
+        }
+    }
+
+    /// The state, read from the instance (observation only: the expectations are the
+    /// table below).
+    fn state(&self) -> St {
+        use rocket3dof::fmi3::sim::State;
+        let h = unsafe { rocket3dof::fmi3::call::handle(self.c) }.expect("a live instance");
+        match h.instance.sim.state {
+            State::Instantiated => St::Instantiated,
+            State::InitializationMode => St::InitializationMode,
+            State::StepMode => St::StepMode,
+            State::Terminated => St::Terminated,
+        }
+    }
+}
+
+/// Where the standard allows each provided function (FMI 3.0.2; co-simulation without Event
+/// Mode): sections 2.3.1 (FMU State Settable: SetDebugLogging, Reset, the FMU-state
+/// functions in every state), 2.3.2 (Instantiated: Set, start values through Get,
+/// EnterInitializationMode), 2.3.3 (Initialization Mode: Get, Set, ExitInitializationMode),
+/// 2.3.4 (Initialized: Terminate), 4.2.1 (Step Mode: Get, Set of inputs and tunable
+/// parameters, DoStep), 2.3.8 (Terminated: Get).
+fn allowed(function: &str) -> &'static [St] {
+    use St::*;
+    match function {
+        "fmi3SetDebugLogging"
+        | "fmi3Reset"
+        | "fmi3GetFMUState"
+        | "fmi3SetFMUState"
+        | "fmi3FreeFMUState"
+        | "fmi3SerializedFMUStateSize"
+        | "fmi3SerializeFMUState"
+        | "fmi3DeserializeFMUState" => &STATES,
+        "fmi3EnterInitializationMode" => &[Instantiated],
+        "fmi3ExitInitializationMode" => &[InitializationMode],
+        "fmi3Terminate" | "fmi3DoStep" => &[StepMode],
+        f if f.starts_with("fmi3Get") => &STATES,
+        // Fixed parameters (every enumeration of this FMU is one) not in Step Mode.
+        "fmi3SetInt64" => &[Instantiated, InitializationMode],
+        f if f.starts_with("fmi3Set") => &[Instantiated, InitializationMode, StepMode],
+        _ => &[],
+    }
+}
+
+/// The state after a successful call.
+fn after(function: &str, before: St) -> St {
+    match function {
+        "fmi3EnterInitializationMode" => St::InitializationMode,
+        "fmi3ExitInitializationMode" => St::StepMode,
+        "fmi3Terminate" => St::Terminated,
+        "fmi3Reset" => St::Instantiated,
+        _ => before,
+    }
+}
+
+type Call = fn(&Fmu) -> Status;
+
+/// One call with valid arguments for each provided function.
+fn provided() -> Vec<(&'static str, Call)> {
+    fn state(f: &Fmu) -> FmuStatePtr {
+        let mut s: FmuStatePtr = null_mut();
+        assert_eq!(unsafe { fmi3GetFMUState(f.c, &mut s) }, OK);
+        s
+    }
+    vec![
+        ("fmi3SetDebugLogging", |f| unsafe {
+            fmi3SetDebugLogging(f.c, true, 0, null())
+        }),
+        ("fmi3EnterInitializationMode", |f| f.enter()),
+        ("fmi3ExitInitializationMode", |f| f.exit()),
+        ("fmi3Terminate", |f| unsafe { fmi3Terminate(f.c) }),
+        ("fmi3Reset", |f| unsafe { fmi3Reset(f.c) }),
+        ("fmi3GetFloat64", |f| f.get_f64(&[H, A, TIME], 14).0),
+        ("fmi3GetInt32", |f| unsafe {
+            let mut v = 0;
+            fmi3GetInt32(f.c, &TABLE_N, 1, &mut v, 1)
+        }),
+        ("fmi3GetInt64", |f| unsafe {
+            let mut v = 0;
+            fmi3GetInt64(f.c, &THRUST_MODEL, 1, &mut v, 1)
+        }),
+        ("fmi3GetBoolean", |f| unsafe {
+            let mut v = true;
+            fmi3GetBoolean(f.c, &SKIN_FRICTION, 1, &mut v, 1)
+        }),
+        ("fmi3GetFloat32", |f| unsafe {
+            fmi3GetFloat32(f.c, null(), 0, null_mut(), 0)
+        }),
+        ("fmi3GetString", |f| unsafe {
+            fmi3GetString(f.c, null(), 0, null_mut(), 0)
+        }),
+        ("fmi3GetBinary", |f| unsafe {
+            fmi3GetBinary(f.c, null(), 0, null_mut(), null_mut(), 0)
+        }),
+        ("fmi3SetFloat64", |f| f.set_f64(&[CD, A], &[0.3; 13])),
+        ("fmi3SetInt32", |f| f.set_i32(WIND_N, 0)),
+        ("fmi3SetInt64", |f| f.set_i64(THRUST_MODEL, 1)),
+        ("fmi3SetBoolean", |f| f.set_bool(SKIN_FRICTION, false)),
+        ("fmi3SetUInt8", |f| unsafe {
+            fmi3SetUInt8(f.c, null(), 0, null(), 0)
+        }),
+        ("fmi3SetString", |f| unsafe {
+            fmi3SetString(f.c, null(), 0, null(), 0)
+        }),
+        ("fmi3GetFMUState", |f| {
+            state(f);
+            OK
+        }),
+        ("fmi3SetFMUState", |f| {
+            let s = state(f);
+            unsafe { fmi3SetFMUState(f.c, s) }
+        }),
+        ("fmi3FreeFMUState", |f| {
+            let mut s = state(f);
+            let r = unsafe { fmi3FreeFMUState(f.c, &mut s) };
+            assert!(s.is_null() || r != OK);
+            r
+        }),
+        ("fmi3SerializedFMUStateSize", |f| {
+            let s = state(f);
+            let mut n = 0;
+            unsafe { fmi3SerializedFMUStateSize(f.c, s, &mut n) }
+        }),
+        ("fmi3SerializeFMUState", |f| {
+            let s = state(f);
+            let mut buf = vec![0u8; 1 << 16];
+            unsafe { fmi3SerializeFMUState(f.c, s, buf.as_mut_ptr(), buf.len()) }
+        }),
+        ("fmi3DeserializeFMUState", |f| {
+            let s = state(f);
+            let mut n = 0;
+            unsafe { fmi3SerializedFMUStateSize(f.c, s, &mut n) };
+            let mut buf = vec![0u8; n];
+            unsafe { fmi3SerializeFMUState(f.c, s, buf.as_mut_ptr(), n) };
+            let mut s2: FmuStatePtr = null_mut();
+            unsafe { fmi3DeserializeFMUState(f.c, buf.as_ptr(), n, &mut s2) }
+        }),
+        ("fmi3DoStep", |f| {
+            let t = f.f64(TIME);
+            f.step(t, 0.5).0
+        }),
+    ]
+}
+
+/// The functions this FMU does not provide, each with a word its message must contain.
+fn not_provided() -> Vec<(&'static str, &'static str, Call)> {
+    vec![
+        ("fmi3EnterEventMode", "Event Mode", |f| unsafe {
+            fmi3EnterEventMode(f.c)
+        }),
+        ("fmi3EnterStepMode", "Event Mode", |f| unsafe {
+            fmi3EnterStepMode(f.c)
+        }),
+        ("fmi3EvaluateDiscreteStates", "Event Mode", |f| unsafe {
+            fmi3EvaluateDiscreteStates(f.c)
+        }),
+        ("fmi3UpdateDiscreteStates", "Event Mode", |f| unsafe {
+            let mut b = [false; 5];
+            let mut t = 0.0;
+            let [a, b2, c, d, e] = &mut b;
+            fmi3UpdateDiscreteStates(f.c, a, b2, c, d, e, &mut t)
+        }),
+        (
+            "fmi3EnterContinuousTimeMode",
+            "Model Exchange",
+            |f| unsafe { fmi3EnterContinuousTimeMode(f.c) },
+        ),
+        (
+            "fmi3CompletedIntegratorStep",
+            "Model Exchange",
+            |f| unsafe {
+                let (mut a, mut b) = (false, false);
+                fmi3CompletedIntegratorStep(f.c, true, &mut a, &mut b)
+            },
+        ),
+        ("fmi3SetTime", "Model Exchange", |f| unsafe {
+            fmi3SetTime(f.c, 1.0)
+        }),
+        ("fmi3SetContinuousStates", "Model Exchange", |f| unsafe {
+            let x = [0.0; 4];
+            fmi3SetContinuousStates(f.c, x.as_ptr(), 4)
+        }),
+        (
+            "fmi3GetContinuousStateDerivatives",
+            "Model Exchange",
+            |f| unsafe {
+                let mut x = [0.0; 4];
+                fmi3GetContinuousStateDerivatives(f.c, x.as_mut_ptr(), 4)
+            },
+        ),
+        ("fmi3GetEventIndicators", "Model Exchange", |f| unsafe {
+            let mut x = [0.0; 4];
+            fmi3GetEventIndicators(f.c, x.as_mut_ptr(), 4)
+        }),
+        ("fmi3GetContinuousStates", "Model Exchange", |f| unsafe {
+            let mut x = [0.0; 4];
+            fmi3GetContinuousStates(f.c, x.as_mut_ptr(), 4)
+        }),
+        (
+            "fmi3GetNominalsOfContinuousStates",
+            "Model Exchange",
+            |f| unsafe {
+                let mut x = [0.0; 4];
+                fmi3GetNominalsOfContinuousStates(f.c, x.as_mut_ptr(), 4)
+            },
+        ),
+        (
+            "fmi3GetNumberOfEventIndicators",
+            "Model Exchange",
+            |f| unsafe {
+                let mut n = 0;
+                fmi3GetNumberOfEventIndicators(f.c, &mut n)
+            },
+        ),
+        (
+            "fmi3GetNumberOfContinuousStates",
+            "Model Exchange",
+            |f| unsafe {
+                let mut n = 0;
+                fmi3GetNumberOfContinuousStates(f.c, &mut n)
+            },
+        ),
+        (
+            "fmi3ActivateModelPartition",
+            "Scheduled Execution",
+            |f| unsafe { fmi3ActivateModelPartition(f.c, 0, 0.0) },
+        ),
+        ("fmi3GetClock", "clocks", |f| unsafe {
+            let mut v = false;
+            fmi3GetClock(f.c, &H, 1, &mut v)
+        }),
+        ("fmi3SetClock", "clocks", |f| unsafe {
+            let v = false;
+            fmi3SetClock(f.c, &H, 1, &v)
+        }),
+        ("fmi3GetIntervalDecimal", "clocks", |f| unsafe {
+            let (mut x, mut q) = (0.0, 0);
+            fmi3GetIntervalDecimal(f.c, &H, 1, &mut x, &mut q)
+        }),
+        ("fmi3GetIntervalFraction", "clocks", |f| unsafe {
+            let (mut a, mut b, mut q) = (0, 0, 0);
+            fmi3GetIntervalFraction(f.c, &H, 1, &mut a, &mut b, &mut q)
+        }),
+        ("fmi3GetShiftDecimal", "clocks", |f| unsafe {
+            let mut x = 0.0;
+            fmi3GetShiftDecimal(f.c, &H, 1, &mut x)
+        }),
+        ("fmi3GetShiftFraction", "clocks", |f| unsafe {
+            let (mut a, mut b) = (0, 0);
+            fmi3GetShiftFraction(f.c, &H, 1, &mut a, &mut b)
+        }),
+        ("fmi3SetIntervalDecimal", "clocks", |f| unsafe {
+            fmi3SetIntervalDecimal(f.c, &H, 1, &1.0)
+        }),
+        ("fmi3SetIntervalFraction", "clocks", |f| unsafe {
+            fmi3SetIntervalFraction(f.c, &H, 1, &1, &1)
+        }),
+        ("fmi3SetShiftDecimal", "clocks", |f| unsafe {
+            fmi3SetShiftDecimal(f.c, &H, 1, &1.0)
+        }),
+        ("fmi3SetShiftFraction", "clocks", |f| unsafe {
+            fmi3SetShiftFraction(f.c, &H, 1, &1, &1)
+        }),
+        (
+            "fmi3EnterConfigurationMode",
+            "structural parameters",
+            |f| unsafe { fmi3EnterConfigurationMode(f.c) },
+        ),
+        (
+            "fmi3ExitConfigurationMode",
+            "structural parameters",
+            |f| unsafe { fmi3ExitConfigurationMode(f.c) },
+        ),
+        (
+            "fmi3GetDirectionalDerivative",
+            "providesDirectionalDerivatives",
+            |f| unsafe {
+                let (seed, mut out) = (1.0, 0.0);
+                fmi3GetDirectionalDerivative(f.c, &H, 1, &CD, 1, &seed, 1, &mut out, 1)
+            },
+        ),
+        (
+            "fmi3GetAdjointDerivative",
+            "providesAdjointDerivatives",
+            |f| unsafe {
+                let (seed, mut out) = (1.0, 0.0);
+                fmi3GetAdjointDerivative(f.c, &H, 1, &CD, 1, &seed, 1, &mut out, 1)
+            },
+        ),
+        (
+            "fmi3GetOutputDerivatives",
+            "maxOutputDerivativeOrder",
+            |f| unsafe {
+                let (order, mut out) = (1, 0.0);
+                fmi3GetOutputDerivatives(f.c, &H, 1, &order, &mut out, 1)
+            },
+        ),
+        (
+            "fmi3GetNumberOfVariableDependencies",
+            "dependencies",
+            |f| unsafe {
+                let mut n = 0;
+                fmi3GetNumberOfVariableDependencies(f.c, H, &mut n)
+            },
+        ),
+        ("fmi3GetVariableDependencies", "dependencies", |f| unsafe {
+            fmi3GetVariableDependencies(f.c, H, null_mut(), null_mut(), null_mut(), null_mut(), 0)
+        }),
+    ]
+}
+
+#[test]
+fn every_provided_function_in_every_state() {
+    let mut calls = 0;
+    for (name, call) in provided() {
+        for st in STATES {
+            let f = Fmu::new();
+            f.drive(st);
+            assert_eq!(f.errors(), 0, "driving to {st:?}: {}", f.last_error());
+            let status = call(&f);
+            calls += 1;
+            if allowed(name).contains(&st) {
+                assert_eq!(status, OK, "{name} in {st:?}: {}", f.last_error());
+                assert_eq!(f.state(), after(name, st), "{name} in {st:?}");
+            } else {
+                assert_eq!(status, ERROR, "{name} in {st:?} must be refused");
+                let e = f.last_error();
+                assert!(e.contains(name), "{name} in {st:?}: {e}");
+                assert_eq!(f.state(), St::Terminated, "{name} in {st:?}: {e}");
+            }
+            assert!(
+                !f.messages().iter().any(|m| m.contains("internal error")),
+                "{name} in {st:?}: {:?}",
+                f.messages()
+            );
+        }
+    }
+    assert_eq!(calls, 4 * provided().len());
+}
+
+#[test]
+fn functions_not_provided_are_refused_in_every_state_with_the_reason() {
+    for (name, why, call) in not_provided() {
+        for st in STATES {
+            let f = Fmu::new();
+            f.drive(st);
+            assert_eq!(call(&f), ERROR, "{name} in {st:?}");
+            let e = f.last_error();
+            assert!(e.contains(name) && e.contains(why), "{name}: {e}");
+            assert_eq!(f.state(), St::Terminated, "{name} in {st:?}");
+        }
+    }
+    // 32 functions not provided, the 26 of provided() and 29 more provided Get/Set
+    // variants and lifecycle functions: the whole of fmi3Functions.h.
+    assert_eq!(not_provided().len(), 32);
+}
+
+#[test]
+fn model_exchange_scheduled_execution_and_event_mode_cannot_be_instantiated() {
+    let log = Log::default();
+    let env = &log as *const Log as *mut c_void;
+    let name = CString::new("x").unwrap();
+    let t = token();
+    let me = unsafe {
+        fmi3InstantiateModelExchange(
+            name.as_ptr(),
+            t.as_ptr(),
+            null(),
+            false,
+            true,
+            env,
+            Some(record),
+        )
+    };
+    assert!(me.is_null());
+    let se = unsafe {
+        fmi3InstantiateScheduledExecution(
+            name.as_ptr(),
+            t.as_ptr(),
+            null(),
+            false,
+            true,
+            env,
+            Some(record),
+            None,
+            None,
+            None,
+        )
+    };
+    assert!(se.is_null());
+    assert!(instantiate(&log, true, &t).is_null());
+    let wrong = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+    assert!(instantiate(&log, false, &wrong).is_null());
+    let text: Vec<String> = log.0.lock().unwrap().iter().map(|m| m.2.clone()).collect();
+    assert!(
+        text[0].contains("Model Exchange for FMI 3.0 is not yet provided"),
+        "{text:?}"
+    );
+    assert!(text[1].contains("Scheduled Execution"), "{text:?}");
+    assert!(text[2].contains("eventModeUsed"), "{text:?}");
+    assert!(text[3].contains("instantiationToken"), "{text:?}");
+    // An FMI 2.0 instance is not an FMI 3.0 one.
+    assert_eq!(unsafe { fmi3Reset(null_mut()) }, ERROR);
+}
+
+/// Each bad value is refused with fmi3Error, a message naming the variable and the rule,
+/// and no change to the values.
+#[test]
+fn bad_values_are_refused_with_the_variable_and_the_rule() {
+    type Case = (&'static str, fn(&Fmu) -> Status, &'static [&'static str]);
+    let cases: &[Case] = &[
+        ("NaN", |f| f.set_f64(&[M0], &[f64::NAN]), &["m0", "finite"]),
+        (
+            "infinite",
+            |f| f.set_f64(&[CD], &[f64::INFINITY]),
+            &["CD", "finite"],
+        ),
+        (
+            "out of range",
+            |f| f.set_f64(&[ISP], &[0.0]),
+            &["Isp", "0 < Isp"],
+        ),
+        (
+            "one element out of range",
+            |f| {
+                let mut a = [0.0; 12];
+                a[4] = 2e9;
+                f.set_f64(&[A], &a)
+            },
+            &["a[5]", "<= 1000000000"],
+        ),
+        (
+            "short array",
+            |f| f.set_f64(&[A], &[1.0; 11]),
+            &["nValues = 11", "a 12"],
+        ),
+        (
+            "long array",
+            |f| f.set_f64(&[A, B], &[1.0; 25]),
+            &["nValues = 25", "a 12", "b 12"],
+        ),
+        (
+            "scalar with an array's count",
+            |f| f.set_f64(&[M0], &[30.0; 12]),
+            &["nValues = 12", "m0 1"],
+        ),
+        (
+            "get with a wrong count",
+            |f| f.get_f64(&[A], 1).0,
+            &["nValues = 1", "a 12"],
+        ),
+        (
+            "Int32 for a Float64",
+            |f| f.set_i32(M0, 3),
+            &["m0", "Float64"],
+        ),
+        (
+            "Float64 for an Int32",
+            |f| f.set_f64(&[TABLE_N], &[3.0]),
+            &["table_n", "Int32"],
+        ),
+        (
+            "Int32 for an enumeration",
+            |f| f.set_i32(THRUST_MODEL, 2),
+            &["thrust_model", "fmi3Get/SetInt64"],
+        ),
+        (
+            "Boolean for a Float64",
+            |f| f.set_bool(CD, true),
+            &["CD", "Float64"],
+        ),
+        (
+            "Float32 on a Float64",
+            |f| unsafe { fmi3SetFloat32(f.c, &CD, 1, &0.3, 1) },
+            &["CD", "no Float32 variables"],
+        ),
+        (
+            "an enumeration value that is no item",
+            |f| f.set_i64(THRUST_MODEL, 4),
+            &["thrust_model", "3 (input)"],
+        ),
+        (
+            "an enumeration value beyond Int32",
+            |f| f.set_i64(THRUST_MODEL, 1 << 40),
+            &["thrust_model", "not one of"],
+        ),
+        (
+            "Int32 out of range",
+            |f| f.set_i32(TABLE_N, 65),
+            &["table_n", "64"],
+        ),
+        (
+            "unknown value reference",
+            |f| f.set_f64(&[99_999], &[1.0]),
+            &["99999", "does not exist"],
+        ),
+        (
+            "an FMI 2.0 element's value reference",
+            |f| f.set_f64(&[A + 3], &[1.0]),
+            &["element 4 of the array a"],
+        ),
+        (
+            "time",
+            |f| f.set_f64(&[TIME], &[1.0]),
+            &["time", "independent"],
+        ),
+        (
+            "an output",
+            |f| f.set_f64(&[H_MAX], &[1.0]),
+            &["h_max", "output"],
+        ),
+        (
+            "NULL values",
+            |f| unsafe { fmi3SetFloat64(f.c, &CD, 1, null(), 1) },
+            &["fmi3SetFloat64", "NULL"],
+        ),
+    ];
+    for (what, call, words) in cases {
+        let f = Fmu::new();
+        let (_, before) = f.get_f64(&[M0, CD, ISP, A], 15);
+        assert_eq!(call(&f), ERROR, "{what}");
+        let e = f.last_error();
+        for w in *words {
+            assert!(e.contains(w), "{what}: {w:?} not in {e:?}");
+        }
+        assert_eq!(f.state(), St::Terminated, "{what}");
+        let (s, now) = f.get_f64(&[M0, CD, ISP, A], 15);
+        assert_eq!(s, OK);
+        assert_eq!(now, before, "{what}: a refused call changes nothing");
+    }
+    // A fixed parameter in Step Mode; an inconsistent set (m_fuel >= m0) at initialization.
+    let f = Fmu::new();
+    f.initialize();
+    assert_eq!(f.set_f64(&[M0], &[40.0]), ERROR);
+    assert!(f.last_error().contains("m0") && f.last_error().contains("fixed parameter"));
+    let f = Fmu::new();
+    assert_eq!(f.set_f64(&[1], &[50.0]), OK, "m_fuel alone obeys its rule");
+    assert_eq!(f.enter(), OK);
+    assert_eq!(f.exit(), ERROR);
+    assert!(f.last_error().contains("m_fuel"), "{}", f.last_error());
+}
+
+#[test]
+fn arrays_round_trip_and_enumerations_go_through_int64() {
+    let f = Fmu::new();
+    let a: Vec<f64> = (1..=12).map(|k| 10.0 * k as f64).collect();
+    let b: Vec<f64> = (1..=12).map(|k| -(k as f64)).collect();
+    let values: Vec<f64> = [vec![3000.0], a.clone(), b.clone()].concat();
+    assert_eq!(f.set_f64(&[A0, A, B], &values), OK, "{}", f.last_error());
+    let (s, back) = f.get_f64(&[B, A0, A], 25);
+    assert_eq!(s, OK);
+    assert_eq!(back, [b, vec![3000.0], a].concat());
+    assert_eq!(f.set_i64(THRUST_MODEL, 2), OK);
+    let mut m = 0i64;
+    assert_eq!(
+        unsafe { fmi3GetInt64(f.c, &THRUST_MODEL, 1, &mut m, 1) },
+        OK
+    );
+    assert_eq!(m, 2);
+    // A host's bool that is neither 0 nor 1 is read as true.
+    let byte = 7u8;
+    let v = unsafe { fmi3SetBoolean(f.c, &SKIN_FRICTION, 1, &byte as *const u8 as *const bool, 1) };
+    assert_eq!(v, OK);
+    assert!(f.get_bool(SKIN_FRICTION));
+}
+
+/// The default rocket's flight through FMI 3.0 and through FMI 2.0 in the same process:
+/// the same model, so the same apogee to the bit; the end is signalled by
+/// terminateSimulation with lastSuccessfulTime at ground impact.
+#[test]
+fn the_flight_ends_with_terminate_simulation_at_impact_and_matches_fmi2() {
+    let f = Fmu::new();
+    f.initialize();
+    let t_end = f.fly(0.1);
+    assert!(f.get_bool(LANDED));
+    assert_eq!(f.f64(H), 0.0);
+    assert_eq!(f.f64(TIME), t_end);
+    let h_max = f.f64(H_MAX);
+    // The README's neutral apogee, 12694.372 m.
+    assert!((h_max - 12694.372).abs() < 5e-3, "{h_max}");
+    assert!(f
+        .messages()
+        .iter()
+        .any(|m| m.contains("terminateSimulation = true")));
+    // Stepping on after the end is refused, with the reason.
+    assert_eq!(f.step(t_end, 0.1).0, ERROR);
+    assert!(f.last_error().contains("the flight ended"));
+
+    let (h2, t2) = fmi2_flight(&[]);
+    assert_eq!(h_max.to_bits(), h2.to_bits(), "{h_max} {h2}");
+    assert_eq!(t_end.to_bits(), t2.to_bits());
+}
+
+/// h_max and the end time of the FMI 2.0 interface's flight with communication step 0.1 s.
+fn fmi2_flight(reals: &[(u32, f64)]) -> (f64, f64) {
+    use rocket3dof::fmi2::api as f2;
+    use rocket3dof::fmi2::types as t2;
+    let guid = CString::new(rocket3dof::GUID).unwrap();
+    let name = CString::new("fmi2").unwrap();
+    let c = unsafe {
+        f2::fmi2Instantiate(
+            name.as_ptr(),
+            t2::CO_SIMULATION,
+            guid.as_ptr(),
+            null(),
+            null(),
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    unsafe {
+        for (vr, v) in reals {
+            assert_eq!(f2::fmi2SetReal(c, vr, 1, v), t2::Status::Ok);
+        }
+        assert_eq!(
+            f2::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            t2::Status::Ok
+        );
+        assert_eq!(f2::fmi2EnterInitializationMode(c), t2::Status::Ok);
+        assert_eq!(f2::fmi2ExitInitializationMode(c), t2::Status::Ok);
+        let mut t = 0.0;
+        while f2::fmi2DoStep(c, t, 0.1, 1) == t2::Status::Ok {
+            t += 0.1;
+        }
+        let (mut h, mut last) = (0.0, 0.0);
+        f2::fmi2GetReal(c, &H_MAX, 1, &mut h);
+        f2::fmi2GetRealStatus(c, t2::LAST_SUCCESSFUL_TIME, &mut last);
+        f2::fmi2FreeInstance(c);
+        (h, last)
+    }
+}
+
+#[test]
+fn end_at_apogee_ends_at_the_apogee() {
+    let f = Fmu::new();
+    assert_eq!(f.set_bool(END_AT_APOGEE, true), OK);
+    f.initialize();
+    let t_end = f.fly(1.0);
+    assert_eq!(t_end, f.f64(T_APOGEE));
+    assert!(
+        f.messages()
+            .iter()
+            .any(|m| m.contains("apogee (end_at_apogee) at t =")),
+        "{:?}",
+        f.messages()
+    );
+}
+
+#[test]
+fn a_table_thrust_set_through_arrays_flies_like_fmi2() {
+    // A regressive 4-point table: the FMI 2.0 flight sets the same numbers element by
+    // element (a[k] is vr + k - 1 there).
+    let t = [0.0, 1.0, 3.0, 6.0];
+    let thrust = [6000.0, 4000.0, 2500.0, 1500.0];
+    let f = Fmu::new();
+    assert_eq!(f.set_i64(THRUST_MODEL, 2), OK);
+    assert_eq!(f.set_i32(TABLE_N, 4), OK);
+    let mut tt = vec![0.0; 64];
+    let mut ff = vec![0.0; 64];
+    tt[..4].copy_from_slice(&t);
+    ff[..4].copy_from_slice(&thrust);
+    assert_eq!(
+        f.set_f64(&[TABLE_T, TABLE_F], &[tt, ff].concat()),
+        OK,
+        "{}",
+        f.last_error()
+    );
+    f.initialize();
+    let t_end = f.fly(0.1);
+    let h3 = f.f64(H_MAX);
+
+    use rocket3dof::fmi2::api as f2;
+    use rocket3dof::fmi2::types as t2;
+    let guid = CString::new(rocket3dof::GUID).unwrap();
+    let name = CString::new("fmi2").unwrap();
+    let c = unsafe {
+        f2::fmi2Instantiate(
+            name.as_ptr(),
+            t2::CO_SIMULATION,
+            guid.as_ptr(),
+            null(),
+            null(),
+            0,
+            0,
+        )
+    };
+    unsafe {
+        assert_eq!(f2::fmi2SetInteger(c, &THRUST_MODEL, 1, &2), t2::Status::Ok);
+        assert_eq!(f2::fmi2SetInteger(c, &TABLE_N, 1, &4), t2::Status::Ok);
+        for k in 0..4 {
+            assert_eq!(
+                f2::fmi2SetReal(c, &(TABLE_T + k as u32), 1, &t[k]),
+                t2::Status::Ok
+            );
+            assert_eq!(
+                f2::fmi2SetReal(c, &(TABLE_F + k as u32), 1, &thrust[k]),
+                t2::Status::Ok
+            );
+        }
+        assert_eq!(
+            f2::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            t2::Status::Ok
+        );
+        assert_eq!(f2::fmi2EnterInitializationMode(c), t2::Status::Ok);
+        assert_eq!(f2::fmi2ExitInitializationMode(c), t2::Status::Ok);
+        let mut time = 0.0;
+        while f2::fmi2DoStep(c, time, 0.1, 1) == t2::Status::Ok {
+            time += 0.1;
+        }
+        let (mut h2, mut last) = (0.0, 0.0);
+        f2::fmi2GetReal(c, &H_MAX, 1, &mut h2);
+        f2::fmi2GetRealStatus(c, t2::LAST_SUCCESSFUL_TIME, &mut last);
+        f2::fmi2FreeInstance(c);
+        assert_eq!(h3.to_bits(), h2.to_bits(), "{h3} {h2}");
+        assert_eq!(t_end.to_bits(), last.to_bits());
+    }
+    // Not the default flight: the table did take effect.
+    assert!((h3 - 12694.372).abs() > 10.0, "{h3}");
+}
+
+#[test]
+fn parallel_instances_give_identical_results() {
+    let fly = |k: usize| {
+        let f = Fmu::new();
+        assert_eq!(f.set_f64(&[A], &[100.0 * k as f64; 12]), OK);
+        f.initialize();
+        let t = f.fly(0.25);
+        (f.f64(H_MAX).to_bits(), t.to_bits())
+    };
+    let alone: Vec<_> = (0..8).map(fly).collect();
+    let threads: Vec<_> = (0..8).map(|k| std::thread::spawn(move || fly(k))).collect();
+    let together: Vec<_> = threads.into_iter().map(|t| t.join().unwrap()).collect();
+    assert_eq!(alone, together);
+    assert!(
+        alone.windows(2).all(|w| w[0] != w[1]),
+        "the vehicles differ"
+    );
+}
+
+#[test]
+fn fmu_state_round_trip_continues_bit_identically() {
+    let f = Fmu::new();
+    f.initialize();
+    for k in 0..20 {
+        assert_eq!(f.step(k as f64, 1.0).0, OK);
+    }
+    let mut s: FmuStatePtr = null_mut();
+    assert_eq!(unsafe { fmi3GetFMUState(f.c, &mut s) }, OK);
+    let mut n = 0;
+    assert_eq!(unsafe { fmi3SerializedFMUStateSize(f.c, s, &mut n) }, OK);
+    let mut bytes = vec![0u8; n];
+    assert_eq!(
+        unsafe { fmi3SerializeFMUState(f.c, s, bytes.as_mut_ptr(), n) },
+        OK
+    );
+    let flown = |f: &Fmu| {
+        let t = f.f64(TIME);
+        let mut now = t;
+        loop {
+            let (st, end, last) = f.step(now, 0.5);
+            assert_eq!(st, OK, "{}", f.last_error());
+            if end {
+                return (f.f64(H_MAX).to_bits(), last.to_bits());
+            }
+            now += 0.5;
+        }
+    };
+    let first = flown(&f);
+    // Back to 20 s through the saved state.
+    assert_eq!(unsafe { fmi3SetFMUState(f.c, s) }, OK);
+    assert_eq!(f.f64(TIME), 20.0);
+    assert_eq!(flown(&f), first);
+    // Through the bytes, in another instance.
+    let g = Fmu::new();
+    let mut s2: FmuStatePtr = null_mut();
+    assert_eq!(
+        unsafe { fmi3DeserializeFMUState(g.c, bytes.as_ptr(), n, &mut s2) },
+        OK
+    );
+    assert_eq!(unsafe { fmi3SetFMUState(g.c, s2) }, OK);
+    assert_eq!(flown(&g), first);
+    assert_eq!(unsafe { fmi3FreeFMUState(g.c, &mut s2) }, OK);
+    assert!(s2.is_null());
+    // Damaged bytes and FMI 2.0 bytes are refused with a reason.
+    let h = Fmu::new();
+    let mut bad = bytes.clone();
+    bad[100] ^= 1;
+    let mut s3: FmuStatePtr = null_mut();
+    assert_eq!(
+        unsafe { fmi3DeserializeFMUState(h.c, bad.as_ptr(), n, &mut s3) },
+        ERROR
+    );
+    assert!(h.last_error().contains("checksum"), "{}", h.last_error());
+    let mut fmi2_bytes = bytes.clone();
+    fmi2_bytes[..8].copy_from_slice(b"R3DOFSTA");
+    let h = Fmu::new();
+    assert_eq!(
+        unsafe { fmi3DeserializeFMUState(h.c, fmi2_bytes.as_ptr(), n, &mut s3) },
+        ERROR
+    );
+    assert!(h.last_error().contains("FMI 3.0"), "{}", h.last_error());
+    // A state of another instance is refused.
+    let h = Fmu::new();
+    assert_eq!(unsafe { fmi3SetFMUState(h.c, s) }, ERROR);
+    assert!(h.last_error().contains("not made by this instance"));
+}
+
+#[test]
+fn logging_follows_logging_on_and_set_debug_logging() {
+    let log = Log::default();
+    let name = CString::new("quiet").unwrap();
+    let t = token();
+    let c = unsafe {
+        fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            t.as_ptr(),
+            null(),
+            false,
+            false,
+            false,
+            true,
+            null(),
+            0,
+            &log as *const Log as *mut c_void,
+            Some(record),
+            None,
+        )
+    };
+    assert!(!c.is_null());
+    let nan = f64::NAN;
+    assert_eq!(unsafe { fmi3SetFloat64(c, &M0, 1, &nan, 1) }, ERROR);
+    assert!(
+        log.0.lock().unwrap().is_empty(),
+        "loggingOn = false: no message"
+    );
+    let cat = CString::new("logStatusError").unwrap();
+    let cats = [cat.as_ptr()];
+    assert_eq!(
+        unsafe { fmi3SetDebugLogging(c, true, 1, cats.as_ptr()) },
+        OK
+    );
+    assert_eq!(unsafe { fmi3Reset(c) }, OK);
+    assert_eq!(unsafe { fmi3SetFloat64(c, &M0, 1, &nan, 1) }, ERROR);
+    let log_now = log.0.lock().unwrap().clone();
+    assert_eq!(log_now.len(), 1, "{log_now:?}");
+    assert_eq!(log_now[0].1, "logStatusError");
+    assert!(log_now[0].2.contains("m0"));
+    unsafe { fmi3FreeInstance(c) };
+}
