@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Rocket3DOF" instantiationToken="{dd8ce52d-b406-4789-c856-d0335b5bb0dd}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Rocket3DOF" instantiationToken="{c2d73c4f-e324-98d5-7acd-c34fdc43a4b2}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -44,6 +44,19 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <Float64Type name="kg" unit="kg"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="m2" unit="m2"/>
+    <Float64Type name="s" unit="s"/>
+    <Float64Type name="m_per_s" unit="m/s"/>
+    <Float64Type name="m_per_s2" unit="m/s2"/>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="N_s" unit="N.s"/>
+    <Float64Type name="Pa" unit="Pa"/>
+    <Float64Type name="kg_per_m3" unit="kg/m3"/>
+    <Float64Type name="rad" unit="rad" displayUnit="deg"/>
+    <Float64Type name="rad_per_s" unit="rad/s"/>
+    <Float64Type name="m_per_N" unit="m/N"/>
     <EnumerationType name="ThrustModel">
       <Item name="fourier" value="1" description="Fourier series a0 + sum a[i] cos(i omega t) + b[i] sin(i omega t) (paper eq. 2.1)"/>
       <Item name="table" value="2" description="linear interpolation of table_t, table_F; zero outside the table"/>
@@ -66,40 +79,40 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="150" tolerance="1e-8" stepSize="0.05"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="100000" description="simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="m0" valueReference="0" description="lift-off mass (with propellant)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="34.68" min="0" max="10000000"/>
-    <Float64 name="m_fuel" valueReference="1" description="propellant mass; must be less than m0" causality="parameter" variability="tunable" initial="exact" unit="kg" start="10.84" min="0" max="10000000"/>
-    <Float64 name="Isp" valueReference="2" description="specific impulse; mdot = F / (g0 Isp)" causality="parameter" variability="tunable" initial="exact" unit="s" start="196.5" min="0" max="100000"/>
-    <Float64 name="t_burn" valueReference="3" description="burn window: thrust acts for 0 &lt;= t &lt; t_burn while propellant remains" causality="parameter" variability="tunable" initial="exact" unit="s" start="6.16" min="0" max="100000"/>
-    <Float64 name="S_ref" valueReference="4" description="aerodynamic reference area" causality="parameter" variability="tunable" initial="exact" unit="m2" start="0.01348" min="0" max="1000"/>
-    <Float64 name="d" valueReference="5" description="body diameter (skin-friction wetted area pi d L)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.131" min="0" max="1000"/>
-    <Float64 name="L" valueReference="6" description="body length (skin-friction Reynolds number)" causality="parameter" variability="tunable" initial="exact" unit="m" start="3" min="0" max="1000"/>
+    <Float64 name="time" valueReference="100000" description="simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="m0" valueReference="0" description="lift-off mass (with propellant)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="34.68" min="0" max="10000000"/>
+    <Float64 name="m_fuel" valueReference="1" description="propellant mass; must be less than m0" causality="parameter" variability="tunable" initial="exact" declaredType="kg" start="10.84" min="0" max="10000000"/>
+    <Float64 name="Isp" valueReference="2" description="specific impulse; mdot = F / (g0 Isp)" causality="parameter" variability="tunable" initial="exact" declaredType="s" start="196.5" min="0" max="100000"/>
+    <Float64 name="t_burn" valueReference="3" description="burn window: thrust acts for 0 &lt;= t &lt; t_burn while propellant remains" causality="parameter" variability="tunable" initial="exact" declaredType="s" start="6.16" min="0" max="100000"/>
+    <Float64 name="S_ref" valueReference="4" description="aerodynamic reference area" causality="parameter" variability="tunable" initial="exact" declaredType="m2" start="0.01348" min="0" max="1000"/>
+    <Float64 name="d" valueReference="5" description="body diameter (skin-friction wetted area pi d L)" causality="parameter" variability="tunable" initial="exact" declaredType="m" start="0.131" min="0" max="1000"/>
+    <Float64 name="L" valueReference="6" description="body length (skin-friction Reynolds number)" causality="parameter" variability="tunable" initial="exact" declaredType="m" start="3" min="0" max="1000"/>
     <Float64 name="CD" valueReference="7" description="drag coefficient, D = q S_ref CD" causality="parameter" variability="tunable" initial="exact" start="0.24059" min="0" max="1000"/>
     <Float64 name="CL" valueReference="8" description="lift coefficient, L = q S_ref CL" causality="parameter" variability="tunable" initial="exact" start="0" min="-1000" max="1000"/>
-    <Float64 name="alpha_T" valueReference="9" description="thrust angle to the velocity vector" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0" min="-1.5707963267948966" max="1.5707963267948966"/>
-    <Float64 name="g" valueReference="10" description="gravity (constant)" causality="parameter" variability="tunable" initial="exact" unit="m/s2" start="9.81" min="0" max="1000"/>
-    <Float64 name="g0" valueReference="393" description="standard gravity of the specific impulse: exhaust velocity g0 Isp, mdot = F / (g0 Isp) (the paper&apos;s 9.81; not the flight&apos;s g)" causality="parameter" variability="tunable" initial="exact" unit="m/s2" start="9.81" min="0" max="1000"/>
-    <Float64 name="gamma0" valueReference="11" description="launch flight-path angle" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="1.5706217938696971" min="0" max="3.141592653589793"/>
-    <Float64 name="V0" valueReference="12" description="speed at lift-off (the paper&apos;s small start value)" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0.001" min="0" max="10000"/>
-    <Float64 name="rail_length" valueReference="13" description="launch rail length; 0 for none" causality="parameter" variability="fixed" initial="exact" unit="m" start="0" min="0" max="10000"/>
+    <Float64 name="alpha_T" valueReference="9" description="thrust angle to the velocity vector" causality="parameter" variability="tunable" initial="exact" declaredType="rad" start="0" min="-1.5707963267948966" max="1.5707963267948966"/>
+    <Float64 name="g" valueReference="10" description="gravity (constant)" causality="parameter" variability="tunable" initial="exact" declaredType="m_per_s2" start="9.81" min="0" max="1000"/>
+    <Float64 name="g0" valueReference="393" description="standard gravity of the specific impulse: exhaust velocity g0 Isp, mdot = F / (g0 Isp) (the paper&apos;s 9.81; not the flight&apos;s g)" causality="parameter" variability="tunable" initial="exact" declaredType="m_per_s2" start="9.81" min="0" max="1000"/>
+    <Float64 name="gamma0" valueReference="11" description="launch flight-path angle" causality="parameter" variability="fixed" initial="exact" declaredType="rad" start="1.5706217938696971" min="0" max="3.141592653589793"/>
+    <Float64 name="V0" valueReference="12" description="speed at lift-off (the paper&apos;s small start value)" causality="parameter" variability="fixed" initial="exact" declaredType="m_per_s" start="0.001" min="0" max="10000"/>
+    <Float64 name="rail_length" valueReference="13" description="launch rail length; 0 for none" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0" min="0" max="10000"/>
     <Boolean name="skin_friction" valueReference="14" description="add skin-friction drag (paper eq. 2.8 to 2.10)" causality="parameter" variability="tunable" initial="exact" start="false"/>
     <Boolean name="geopotential" valueReference="15" description="convert geometric altitude to geopotential before the ISA (as JSBSim); false: altitude enters the ISA as geopotential (as MATLAB atmosisa)" causality="parameter" variability="tunable" initial="exact" start="false"/>
     <Boolean name="end_at_apogee" valueReference="16" description="end the flight at apogee, as at ground impact" causality="parameter" variability="tunable" initial="exact" start="false"/>
     <Float64 name="rel_tol" valueReference="17" description="integrator relative tolerance when the host&apos;s experiment defines none" causality="parameter" variability="tunable" initial="exact" start="1e-8" min="1e-14" max="0.01"/>
     <Enumeration name="thrust_model" valueReference="18" description="how the thrust is given" causality="parameter" variability="fixed" initial="exact" declaredType="ThrustModel" start="1"/>
-    <Float64 name="a0" valueReference="19" description="Fourier constant term (default: the neutral thrust m_fuel g Isp / t_burn of Table 1)" causality="parameter" variability="tunable" initial="exact" unit="N" start="3392.189707792208" min="-1e9" max="1e9"/>
-    <Float64 name="a" valueReference="20" description="Fourier cosine coefficient of harmonic k (k = 1..12)" causality="parameter" variability="tunable" initial="exact" unit="N" start="0 0 0 0 0 0 0 0 0 0 0 0" min="-1e9" max="1e9">
+    <Float64 name="a0" valueReference="19" description="Fourier constant term (default: the neutral thrust m_fuel g Isp / t_burn of Table 1)" causality="parameter" variability="tunable" initial="exact" declaredType="N" start="3392.189707792208" min="-1e9" max="1e9"/>
+    <Float64 name="a" valueReference="20" description="Fourier cosine coefficient of harmonic k (k = 1..12)" causality="parameter" variability="tunable" initial="exact" declaredType="N" start="0 0 0 0 0 0 0 0 0 0 0 0" min="-1e9" max="1e9">
       <Dimension start="12"/>
     </Float64>
-    <Float64 name="b" valueReference="32" description="Fourier sine coefficient of harmonic k (k = 1..12)" causality="parameter" variability="tunable" initial="exact" unit="N" start="0 0 0 0 0 0 0 0 0 0 0 0" min="-1e9" max="1e9">
+    <Float64 name="b" valueReference="32" description="Fourier sine coefficient of harmonic k (k = 1..12)" causality="parameter" variability="tunable" initial="exact" declaredType="N" start="0 0 0 0 0 0 0 0 0 0 0 0" min="-1e9" max="1e9">
       <Dimension start="12"/>
     </Float64>
-    <Float64 name="omega" valueReference="44" description="Fourier fundamental frequency (default 2 pi / t_burn of Table 1)" causality="parameter" variability="tunable" initial="exact" unit="rad/s" start="1.0199976148018808" min="0" max="1000000"/>
+    <Float64 name="omega" valueReference="44" description="Fourier fundamental frequency (default 2 pi / t_burn of Table 1)" causality="parameter" variability="tunable" initial="exact" declaredType="rad_per_s" start="1.0199976148018808" min="0" max="1000000"/>
     <Int32 name="table_n" valueReference="45" description="number of thrust table points in use" causality="parameter" variability="tunable" initial="exact" start="2" min="2" max="64"/>
-    <Float64 name="table_t" valueReference="46" description="thrust table time k; increasing over the first table_n points (k = 1..64)" causality="parameter" variability="tunable" initial="exact" unit="s" start="0 6.16 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0" min="0" max="100000">
+    <Float64 name="table_t" valueReference="46" description="thrust table time k; increasing over the first table_n points (k = 1..64)" causality="parameter" variability="tunable" initial="exact" declaredType="s" start="0 6.16 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0" min="0" max="100000">
       <Dimension start="64"/>
     </Float64>
-    <Float64 name="table_F" valueReference="110" description="thrust table value k (k = 1..64)" causality="parameter" variability="tunable" initial="exact" unit="N" start="3392.189707792208 3392.189707792208 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0" min="0" max="1e9">
+    <Float64 name="table_F" valueReference="110" description="thrust table value k (k = 1..64)" causality="parameter" variability="tunable" initial="exact" declaredType="N" start="3392.189707792208 3392.189707792208 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0" min="0" max="1e9">
       <Dimension start="64"/>
     </Float64>
     <Enumeration name="drag_model" valueReference="174" description="how the drag coefficient is given" causality="parameter" variability="fixed" initial="exact" declaredType="DragModel" start="1"/>
@@ -110,54 +123,54 @@
     <Float64 name="cd_table_cd" valueReference="208" description="CD table drag coefficient k; linear between points, constant beyond the ends (k = 1..32)" causality="parameter" variability="tunable" initial="exact" start="0.24059 0.24059 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0" min="0" max="1000">
       <Dimension start="32"/>
     </Float64>
-    <Float64 name="h0" valueReference="240" description="launch-site elevation above sea level; the ISA is evaluated at h0 + h (within the ISA 1976 range from -5 km; at most 30 km, a balloon launch)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0" min="-5000" max="30000"/>
+    <Float64 name="h0" valueReference="240" description="launch-site elevation above sea level; the ISA is evaluated at h0 + h (within the ISA 1976 range from -5 km; at most 30 km, a balloon launch)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0" min="-5000" max="30000"/>
     <Int32 name="wind_n" valueReference="241" description="number of wind profile points in use; 0: calm air" causality="parameter" variability="tunable" initial="exact" start="0" min="0" max="16"/>
-    <Float64 name="wind_h" valueReference="242" description="wind profile height k above the pad; strictly increasing over the first wind_n points (k = 1..16)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0 1000 2000 3000 4000 5000 6000 7000 8000 9000 10000 11000 12000 13000 14000 15000" min="0" max="100000">
+    <Float64 name="wind_h" valueReference="242" description="wind profile height k above the pad; strictly increasing over the first wind_n points (k = 1..16)" causality="parameter" variability="tunable" initial="exact" declaredType="m" start="0 1000 2000 3000 4000 5000 6000 7000 8000 9000 10000 11000 12000 13000 14000 15000" min="0" max="100000">
       <Dimension start="16"/>
     </Float64>
-    <Float64 name="wind_speed" valueReference="258" description="horizontal wind at profile point k, positive blowing towards +r; linear in height between points, constant beyond the ends (k = 1..16)" causality="parameter" variability="tunable" initial="exact" unit="m/s" start="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0" min="-200" max="200">
+    <Float64 name="wind_speed" valueReference="258" description="horizontal wind at profile point k, positive blowing towards +r; linear in height between points, constant beyond the ends (k = 1..16)" causality="parameter" variability="tunable" initial="exact" declaredType="m_per_s" start="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0" min="-200" max="200">
       <Dimension start="16"/>
     </Float64>
     <Enumeration name="after_impact" valueReference="274" description="what happens at ground impact" causality="parameter" variability="fixed" initial="exact" declaredType="AfterImpact" start="1"/>
     <Boolean name="sensitivities" valueReference="275" description="integrate the forward sensitivities beside the flight and publish dh_max_da0, dh_max_da, dh_max_db, dh_max_dtable_F, dh_max_dCD" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Float64 name="F_in" valueReference="276" description="thrust input for thrust_model = input; negative values deliver no thrust" causality="input" variability="continuous" unit="N" start="0" min="-1e9" max="1e9"/>
-    <Float64 name="h" valueReference="277" description="height above the launch pad" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="r" valueReference="278" description="downrange distance" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="V" valueReference="279" description="speed" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="gamma" valueReference="280" description="flight-path angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="vx" valueReference="281" description="horizontal velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="vz" valueReference="282" description="vertical velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="m" valueReference="283" description="mass" causality="output" variability="continuous" initial="calculated" unit="kg"/>
-    <Float64 name="F" valueReference="284" description="delivered thrust" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="D" valueReference="285" description="drag" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="q" valueReference="286" description="dynamic pressure of the air-relative speed" causality="output" variability="continuous" initial="calculated" unit="Pa"/>
-    <Float64 name="rho" valueReference="287" description="air density" causality="output" variability="continuous" initial="calculated" unit="kg/m3"/>
+    <Float64 name="F_in" valueReference="276" description="thrust input for thrust_model = input; negative values deliver no thrust" causality="input" variability="continuous" declaredType="N" start="0" min="-1e9" max="1e9"/>
+    <Float64 name="h" valueReference="277" description="height above the launch pad" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="r" valueReference="278" description="downrange distance" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="V" valueReference="279" description="speed" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s"/>
+    <Float64 name="gamma" valueReference="280" description="flight-path angle" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="vx" valueReference="281" description="horizontal velocity" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s"/>
+    <Float64 name="vz" valueReference="282" description="vertical velocity" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s"/>
+    <Float64 name="m" valueReference="283" description="mass" causality="output" variability="continuous" initial="calculated" declaredType="kg"/>
+    <Float64 name="F" valueReference="284" description="delivered thrust" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="D" valueReference="285" description="drag" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="q" valueReference="286" description="dynamic pressure of the air-relative speed" causality="output" variability="continuous" initial="calculated" declaredType="Pa"/>
+    <Float64 name="rho" valueReference="287" description="air density" causality="output" variability="continuous" initial="calculated" declaredType="kg_per_m3"/>
     <Float64 name="mach" valueReference="288" description="Mach number of the air-relative speed" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="accel" valueReference="289" description="rate of change of speed dV/dt" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="h_max" valueReference="290" description="highest altitude so far (apogee once apogee_reached), located by root finding" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="t_apogee" valueReference="291" description="time of h_max" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Float64 name="accel" valueReference="289" description="rate of change of speed dV/dt" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s2"/>
+    <Float64 name="h_max" valueReference="290" description="highest altitude so far (apogee once apogee_reached), located by root finding" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="t_apogee" valueReference="291" description="time of h_max" causality="output" variability="continuous" initial="calculated" declaredType="s"/>
     <Boolean name="apogee_reached" valueReference="292" description="the vertical velocity has crossed zero downwards" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="fuel_used" valueReference="293" description="propellant burned" causality="output" variability="continuous" initial="calculated" unit="kg"/>
-    <Float64 name="fuel_remaining" valueReference="294" description="propellant left" causality="output" variability="continuous" initial="calculated" unit="kg"/>
-    <Float64 name="impulse" valueReference="295" description="total impulse delivered" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
-    <Float64 name="negative_impulse" valueReference="296" description="integral of the negative part of the thrust command over the burn (not delivered)" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
-    <Float64 name="altitude" valueReference="297" description="altitude above sea level, h0 + h" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="q_max" valueReference="298" description="largest dynamic pressure so far" causality="output" variability="continuous" initial="calculated" unit="Pa"/>
+    <Float64 name="fuel_used" valueReference="293" description="propellant burned" causality="output" variability="continuous" initial="calculated" declaredType="kg"/>
+    <Float64 name="fuel_remaining" valueReference="294" description="propellant left" causality="output" variability="continuous" initial="calculated" declaredType="kg"/>
+    <Float64 name="impulse" valueReference="295" description="total impulse delivered" causality="output" variability="continuous" initial="calculated" declaredType="N_s"/>
+    <Float64 name="negative_impulse" valueReference="296" description="integral of the negative part of the thrust command over the burn (not delivered)" causality="output" variability="continuous" initial="calculated" declaredType="N_s"/>
+    <Float64 name="altitude" valueReference="297" description="altitude above sea level, h0 + h" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="q_max" valueReference="298" description="largest dynamic pressure so far" causality="output" variability="continuous" initial="calculated" declaredType="Pa"/>
     <Float64 name="mach_max" valueReference="299" description="largest Mach number so far" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="g_load_max" valueReference="300" description="largest |thrust + aerodynamic force| / (m * 9.80665) so far: what an accelerometer in the payload reads, rail and pad reactions excluded" causality="output" variability="continuous" initial="calculated"/>
-    <Float64 name="v_rail" valueReference="301" description="speed at rail exit (without a rail: at lift-off); 0 before" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="v_rail" valueReference="301" description="speed at rail exit (without a rail: at lift-off); 0 before" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s"/>
     <Boolean name="landed" valueReference="302" description="the vehicle has hit the ground (with after_impact = rest it stays there)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="dh_max_da0" valueReference="303" description="d h_max / d a0 with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated" unit="m/N"/>
-    <Float64 name="dh_max_da" valueReference="304" description="d h_max / d a[k] with sensitivities on (0 otherwise), valid once apogee_reached (k = 1..12)" causality="output" variability="continuous" initial="calculated" unit="m/N">
+    <Float64 name="dh_max_da0" valueReference="303" description="d h_max / d a0 with sensitivities on (0 otherwise), valid once apogee_reached" causality="output" variability="continuous" initial="calculated" declaredType="m_per_N"/>
+    <Float64 name="dh_max_da" valueReference="304" description="d h_max / d a[k] with sensitivities on (0 otherwise), valid once apogee_reached (k = 1..12)" causality="output" variability="continuous" initial="calculated" declaredType="m_per_N">
       <Dimension start="12"/>
     </Float64>
-    <Float64 name="dh_max_db" valueReference="316" description="d h_max / d b[k] with sensitivities on (0 otherwise), valid once apogee_reached (k = 1..12)" causality="output" variability="continuous" initial="calculated" unit="m/N">
+    <Float64 name="dh_max_db" valueReference="316" description="d h_max / d b[k] with sensitivities on (0 otherwise), valid once apogee_reached (k = 1..12)" causality="output" variability="continuous" initial="calculated" declaredType="m_per_N">
       <Dimension start="12"/>
     </Float64>
-    <Float64 name="dh_max_dtable_F" valueReference="328" description="d h_max / d table_F[k] with sensitivities on (0 otherwise), valid once apogee_reached (k = 1..64)" causality="output" variability="continuous" initial="calculated" unit="m/N">
+    <Float64 name="dh_max_dtable_F" valueReference="328" description="d h_max / d table_F[k] with sensitivities on (0 otherwise), valid once apogee_reached (k = 1..64)" causality="output" variability="continuous" initial="calculated" declaredType="m_per_N">
       <Dimension start="64"/>
     </Float64>
-    <Float64 name="dh_max_dCD" valueReference="392" description="d h_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table), valid once apogee_reached" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="dh_max_dCD" valueReference="392" description="d h_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table), valid once apogee_reached" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="277"/>

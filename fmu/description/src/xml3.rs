@@ -6,13 +6,18 @@
 //! a row of the table with more than one element is one array variable (`<Dimension
 //! start="len"/>`, start values as a space-separated list) named without an index, whose
 //! value reference is the row's `vr` (its first FMI 2.0 element's); one `independent`
-//! variable `time` ([`TIME_VR`]); ModelStructure by value reference.
+//! variable `time` ([`TIME_VR`]); ModelStructure by value reference. A Float64's unit (and
+//! display unit) is given by its declared type, one `Float64Type` per unit of the table
+//! ([`unit_type`]): the standard allows both that and a `unit` attribute on the variable,
+//! and fmi-sim 0.7 (fmi-schema 0.8) reads only the first.
 
 use std::io;
 
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
-use rocket3dof_model::vars::{self, Kind, Rule, Type, Value, Variable, DISPLAY_UNITS, VARIABLES};
+use rocket3dof_model::vars::{
+    self, Kind, Rule, Type, Value, Variable, DISPLAY_UNITS, UNITS, VARIABLES,
+};
 use rocket3dof_model::Params;
 
 use crate::xml::{attributes, braced_hash, enumerations, number, write_units};
@@ -63,6 +68,18 @@ fn write(token: &str) -> io::Result<String> {
             write_units(w)?;
             w.create_element("TypeDefinitions")
                 .write_inner_content(|w| {
+                    for (unit, _) in UNITS {
+                        let name = unit_type(unit);
+                        let mut attrs = vec![("name", name.as_str()), ("unit", unit)];
+                        if let Some((_, display, _)) =
+                            DISPLAY_UNITS.iter().find(|(u, _, _)| u == unit)
+                        {
+                            attrs.push(("displayUnit", display));
+                        }
+                        w.create_element("Float64Type")
+                            .with_attributes(attrs)
+                            .write_empty()?;
+                    }
                     for e in enumerations() {
                         w.create_element("EnumerationType")
                             .with_attribute(("name", e.name))
@@ -101,6 +118,7 @@ fn write(token: &str) -> io::Result<String> {
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
                     let vr = TIME_VR.to_string();
+                    let seconds = unit_type("s");
                     w.create_element("Float64")
                         .with_attributes([
                             ("name", "time"),
@@ -108,7 +126,7 @@ fn write(token: &str) -> io::Result<String> {
                             ("description", "simulation time"),
                             ("causality", "independent"),
                             ("variability", "continuous"),
-                            ("unit", "s"),
+                            ("declaredType", seconds.as_str()),
                         ])
                         .write_empty()?;
                     for v in VARIABLES {
@@ -133,6 +151,11 @@ fn write(token: &str) -> io::Result<String> {
     let mut xml = String::from_utf8(w.into_inner()).expect("UTF-8");
     xml.push('\n');
     Ok(xml)
+}
+
+/// The name of the Float64Type of a unit: `m/s` -> `m_per_s`, `N.s` -> `N_s`.
+fn unit_type(unit: &str) -> String {
+    unit.replace('/', "_per_").replace('.', "_")
 }
 
 /// A row's description: an array's says `k` for the element index.
@@ -160,7 +183,12 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
         attrs.push(("initial", initial.to_string()));
     }
     let element = match v.ty {
-        Type::Real => "Float64",
+        Type::Real => {
+            if let Some(unit) = v.unit {
+                attrs.push(("declaredType", unit_type(unit)));
+            }
+            "Float64"
+        }
         Type::Integer => "Int32",
         Type::Boolean => "Boolean",
         Type::Enumeration(e) => {
@@ -168,12 +196,6 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
             "Enumeration"
         }
     };
-    if let Some(unit) = v.unit {
-        attrs.push(("unit", unit.to_string()));
-    }
-    if let Some((_, display, _)) = DISPLAY_UNITS.iter().find(|(u, _, _)| Some(*u) == v.unit) {
-        attrs.push(("displayUnit", display.to_string()));
-    }
     let starts: Option<Vec<String>> = (0..v.len)
         .map(|k| {
             let s = vars::by_vr(v.vr + k as u32).expect("every element has a value reference");
