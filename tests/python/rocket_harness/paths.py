@@ -13,6 +13,7 @@ TESTS = Path(__file__).resolve().parents[1]  # tests/python
 REPO = TESTS.parents[1]
 JSBSIM_MODEL = TESTS / "jsbsim"  # the JSBSim model files (aircraft, engine, planet)
 FMU_RELATIVE = Path("target") / "fmu" / "Rocket3DOF.fmu"  # where `cargo build` packages it
+FMU3_NAME = "Rocket3DOF-fmi3.fmu"  # the FMI 3.0 archive, beside the FMI 2.0 one
 
 
 def fmu_path(repo: Path = REPO) -> Path:
@@ -32,4 +33,24 @@ def require_fmu(repo: Path = REPO) -> Path:
         raise FileNotFoundError(
             f"FMU not found at {path} (from {source}). Build it with `cargo build --release` "
             f"(it packages target/fmu/Rocket3DOF.fmu) or set ROCKET_FMU=/path/to/Rocket3DOF.fmu.")
+    return path
+
+
+def fmu3_path(repo: Path = REPO) -> Path:
+    """The FMI 3.0 FMU under test: ``$ROCKET_FMU3`` if set, else ``Rocket3DOF-fmi3.fmu`` beside
+    ``fmu_path(repo)`` (``cargo build`` writes both archives into target/fmu/).
+
+    Not checked for existence: see ``require_fmu3``.
+    """
+    env = os.environ.get("ROCKET_FMU3")
+    return Path(env).expanduser().resolve() if env else fmu_path(repo).with_name(FMU3_NAME)
+
+
+def require_fmu3(repo: Path = REPO) -> Path:
+    """``fmu3_path(repo)``, or FileNotFoundError saying where it was looked for."""
+    path = fmu3_path(repo)
+    if not path.is_file():
+        raise FileNotFoundError(
+            f"FMI 3.0 FMU not found at {path}. Build it with `cargo build --release` (it packages "
+            f"target/fmu/{FMU3_NAME}) or set ROCKET_FMU3=/path/to/{FMU3_NAME}.")
     return path

@@ -1,0 +1,226 @@
+"""The FMI 3.0 co-simulation archive, target/fmu/Rocket3DOF-fmi3.fmu, through two hosts.
+
+* fmpy's validator finds nothing in it; its model description declares the FMI 2.0 FMU's
+  variables with the same value references (an array: its first element's), one independent
+  variable `time`, and the same library exports every function of the standard's
+  fmi3Functions.h;
+* fmpy's simulate_fmu (FMI 3.0 co-simulation) flies three vehicles -- the paper's default
+  rocket, a table thrust set through the arrays table_t and table_F, a Fourier series set
+  through the arrays a and b -- to the FMI 2.0 archive's apogee, flown in the same test through
+  fmpy (the same library, integrator and communication grid: equal to rounding, 1e-9 m);
+* fmi-sim (a second, independent host, the rust-fmi project's simulator) flies the FMI 3.0
+  archive to the same apogee. fmi-sim 0.7 reads every output with one fmi3GetFloat64 of one
+  value, which an array output refuses (nValues must count its elements), so it flies a copy
+  of the archive whose model description leaves out the three array outputs (dh_max_da,
+  dh_max_db, dh_max_dtable_F): the same library and instantiation token.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import re
+import subprocess
+import zipfile
+from pathlib import Path
+
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+from rocket_harness.paths import require_fmu, require_fmu3
+from test_second_host import fmi_sim
+
+# Every function of fmi3Functions.h (FMI 3.0.2), in the header's order.
+FMI3_FUNCTIONS = """
+fmi3GetVersion fmi3SetDebugLogging fmi3InstantiateModelExchange fmi3InstantiateCoSimulation
+fmi3InstantiateScheduledExecution fmi3FreeInstance fmi3EnterInitializationMode
+fmi3ExitInitializationMode fmi3EnterEventMode fmi3Terminate fmi3Reset fmi3GetFloat32
+fmi3GetFloat64 fmi3GetInt8 fmi3GetUInt8 fmi3GetInt16 fmi3GetUInt16 fmi3GetInt32 fmi3GetUInt32
+fmi3GetInt64 fmi3GetUInt64 fmi3GetBoolean fmi3GetString fmi3GetBinary fmi3GetClock
+fmi3SetFloat32 fmi3SetFloat64 fmi3SetInt8 fmi3SetUInt8 fmi3SetInt16 fmi3SetUInt16 fmi3SetInt32
+fmi3SetUInt32 fmi3SetInt64 fmi3SetUInt64 fmi3SetBoolean fmi3SetString fmi3SetBinary fmi3SetClock
+fmi3GetNumberOfVariableDependencies fmi3GetVariableDependencies fmi3GetFMUState fmi3SetFMUState
+fmi3FreeFMUState fmi3SerializedFMUStateSize fmi3SerializeFMUState fmi3DeserializeFMUState
+fmi3GetDirectionalDerivative fmi3GetAdjointDerivative fmi3EnterConfigurationMode
+fmi3ExitConfigurationMode fmi3GetIntervalDecimal fmi3GetIntervalFraction fmi3GetShiftDecimal
+fmi3GetShiftFraction fmi3SetIntervalDecimal fmi3SetIntervalFraction fmi3SetShiftDecimal
+fmi3SetShiftFraction fmi3EvaluateDiscreteStates fmi3UpdateDiscreteStates
+fmi3EnterContinuousTimeMode fmi3CompletedIntegratorStep fmi3SetTime fmi3SetContinuousStates
+fmi3GetContinuousStateDerivatives fmi3GetEventIndicators fmi3GetContinuousStates
+fmi3GetNominalsOfContinuousStates fmi3GetNumberOfEventIndicators
+fmi3GetNumberOfContinuousStates fmi3EnterStepMode fmi3GetOutputDerivatives fmi3DoStep
+fmi3ActivateModelPartition
+""".split()
+
+STOP, DT = 200.0, 0.1
+
+
+@pytest.fixture(scope="module")
+def fmu2() -> str:
+    try:
+        return str(require_fmu())
+    except FileNotFoundError as e:
+        pytest.fail(str(e), pytrace=False)
+
+
+@pytest.fixture(scope="module")
+def fmu3() -> str:
+    try:
+        return str(require_fmu3())
+    except FileNotFoundError as e:
+        pytest.fail(str(e), pytrace=False)
+
+
+def test_fmpy_validates_the_fmi3_archive(fmu3):
+    assert len(FMI3_FUNCTIONS) == 75
+    assert validate_fmu(fmu3) == []
+
+
+def test_the_fmi3_variables_are_the_fmi2_ones(fmu2, fmu3):
+    md2, md3 = read_model_description(fmu2), read_model_description(fmu3)
+    assert md3.fmiVersion == "3.0"
+    assert md3.coSimulation.modelIdentifier == "Rocket3DOF"
+    v3 = {v.name: v for v in md3.modelVariables}
+    independent = [v for v in md3.modelVariables if v.causality == "independent"]
+    assert [v.name for v in independent] == ["time"]
+    assert independent[0].valueReference == 100000
+    # Each FMI 2.0 scalar `x` is FMI 3.0 `x` with its value reference; the elements `x[k]`
+    # are the array `x`, whose value reference is `x[1]`'s and whose length is the largest k.
+    lengths: dict[str, int] = {}
+    for v in md2.modelVariables:
+        m = re.fullmatch(r"(\w+)\[(\d+)\]", v.name)
+        name, k = (m.group(1), int(m.group(2))) if m else (v.name, 1)
+        assert name in v3, name
+        assert v3[name].type == {"Real": "Float64", "Integer": "Int32"}.get(v.type, v.type), name
+        if k == 1:
+            assert v3[name].valueReference == v.valueReference, name
+        lengths[name] = max(lengths.get(name, 0), k)
+    for name, n in lengths.items():
+        dims = [int(d.start) for d in v3[name].dimensions]
+        assert dims == ([n] if n > 1 else []), (name, dims)
+    assert set(v3) == set(lengths) | {"time"}
+    vrs = [v.valueReference for v in md3.modelVariables]
+    assert len(vrs) == len(set(vrs)), "value references are unique"
+    # Units come with the declared types (one Float64Type per unit), as fmi-sim needs.
+    def unit(v):
+        return v.unit or (v.declaredType.unit if v.declaredType is not None else None)
+
+    assert (unit(v3["h"]), unit(v3["gamma0"]), unit(v3["a"])) == ("m", "rad", "N")
+    assert v3["gamma0"].declaredType.displayUnit == "deg"
+    for v in md2.modelVariables:
+        name = re.sub(r"\[\d+\]$", "", v.name)
+        assert unit(v3[name]) == v.unit, name
+
+
+def test_one_library_exports_every_fmi3_function_and_the_fmi2_ones(fmu2, fmu3, tmp_path):
+    d2 = Path(extract(fmu2, str(tmp_path / "fmi2")))
+    d3 = Path(extract(fmu3, str(tmp_path / "fmi3")))
+    so2 = d2 / "binaries" / "linux64" / "Rocket3DOF.so"
+    so3 = d3 / "binaries" / "x86_64-linux" / "Rocket3DOF.so"
+    assert so2.read_bytes() == so3.read_bytes(), "the same library in both archives"
+    lib = ctypes.CDLL(str(so3))
+    missing = [f for f in FMI3_FUNCTIONS if not hasattr(lib, f)]
+    assert missing == []
+    assert hasattr(lib, "fmi2DoStep") and hasattr(lib, "fmi2Instantiate")
+    lib.fmi3GetVersion.restype = ctypes.c_char_p
+    assert lib.fmi3GetVersion() == b"3.0"
+
+
+def regressive_table():
+    """A 4-point regressive motor as FMI 3.0 arrays and as FMI 2.0 elements."""
+    t, f = [0.0, 1.0, 3.0, 6.0], [6000.0, 4000.0, 2500.0, 1500.0]
+    fmi3 = {"thrust_model": 2, "table_n": 4, "table_t": t + [0.0] * 60, "table_F": f + [0.0] * 60}
+    fmi2 = {"thrust_model": 2, "table_n": 4}
+    for k in range(4):
+        fmi2[f"table_t[{k + 1}]"] = t[k]
+        fmi2[f"table_F[{k + 1}]"] = f[k]
+    return fmi3, fmi2
+
+
+def fourier():
+    """A rippled Fourier thrust through the arrays a and b."""
+    a = [500.0, -200.0] + [0.0] * 10
+    b = [300.0, 0.0, -150.0] + [0.0] * 9
+    fmi2 = {f"a[{k + 1}]": x for k, x in enumerate(a) if x}
+    fmi2.update({f"b[{k + 1}]": x for k, x in enumerate(b) if x})
+    return {"a": a, "b": b}, fmi2
+
+
+VEHICLES = {
+    "paper default": ({}, {}),
+    "table thrust (arrays table_t, table_F)": regressive_table(),
+    "Fourier series (arrays a, b)": fourier(),
+}
+
+DEFAULT_H_MAX = 12694.372  # the README's neutral apogee, m
+
+
+@pytest.mark.parametrize("vehicle", VEHICLES)
+def test_fmi3_co_simulation_flies_to_the_fmi2_apogee(fmu2, fmu3, vehicle):
+    start3, start2 = VEHICLES[vehicle]
+    out = ["h_max", "t_apogee", "h", "landed"]
+    r3 = simulate_fmu(fmu3, fmi_type="CoSimulation", stop_time=STOP, output_interval=DT,
+                      start_values=start3, output=out)
+    r2 = simulate_fmu(fmu2, fmi_type="CoSimulation", stop_time=STOP, output_interval=DT,
+                      start_values=start2, output=out)
+    h3, h2 = r3["h_max"][-1], r2["h_max"][-1]
+    print(f"{vehicle}: h_max FMI 3.0 {h3!r} m, FMI 2.0 {h2!r} m, difference {h3 - h2:.3e} m")
+    assert abs(h3 - h2) <= 1e-9, (h3, h2)
+    assert abs(r3["t_apogee"][-1] - r2["t_apogee"][-1]) <= 1e-9
+    # Both stopped at ground impact: FMI 3.0 through terminateSimulation, well before 200 s.
+    assert r3["landed"][-1] and r2["landed"][-1]
+    assert r3["time"][-1] < STOP - 50
+    if start3:
+        assert abs(h3 - DEFAULT_H_MAX) > 10.0, "the arrays took effect"
+    else:
+        assert abs(h3 - DEFAULT_H_MAX) < 5e-3
+
+
+def without_array_outputs(fmu3: str, path: Path) -> str:
+    """A copy of the archive for fmi-sim 0.7: the model description without the array
+    outputs (and their ModelStructure entries), everything else byte for byte."""
+    with zipfile.ZipFile(fmu3) as z:
+        xml = z.read("modelDescription.xml").decode()
+        arrays = re.findall(r'<Float64 name="(\w+)" valueReference="(\d+)"[^>]*causality="output"'
+                            r'[^>]*>\s*<Dimension start="\d+"/>\s*</Float64>', xml)
+        assert [a[0] for a in arrays] == ["dh_max_da", "dh_max_db", "dh_max_dtable_F"]
+        for name, vr in arrays:
+            xml = re.sub(rf'\s*<Float64 name="{name}" valueReference="{vr}"[^>]*>\s*'
+                         r'<Dimension start="\d+"/>\s*</Float64>', "", xml)
+            xml = re.sub(rf'\s*<(Output|InitialUnknown) valueReference="{vr}"/>', "", xml)
+        with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as out:
+            for info in z.infolist():
+                out.writestr(info, xml if info.filename == "modelDescription.xml" else z.read(info))
+    return str(path)
+
+
+FMI_SIM_CASES = {
+    "default": {},
+    "heavier": {"m0": 40.0},
+    "drag and a 3 m rail": {"CD": 0.35, "rail_length": 3.0},
+}
+
+
+@pytest.mark.parametrize("case", FMI_SIM_CASES)
+def test_fmi_sim_flies_the_fmi3_archive_to_the_same_apogee(fmu2, fmu3, tmp_path, case):
+    start = FMI_SIM_CASES[case]
+    model = without_array_outputs(fmu3, tmp_path / "Rocket3DOF-fmi3.fmu")
+    out = tmp_path / "fmi_sim.csv"
+    args = [fmi_sim(), "--model", model, "-o", str(out), "co-simulation", "-f", str(STOP),
+            "--step", str(DT), "--output-interval", str(DT)]
+    for name, value in start.items():
+        args += ["--init-values", f"{name}={value}"]
+    run = subprocess.run(args, capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    with out.open() as f:
+        header, *rows = f.read().splitlines()
+    last = dict(zip(header.split(","), rows[-1].split(",")))
+    # fmi-sim stops at terminateSimulation (ground impact) and records the outputs before that
+    # last step: h_max, located at apogee about 50 s earlier, is final by then.
+    assert float(last["time"]) < STOP - 50
+    assert last["apogee_reached"] == "true"
+    r2 = simulate_fmu(fmu2, stop_time=STOP, output_interval=DT, start_values=start,
+                      output=["h_max"])
+    h_sim, h2 = float(last["h_max"]), r2["h_max"][-1]
+    print(f"{case}: h_max fmi-sim FMI 3.0 {h_sim!r} m, fmpy FMI 2.0 {h2!r} m")
+    assert abs(h_sim - h2) <= 1e-9, (h_sim, h2)
