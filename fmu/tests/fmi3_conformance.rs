@@ -1077,7 +1077,7 @@ fn fmu_state_round_trip_continues_bit_identically() {
 }
 
 #[test]
-fn logging_follows_logging_on_and_set_debug_logging() {
+fn errors_are_logged_whatever_logging_on_says_until_switched_off() {
     let log = Log::default();
     let name = CString::new("quiet").unwrap();
     let t = token();
@@ -1098,23 +1098,64 @@ fn logging_follows_logging_on_and_set_debug_logging() {
         )
     };
     assert!(!c.is_null());
+    let taken = || std::mem::take(&mut *log.0.lock().unwrap());
     let nan = f64::NAN;
     assert_eq!(unsafe { fmi3SetFloat64(c, &M0, 1, &nan, 1) }, ERROR);
-    assert!(
-        log.0.lock().unwrap().is_empty(),
-        "loggingOn = false: no message"
-    );
+    let got = taken();
+    assert_eq!(got.len(), 1, "loggingOn = false: the error only, {got:?}");
+    assert_eq!(got[0].0, ERROR);
+    assert_eq!(got[0].1, "logStatusError");
+    assert!(got[0].2.contains("m0") && got[0].2.contains("finite"));
+    // No events with loggingOn = false: a whole flight logs nothing.
+    assert_eq!(unsafe { fmi3Reset(c) }, OK);
+    unsafe {
+        assert_eq!(
+            fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(c), OK);
+        let (mut e, mut term, mut early, mut last) = (false, false, false, 0.0);
+        assert_eq!(
+            fmi3DoStep(c, 0.0, 200.0, true, &mut e, &mut term, &mut early, &mut last),
+            OK
+        );
+        assert!(term);
+    }
+    assert!(taken().is_empty());
+    // Errors switched off explicitly.
     let cat = CString::new("logStatusError").unwrap();
     let cats = [cat.as_ptr()];
+    assert_eq!(unsafe { fmi3Reset(c) }, OK);
+    assert_eq!(
+        unsafe { fmi3SetDebugLogging(c, false, 1, cats.as_ptr()) },
+        OK
+    );
+    assert_eq!(unsafe { fmi3SetFloat64(c, &M0, 1, &nan, 1) }, ERROR);
+    assert!(taken().is_empty());
+    // Events switched on: the end of the flight is logged.
+    let events = CString::new("logEvents").unwrap();
+    let cats = [events.as_ptr()];
+    assert_eq!(unsafe { fmi3Reset(c) }, OK);
     assert_eq!(
         unsafe { fmi3SetDebugLogging(c, true, 1, cats.as_ptr()) },
         OK
     );
-    assert_eq!(unsafe { fmi3Reset(c) }, OK);
-    assert_eq!(unsafe { fmi3SetFloat64(c, &M0, 1, &nan, 1) }, ERROR);
-    let log_now = log.0.lock().unwrap().clone();
-    assert_eq!(log_now.len(), 1, "{log_now:?}");
-    assert_eq!(log_now[0].1, "logStatusError");
-    assert!(log_now[0].2.contains("m0"));
+    unsafe {
+        assert_eq!(
+            fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(c), OK);
+        let (mut e, mut term, mut early, mut last) = (false, false, false, 0.0);
+        fmi3DoStep(
+            c, 0.0, 200.0, true, &mut e, &mut term, &mut early, &mut last,
+        );
+    }
+    let got = taken();
+    assert!(got.iter().all(|m| m.1 == "logEvents"), "{got:?}");
+    assert!(
+        got.iter().any(|m| m.2.starts_with("ground impact at t =")),
+        "{got:?}"
+    );
     unsafe { fmi3FreeInstance(c) };
 }

@@ -1,7 +1,10 @@
-//! Messages to the host's fmi3LogMessageCallback. FMI 3.0 (2.3.1): with `loggingOn = false`
-//! at instantiation the callback must not be called at all, with `true` every log category
-//! is enabled; fmi3SetDebugLogging then switches categories on and off. Unlike the FMI 2.0
-//! logger, errors obey that too. The categories are the FMI 2.0 ones.
+//! Messages to the host's fmi3LogMessageCallback. FMI 3.0 (2.3.1) says both that with
+//! `loggingOn = false` logging is disabled and that a function that does not return fmi3OK
+//! must give its reason through the callback. As the standard's Reference-FMUs do, errors
+//! and warnings are on from instantiation whatever `loggingOn` says (a host needs the
+//! reason for an fmi3Error); the other categories start as `loggingOn` says; and
+//! fmi3SetDebugLogging switches any category, errors included, on or off. The categories
+//! are the FMI 2.0 ones.
 
 use super::types::{InstanceEnvironment, LogMessageCallback, Status};
 use crate::fmi2::logger::{c_string, Category};
@@ -19,10 +22,13 @@ impl Logger {
         environment: InstanceEnvironment,
         logging_on: bool,
     ) -> Self {
+        let mut on = [logging_on; 4];
+        on[Category::Error as usize] = true;
+        on[Category::Warning as usize] = true;
         Self {
             callback,
             environment,
-            on: [logging_on; 4],
+            on,
         }
     }
 
