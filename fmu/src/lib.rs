@@ -9,6 +9,7 @@
 
 pub mod fmi2;
 pub mod fmi3;
+mod shared;
 
 /// The GUID of this build's modelDescription.xml, computed by build.rs from the XML that
 /// `rocket3dof_description::xml` writes (the library carries the result, not the writer).

@@ -19,28 +19,8 @@ use super::logger::{Category, Logger};
 use super::sim::Sim;
 use super::status::{Fmi2Error, Fmi2Result};
 use super::types::*;
+use crate::shared::ffi::{slice, slice_mut};
 use crate::GUID;
-
-/// A C array as a slice: empty when n is 0, None when NULL or absurdly long.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        return Some(&[]);
-    }
-    if p.is_null() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return None;
-    }
-    Some(std::slice::from_raw_parts(p, n))
-}
-
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        return Some(&mut []);
-    }
-    if p.is_null() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return None;
-    }
-    Some(std::slice::from_raw_parts_mut(p, n))
-}
 
 fn null_argument(instance: &Instance, f: Function, what: &str) -> Fmi2Error {
     instance.error(&format!("{}: {what} is NULL", f.name()))

@@ -6,9 +6,8 @@
 
 use std::ffi::CStr;
 
-use rocket3dof_model::text::num;
 use rocket3dof_model::vars::{self, Kind, Scalar, Type, Value};
-use rocket3dof_model::{AfterImpact, Flight, FlightError, Outcome, Outputs};
+use rocket3dof_model::{Flight, Outcome, Outputs};
 
 use super::function::Function;
 use super::logger::{Category, Logger};
@@ -16,6 +15,8 @@ use super::sim::{Sim, State};
 use super::snapshot;
 use super::status::{Fmi2Error, Fmi2Result};
 use super::types::{Status, LAST_SUCCESSFUL_TIME, TERMINATED};
+use crate::shared::run;
+use crate::shared::states::FmuStates;
 
 /// The value type of an fmi2Get/fmi2Set function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -42,16 +43,7 @@ pub struct Instance {
     pub sim: Sim,
     /// FMU states handed to the host, owned here: freed by fmi2FreeFMUstate or, for those a
     /// host never freed, when the instance is dropped.
-    snapshots: Vec<*mut Sim>,
-}
-
-impl Drop for Instance {
-    fn drop(&mut self) {
-        for p in self.snapshots.drain(..) {
-            // SAFETY: every pointer in the list came from Box::into_raw and is freed once.
-            drop(unsafe { Box::from_raw(p) });
-        }
-    }
+    snapshots: FmuStates<State>,
 }
 
 impl Instance {
@@ -59,7 +51,7 @@ impl Instance {
         Self {
             log,
             sim: Sim::default(),
-            snapshots: Vec::new(),
+            snapshots: FmuStates::default(),
         }
     }
 
@@ -120,27 +112,9 @@ impl Instance {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Fmi2Result {
-        if let Some(tol) = tolerance {
-            let rule = vars::by_name("rel_tol").expect("rel_tol is in the table");
-            vars::check(rule, Value::Real(tol))
-                .map_err(|e| self.error(&format!("fmi2SetupExperiment: tolerance refused: {e}")))?;
-        }
-        if !start_time.is_finite() {
-            return Err(self.error(&format!(
-                "fmi2SetupExperiment: startTime = {start_time} must be finite"
-            )));
-        }
-        if let Some(stop) = stop_time {
-            if stop.is_nan() || stop < start_time {
-                return Err(self.error(&format!(
-                    "fmi2SetupExperiment: stopTime = {stop} must not be before startTime = {start_time}"
-                )));
-            }
-        }
-        self.sim.tolerance = tolerance.unwrap_or(0.0);
-        self.sim.start_time = start_time;
-        self.sim.stop_time = stop_time.unwrap_or(f64::INFINITY);
-        self.sim.time = start_time;
+        let f = Function::SetupExperiment.name();
+        run::check_experiment(f, tolerance, start_time, stop_time).map_err(|e| self.error(&e))?;
+        run::set_experiment(&mut self.sim, tolerance, start_time, stop_time);
         Ok(())
     }
 
@@ -271,32 +245,10 @@ impl Instance {
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Fmi2Result {
-        let now = self.sim.time;
-        if !t.is_finite() || (t - now).abs() > 1e-9 * now.abs().max(1.0) {
-            return Err(self.error(&format!(
-                "fmi2DoStep: currentCommunicationPoint = {t} s is not the FMU's time {now} s"
-            )));
-        }
-        if !h.is_finite() || h < 0.0 {
-            return Err(self.error(&format!(
-                "fmi2DoStep: communicationStepSize = {h} s must be finite and >= 0"
-            )));
-        }
-        let t_end = now + h;
-        let stop = self.sim.stop_time;
-        if t_end > stop + 1e-9 * stop.abs().max(1.0) {
-            return Err(self.error(&format!(
-                "fmi2DoStep: the step ends at {t_end} s, after stopTime = {stop} s"
-            )));
-        }
+        let t_end = run::check_step(&self.sim, Function::DoStep.name(), t, h, true)
+            .map_err(|e| self.error(&e))?;
         let p = self.sim.params;
-        p.check_consistency()
-            .map_err(|e| self.error(&format!("fmi2DoStep: {e}")))?;
-        let rtol = if self.sim.tolerance > 0.0 {
-            self.sim.tolerance
-        } else {
-            p.rel_tol
-        };
+        let rtol = run::tolerance(&self.sim);
         // The flight before the step, for the event log only (a copy of 3.5 kB).
         let before = self
             .log
@@ -336,19 +288,7 @@ impl Instance {
             }
             Err(e) => {
                 self.sim.state = State::Error;
-                // Values at the far ends of their ranges (g or Isp near 1e-300, m0 near
-                // 1e-300 kg) overflow the mass flow F / (g Isp) or the acceleration F / m:
-                // say which quantities, since the integrator cannot.
-                let hint = match e {
-                    FlightError::TooManySteps { .. } => String::new(),
-                    _ => format!(
-                        "; the equations overflow double precision for these parameters \
-                         (exhaust velocity g * Isp = {} m/s, m0 = {} kg, m_fuel = {} kg)",
-                        num(p.exhaust_velocity()),
-                        num(p.m0),
-                        num(p.m_fuel)
-                    ),
-                };
+                let hint = run::overflow_hint(&e, &p);
                 Err(self.error(&format!(
                     "fmi2DoStep: {e}{hint}. The instance is now in the Error state: \
                      fmi2Reset, or fmi2SetFMUstate to a saved state, to go on"
@@ -358,47 +298,9 @@ impl Instance {
     }
 
     fn log_events(&self, before: &Flight) {
-        let after = &self.sim.flight;
-        let t0 = self.sim.start_time;
-        if before.phase != after.phase {
-            self.log.log(
-                Status::Ok,
-                Category::Events,
-                &format!(
-                    "phase {:?} -> {:?} by t = {} s",
-                    before.phase,
-                    after.phase,
-                    t0 + after.t
-                ),
-            );
-        }
-        if !before.flamed_out && after.flamed_out {
-            self.log.log(
-                Status::Ok,
-                Category::Events,
-                "flame-out: the propellant is gone",
-            );
-        }
-        if !before.apogee_reached && after.apogee_reached {
-            self.log.log(
-                Status::Ok,
-                Category::Events,
-                &format!(
-                    "apogee h_max = {} m at t = {} s",
-                    after.h_max,
-                    t0 + after.t_h_max
-                ),
-            );
-        }
-        if !before.landed && after.landed && self.sim.params.after_impact == AfterImpact::Rest {
-            self.log.log(
-                Status::Ok,
-                Category::Events,
-                &format!(
-                    "ground impact at t = {} s: the vehicle rests there (after_impact = rest)",
-                    t0 + after.t
-                ),
-            );
+        let (p, t0) = (&self.sim.params, self.sim.start_time);
+        for e in run::events(before, &self.sim.flight, p, t0) {
+            self.log.log(Status::Ok, Category::Events, &e);
         }
     }
 
@@ -438,10 +340,6 @@ impl Instance {
 
     // FMU states ---------------------------------------------------------------------------
 
-    fn owns(&self, p: *mut Sim) -> bool {
-        self.snapshots.contains(&p)
-    }
-
     fn foreign(&self, f: Function) -> Fmi2Error {
         self.error(&format!(
             "{}: the FMU state pointer was not made by this instance (or was freed)",
@@ -449,33 +347,17 @@ impl Instance {
         ))
     }
 
-    /// Store `sim` as a new state when `*slot` is NULL, else overwrite that state.
-    fn store(&mut self, slot: &mut *mut Sim, sim: Sim, f: Function) -> Fmi2Result {
-        if slot.is_null() {
-            let p = Box::into_raw(Box::new(sim));
-            self.snapshots.push(p);
-            *slot = p;
-        } else if self.owns(*slot) {
-            // SAFETY: the pointer is one of ours and still alive.
-            unsafe { **slot = sim };
-        } else {
-            return Err(self.foreign(f));
-        }
-        Ok(())
-    }
-
     /// One of this instance's states, or an error naming the function.
     fn saved(&self, p: *mut Sim, f: Function) -> Result<&Sim, Fmi2Error> {
-        if !self.owns(p) {
-            return Err(self.foreign(f));
-        }
-        // SAFETY: one of ours, alive until fmi2FreeFMUstate or the instance's drop.
-        Ok(unsafe { &*p })
+        self.snapshots.get(p).map_err(|_| self.foreign(f))
     }
 
     /// fmi2GetFMUstate.
     pub fn get_fmu_state(&mut self, slot: &mut *mut Sim) -> Fmi2Result {
-        self.store(slot, self.sim, Function::GetFmuState)
+        let f = Function::GetFmuState;
+        self.snapshots
+            .store(slot, self.sim)
+            .map_err(|_| self.foreign(f))
     }
 
     pub fn set_fmu_state(&mut self, p: *mut Sim) -> Fmi2Result {
@@ -484,16 +366,8 @@ impl Instance {
     }
 
     pub fn free_fmu_state(&mut self, slot: &mut *mut Sim) -> Fmi2Result {
-        if slot.is_null() {
-            return Ok(());
-        }
-        let Some(i) = self.snapshots.iter().position(|q| *q == *slot) else {
-            return Err(self.foreign(Function::FreeFmuState));
-        };
-        // SAFETY: removed from the list, freed once.
-        drop(unsafe { Box::from_raw(self.snapshots.swap_remove(i)) });
-        *slot = std::ptr::null_mut();
-        Ok(())
+        let f = Function::FreeFmuState;
+        self.snapshots.free(slot).map_err(|_| self.foreign(f))
     }
 
     pub fn serialized_size(&self, p: *mut Sim, size: &mut usize) -> Fmi2Result {
@@ -519,6 +393,7 @@ impl Instance {
     pub fn deserialize(&mut self, bytes: &[u8], slot: &mut *mut Sim) -> Fmi2Result {
         let sim = snapshot::decode(bytes)
             .map_err(|e| self.error(&format!("fmi2DeSerializeFMUstate: {e}")))?;
-        self.store(slot, sim, Function::DeSerializeFmuState)
+        let f = Function::DeSerializeFmuState;
+        self.snapshots.store(slot, sim).map_err(|_| self.foreign(f))
     }
 }

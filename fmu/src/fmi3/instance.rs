@@ -11,9 +11,8 @@
 use std::ffi::CStr;
 
 use rocket3dof_description::TIME_VR;
-use rocket3dof_model::text::num;
 use rocket3dof_model::vars::{self, Kind, Type, Value, Variable};
-use rocket3dof_model::{AfterImpact, Flight, FlightError, Outcome, Outputs};
+use rocket3dof_model::{Flight, Outcome, Outputs};
 
 use super::function::{Function, Use};
 use super::logger::Logger;
@@ -22,6 +21,8 @@ use super::status::{Fmi3Error, Fmi3Result};
 use super::types::Status;
 use crate::fmi2::logger::Category;
 use crate::fmi2::snapshot;
+use crate::shared::run;
+use crate::shared::states::FmuStates;
 
 /// The variable types this FMU has, with the function family that reads and writes each.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -83,16 +84,7 @@ pub struct Instance {
     pub sim: Sim,
     /// FMU states handed to the host, owned here: freed by fmi3FreeFMUState or, for those a
     /// host never freed, when the instance is dropped.
-    snapshots: Vec<*mut Sim>,
-}
-
-impl Drop for Instance {
-    fn drop(&mut self) {
-        for p in self.snapshots.drain(..) {
-            // SAFETY: every pointer in the list came from Box::into_raw and is freed once.
-            drop(unsafe { Box::from_raw(p) });
-        }
-    }
+    snapshots: FmuStates<State>,
 }
 
 impl Instance {
@@ -100,7 +92,7 @@ impl Instance {
         Self {
             log,
             sim: Sim::default(),
-            snapshots: Vec::new(),
+            snapshots: FmuStates::default(),
         }
     }
 
@@ -162,25 +154,8 @@ impl Instance {
         stop_time: Option<f64>,
     ) -> Fmi3Result {
         let f = Function::EnterInitializationMode.name();
-        if let Some(tol) = tolerance {
-            let rule = vars::by_name("rel_tol").expect("rel_tol is in the table");
-            vars::check(rule, Value::Real(tol))
-                .map_err(|e| self.error(&format!("{f}: tolerance refused: {e}")))?;
-        }
-        if !start_time.is_finite() {
-            return Err(self.error(&format!("{f}: startTime = {start_time} must be finite")));
-        }
-        if let Some(stop) = stop_time {
-            if stop.is_nan() || stop < start_time {
-                return Err(self.error(&format!(
-                    "{f}: stopTime = {stop} must not be before startTime = {start_time}"
-                )));
-            }
-        }
-        self.sim.tolerance = tolerance.unwrap_or(0.0);
-        self.sim.start_time = start_time;
-        self.sim.stop_time = stop_time.unwrap_or(f64::INFINITY);
-        self.sim.time = start_time;
+        run::check_experiment(f, tolerance, start_time, stop_time).map_err(|e| self.error(&e))?;
+        run::set_experiment(&mut self.sim, tolerance, start_time, stop_time);
         self.sim.state = State::InitializationMode;
         Ok(())
     }
@@ -410,31 +385,9 @@ impl Instance {
                  = true): call fmi3Terminate, or fmi3Reset or fmi3SetFMUState to fly again"
             )));
         }
-        if !t.is_finite() || (t - now).abs() > 1e-9 * now.abs().max(1.0) {
-            return Err(self.error(&format!(
-                "{f}: currentCommunicationPoint = {t} s is not the FMU's time {now} s"
-            )));
-        }
-        if !h.is_finite() || h <= 0.0 {
-            return Err(self.error(&format!(
-                "{f}: communicationStepSize = {h} s must be finite and > 0"
-            )));
-        }
-        let t_end = now + h;
-        let stop = self.sim.stop_time;
-        if t_end > stop + 1e-9 * stop.abs().max(1.0) {
-            return Err(self.error(&format!(
-                "{f}: the step ends at {t_end} s, after stopTime = {stop} s"
-            )));
-        }
+        let t_end = run::check_step(&self.sim, f, t, h, false).map_err(|e| self.error(&e))?;
         let p = self.sim.params;
-        p.check_consistency()
-            .map_err(|e| self.error(&format!("{f}: {e}")))?;
-        let rtol = if self.sim.tolerance > 0.0 {
-            self.sim.tolerance
-        } else {
-            p.rel_tol
-        };
+        let rtol = run::tolerance(&self.sim);
         let before = self
             .log
             .enabled(Category::Events)
@@ -469,16 +422,7 @@ impl Instance {
                 Ok(true)
             }
             Err(e) => {
-                let hint = match e {
-                    FlightError::TooManySteps { .. } => String::new(),
-                    _ => format!(
-                        "; the equations overflow double precision for these parameters \
-                         (exhaust velocity g * Isp = {} m/s, m0 = {} kg, m_fuel = {} kg)",
-                        num(p.exhaust_velocity()),
-                        num(p.m0),
-                        num(p.m_fuel)
-                    ),
-                };
+                let hint = run::overflow_hint(&e, &p);
                 Err(self.error(&format!(
                     "{f}: {e}{hint}. The instance is now Terminated: fmi3Reset, or \
                      fmi3SetFMUState to a saved state, to go on"
@@ -488,43 +432,13 @@ impl Instance {
     }
 
     fn log_events(&self, before: &Flight) {
-        let after = &self.sim.flight;
-        let t0 = self.sim.start_time;
-        let mut events = Vec::new();
-        if before.phase != after.phase {
-            events.push(format!(
-                "phase {:?} -> {:?} by t = {} s",
-                before.phase,
-                after.phase,
-                t0 + after.t
-            ));
-        }
-        if !before.flamed_out && after.flamed_out {
-            events.push("flame-out: the propellant is gone".to_string());
-        }
-        if !before.apogee_reached && after.apogee_reached {
-            events.push(format!(
-                "apogee h_max = {} m at t = {} s",
-                after.h_max,
-                t0 + after.t_h_max
-            ));
-        }
-        if !before.landed && after.landed && self.sim.params.after_impact == AfterImpact::Rest {
-            events.push(format!(
-                "ground impact at t = {} s: the vehicle rests there (after_impact = rest)",
-                t0 + after.t
-            ));
-        }
-        for e in events {
+        let (p, t0) = (&self.sim.params, self.sim.start_time);
+        for e in run::events(before, &self.sim.flight, p, t0) {
             self.log.log(Status::Ok, Category::Events, &e);
         }
     }
 
     // FMU states ---------------------------------------------------------------------------
-
-    fn owns(&self, p: *mut Sim) -> bool {
-        self.snapshots.contains(&p)
-    }
 
     fn foreign(&self, f: Function) -> Fmi3Error {
         self.error(&format!(
@@ -533,31 +447,15 @@ impl Instance {
         ))
     }
 
-    /// Store `sim` as a new state when `*slot` is NULL, else overwrite that state.
-    fn store(&mut self, slot: &mut *mut Sim, sim: Sim, f: Function) -> Fmi3Result {
-        if slot.is_null() {
-            let p = Box::into_raw(Box::new(sim));
-            self.snapshots.push(p);
-            *slot = p;
-        } else if self.owns(*slot) {
-            // SAFETY: the pointer is one of ours and still alive.
-            unsafe { **slot = sim };
-        } else {
-            return Err(self.foreign(f));
-        }
-        Ok(())
-    }
-
     fn saved(&self, p: *mut Sim, f: Function) -> Result<&Sim, Fmi3Error> {
-        if !self.owns(p) {
-            return Err(self.foreign(f));
-        }
-        // SAFETY: one of ours, alive until fmi3FreeFMUState or the instance's drop.
-        Ok(unsafe { &*p })
+        self.snapshots.get(p).map_err(|_| self.foreign(f))
     }
 
     pub fn get_fmu_state(&mut self, slot: &mut *mut Sim) -> Fmi3Result {
-        self.store(slot, self.sim, Function::GetFmuState)
+        let f = Function::GetFmuState;
+        self.snapshots
+            .store(slot, self.sim)
+            .map_err(|_| self.foreign(f))
     }
 
     pub fn set_fmu_state(&mut self, p: *mut Sim) -> Fmi3Result {
@@ -566,16 +464,8 @@ impl Instance {
     }
 
     pub fn free_fmu_state(&mut self, slot: &mut *mut Sim) -> Fmi3Result {
-        if slot.is_null() {
-            return Ok(());
-        }
-        let Some(i) = self.snapshots.iter().position(|q| *q == *slot) else {
-            return Err(self.foreign(Function::FreeFmuState));
-        };
-        // SAFETY: removed from the list, freed once.
-        drop(unsafe { Box::from_raw(self.snapshots.swap_remove(i)) });
-        *slot = std::ptr::null_mut();
-        Ok(())
+        let f = Function::FreeFmuState;
+        self.snapshots.free(slot).map_err(|_| self.foreign(f))
     }
 
     pub fn serialized_size(&self, p: *mut Sim, size: &mut usize) -> Fmi3Result {
@@ -601,6 +491,7 @@ impl Instance {
     pub fn deserialize(&mut self, bytes: &[u8], slot: &mut *mut Sim) -> Fmi3Result {
         let sim = snapshot::decode(bytes)
             .map_err(|e| self.error(&format!("fmi3DeserializeFMUState: {e}")))?;
-        self.store(slot, sim, Function::DeserializeFmuState)
+        let f = Function::DeserializeFmuState;
+        self.snapshots.store(slot, sim).map_err(|_| self.foreign(f))
     }
 }
