@@ -12,7 +12,9 @@
   archive to the same apogee. fmi-sim 0.7 reads every output with one fmi3GetFloat64 of one
   value, which an array output refuses (nValues must count its elements), so it flies a copy
   of the archive whose model description leaves out the three array outputs (dh_max_da,
-  dh_max_db, dh_max_dtable_F): the same library and instantiation token.
+  dh_max_db, dh_max_dtable_F): the same library and instantiation token;
+* the packaged library through ctypes alone: arrays with a wrong count and NaN refused with
+  the variable named, a flight to terminateSimulation.
 """
 
 from __future__ import annotations
@@ -224,3 +226,67 @@ def test_fmi_sim_flies_the_fmi3_archive_to_the_same_apogee(fmu2, fmu3, tmp_path,
     h_sim, h2 = float(last["h_max"]), r2["h_max"][-1]
     print(f"{case}: h_max fmi-sim FMI 3.0 {h_sim!r} m, fmpy FMI 2.0 {h2!r} m")
     assert abs(h_sim - h2) <= 1e-9, (h_sim, h2)
+
+
+def test_the_packaged_library_through_ctypes(fmu3, tmp_path):
+    """The packaged .so called with ctypes alone (C `bool`, `size_t`, the four-argument
+    logger): an array with a wrong count and a NaN are refused with the variable named, and
+    a flight ends with terminateSimulation at lastSuccessfulTime before the step's end."""
+    from ctypes import (CFUNCTYPE, POINTER, byref, c_bool, c_char_p, c_double, c_int, c_size_t,
+                        c_uint, c_void_p)
+    d = Path(extract(fmu3, str(tmp_path / "fmi3")))
+    lib = ctypes.CDLL(str(d / "binaries" / "x86_64-linux" / "Rocket3DOF.so"))
+    token = read_model_description(fmu3).guid  # fmpy keeps instantiationToken as guid
+    messages = []
+    Logger = CFUNCTYPE(None, c_void_p, c_int, c_char_p, c_char_p)
+    logger = Logger(lambda env, status, cat, msg: messages.append((status, cat.decode(), msg.decode())))
+    lib.fmi3InstantiateCoSimulation.restype = c_void_p
+    lib.fmi3InstantiateCoSimulation.argtypes = [c_char_p, c_char_p, c_char_p, c_bool, c_bool, c_bool,
+                                                c_bool, c_void_p, c_size_t, c_void_p, Logger, c_void_p]
+    set_f64 = lib.fmi3SetFloat64
+    set_f64.argtypes = [c_void_p, POINTER(c_uint), c_size_t, POINTER(c_double), c_size_t]
+    get_f64 = lib.fmi3GetFloat64
+    get_f64.argtypes = [c_void_p, POINTER(c_uint), c_size_t, POINTER(c_double), c_size_t]
+    for name in ("fmi3Reset", "fmi3ExitInitializationMode", "fmi3Terminate"):
+        getattr(lib, name).argtypes = [c_void_p]
+    lib.fmi3EnterInitializationMode.argtypes = [c_void_p, c_bool, c_double, c_double, c_bool, c_double]
+    lib.fmi3DoStep.argtypes = [c_void_p, c_double, c_double, c_bool, POINTER(c_bool), POINTER(c_bool),
+                               POINTER(c_bool), POINTER(c_double)]
+    lib.fmi3FreeInstance.argtypes = [c_void_p]
+
+    inst = lib.fmi3InstantiateCoSimulation(b"ctypes", token.encode(), None, False, False, False, False,
+                                           None, 0, None, logger, None)
+    assert inst
+    vr = lambda *v: (c_uint * len(v))(*v)  # noqa: E731
+    doubles = lambda v: (c_double * len(v))(*v)  # noqa: E731
+    assert set_f64(inst, vr(20), 1, doubles([1.0] * 11), 11) == 3
+    assert messages[-1][0] == 3 and "nValues = 11" in messages[-1][2] and "a 12" in messages[-1][2]
+    assert lib.fmi3Reset(inst) == 0
+    assert set_f64(inst, vr(0), 1, doubles([float("nan")]), 1) == 3
+    assert "m0" in messages[-1][2] and "finite" in messages[-1][2]
+    assert lib.fmi3Reset(inst) == 0
+    a = [400.0, -100.0] + [0.0] * 10
+    assert set_f64(inst, vr(20), 1, doubles(a), 12) == 0
+    back = doubles([0.0] * 13)
+    assert get_f64(inst, vr(19, 20), 2, back, 13) == 0
+    assert list(back)[1:] == a
+    assert lib.fmi3EnterInitializationMode(inst, False, 0.0, 0.0, False, 0.0) == 0
+    assert lib.fmi3ExitInitializationMode(inst) == 0
+    event, terminate, early, last = c_bool(True), c_bool(False), c_bool(True), c_double(0.0)
+    t, h = 0.0, 7.0
+    while True:
+        status = lib.fmi3DoStep(inst, t, h, True, byref(event), byref(terminate), byref(early),
+                                byref(last))
+        assert status == 0, messages[-1:]
+        assert not event.value and not early.value
+        if terminate.value:
+            break
+        assert last.value == t + h
+        t += h
+    assert t < last.value < t + h
+    h_vr = vr(277, 100000)
+    out = doubles([1.0, 0.0])
+    assert get_f64(inst, h_vr, 2, out, 2) == 0
+    assert out[0] == 0.0 and out[1] == last.value, "on the ground at the impact time"
+    assert lib.fmi3Terminate(inst) == 0
+    lib.fmi3FreeInstance(inst)
