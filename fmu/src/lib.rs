@@ -1,11 +1,15 @@
 //! Rocket3DOF: the 3-DOF point-mass sounding rocket of Abdulkerim (2022) as an FMI 2.0
 //! and an FMI 3.0 co-simulation FMU: one library exports both interfaces' functions
-//! (`fmi2*` and `fmi3*`), packaged in two archives with their own modelDescription.xml. This crate is the C ABI only; the physics and the table of variables
-//! are `rocket3dof_model`, the declared interface is `rocket3dof_description`.
+//! (`fmi2*` and `fmi3*`), packaged in two archives, each with its own modelDescription.xml.
+//! This crate is the C ABI only; the physics and the table of variables are
+//! `rocket3dof_model`, the declared interface is `rocket3dof_description`.
 //!
-//! `fmi2/api.rs` exports the C functions; each goes through one guarded call
+//! `fmi2/api.rs` exports the FMI 2.0 C functions; each goes through one guarded call
 //! (`fmi2/call.rs`: state check, panic catch, status) into a safe `Instance`
 //! (`fmi2/instance.rs`) that runs the state machine over a plain `Sim` (`fmi2/sim.rs`).
+//! `fmi3/` is the same for FMI 3.0, over the same `Sim` with its own states; `shared/`
+//! holds what both do alike (FMU-state ownership, the experiment and step checks, event
+//! messages, C arrays as slices).
 
 pub mod fmi2;
 pub mod fmi3;

@@ -1159,3 +1159,56 @@ fn errors_are_logged_whatever_logging_on_says_until_switched_off() {
     );
     unsafe { fmi3FreeInstance(c) };
 }
+
+/// A NULL instance, and an instance of the other interface of the same library, are refused
+/// by every function that takes one (the two interfaces mark their instances differently).
+#[test]
+fn null_and_fmi2_instances_are_refused() {
+    use rocket3dof::fmi2::api as f2;
+    use rocket3dof::fmi2::types as t2;
+    let guid = CString::new(rocket3dof::GUID).unwrap();
+    let name = CString::new("fmi2").unwrap();
+    let c2 = unsafe {
+        f2::fmi2Instantiate(
+            name.as_ptr(),
+            t2::CO_SIMULATION,
+            guid.as_ptr(),
+            null(),
+            null(),
+            0,
+            0,
+        )
+    };
+    assert!(!c2.is_null());
+    for c in [null_mut(), c2] {
+        let f = Fmu {
+            c,
+            log: Box::default(),
+        };
+        for (name, call) in provided() {
+            if name == "fmi3GetFMUState" || name.contains("FMUState") {
+                // These take a state from fmi3GetFMUState first, which is refused here.
+                let mut s: FmuStatePtr = null_mut();
+                assert_eq!(unsafe { fmi3GetFMUState(c, &mut s) }, ERROR);
+                assert!(s.is_null());
+                continue;
+            }
+            if name == "fmi3DoStep" {
+                assert_eq!(f.step(0.0, 1.0).0, ERROR);
+                continue;
+            }
+            assert_eq!(call(&f), ERROR, "{name} on {c:?}");
+        }
+        for (name, _, call) in not_provided() {
+            assert_eq!(call(&f), ERROR, "{name} on {c:?}");
+        }
+        std::mem::forget(f); // not an FMI 3.0 instance: fmi3FreeInstance ignores it anyway
+        unsafe { fmi3FreeInstance(c) };
+    }
+    // The FMI 2.0 instance is intact, and an FMI 3.0 instance is no FMI 2.0 one.
+    assert_eq!(unsafe { f2::fmi2Reset(c2) }, t2::Status::Ok);
+    let f3 = Fmu::new();
+    assert_eq!(unsafe { f2::fmi2Reset(f3.c) }, t2::Status::Error);
+    assert_eq!(unsafe { fmi3Reset(f3.c) }, OK);
+    unsafe { f2::fmi2FreeInstance(c2) };
+}
