@@ -1202,8 +1202,8 @@ fn null_and_fmi2_instances_are_refused() {
         for (name, _, call) in not_provided() {
             assert_eq!(call(&f), ERROR, "{name} on {c:?}");
         }
-        std::mem::forget(f); // not an FMI 3.0 instance: fmi3FreeInstance ignores it anyway
-        unsafe { fmi3FreeInstance(c) };
+        // Dropping `f` calls fmi3FreeInstance, which ignores what is no FMI 3.0 instance.
+        drop(f);
     }
     // The FMI 2.0 instance is intact, and an FMI 3.0 instance is no FMI 2.0 one.
     assert_eq!(unsafe { f2::fmi2Reset(c2) }, t2::Status::Ok);
