@@ -372,6 +372,45 @@ fn provided() -> Vec<(&'static str, Call)> {
         ("fmi3SetString", |f| unsafe {
             fmi3SetString(f.c, null(), 0, null(), 0)
         }),
+        ("fmi3GetInt8", |f| unsafe {
+            fmi3GetInt8(f.c, null(), 0, null_mut(), 0)
+        }),
+        ("fmi3GetUInt8", |f| unsafe {
+            fmi3GetUInt8(f.c, null(), 0, null_mut(), 0)
+        }),
+        ("fmi3GetInt16", |f| unsafe {
+            fmi3GetInt16(f.c, null(), 0, null_mut(), 0)
+        }),
+        ("fmi3GetUInt16", |f| unsafe {
+            fmi3GetUInt16(f.c, null(), 0, null_mut(), 0)
+        }),
+        ("fmi3GetUInt32", |f| unsafe {
+            fmi3GetUInt32(f.c, null(), 0, null_mut(), 0)
+        }),
+        ("fmi3GetUInt64", |f| unsafe {
+            fmi3GetUInt64(f.c, null(), 0, null_mut(), 0)
+        }),
+        ("fmi3SetFloat32", |f| unsafe {
+            fmi3SetFloat32(f.c, null(), 0, null(), 0)
+        }),
+        ("fmi3SetInt8", |f| unsafe {
+            fmi3SetInt8(f.c, null(), 0, null(), 0)
+        }),
+        ("fmi3SetInt16", |f| unsafe {
+            fmi3SetInt16(f.c, null(), 0, null(), 0)
+        }),
+        ("fmi3SetUInt16", |f| unsafe {
+            fmi3SetUInt16(f.c, null(), 0, null(), 0)
+        }),
+        ("fmi3SetUInt32", |f| unsafe {
+            fmi3SetUInt32(f.c, null(), 0, null(), 0)
+        }),
+        ("fmi3SetUInt64", |f| unsafe {
+            fmi3SetUInt64(f.c, null(), 0, null(), 0)
+        }),
+        ("fmi3SetBinary", |f| unsafe {
+            fmi3SetBinary(f.c, null(), 0, null(), null(), 0)
+        }),
         ("fmi3GetFMUState", |f| {
             state(f);
             OK
@@ -620,9 +659,11 @@ fn functions_not_provided_are_refused_in_every_state_with_the_reason() {
             assert_eq!(f.state(), St::Terminated, "{name} in {st:?}");
         }
     }
-    // 32 functions not provided, the 26 of provided() and 29 more provided Get/Set
-    // variants and lifecycle functions: the whole of fmi3Functions.h.
+    // The 32 functions not provided and the 38 of provided(): the 70 functions of
+    // fmi3Functions.h that take an instance (the other five are fmi3GetVersion, the three
+    // instantiate functions and fmi3FreeInstance).
     assert_eq!(not_provided().len(), 32);
+    assert_eq!(provided().len(), 38);
 }
 
 #[test]
