@@ -1,7 +1,9 @@
 //! The FMI 3.0 co-simulation C ABI, beside the FMI 2.0 one in the same library. No physics
 //! here, and as little FMI logic of its own as the interface allows: the instance data is
 //! the FMI 2.0 `Sim` with this interface's states, FMU states are serialized by the same
-//! `fmi2::snapshot` layout (another magic number), values go through `rocket3dof_model::vars`.
+//! `fmi2::snapshot` layout (another magic number) and owned through `shared::states`, the
+//! experiment and step checks and the event messages are `shared::run`, values go through
+//! `rocket3dof_model::vars`.
 //!
 //! - `types`: the C types of fmi3PlatformTypes.h and fmi3FunctionTypes.h.
 //! - `status`: `Fmi3Result`, what every call returns before it becomes an `fmi3Status`.
