@@ -14,7 +14,8 @@
   of the archive whose model description leaves out the three array outputs (dh_max_da,
   dh_max_db, dh_max_dtable_F): the same library and instantiation token;
 * the packaged library through ctypes alone: arrays with a wrong count and NaN refused with
-  the variable named, a flight to terminateSimulation.
+  the variable named, a flight to terminateSimulation; and through fmpy's FMU3Slave by hand:
+  arrays, an enumeration through Int64, FMU states serialized and restored.
 """
 
 from __future__ import annotations
@@ -290,3 +291,45 @@ def test_the_packaged_library_through_ctypes(fmu3, tmp_path):
     assert out[0] == 0.0 and out[1] == last.value, "on the ground at the impact time"
     assert lib.fmi3Terminate(inst) == 0
     lib.fmi3FreeInstance(inst)
+
+
+def test_fmpy_fmu3slave_fmu_states_and_arrays(fmu3, tmp_path):
+    """fmpy's own FMI 3.0 wrapper, driven by hand: arrays by value reference with nValues,
+    an FMU state taken at 20 s, serialized and restored, flies to the same apogee and end."""
+    from fmpy.fmi3 import FMU3Slave
+    md = read_model_description(fmu3)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU3Slave(guid=md.guid, unzipDirectory=extract(fmu3, str(tmp_path / "x")),
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="by hand")
+    s.instantiate()
+    a = [250.0 * (-1) ** k for k in range(12)]
+    s.setFloat64([vr["a"]], a)
+    assert list(s.getFloat64([vr["a"]], nValues=12)) == a
+    assert list(s.getInt64([vr["thrust_model"]])) == [1]
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+
+    def fly(t, h):
+        while True:
+            event, terminate, early, last = s.doStep(t, h)
+            assert not event and not early
+            if terminate:
+                return s.getFloat64([vr["h_max"]])[0], last
+            t += h
+
+    for k in range(20):
+        assert s.doStep(float(k), 1.0)[1] is False
+    state = s.getFMUState()
+    blob = s.serializeFMUState(state)
+    first = fly(20.0, 0.5)
+    s.setFMUState(state)
+    assert fly(20.0, 0.5) == first
+    again = s.deserializeFMUState(blob)
+    s.setFMUState(again)
+    assert s.getFloat64([vr["time"]])[0] == 20.0
+    assert fly(20.0, 0.5) == first
+    s.freeFMUState(again)
+    s.freeFMUState(state)
+    s.terminate()
+    s.freeInstance()
+    assert 0.0 < first[1] < 200.0 and first[0] > 1000.0
