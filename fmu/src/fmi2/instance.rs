@@ -437,6 +437,13 @@ impl Instance {
     pub fn deserialize(&mut self, bytes: &[u8], slot: &mut *mut Sim) -> Fmi2Result {
         let sim = snapshot::decode(bytes)
             .map_err(|e| self.error(&format!("fmi2DeSerializeFMUstate: {e}")))?;
+        if !self.interface.states().contains(&sim.state) {
+            return Err(self.error(&format!(
+                "fmi2DeSerializeFMUstate: the state was saved in {:?}, a state of the other \
+                 interface type; this instance is {:?}",
+                sim.state, self.interface
+            )));
+        }
         let f = Function::DeSerializeFmuState;
         self.snapshots.store(slot, sim).map_err(|_| self.foreign(f))
     }
