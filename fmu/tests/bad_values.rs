@@ -289,7 +289,7 @@ fn every_parameter_and_input_with_hostile_values() {
     // The integrator can only fail for values at the extremes of their ranges: name them
     // here so that a new one is noticed (each has a logged reason; see README/notes).
     for f in &failures {
-        let known = ["g = ", "Isp = ", "m0 = ", "rel_tol = "];
+        let known = ["g = ", "g0 = ", "Isp = ", "m0 = ", "rel_tol = "];
         assert!(
             known.iter().any(|k| f.starts_with(k)),
             "unexpected integrator failure: {f}"

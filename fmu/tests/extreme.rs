@@ -228,16 +228,16 @@ fn no_step_past_stop_time() {
     assert_eq!(fmu.do_step(10.0, 0.0), OK);
 }
 
-/// Found by the bad-value battery: with g (or Isp) near 1e-300, each within its rule, the
-/// mass flow F / (g Isp) overflows, the integrator's first step came out as 0 s, was
+/// Found by the bad-value battery: with g0 (or Isp) near 1e-300, each within its rule, the
+/// mass flow F / (g0 Isp) overflows, the integrator's first step came out as 0 s, was
 /// accepted with zero error, and doStep never returned. Now fmi2Error at once, naming the
 /// exhaust velocity.
 #[test]
 fn a_tiny_exhaust_velocity_fails_at_once_instead_of_hanging() {
     for (name, x) in [
-        ("g", 1e-300),
+        ("g0", 1e-300),
         ("Isp", 1e-300),
-        ("g", 5e-324),
+        ("g0", 5e-324),
         ("Isp", 5e-324),
     ] {
         let fmu = Fmu::new();

@@ -336,8 +336,10 @@ impl Host {
         let may = allowed(op, self.st);
         let vr_ok = |vrs: &[u32], ty: &[Ty]| {
             vrs.iter().all(|vr| {
+                // By value reference: since 3641144 a variable's is no longer its position.
                 model_variables()
-                    .get(*vr as usize)
+                    .iter()
+                    .find(|v| v.vr == *vr)
                     .is_some_and(|v| ty.contains(&v.ty))
             })
         };
@@ -717,7 +719,7 @@ fn prefix(k: usize) -> Vec<Op> {
         1 => vec![setup, Op::Enter],
         2 => vec![setup, Op::Enter, Op::Exit],
         3 => vec![setup, Op::Enter, Op::Exit, step(5.0)],
-        4 => vec![set("g", 1e-300), setup, Op::Enter, Op::Exit, step(1.0)], // Error
+        4 => vec![set("g0", 1e-300), setup, Op::Enter, Op::Exit, step(1.0)], // Error
         _ => vec![
             Op::SetBoolean {
                 vrs: vec![vr("end_at_apogee")],

@@ -367,13 +367,13 @@ impl Fmu {
     }
 }
 
-/// The documented way into the Error state through legal calls only: g = 1e-300 m/s2 obeys
-/// its rule (0 < g <= 1000) but makes the exhaust velocity g Isp ~ 2e-298 m/s, so the mass
-/// flow F / (g Isp) overflows at ignition; the integrator cannot take a step, doStep returns
+/// The documented way into the Error state through legal calls only: g0 = 1e-300 m/s2 obeys
+/// its rule (0 < g0 <= 1000) but makes the exhaust velocity g0 Isp ~ 2e-298 m/s, so the mass
+/// flow F / (g0 Isp) overflows at ignition; the integrator cannot take a step, doStep returns
 /// fmi2Error and the instance is in the Error state (only Get*, the FMU-state functions,
 /// fmi2Reset and fmi2FreeInstance are allowed there).
 pub fn into_error(fmu: &Fmu) {
-    fmu.put("g", 1e-300);
+    fmu.put("g0", 1e-300);
     fmu.initialize();
     let (s, why) = fmu.checked("doStep into Error", || fmu.do_step(0.0, 1.0));
     assert_eq!(s, ERROR, "expected the flight to fail");
