@@ -173,7 +173,7 @@ class Host:
         return buf.raw
 
     def drive(self, state: str):
-        """Into `state` by ordinary calls (Error: g = 1e-300 overflows the mass flow F/(g Isp))."""
+        """Into `state` by ordinary calls (Error: g0 = 1e-300 overflows the mass flow F/(g0 Isp))."""
         if state == INIT:
             assert (self.setup(), self.enter()) == (OK, OK)
         elif state == STEP:
@@ -187,7 +187,7 @@ class Host:
             self.drive(STEP)
             assert self.lib.fmi2Terminate(self.c) == OK
         elif state == ERR:
-            assert self.set("g", 1e-300) == OK
+            assert self.set("g0", 1e-300) == OK
             self.initialize()
             n = len(self.log)
             assert self.step(0.0, 1.0) == ERROR
