@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{2f9bd8fc-ea08-4b1a-f455-c3cc1ce3c533}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{f55df818-0f22-feca-6b24-b29d400e40be}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -43,27 +43,6 @@
       <BaseUnit kg="-1" s="2"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="ThrustModel">
-      <Enumeration>
-        <Item name="fourier" value="1" description="Fourier series a0 + sum a[i] cos(i omega t) + b[i] sin(i omega t) (paper eq. 2.1)"/>
-        <Item name="table" value="2" description="linear interpolation of table_t, table_F; zero outside the table"/>
-        <Item name="input" value="3" description="the input F_in"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="DragModel">
-      <Enumeration>
-        <Item name="constant" value="1" description="the constant CD"/>
-        <Item name="mach_table" value="2" description="CD interpolated linearly in the Mach number over cd_table_mach, cd_table_cd; constant beyond the ends"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="AfterImpact">
-      <Enumeration>
-        <Item name="end" value="1" description="the flight ends at ground impact"/>
-        <Item name="rest" value="2" description="the vehicle rests at its impact point: time goes on, the outputs stay those of the impact, landed is true (end_at_apogee still ends the flight at apogee)"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="errors: refused calls and values, with the reason"/>
     <Category name="logStatusWarning" description="warnings"/>
@@ -71,6 +50,25 @@
     <Category name="logCalls" description="every FMI call (verbose)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="150" tolerance="1e-8" stepSize="0.05"/>
+  <VendorAnnotations>
+    <Tool name="rocket3dof">
+      <Enumerations>
+        <Enumeration variable="thrust_model" name="ThrustModel">
+          <Item name="fourier" value="1" description="Fourier series a0 + sum a[i] cos(i omega t) + b[i] sin(i omega t) (paper eq. 2.1)"/>
+          <Item name="table" value="2" description="linear interpolation of table_t, table_F; zero outside the table"/>
+          <Item name="input" value="3" description="the input F_in"/>
+        </Enumeration>
+        <Enumeration variable="drag_model" name="DragModel">
+          <Item name="constant" value="1" description="the constant CD"/>
+          <Item name="mach_table" value="2" description="CD interpolated linearly in the Mach number over cd_table_mach, cd_table_cd; constant beyond the ends"/>
+        </Enumeration>
+        <Enumeration variable="after_impact" name="AfterImpact">
+          <Item name="end" value="1" description="the flight ends at ground impact"/>
+          <Item name="rest" value="2" description="the vehicle rests at its impact point: time goes on, the outputs stay those of the impact, landed is true (end_at_apogee still ends the flight at apogee)"/>
+        </Enumeration>
+      </Enumerations>
+    </Tool>
+  </VendorAnnotations>
   <ModelVariables>
     <ScalarVariable name="m0" valueReference="0" description="lift-off mass (with propellant)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="34.68" min="0" max="10000000"/>
@@ -129,8 +127,8 @@
     <ScalarVariable name="rel_tol" valueReference="17" description="integrator relative tolerance when the host&apos;s experiment defines none" causality="parameter" variability="tunable" initial="exact">
       <Real start="1e-8" min="1e-14" max="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust_model" valueReference="18" description="how the thrust is given" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ThrustModel" start="1"/>
+    <ScalarVariable name="thrust_model" valueReference="18" description="how the thrust is given: 1 = fourier, 2 = table, 3 = input" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
     <ScalarVariable name="a0" valueReference="19" description="Fourier constant term (default: the neutral thrust m_fuel g Isp / t_burn of Table 1)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="3392.189707792208" min="-1e9" max="1e9"/>
@@ -597,8 +595,8 @@
     <ScalarVariable name="table_F[64]" valueReference="173" description="thrust table value 64" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0" min="0" max="1e9"/>
     </ScalarVariable>
-    <ScalarVariable name="drag_model" valueReference="174" description="how the drag coefficient is given" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="DragModel" start="1"/>
+    <ScalarVariable name="drag_model" valueReference="174" description="how the drag coefficient is given: 1 = constant, 2 = mach_table" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="cd_table_n" valueReference="175" description="number of CD(Mach) table points in use for drag_model = mach_table" causality="parameter" variability="tunable" initial="exact">
       <Integer start="2" min="2" max="32"/>
@@ -897,8 +895,8 @@
     <ScalarVariable name="wind_speed[16]" valueReference="273" description="horizontal wind at profile point 16, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="after_impact" valueReference="274" description="what happens at ground impact" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="AfterImpact" start="1"/>
+    <ScalarVariable name="after_impact" valueReference="274" description="what happens at ground impact: 1 = end, 2 = rest" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="sensitivities" valueReference="275" description="integrate the forward sensitivities beside the flight and publish dh_max_da0, dh_max_da, dh_max_db, dh_max_dtable_F, dh_max_dCD" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>

@@ -7,6 +7,18 @@
 //! values of Real, Integer and Boolean variables; it keeps neither the items of an
 //! Enumeration type nor an Enumeration variable's declared type and start, so those are read
 //! here from the same XML (`EnumerationXml`).
+//!
+//! Where the items come from: the Rocket3DOF FMU declares its switches (`thrust_model`,
+//! `drag_model`, `after_impact`) as FMI 2.0 Integers, because libcosim ignores Enumeration
+//! variables, and lists their items in `<VendorAnnotations><Tool name="rocket3dof">
+//! <Enumerations>` as `<Enumeration variable="after_impact" name="AfterImpact"><Item
+//! name="end" value="1"/>..`
+//! (fmu/description/src/xml.rs). That block is read here: it is structured data the FMU's
+//! own writer emits for this purpose, where the variable's description ("1 = end, 2 =
+//! rest") is text for people that may be reworded. An Integer with items there is a
+//! [`Kind::Enumeration`] to the host, set by item name like a real Enumeration; real FMI
+//! 2.0 Enumerations (TypeDefinitions, as earlier builds of the FMU declared them) are still
+//! read too, so `--fmu` flies either.
 
 use std::collections::HashMap;
 use std::str::FromStr;
@@ -67,16 +79,16 @@ pub enum Typed {
     Boolean(bool),
 }
 
+/// An enumeration's items: (name, value).
+pub type Items = Vec<(String, i32)>;
+
 /// A variable's type; an Enumeration with its type's name and items (name, value).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Kind {
     Real,
     Integer,
     Boolean,
-    Enumeration {
-        type_name: String,
-        items: Vec<(String, i32)>,
-    },
+    Enumeration { type_name: String, items: Items },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -98,6 +110,25 @@ impl Variables {
     pub fn new(md: &Fmi2ModelDescription, xml: &str) -> Result<Self, String> {
         let enums = <EnumerationXml as XmlRead>::from_str(xml)
             .map_err(|e| format!("modelDescription: {e}"))?;
+        // The Integers whose items the FMU's annotations list: variable -> (type, items).
+        let mut annotated: HashMap<&str, (&str, Items)> = HashMap::new();
+        let tools = enums.annotations.iter().flat_map(|a| &a.tools);
+        for e in tools
+            .filter(|t| t.name == ANNOTATIONS_TOOL)
+            .flat_map(|t| &t.enumerations)
+            .flat_map(|e| &e.enumerations)
+        {
+            let items = e.items.iter().map(|i| (i.name.clone(), i.value)).collect();
+            if annotated
+                .insert(e.variable.as_str(), (e.name.as_str(), items))
+                .is_some()
+            {
+                return Err(format!(
+                    "modelDescription: the items of {} are annotated twice",
+                    e.variable
+                ));
+            }
+        }
         let types: HashMap<&str, Vec<(String, i32)>> = enums
             .types
             .iter()
@@ -120,7 +151,16 @@ impl Variables {
         for v in &md.model_variables.variables {
             let (kind, start) = match &v.elem {
                 ScalarVariableElement::Real(r) => (Kind::Real, r.start.map(Typed::Real)),
-                ScalarVariableElement::Integer(i) => (Kind::Integer, i.start.map(Typed::Integer)),
+                ScalarVariableElement::Integer(i) => {
+                    let kind = match annotated.remove(v.name.as_str()) {
+                        Some((type_name, items)) => Kind::Enumeration {
+                            type_name: type_name.to_string(),
+                            items,
+                        },
+                        None => Kind::Integer,
+                    };
+                    (kind, i.start.map(Typed::Integer))
+                }
                 ScalarVariableElement::Boolean(b) => (Kind::Boolean, b.start.map(Typed::Boolean)),
                 ScalarVariableElement::String => continue,
                 ScalarVariableElement::Enumeration => {
@@ -146,6 +186,12 @@ impl Variables {
                 start,
             };
             by_name.insert(v.name.clone(), var);
+        }
+        if let Some(name) = annotated.keys().min() {
+            return Err(format!(
+                "modelDescription: the annotations list items for {name}, which is no Integer \
+                 variable"
+            ));
         }
         Ok(Self { by_name })
     }
@@ -282,7 +328,7 @@ fn describe(kind: &Kind) -> String {
         Kind::Integer => "an Integer".into(),
         Kind::Boolean => "a Boolean".into(),
         Kind::Enumeration { type_name, items } => format!(
-            "an Enumeration of {type_name}, set by item name ({})",
+            "an item of {type_name}, set by item name ({})",
             item_names(items)
         ),
     }
@@ -297,16 +343,58 @@ fn type_of(value: &Value) -> &'static str {
     }
 }
 
+/// The `Tool` of the VendorAnnotations that lists the items of the FMU's Integer switches.
+pub const ANNOTATIONS_TOOL: &str = "rocket3dof";
+
 /// The part of modelDescription.xml that the `fmi` crate's schema leaves out: Enumeration
-/// types with their items, and Enumeration variables with their declared type and start.
-/// Every other element and attribute is skipped.
+/// types with their items, Enumeration variables with their declared type and start, and
+/// the items of Integer switches in the VendorAnnotations. Every other element and
+/// attribute is skipped.
 #[derive(XmlRead)]
 #[xml(tag = "fmiModelDescription")]
 struct EnumerationXml {
     #[xml(child = "TypeDefinitions")]
     types: Option<TypeDefinitions>,
+    #[xml(child = "VendorAnnotations")]
+    annotations: Option<VendorAnnotations>,
     #[xml(child = "ModelVariables")]
     variables: ModelVariables,
+}
+
+#[derive(XmlRead)]
+#[xml(tag = "VendorAnnotations")]
+struct VendorAnnotations {
+    #[xml(child = "Tool")]
+    tools: Vec<Tool>,
+}
+
+#[derive(XmlRead)]
+#[xml(tag = "Tool")]
+struct Tool {
+    #[xml(attr = "name")]
+    name: String,
+    #[xml(child = "Enumerations")]
+    enumerations: Option<Enumerations>,
+}
+
+/// The one element of the Tool (the XSD admits one).
+#[derive(XmlRead)]
+#[xml(tag = "Enumerations")]
+struct Enumerations {
+    #[xml(child = "Enumeration")]
+    enumerations: Vec<AnnotatedEnumeration>,
+}
+
+/// `<Enumeration variable="after_impact" name="AfterImpact"><Item name="end" value="1"/>..`
+#[derive(XmlRead)]
+#[xml(tag = "Enumeration")]
+struct AnnotatedEnumeration {
+    #[xml(attr = "variable")]
+    variable: String,
+    #[xml(attr = "name")]
+    name: String,
+    #[xml(child = "Item")]
+    items: Vec<Item>,
 }
 
 #[derive(XmlRead)]
@@ -486,6 +574,80 @@ mod tests {
         let e = v.parse("mode", "medium").unwrap_err();
         assert!(e.contains("is not an item of Mode (slow, fast)"), "{e}");
         assert!(v.parse("mass", "heavy").is_err());
+    }
+
+    /// How the Rocket3DOF FMU declares its switches (fmu/description/src/xml.rs): an FMI 2.0
+    /// Integer whose items the VendorAnnotations of the tool `rocket3dof` list; another
+    /// tool's annotations are no items.
+    const ANNOTATED: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{0}">
+  <CoSimulation modelIdentifier="M"/>
+  <VendorAnnotations>
+    <Tool name="other"><Enumerations><Enumeration variable="count" name="Count"><Item name="one" value="1"/></Enumeration></Enumerations></Tool>
+    <Tool name="rocket3dof">
+      <Enumerations>
+        <Enumeration variable="mode" name="Mode">
+          <Item name="slow" value="4" description="d"/>
+          <Item name="fast" value="9" description="e"/>
+        </Enumeration>
+      </Enumerations>
+    </Tool>
+  </VendorAnnotations>
+  <ModelVariables>
+    <ScalarVariable name="mode" valueReference="1" description="m: 4 = slow, 9 = fast" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="9" min="4" max="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="count" valueReference="2" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure/>
+</fmiModelDescription>
+"#;
+
+    #[test]
+    fn an_integer_with_annotated_items_is_set_by_item_name() {
+        let v = Variables::from_xml(ANNOTATED).unwrap();
+        let mode = v.get("mode").unwrap();
+        assert_eq!(
+            mode.kind,
+            Kind::Enumeration {
+                type_name: "Mode".into(),
+                items: vec![("slow".into(), 4), ("fast".into(), 9)],
+            }
+        );
+        assert_eq!(mode.start, Some(Typed::Integer(9)));
+        assert_eq!(
+            v.resolve("mode", &Value::item("slow")),
+            Ok((1, Typed::Integer(4)))
+        );
+        assert_eq!(v.parse("mode", "fast"), Ok(Value::item("fast")));
+        let e = v.parse("mode", "4").unwrap_err();
+        assert!(
+            e.contains("\"4\" is not an item of Mode (slow, fast)"),
+            "{e}"
+        );
+        let e = v.resolve("mode", &Value::Integer(4)).unwrap_err();
+        assert!(e.contains("set by item name (slow, fast)"), "{e}");
+        // Another tool's annotation makes no items: count stays an Integer.
+        assert_eq!(v.get("count").unwrap().kind, Kind::Integer);
+        assert_eq!(v.resolve("count", &5.into()), Ok((2, Typed::Integer(5))));
+    }
+
+    #[test]
+    fn annotated_items_of_no_integer_variable_are_refused() {
+        let xml = ANNOTATED.replace(r#"variable="mode""#, r#"variable="gear""#);
+        let e = Variables::from_xml(&xml).unwrap_err();
+        assert!(
+            e.contains("items for gear, which is no Integer variable"),
+            "{e}"
+        );
+        let twice = ANNOTATED.replace(
+            "<Tool name=\"rocket3dof\">\n      <Enumerations>",
+            "<Tool name=\"rocket3dof\"><Enumerations><Enumeration variable=\"mode\" name=\"M\"/>",
+        );
+        let e = Variables::from_xml(&twice).unwrap_err();
+        assert!(e.contains("the items of mode are annotated twice"), "{e}");
     }
 
     #[test]

@@ -99,6 +99,68 @@ fn parameters_change_the_flight() {
     assert!(inst.set_real(&[vr(&import, "CD")], &[0.3]).is_ok());
 }
 
+/// The switches are FMI 2.0 Integers in the XML (libcosim ignores Enumerations), and the host
+/// still knows their items by name from the description's annotations: exactly the model's
+/// own items (rocket3dof-model's enumerations are the reference). `after_impact = rest`, set
+/// by name, keeps doStep going past the impact; `end` ends the flight there.
+#[test]
+fn the_switches_are_integers_whose_items_the_host_knows_by_name() {
+    use apogee::variables::{Kind, Typed, Value};
+    use fmi::fmi2::schema::ScalarVariableElement;
+    use rocket3dof_model::vars::Enumerated;
+    use rocket3dof_model::{AfterImpact, DragModel, ThrustModel};
+
+    let import = import();
+    let fmu = Fmu::load(&default_path()).unwrap();
+    for (name, e) in [
+        ("thrust_model", ThrustModel::TYPE),
+        ("drag_model", DragModel::TYPE),
+        ("after_impact", AfterImpact::TYPE),
+    ] {
+        let v = import.model_description().model_variable_by_name(name);
+        assert!(
+            matches!(v.unwrap().elem, ScalarVariableElement::Integer(_)),
+            "{name} is an Integer in the XML"
+        );
+        let items = e.items.iter().map(|i| (i.name.to_string(), i.value));
+        let expected = Kind::Enumeration {
+            type_name: e.name.to_string(),
+            items: items.collect(),
+        };
+        assert_eq!(fmu.variables().get(name).unwrap().kind, expected, "{name}");
+    }
+    for (item, ends_at_impact) in [("end", true), ("rest", false)] {
+        let (switch, value) = fmu
+            .variables()
+            .resolve("after_impact", &Value::item(item))
+            .unwrap();
+        let Typed::Integer(value) = value else {
+            panic!("an item travels as an Integer")
+        };
+        let mut inst = import.instantiate_cs(item, false, false).unwrap();
+        inst.set_integer(&[switch], &[value]).unwrap();
+        inst.setup_experiment(None, 0.0, None).unwrap();
+        Common::enter_initialization_mode(&mut inst).unwrap();
+        Common::exit_initialization_mode(&mut inst).unwrap();
+        // The default rocket lands after about 110 s.
+        let step = inst.do_step(0.0, 200.0, true);
+        let mut landed = [0];
+        inst.get_boolean(&[vr(&import, "landed")], &mut landed)
+            .unwrap();
+        if ends_at_impact {
+            assert!(matches!(step, Err(Fmi2Error::Discard)), "{item}: {step:?}");
+        } else {
+            assert!(step.is_ok(), "{item}: {step:?}");
+            assert!(
+                inst.do_step(200.0, 10.0, true).is_ok(),
+                "{item}: still resting"
+            );
+            assert_eq!(real(&mut inst, &import, "h"), 0.0);
+        }
+        assert_eq!(landed[0], 1, "{item}: landed");
+    }
+}
+
 #[test]
 fn a_restored_state_continues_bit_identically() {
     let import = import();

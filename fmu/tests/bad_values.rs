@@ -80,7 +80,6 @@ fn values_for(v: &ModelVariable) -> Vec<f64> {
             .map(|x| *x as f64)
             .collect()
         }
-        Ty::Enumeration => vec![0.0, 1.0, 2.0, 3.0, 4.0, -1.0, i32::MAX as f64],
         Ty::Boolean => vec![0.0, 1.0],
     }
 }
@@ -90,9 +89,6 @@ fn values_for(v: &ModelVariable) -> Vec<f64> {
 fn declared_ok(v: &ModelVariable, x: f64) -> Option<bool> {
     if !x.is_finite() {
         return Some(false);
-    }
-    if v.ty == Ty::Enumeration {
-        return Some((1.0..=3.0).contains(&x));
     }
     let (min, max) = (
         v.min.unwrap_or(f64::NEG_INFINITY),
@@ -107,7 +103,7 @@ fn declared_ok(v: &ModelVariable, x: f64) -> Option<bool> {
 fn set_value(fmu: &Fmu, v: &ModelVariable, x: f64) -> Status {
     match v.ty {
         Ty::Real => fmu.set_real(v.vr, x),
-        Ty::Integer | Ty::Enumeration => fmu.set_integer(v.vr, x as i32),
+        Ty::Integer => fmu.set_integer(v.vr, x as i32),
         Ty::Boolean => fmu.set_boolean(v.vr, x != 0.0),
     }
 }
@@ -115,7 +111,7 @@ fn set_value(fmu: &Fmu, v: &ModelVariable, x: f64) -> Status {
 fn get_value(fmu: &Fmu, v: &ModelVariable) -> f64 {
     match v.ty {
         Ty::Real => fmu.get_real(v.vr).1,
-        Ty::Integer | Ty::Enumeration => fmu.get_integer(v.vr).1 as f64,
+        Ty::Integer => fmu.get_integer(v.vr).1 as f64,
         Ty::Boolean => fmu.get_boolean(v.vr).1 as f64,
     }
 }
@@ -184,7 +180,7 @@ fn try_before_initialization(v: &ModelVariable, x: f64) -> Outcome {
     let (s, msg) = fmu.checked(&what, || set_value(&fmu, v, x));
     match declared_ok(v, x) {
         Some(false) => assert_eq!(s, ERROR, "{what}: accepted outside its declared range"),
-        Some(true) if v.ty != Ty::Enumeration => {
+        Some(true) => {
             assert_eq!(s, OK, "{what}: refused inside its declared range: {msg}")
         }
         _ => {}

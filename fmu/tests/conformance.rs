@@ -377,9 +377,13 @@ fn cases() -> Vec<Case> {
         case("fmi2GetReal", "an Integer variable", Error, Same, |c| {
             get_reals(c, &[vr("table_n")]).0
         }),
-        case("fmi2GetReal", "an Enumeration variable", Error, Same, |c| {
-            get_reals(c, &[vr("thrust_model")]).0
-        }),
+        case(
+            "fmi2GetReal",
+            "a switch (thrust_model, an Integer)",
+            Error,
+            Same,
+            |c| get_reals(c, &[vr("thrust_model")]).0,
+        ),
         case("fmi2GetReal", "100,000 values", Ok, Same, |c| {
             let vrs: Vec<u32> = reals().into_iter().cycle().take(100_000).collect();
             let (s, out) = get_reals(c, &vrs);
@@ -391,11 +395,15 @@ fn cases() -> Vec<Case> {
         // fmi2GetInteger / fmi2GetBoolean / fmi2GetString -------------------------------------
         case(
             "fmi2GetInteger",
-            "every Integer and Enumeration variable",
+            "every Integer variable, the switches among them",
             Ok,
             Same,
             |c| {
-                let vrs = vrs_of(|v| matches!(v.ty, Ty::Integer | Ty::Enumeration));
+                let vrs = vrs_of(|v| v.ty == Ty::Integer);
+                assert!(
+                    vrs.contains(&vr("after_impact")),
+                    "the switches are Integers"
+                );
                 let mut out = vec![i32::MIN; vrs.len()];
                 let s =
                     unsafe { fmi2GetInteger(c.fmu.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
@@ -552,7 +560,7 @@ fn cases() -> Vec<Case> {
         }),
         case(
             "fmi2SetInteger",
-            "fixed enumeration thrust_model = 2",
+            "fixed switch thrust_model = 2 (table)",
             OkIn(I | N),
             Same,
             |c| c.fmu.set_integer(vr("thrust_model"), 2),

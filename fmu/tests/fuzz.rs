@@ -434,7 +434,7 @@ impl Host {
                 let mut out = vec![0i32; vrs.len()];
                 let (v, o) = pointers(vrs, &mut out, *null);
                 status = unsafe { fmi2GetInteger(c, v, vrs.len(), o) };
-                if may && *null == 0 && vr_ok(vrs, &[Ty::Integer, Ty::Enumeration]) {
+                if may && *null == 0 && vr_ok(vrs, &[Ty::Integer]) {
                     assert_eq!(status, OK);
                 }
             }

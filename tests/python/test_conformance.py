@@ -411,8 +411,6 @@ def test_instantiate_refusals_are_logged(lib, md):
 def battery_values(v) -> List[float]:
     if v.type == "Boolean":
         return [0, 1]
-    if v.type == "Enumeration":
-        return [0, 1, 2, 3, 4, -1]
     lo = float(v.min) if v.min is not None else None
     hi = float(v.max) if v.max is not None else None
     xs = [math.nan, math.inf, -math.inf, 0.0, -1.0, 1e300, -1e300, 5e-324]
@@ -432,8 +430,6 @@ def declared_ok(v, x) -> Optional[bool]:
     """Inside the XML's range? None at a bound an exclusive rule may refuse (0 < m0)."""
     if isinstance(x, float) and not math.isfinite(x):
         return False
-    if v.type == "Enumeration":
-        return 1 <= x <= 3
     lo = float(v.min) if v.min is not None else -math.inf
     hi = float(v.max) if v.max is not None else math.inf
     if x == lo:
@@ -465,7 +461,7 @@ def test_bad_value_battery(lib, md):
                 ok = declared_ok(v, x)
                 if ok is False:
                     assert s == ERROR, f"{v.name} = {x} accepted outside its declared range"
-                if ok is True and v.type != "Enumeration":
+                if ok is True:
                     assert s == OK, f"{v.name} = {x} refused inside its range: {h.log[n:]}"
                 if s != OK:
                     msg = " ".join(h.errors_since(n))

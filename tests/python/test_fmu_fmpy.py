@@ -204,7 +204,7 @@ PARAMETERS_REAL = ["m0", "m_fuel", "Isp", "t_burn", "S_ref", "d", "L", "CD", "CL
     + [f"a[{i}]" for i in range(1, 13)] + [f"b[{i}]" for i in range(1, 13)] \
     + [f"table_t[{k}]" for k in range(1, 65)] + [f"table_F[{k}]" for k in range(1, 65)]
 PARAMETERS_OTHER = {"skin_friction": "Boolean", "geopotential": "Boolean",
-                    "thrust_model": "Enumeration", "table_n": "Integer"}
+                    "thrust_model": "Integer", "table_n": "Integer"}
 OUTPUTS_REAL = ["h", "r", "V", "gamma", "vx", "vz", "m", "F", "D", "q", "rho", "mach", "accel",
                 "h_max", "t_apogee", "fuel_used", "fuel_remaining", "impulse", "negative_impulse"]
 
@@ -329,9 +329,27 @@ def test_fmu2slave_manual_loop(model_description, unzipdir):
     assert m == pytest.approx(expect["m"], abs=M_TOL_KG)
 
 
+SWITCHES = {"thrust_model": ["fourier", "table", "input"], "drag_model": ["constant", "mach_table"],
+            "after_impact": ["end", "rest"]}
+
+
+def test_switches_are_integers_with_their_items_annotated_and_described(rocket_fmu):
+    """The switches are FMI 2.0 Integers (libcosim ignores Enumerations): min and max are their
+    items' values, the description lists the items ("...: 1 = end, 2 = rest"), and the
+    VendorAnnotations give the same items by name, 1, 2, ... in the model's order."""
+    assert set(rocket_fmu.items) == set(SWITCHES)
+    for name, items in SWITCHES.items():
+        v = rocket_fmu.variable(name)
+        assert v.type == "Integer" and v.declaredType is None, name
+        assert (int(v.min), int(v.max), int(v.start)) == (1, len(items), 1), name
+        listed = ", ".join(f"{k} = {item}" for k, item in enumerate(items, start=1))
+        assert v.description.endswith(": " + listed), v.description
+        assert rocket_fmu.item_values(name) == {item: k for k, item in enumerate(items, start=1)}
+
+
 def test_enumeration_by_item_name(rocket_fmu):
     """thrust_model set by its item name: "input" is the reference's INPUT; with F_in = 0 the
-    rocket stays on the pad. An item the XML does not declare is refused by the harness."""
+    rocket stays on the pad. An item the annotations do not list is refused by the harness."""
     with rocket_fmu.instance() as inst:
         inst.initialize({"thrust_model": "input", "F_in": 0.0})
         assert inst.get("thrust_model") == INPUT

@@ -8,7 +8,7 @@ use std::io;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use rocket3dof_model::vars::{
-    self, Enumeration, Kind, Rule, Scalar, Type, Value, DISPLAY_UNITS, UNITS, VARIABLES,
+    self, Enumeration, Kind, Rule, Scalar, Type, Value, DISPLAY_UNITS, UNITS,
 };
 use rocket3dof_model::Params;
 
@@ -63,17 +63,45 @@ fn attributes(kind: Kind, ty: Type) -> (&'static str, &'static str, Option<&'sta
     }
 }
 
-/// The enumeration types of the table, each once, in order of first use.
-fn enumerations() -> Vec<&'static Enumeration> {
-    let mut out: Vec<&'static Enumeration> = Vec::new();
-    for v in VARIABLES {
-        if let Type::Enumeration(e) = v.ty {
-            if !out.iter().any(|o| o.name == e.name) {
-                out.push(e);
-            }
-        }
-    }
-    out
+// The model's enumerations (`thrust_model`, `drag_model`, `after_impact`) are written as
+// FMI 2.0 Integer variables, not as Enumerations: libcosim 0.11 (Open Simulation Platform)
+// ignores FMI 2.0 Enumeration variables altogether, so they could not be set there, while
+// every FMI 2.0 host sets an Integer. What an Enumeration would have said is kept twice:
+//
+// - for people and for hosts that only show the XML, in the variable itself: min and max
+//   of its items' values and the items in its description ("what happens at ground impact:
+//   1 = end, 2 = rest");
+// - for hosts that set items by name (the `apogee` CLI, the Python harness), in
+//   `<VendorAnnotations><Tool name="rocket3dof"><Enumerations>`: one `<Enumeration
+//   variable=".." name="..">` per variable with its `<Item name value description>`s, the
+//   shape of an FMI 2.0 Enumeration type. The standard's place for a tool's own data,
+//   ignored by every other host, and structured: a host reads items from it instead of
+//   parsing a description written for people. The XSD admits any one element in a Tool
+//   (hence the one `Enumerations` around them; fmpy's validator refuses a second element).
+//
+// The FMU itself still refuses a value that is no item with a message naming the items
+// (`vars::check`), and the model's table keeps `Type::Enumeration`: the FMI 3.0 description
+// declares real Enumerations.
+
+/// The tool name under which the description's VendorAnnotations hold the enumerations.
+pub const ANNOTATIONS_TOOL: &str = "rocket3dof";
+
+/// The scalars of the table whose type is an enumeration, with it.
+fn enumerated_scalars() -> impl Iterator<Item = (Scalar, &'static Enumeration)> {
+    vars::scalars().filter_map(|s| match s.var.ty {
+        Type::Enumeration(e) => Some((s, e)),
+        _ => None,
+    })
+}
+
+/// "1 = end, 2 = rest": an enumeration's items for a variable's description.
+fn item_list(e: &Enumeration) -> String {
+    let items: Vec<String> = e
+        .items
+        .iter()
+        .map(|i| format!("{} = {}", i.value, i.name))
+        .collect();
+    items.join(", ")
 }
 
 fn write(guid: &str) -> io::Result<String> {
@@ -115,7 +143,6 @@ fn write(guid: &str) -> io::Result<String> {
                 .with_attributes(co)
                 .write_empty()?;
             write_units(w)?;
-            write_types(w)?;
             w.create_element("LogCategories").write_inner_content(|w| {
                 for (name, description) in LOG_CATEGORIES {
                     w.create_element("Category")
@@ -132,6 +159,7 @@ fn write(guid: &str) -> io::Result<String> {
                     ("stepSize", step.as_str()),
                 ])
                 .write_empty()?;
+            write_annotations(w)?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
                     for s in vars::scalars() {
@@ -182,37 +210,52 @@ fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    w.create_element("TypeDefinitions")
+/// The enumerations of the Integer switches, for hosts that set them by item name (see
+/// the comment at [`ANNOTATIONS_TOOL`]).
+fn write_annotations(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("VendorAnnotations")
         .write_inner_content(|w| {
-            for e in enumerations() {
-                w.create_element("SimpleType")
-                    .with_attribute(("name", e.name))
-                    .write_inner_content(|w| {
-                        w.create_element("Enumeration").write_inner_content(|w| {
-                            for item in e.items {
-                                let value = item.value.to_string();
-                                w.create_element("Item")
-                                    .with_attributes([
-                                        ("name", item.name),
-                                        ("value", value.as_str()),
-                                        ("description", item.description),
-                                    ])
-                                    .write_empty()?;
-                            }
-                            Ok(())
-                        })?;
-                        Ok(())
-                    })?;
-            }
+            w.create_element("Tool")
+                .with_attribute(("name", ANNOTATIONS_TOOL))
+                .write_inner_content(|w| {
+                    w.create_element("Enumerations")
+                        .write_inner_content(write_annotated_enumerations)?;
+                    Ok(())
+                })?;
             Ok(())
         })?;
     Ok(())
 }
 
+fn write_annotated_enumerations(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    for (s, e) in enumerated_scalars() {
+        let variable = s.name();
+        w.create_element("Enumeration")
+            .with_attributes([("variable", variable.as_str()), ("name", e.name)])
+            .write_inner_content(|w| {
+                for item in e.items {
+                    let value = item.value.to_string();
+                    w.create_element("Item")
+                        .with_attributes([
+                            ("name", item.name),
+                            ("value", value.as_str()),
+                            ("description", item.description),
+                        ])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+    }
+    Ok(())
+}
+
 fn write_variable(w: &mut Writer<Vec<u8>>, s: Scalar) -> io::Result<()> {
     let v = s.var;
-    let (name, description) = (s.name(), s.description());
+    let name = s.name();
+    let description = match v.ty {
+        Type::Enumeration(e) => format!("{}: {}", s.description(), item_list(e)),
+        _ => s.description(),
+    };
     let vr = s.vr().to_string();
     let (causality, variability, initial) = attributes(v.kind, v.ty);
     let mut attrs = vec![
@@ -227,9 +270,9 @@ fn write_variable(w: &mut Writer<Vec<u8>>, s: Scalar) -> io::Result<()> {
     }
     let (element, mut inner): (&str, Vec<(&str, String)>) = match v.ty {
         Type::Real => ("Real", vec![]),
-        Type::Integer => ("Integer", vec![]),
+        // An FMI 2.0 Integer (see ANNOTATIONS_TOOL); min and max below.
+        Type::Integer | Type::Enumeration(_) => ("Integer", vec![]),
         Type::Boolean => ("Boolean", vec![]),
-        Type::Enumeration(e) => ("Enumeration", vec![("declaredType", e.name.to_string())]),
     };
     if let Some(unit) = v.unit {
         inner.push(("unit", unit.to_string()));
@@ -255,6 +298,12 @@ fn write_variable(w: &mut Writer<Vec<u8>>, s: Scalar) -> io::Result<()> {
         (Rule::Range { min, max, .. }, Type::Integer) => {
             inner.push(("min", (min as i64).to_string()));
             inner.push(("max", (max as i64).to_string()));
+        }
+        (_, Type::Enumeration(e)) => {
+            let values = e.items.iter().map(|i| i.value);
+            let (min, max) = (values.clone().min(), values.max());
+            inner.push(("min", min.expect("an enumeration has items").to_string()));
+            inner.push(("max", max.expect("an enumeration has items").to_string()));
         }
         _ => {}
     }
@@ -316,6 +365,66 @@ mod tests {
         }
         // The FMI 2.0 schema rejects an empty <Derivatives/>.
         assert!(!xml.contains("<Derivatives"));
+    }
+
+    /// The model's enumerations are FMI 2.0 Integers (libcosim ignores Enumerations) whose
+    /// min and max are their items' and whose description lists them; the items are in the
+    /// VendorAnnotations, with the value references unchanged.
+    #[test]
+    fn enumerations_are_integers_with_their_items_annotated() {
+        let xml = xml();
+        assert!(
+            !xml.contains("<TypeDefinitions"),
+            "no type is left to define"
+        );
+        assert!(!xml.contains("declaredType"));
+        let expected = [
+            (
+                "thrust_model",
+                18,
+                "ThrustModel",
+                "1 = fourier, 2 = table, 3 = input",
+            ),
+            (
+                "drag_model",
+                174,
+                "DragModel",
+                "1 = constant, 2 = mach_table",
+            ),
+            ("after_impact", 274, "AfterImpact", "1 = end, 2 = rest"),
+        ];
+        assert_eq!(enumerated_scalars().count(), expected.len());
+        for (name, vr, type_name, items) in expected {
+            let s = vars::by_name(name).unwrap();
+            assert_eq!(s.vr(), vr, "{name}: a value reference never changes");
+            let Type::Enumeration(e) = s.var.ty else {
+                panic!("{name} is an enumeration of the model");
+            };
+            let (min, max) = (e.items[0].value, e.items[e.items.len() - 1].value);
+            let variable = format!(
+                "<ScalarVariable name=\"{name}\" valueReference=\"{vr}\" description=\"{}: \
+                 {items}\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\">\n      \
+                 <Integer start=\"1\" min=\"{min}\" max=\"{max}\"/>",
+                s.description()
+            );
+            assert_eq!(xml.matches(&variable).count(), 1, "{name}:\n{variable}");
+            let mut annotation = format!("<Enumeration variable=\"{name}\" name=\"{type_name}\">");
+            for item in e.items {
+                annotation.push_str(&format!(
+                    "\n          <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
+                    item.name, item.value, item.description
+                ));
+            }
+            assert_eq!(xml.matches(&annotation).count(), 1, "{name}:\n{annotation}");
+        }
+        let tool = xml
+            .find("<Tool name=\"rocket3dof\">\n      <Enumerations>")
+            .expect("the annotations, in the one element a Tool may hold");
+        let (experiment, variables) = (
+            xml.find("<DefaultExperiment").unwrap(),
+            xml.find("<ModelVariables").unwrap(),
+        );
+        assert!(experiment < tool && tool < variables, "the XSD's order");
     }
 
     /// The reviewed copy in modelDescription/ must equal the generated XML. After a

@@ -275,7 +275,7 @@ impl Fmu {
         let v = var(name);
         match v.ty {
             Ty::Real => self.set_real(v.vr, x),
-            Ty::Integer | Ty::Enumeration => self.set_integer(v.vr, x as i32),
+            Ty::Integer => self.set_integer(v.vr, x as i32),
             Ty::Boolean => self.set_boolean(v.vr, x != 0.0),
         }
     }
@@ -389,12 +389,14 @@ impl Drop for Fmu {
 
 // The model description, read from the XML the host sees -----------------------------------
 
+/// The FMI 2.0 types the XML declares. The model's enumerations (thrust_model, drag_model,
+/// after_impact) are Integers there, with their items' min and max (libcosim ignores FMI 2.0
+/// Enumerations; fmu/description/src/xml.rs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Ty {
     Real,
     Integer,
     Boolean,
-    Enumeration,
 }
 
 #[derive(Clone, Debug)]
@@ -461,7 +463,6 @@ fn parse(xml: &str) -> Vec<ModelVariable> {
                 "Real" => Ty::Real,
                 "Integer" => Ty::Integer,
                 "Boolean" => Ty::Boolean,
-                "Enumeration" => Ty::Enumeration,
                 other => panic!("type {other}"),
             },
             causality: get(&head, "causality").unwrap_or("local".into()),

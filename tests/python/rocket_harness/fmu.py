@@ -33,6 +33,8 @@ from __future__ import annotations
 import itertools
 import shutil
 import tempfile
+import xml.etree.ElementTree as ET
+import zipfile
 from ctypes import byref
 from dataclasses import dataclass
 from typing import Callable, Dict, List, Mapping, Optional, Sequence
@@ -113,6 +115,22 @@ def callbacks() -> fmi2CallbackFunctions:
 # ---------------------------------------------------------------------------
 
 
+ANNOTATIONS_TOOL = "rocket3dof"  #: the VendorAnnotations tool that lists the switches' items
+
+
+def annotated_items(xml: bytes) -> Dict[str, Dict[str, int]]:
+    """{variable: {item name: value}} from the FMU's ``<VendorAnnotations><Tool
+    name="rocket3dof"><Enumerations><Enumeration variable=.. name=..><Item name=.. value=../>``:
+    the FMI 2.0 description declares the switches as Integers (libcosim ignores Enumerations)
+    and lists their items there (fmu/description/src/xml.rs)."""
+    root = ET.fromstring(xml)
+    out: Dict[str, Dict[str, int]] = {}
+    for tool in root.iterfind(f"VendorAnnotations/Tool[@name='{ANNOTATIONS_TOOL}']"):
+        for e in tool.iterfind("Enumerations/Enumeration"):
+            out[e.get("variable")] = {i.get("name"): int(i.get("value")) for i in e.iterfind("Item")}
+    return out
+
+
 class RocketFMU:
     """The FMU's model description and its extracted files; makes instances.
 
@@ -126,6 +144,8 @@ class RocketFMU:
         self.path = str(path)
         self.md = read_model_description(self.path)
         self.variables = {v.name: v for v in self.md.modelVariables}
+        with zipfile.ZipFile(self.path) as z:
+            self.items = annotated_items(z.read("modelDescription.xml"))
         self.model_identifier = self.md.coSimulation.modelIdentifier
         self._own_dir = unzipdir is None
         target = tempfile.mkdtemp(prefix="Rocket3DOF_") if self._own_dir else unzipdir
@@ -146,10 +166,20 @@ class RocketFMU:
         """The start value of a Real variable in the model description."""
         return float(self.variable(name).start)
 
+    def item_values(self, name: str) -> Dict[str, int]:
+        """{item name: value} of a switch: an Integer whose items the FMU's annotations list
+        (``after_impact``: ``{"end": 1, "rest": 2}``), or an FMI 2.0 Enumeration (as earlier
+        builds declared the switches); empty for any other variable."""
+        var = self.variable(name)
+        if var.type == "Enumeration":
+            return {item.name: int(item.value) for item in var.declaredType.items}
+        return dict(self.items.get(name, {}))
+
     def enum_value(self, name: str, value) -> int:
-        """The integer of an Enumeration value given by item name (``"table"``) or number."""
-        if isinstance(value, str):
-            items = {item.name: int(item.value) for item in self.variable(name).declaredType.items}
+        """The integer of a switch's value given by item name (``"table"``) or number (any
+        other Integer's value as a number)."""
+        items = self.item_values(name)
+        if isinstance(value, str) and items:
             try:
                 return items[value]
             except KeyError:
@@ -226,14 +256,13 @@ class Instance:
         return self.model.variable(name).valueReference
 
     def set(self, name: str, value) -> None:
-        """Set one variable by name: Real, Integer, Boolean, or Enumeration by item name or number."""
+        """Set one variable by name: Real, Integer, Boolean; a switch (an Integer with annotated
+        items, or an Enumeration) by item name or number."""
         var = self.model.variable(name)
         vr = [var.valueReference]
         if var.type == "Real":
             self.fmu.setReal(vr, [float(value)])
-        elif var.type == "Integer":
-            self.fmu.setInteger(vr, [int(value)])
-        elif var.type == "Enumeration":
+        elif var.type in ("Integer", "Enumeration"):
             self.fmu.setInteger(vr, [self.model.enum_value(name, value)])
         elif var.type == "Boolean":
             self.fmu.setBoolean(vr, [bool(value)])
