@@ -8,7 +8,8 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 #[derive(Parser)]
 #[command(version, about)]
 pub struct Cli {
-    /// The FMU to drive (default: the one this build packaged).
+    /// The FMU to drive, any FMI 2.0 build of Rocket3DOF (default: the one built into this
+    /// binary).
     #[arg(long, global = true)]
     pub fmu: Option<PathBuf>,
     #[command(subcommand)]

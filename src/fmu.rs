@@ -2,6 +2,7 @@
 //! up by name in its modelDescription.xml (the host never links the FMU's own code), and one
 //! flight per candidate restored from a snapshot taken after initialization.
 
+use std::io::Cursor;
 use std::path::{Path, PathBuf};
 
 use fmi::fmi2::import::Fmi2Import;
@@ -65,10 +66,23 @@ fn failed(name: &str, what: String, error: Fmi2Error) -> Error {
     }
 }
 
-/// The FMU built and packaged by this project's build.rs.
+/// Where this project's build.rs packaged the FMU in the build tree (`target/fmu/`): for
+/// the tests, benchmarks and examples of this repository, which run in it. The `apogee`
+/// binary never uses it (an installed binary has no build tree): without `--fmu` it flies
+/// [`EMBEDDED`].
 pub fn default_path() -> PathBuf {
     PathBuf::from(env!("ROCKET3DOF_FMU"))
 }
+
+/// The bytes of the .fmu that build.rs packaged for this build, embedded in the binary.
+///
+/// `cargo install` builds in a temporary directory and deletes it, so a path into the build
+/// tree would be dangling in an installed `apogee`. With the archive inside the binary,
+/// [`Fmu::embedded`] needs no file of its own at all: the `fmi` crate unpacks it from memory
+/// into a fresh temporary directory that it removes when the FMU is dropped, as it does for
+/// a .fmu read from a path; no cache to write, so no half-written file another process could
+/// see and nothing left behind.
+pub static EMBEDDED: &[u8] = include_bytes!(env!("ROCKET3DOF_FMU"));
 
 /// An unpacked FMU and its variables by name. Shared by all worker threads.
 pub struct Fmu {
@@ -82,9 +96,25 @@ unsafe impl Sync for Fmu {}
 unsafe impl Send for Fmu {}
 
 impl Fmu {
+    /// The FMU of a .fmu file (`--fmu PATH`): any FMI 2.0 build of Rocket3DOF.
     pub fn load(path: &Path) -> Result<Self> {
-        let load = |e: &dyn std::fmt::Display| Error::Load(format!("{}: {e}", path.display()));
-        let import: Fmi2Import = fmi::import::from_path(path).map_err(|e| load(&e))?;
+        Self::unpack(&path.display(), fmi::import::from_path(path))
+    }
+
+    /// The FMU this binary was built with ([`EMBEDDED`]).
+    pub fn embedded() -> Result<Self> {
+        Self::unpack(
+            &"the FMU built into apogee",
+            fmi::import::new(Cursor::new(EMBEDDED)),
+        )
+    }
+
+    fn unpack(
+        what: &dyn std::fmt::Display,
+        import: std::result::Result<Fmi2Import, fmi::Error>,
+    ) -> Result<Self> {
+        let load = |e: &dyn std::fmt::Display| Error::Load(format!("{what}: {e}"));
+        let import = import.map_err(|e| load(&e))?;
         let xml = std::fs::read_to_string(import.archive_path().join("modelDescription.xml"))
             .map_err(|e| load(&e))?;
         let variables = Variables::new(import.model_description(), &xml).map_err(|e| load(&e))?;

@@ -5,7 +5,7 @@ mod cli;
 
 use std::sync::Arc;
 
-use apogee::fmu::{self, default_path, Fmu};
+use apogee::fmu::{self, Fmu};
 use apogee::formulation::{DualThrust, Formulation, Fourier, FreeTable, COEFFICIENT_BOUND};
 use apogee::optimize::{self, Options, PathLimits};
 use apogee::simulate::{self, SeriesRequest};
@@ -22,8 +22,12 @@ fn main() {
 }
 
 fn run(cli: Cli) -> Result<(), String> {
-    let path = cli.fmu.unwrap_or_else(default_path);
-    let fmu = Arc::new(Fmu::load(&path).map_err(|e| e.to_string())?);
+    // Without --fmu, the FMU built into the binary: an installed apogee has no build tree.
+    let fmu = match &cli.fmu {
+        Some(path) => Fmu::load(path),
+        None => Fmu::embedded(),
+    };
+    let fmu = Arc::new(fmu.map_err(|e| e.to_string())?);
     match cli.command {
         Command::Optimize(args) => optimize(fmu, args),
         Command::Simulate(args) => simulate(&fmu, &args),
