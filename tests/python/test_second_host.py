@@ -65,3 +65,17 @@ def test_fmi_sim_flies_the_fmu_like_fmpy(fmu_path, tmp_path, case):
     assert abs(last["t_apogee"] - result["t_apogee"][-1]) < 1e-11
     assert abs(last["time"] - result["time"][-1]) < 1e-6, "both end at ground impact"
     assert last["h"] == 0.0
+
+
+def test_fmi_sim_sets_a_switch_by_its_number(fmu_path, tmp_path):
+    """The switches are FMI 2.0 Integers: fmi-sim sets after_impact = 2 (rest) by number and
+    flies past the impact (about 106 s) to its stop time, landed, to fmpy's apogee. (An item
+    name, `after_impact=rest`, it drops without a word: the flight then ends at the impact.)"""
+    start = {"after_impact": 2}
+    last = fly_fmi_sim(fmu_path, tmp_path, start)
+    result = simulate_fmu(fmu_path, stop_time=200, output_interval=0.1, start_values=start,
+                          output=["h_max", "landed"])
+    assert last["time"] == pytest.approx(200.0) and result["time"][-1] == pytest.approx(200.0)
+    assert last["landed"] is True and bool(result["landed"][-1])
+    assert last["h"] == 0.0
+    assert abs(last["h_max"] - result["h_max"][-1]) < 1e-8, (last["h_max"], result["h_max"][-1])
