@@ -172,9 +172,9 @@ fn flight() {
     set(c, "end_at_apogee", 1.0);
     init(c);
     checksum += fly(c, 1.0);
-    // Into the Error state (g = 1e-300: the mass flow overflows), refused calls, reset.
+    // Into the Error state (g0 = 1e-300: the mass flow overflows), refused calls, reset.
     unsafe { check(fmi2Reset(c), Status::Ok, "reset") };
-    set(c, "g", 1e-300);
+    set(c, "g0", 1e-300);
     init(c);
     unsafe {
         check(fmi2DoStep(c, 0.0, 1.0, 1), Status::Error, "into Error");
@@ -323,7 +323,7 @@ fn unfreed() {
                 set(c, "end_at_apogee", 1.0);
             }
             if k == 5 {
-                set(c, "g", 1e-300); // the mass flow overflows: Error
+                set(c, "g0", 1e-300); // the mass flow overflows: Error
             }
             unsafe { check(fmi2ExitInitializationMode(c), Status::Ok, "exit") };
             let (h, want) = match k {
