@@ -8,7 +8,7 @@ use std::io;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use rocket3dof_model::vars::{
-    self, Enumeration, Kind, Rule, Scalar, Type, Value, DISPLAY_UNITS, UNITS,
+    self, Enumeration, Kind, Rule, Scalar, Type, Value, DISPLAY_UNITS, UNITS, VARIABLES,
 };
 use rocket3dof_model::Params;
 
@@ -61,6 +61,19 @@ fn attributes(kind: Kind, ty: Type) -> (&'static str, &'static str, Option<&'sta
         Kind::Output if ty == Type::Real => ("output", "continuous", Some("calculated")),
         Kind::Output => ("output", "discrete", Some("calculated")),
     }
+}
+
+/// The enumeration types of the table, each once, in order of first use.
+fn enumerations() -> Vec<&'static Enumeration> {
+    let mut out: Vec<&'static Enumeration> = Vec::new();
+    for v in VARIABLES {
+        if let Type::Enumeration(e) = v.ty {
+            if !out.iter().any(|o| o.name == e.name) {
+                out.push(e);
+            }
+        }
+    }
+    out
 }
 
 // The model's enumerations (`thrust_model`, `drag_model`, `after_impact`) are written as
@@ -227,8 +240,13 @@ fn write_annotations(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
+/// One `Enumeration` per variable, by type in order of first use (each type is one
+/// variable's today).
 fn write_annotated_enumerations(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    for (s, e) in enumerated_scalars() {
+    let by_type = enumerations()
+        .into_iter()
+        .flat_map(|e| enumerated_scalars().filter(move |(_, of)| of.name == e.name));
+    for (s, e) in by_type {
         let variable = s.name();
         w.create_element("Enumeration")
             .with_attributes([("variable", variable.as_str()), ("name", e.name)])
