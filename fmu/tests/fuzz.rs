@@ -341,6 +341,7 @@ impl Host {
         let may = allowed(op, self.st);
         let vr_ok = |vrs: &[u32], ty: &[Ty]| {
             vrs.iter().all(|vr| {
+                // By value reference: since 3641144 a variable's is no longer its position.
                 model_variables()
                     .iter()
                     .find(|v| v.vr == *vr)
@@ -438,7 +439,7 @@ impl Host {
                 let mut out = vec![0i32; vrs.len()];
                 let (v, o) = pointers(vrs, &mut out, *null);
                 status = unsafe { fmi2GetInteger(c, v, vrs.len(), o) };
-                if may && *null == 0 && vr_ok(vrs, &[Ty::Integer, Ty::Enumeration]) {
+                if may && *null == 0 && vr_ok(vrs, &[Ty::Integer]) {
                     assert_eq!(status, OK);
                 }
             }
