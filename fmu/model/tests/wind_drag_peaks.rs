@@ -343,8 +343,9 @@ fn maxima_match_a_fine_sampling() {
     );
 }
 
-/// after_impact = rest: the flight stays at its impact point, every later advance reaches
-/// its time, the outputs do not change.
+/// after_impact = rest: the flight stays at its impact point, at rest (no speed, no
+/// forces), every later advance reaches its time, the outputs do not change; the impact's
+/// place, time and speed are those of the flight that ends there.
 #[test]
 fn rest_after_impact_keeps_the_impact() {
     let p = Params {
@@ -352,11 +353,19 @@ fn rest_after_impact_keeps_the_impact() {
         ..Params::default()
     };
     let ended = fly(&Params::default(), 1e-10);
+    let end = ended.outputs(&Params::default());
     let mut fl = Flight::new(&p);
     assert_eq!(fl.advance(&p, 1e-10, 1000.0), Ok(Outcome::Reached));
     assert!(fl.landed);
     let at_impact = fl.outputs(&p);
-    assert_eq!(at_impact, ended.outputs(&Params::default()));
+    let rest = (at_impact.r, at_impact.h_max, at_impact.t_impact, at_impact.v_impact);
+    assert_eq!(rest, (end.r, end.h_max, end.t_impact, end.v_impact));
+    assert_eq!(end.v_impact, end.v);
+    assert!(end.v > 300.0);
+    for x in [at_impact.v, at_impact.vx, at_impact.vz, at_impact.q, at_impact.mach] {
+        assert_eq!(x, 0.0);
+    }
+    assert_eq!((at_impact.d, at_impact.f, at_impact.accel), (0.0, 0.0, 0.0));
     assert_eq!(fl.advance(&p, 1e-10, 5000.0), Ok(Outcome::Reached));
     assert_eq!(fl.outputs(&p), at_impact);
     assert_eq!(at_impact.h, 0.0);
