@@ -31,7 +31,7 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 from rocket_harness.paths import require_fmu, require_fmu3
-from test_second_host import fmi_sim
+from rocket_harness.paths import fmi_sim
 
 # Every function of fmi3Functions.h (FMI 3.0.2), in the header's order.
 FMI3_FUNCTIONS = """
@@ -79,6 +79,9 @@ def test_fmpy_validates_the_fmi3_archive(fmu3):
     assert validate_fmu(fmu3) == []
 
 
+SWITCHES = ("thrust_model", "drag_model", "after_impact")
+
+
 def test_the_fmi3_variables_are_the_fmi2_ones(fmu2, fmu3):
     md2, md3 = read_model_description(fmu2), read_model_description(fmu3)
     assert md3.fmiVersion == "3.0"
@@ -94,7 +97,11 @@ def test_the_fmi3_variables_are_the_fmi2_ones(fmu2, fmu3):
         m = re.fullmatch(r"(\w+)\[(\d+)\]", v.name)
         name, k = (m.group(1), int(m.group(2))) if m else (v.name, 1)
         assert name in v3, name
-        assert v3[name].type == {"Real": "Float64", "Integer": "Int32"}.get(v.type, v.type), name
+        # The switches are FMI 2.0 Integers (for libcosim, which ignores Enumerations) and
+        # FMI 3.0 Enumerations.
+        want = "Enumeration" if name in SWITCHES else {"Real": "Float64",
+                                                        "Integer": "Int32"}.get(v.type, v.type)
+        assert v3[name].type == want, name
         if k == 1:
             assert v3[name].valueReference == v.valueReference, name
         lengths[name] = max(lengths.get(name, 0), k)

@@ -9,23 +9,13 @@ scripts/setup-tests installs it). A missing binary fails the test: CI installs i
 from __future__ import annotations
 
 import csv
-import os
-import shutil
 import subprocess
 from pathlib import Path
 
 import pytest
 from fmpy import simulate_fmu
 
-REPO = Path(__file__).resolve().parents[2]
-
-
-def fmi_sim() -> str:
-    for candidate in (os.environ.get("FMI_SIM"), shutil.which("fmi-sim"), REPO / ".tools/bin/fmi-sim"):
-        if candidate and Path(candidate).is_file():
-            return str(candidate)
-    pytest.fail("fmi-sim not found: run scripts/setup-tests (cargo install fmi-sim --root .tools)")
-
+from rocket_harness.paths import fmi_sim
 
 def fly_fmi_sim(fmu: str, tmp_path: Path, start: dict[str, float]) -> dict[str, float]:
     """Run fmi-sim's co-simulation to impact; return the last output row."""

@@ -54,3 +54,18 @@ def require_fmu3(repo: Path = REPO) -> Path:
             f"FMI 3.0 FMU not found at {path}. Build it with `cargo build --release` (it packages "
             f"target/fmu/{FMU3_NAME}) or set ROCKET_FMU3=/path/to/{FMU3_NAME}.")
     return path
+
+
+def fmi_sim() -> str:
+    """The second FMI host's binary: ``$FMI_SIM``, else ``fmi-sim`` on PATH, else
+    ``<repo>/.tools/bin/fmi-sim`` (where scripts/setup-tests installs it). Missing: a test
+    failure, not a skip (CI installs it)."""
+    import shutil
+
+    import pytest
+
+    for candidate in (os.environ.get("FMI_SIM"), shutil.which("fmi-sim"),
+                      REPO / ".tools" / "bin" / "fmi-sim"):
+        if candidate and Path(candidate).is_file():
+            return str(candidate)
+    pytest.fail("fmi-sim not found: run scripts/setup-tests (cargo install fmi-sim --root .tools)")
