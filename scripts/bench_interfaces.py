@@ -24,7 +24,9 @@ import statistics
 import time
 from pathlib import Path
 
-from fmpy import extract, simulate_fmu
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
 
 REPO = Path(__file__).resolve().parents[1]
 FMU2 = REPO / "target" / "fmu" / "Rocket3DOF.fmu"
@@ -39,6 +41,41 @@ def fly(unzipdir: str, fmi_type: str, **kwargs) -> float:
     result = simulate_fmu(unzipdir, fmi_type=fmi_type, stop_time=STOP, output=["h_max"],
                           **kwargs)
     return float(result[-1]["h_max"])
+
+
+def flight_loop(unzipdir: str, version: int, flights: int) -> tuple[float, float]:
+    """The flight alone: one instance kept alive, per flight fmi?Reset, initialization and one
+    communication step to the impact, then h_max read (what an optimizer or a campaign does);
+    the median time per flight over `flights`, and h_max."""
+    md = read_model_description(unzipdir)
+    vr = {v.name: v.valueReference for v in md.modelVariables}["h_max"]
+    ident = md.coSimulation.modelIdentifier
+    cls = FMU2Slave if version == 2 else FMU3Slave
+    fmu = cls(guid=md.guid if version == 2 else md.instantiationToken, unzipDirectory=unzipdir,
+              modelIdentifier=ident, instanceName="bench")
+    fmu.instantiate()
+    times, h_max = [], None
+    for _ in range(flights):
+        t0 = time.perf_counter()
+        fmu.reset()
+        if version == 2:
+            fmu.setupExperiment(tolerance=1e-8, startTime=0.0)
+            fmu.enterInitializationMode()
+            fmu.exitInitializationMode()
+            try:
+                fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=STOP)
+            except Exception:  # fmi2Discard at the impact
+                pass
+            h_max = fmu.getReal([vr])[0]
+        else:
+            fmu.enterInitializationMode(tolerance=1e-8, startTime=0.0)
+            fmu.exitInitializationMode()
+            fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=STOP)
+            h_max = fmu.getFloat64([vr])[0]
+        times.append(time.perf_counter() - t0)
+    fmu.terminate()
+    fmu.freeInstance()
+    return statistics.median(times), h_max
 
 
 def timed(repeats: int, fn) -> tuple[float, float]:
@@ -94,9 +131,21 @@ def main() -> None:
         r["ratio"] = r["wall_s"] / base
         print(f"  {r['name']:50s} {r['wall_s'] * 1e3:8.2f} ms  {r['ratio']:6.2f}x  "
               f"h_max error {r['error_m']:+.2e} m")
+    loops = []
+    for version in sorted(dirs):
+        wall, h_max = flight_loop(dirs[version], version, 20 * args.repeats)
+        loops.append({"name": f"FMI {version}.0 co-simulation, instance kept, rel_tol 1e-8",
+                      "wall_s": wall, "h_max": h_max, "error_m": h_max - reference})
+    print(f"the flight alone (one instance, reset + initialize + one doStep + get, median of "
+          f"{20 * args.repeats}):")
+    for r in loops:
+        r["ratio"] = r["wall_s"] / loops[0]["wall_s"]
+        print(f"  {r['name']:50s} {r['wall_s'] * 1e6:8.1f} us  {r['ratio']:6.2f}x  "
+              f"h_max error {r['error_m']:+.2e} m")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps({"reference_h_max": reference, "rows": rows}, indent=1))
+        args.json.write_text(json.dumps({"reference_h_max": reference, "rows": rows,
+                                         "flight_loop": loops}, indent=1))
 
 
 if __name__ == "__main__":
