@@ -70,6 +70,10 @@ pub struct DispersionArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Go on with an interrupted campaign: keep the complete rows of its CSV (checked to be
+    /// this campaign's first samples) and fly only the samples missing.
+    #[arg(long)]
+    pub resume: bool,
 }
 
 #[derive(Args)]

@@ -206,6 +206,7 @@ fn dispersion(fmu: &Arc<Fmu>, args: DispersionArgs) -> Result<(), String> {
         samples: args.samples,
         seed: args.seed,
         from_csv: args.from_csv,
+        resume: args.resume,
     };
     let out = dispersion::Files {
         csv: args.csv.unwrap_or_else(|| args.out.join("dispersion.csv")),
@@ -215,8 +216,42 @@ fn dispersion(fmu: &Arc<Fmu>, args: DispersionArgs) -> Result<(), String> {
         plots: args.out,
     };
     let quiet = args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr());
-    let summary =
-        dispersion::campaign(fmu, &plan, args.workers.unwrap_or_else(cores), quiet, &out)?;
-    print!("{summary}");
+    dispersion::stop_on_ctrl_c()?;
+    let workers = args.workers.unwrap_or_else(cores);
+    match dispersion::campaign(fmu, &plan, workers, quiet, &out, &dispersion::STOP)? {
+        dispersion::Ended::Done(summary) => print!("{summary}"),
+        dispersion::Ended::Interrupted {
+            written,
+            total,
+            csv,
+        } => {
+            eprintln!(
+                "interrupted: {written} of {total} samples written to {} (the header and \
+                 complete rows; no JSON or plots yet). To fly the other {}, run the same \
+                 command with --resume:\n  {}",
+                csv.display(),
+                total - written,
+                resume_command()
+            );
+            std::process::exit(130);
+        }
+    }
     Ok(())
+}
+
+/// This command line with `--resume` (shell-quoted where needed).
+fn resume_command() -> String {
+    let quote = |a: String| {
+        let plain = |c: char| c.is_ascii_alphanumeric() || "-_./=,:+@%".contains(c);
+        if !a.is_empty() && a.chars().all(plain) {
+            a
+        } else {
+            format!("'{}'", a.replace('\'', "'\\''"))
+        }
+    };
+    let mut words: Vec<String> = std::env::args().map(quote).collect();
+    if !words.iter().any(|w| w == "--resume") {
+        words.push("--resume".into());
+    }
+    words.join(" ")
 }

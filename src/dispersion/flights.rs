@@ -1,9 +1,10 @@
 //! Flying a campaign: one FMU instance per worker thread, every sample a fresh flight from
 //! fmi2Reset to ground impact.
 
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc::channel;
-use std::sync::Arc;
+use std::sync::{Arc, Condvar, Mutex};
 
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::Fmi2Error;
@@ -11,7 +12,7 @@ use fmi::fmi2::Fmi2Error;
 use crate::fmu::{self, Fmu};
 use crate::variables::Value;
 
-use super::samples::Samples;
+use super::samples::Source;
 
 /// What one flight to ground impact gives.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -129,35 +130,77 @@ pub struct Flown {
 
 /// Samples per job a worker takes at a time.
 const CHUNK: usize = 64;
+/// How far past the first sample not yet handed on a worker may fly: the reorder buffer
+/// never holds more than this many flights, however unevenly the workers go.
+const WINDOW: usize = 64 * CHUNK;
 
-/// Fly every sample on `workers` threads (one instance each); the results in the samples'
-/// order. `progress` is told of each finished flight.
-pub fn fly_all(
+/// Fly the samples `range` of `source` on `workers` threads (one instance each) and hand
+/// every flight to `sink` in the samples' order, as soon as it and all before it are flown:
+/// workers may finish out of order, and a small reorder buffer keyed by the sample's index
+/// (at most [`WINDOW`] flights) puts them back in order. `progress` is told of each flight.
+///
+/// When `stop` is set (Ctrl-C), the workers end after the flight in progress, and the
+/// flights handed on are those of an unbroken run of samples from `range.start`: the
+/// return value is how many. An error of `sink` stops the campaign too, and is returned.
+#[allow(clippy::too_many_arguments)]
+pub fn fly_in_order(
     fmu: &Arc<Fmu>,
     base: &[(String, Value)],
-    samples: &Samples,
+    source: &Source,
+    range: std::ops::Range<usize>,
     workers: usize,
+    stop: &AtomicBool,
     progress: &indicatif::ProgressBar,
-) -> Result<Vec<Flown>, String> {
-    let n = samples.rows.len();
-    let next = AtomicUsize::new(0);
-    let (tx, rx) = channel::<(usize, Result<Outcome, String>)>();
-    let mut results: Vec<Option<Result<Outcome, String>>> = vec![None; n];
-    std::thread::scope(|s| -> Result<(), String> {
+    mut sink: impl FnMut(Flown) -> Result<(), String>,
+) -> Result<usize, String> {
+    let (first, end) = (range.start, range.end.min(source.len()));
+    if first >= end {
+        return Ok(0);
+    }
+    let next = AtomicUsize::new(first);
+    // The first sample not yet handed to `sink`, for the workers to wait on.
+    let handed = (Mutex::new(first), Condvar::new());
+    let halt = AtomicBool::new(false);
+    let stopped = || stop.load(Ordering::Relaxed) || halt.load(Ordering::Relaxed);
+    let (tx, rx) = channel::<(usize, Flown)>();
+    std::thread::scope(|s| -> Result<usize, String> {
         let mut handles = Vec::new();
-        for _ in 0..workers.max(1).min(n.max(1)) {
+        for _ in 0..workers.max(1).min(end - first) {
             let tx = tx.clone();
-            let next = &next;
+            let (next, handed, stopped) = (&next, &handed, &stopped);
             handles.push(s.spawn(move || -> Result<(), String> {
-                let mut flyer = ImpactFlyer::new(fmu, base, &samples.names)?;
+                let mut flyer = ImpactFlyer::new(fmu, base, source.names())?;
                 loop {
                     let start = next.fetch_add(CHUNK, Ordering::Relaxed);
-                    if start >= n {
+                    if start >= end {
                         return Ok(());
                     }
-                    for i in start..(start + CHUNK).min(n) {
-                        let r = flyer.fly(&samples.rows[i].1);
-                        if tx.send((i, r)).is_err() {
+                    // Chunks are taken in order, so the worker with the lowest one never
+                    // waits here: the others wait for it.
+                    let mut h = handed.0.lock().expect("no panic holds the lock");
+                    while start + CHUNK > *h + WINDOW {
+                        if stopped() {
+                            return Ok(());
+                        }
+                        h = handed
+                            .1
+                            .wait_timeout(h, std::time::Duration::from_millis(50))
+                            .expect("no panic holds the lock")
+                            .0;
+                    }
+                    drop(h);
+                    for i in start..(start + CHUNK).min(end) {
+                        if stopped() {
+                            return Ok(());
+                        }
+                        let (sample, values) = source.row(i);
+                        let result = flyer.fly(&values);
+                        let flown = Flown {
+                            sample,
+                            values,
+                            result,
+                        };
+                        if tx.send((i, flown)).is_err() {
                             return Ok(());
                         }
                     }
@@ -165,23 +208,35 @@ pub fn fly_all(
             }));
         }
         drop(tx);
-        for (i, r) in rx {
-            results[i] = Some(r);
+        let mut pending = BTreeMap::new();
+        let mut at = first;
+        let mut failure = None;
+        for (i, flown) in rx {
             progress.inc(1);
+            if failure.is_some() {
+                continue;
+            }
+            pending.insert(i, flown);
+            let before = at;
+            while let Some(flown) = pending.remove(&at) {
+                if let Err(e) = sink(flown) {
+                    failure = Some(e);
+                    halt.store(true, Ordering::Relaxed);
+                    break;
+                }
+                at += 1;
+            }
+            if at != before {
+                *handed.0.lock().expect("no panic holds the lock") = at;
+                handed.1.notify_all();
+            }
         }
         for h in handles {
             h.join().map_err(|_| "a worker panicked".to_string())??;
         }
-        Ok(())
-    })?;
-    Ok(samples
-        .rows
-        .iter()
-        .zip(results)
-        .map(|((sample, values), r)| Flown {
-            sample: *sample,
-            values: values.clone(),
-            result: r.unwrap_or_else(|| Err("not flown".into())),
-        })
-        .collect())
+        match failure {
+            Some(e) => Err(e),
+            None => Ok(at - first),
+        }
+    })
 }

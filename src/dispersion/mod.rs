@@ -9,25 +9,34 @@
 //!   needs, and it costs a few microseconds against the tens of a flight.
 //! - A sample the FMU refuses (a dispersed `m_fuel` at or above `m0`, a value out of its
 //!   range) is recorded with the reason and the campaign goes on.
+//! - Rows go to the CSV as they are flown, in the samples' order, and memory stays flat
+//!   (two f64 a sample for the statistics): Ctrl-C leaves the header and complete rows, and
+//!   `--resume` flies only the samples missing, to the same rows as a campaign flown at once.
 
 //!
 //! - `samples`: the dispersed parameters and the draws, or the rows of a CSV;
 //! - `flights`: the flights, on every core;
-//! - `results`: the CSV, the statistics, the JSON, the plots.
+//! - `results`: the CSV's rows, the statistics, the JSON, the plots;
+//! - `stream`: the CSV written as it is flown, and read back to resume.
 
 mod flights;
 mod results;
 mod samples;
+mod stream;
 
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
 use crate::fmu::Fmu;
 use crate::variables::Value;
 
-pub use flights::{fly_all, Flown, ImpactFlyer, Outcome};
-pub use results::{csv, json, plots, report, Report, RESULT_COLUMNS};
+pub use flights::{fly_in_order, Flown, ImpactFlyer, Outcome};
+pub use results::{
+    csv, csv_header, csv_row, json, plots, report, Report, Run, Tally, RESULT_COLUMNS,
+};
 pub use samples::{
-    draw, from_csv, nominal, parse_sigma, parse_uniform, Dispersed, Samples, Spread,
+    draw, from_csv, nominal, parse_sigma, parse_uniform, Dispersed, Draws, Samples, Source, Spread,
 };
 
 /// What a campaign flies: the base set-up (vehicle file, `--set`), and either draws of the
@@ -40,6 +49,9 @@ pub struct Plan {
     pub samples: usize,
     pub seed: u64,
     pub from_csv: Option<std::path::PathBuf>,
+    /// Go on with the campaign whose (interrupted) CSV is at `Files::csv`: check it is this
+    /// campaign's, keep its complete rows and fly only the samples missing.
+    pub resume: bool,
 }
 
 /// Where a campaign writes.
@@ -49,15 +61,48 @@ pub struct Files {
     pub plots: std::path::PathBuf,
 }
 
-/// Run a campaign: check the plan, fly the nominal flight and every sample, write the CSV,
-/// the JSON and the plots; the summary for standard output.
+/// How a campaign ended.
+pub enum Ended {
+    /// Every sample flown: the summary for standard output.
+    Done(String),
+    /// Stopped (Ctrl-C) with the first `written` of `total` samples in the CSV, which holds
+    /// the header and complete rows only.
+    Interrupted {
+        written: usize,
+        total: usize,
+        csv: PathBuf,
+    },
+}
+
+/// Set by Ctrl-C (SIGINT; SIGTERM too): a campaign then stops after the flights in progress.
+pub static STOP: AtomicBool = AtomicBool::new(false);
+
+/// Make Ctrl-C stop a campaign cleanly (it sets [`STOP`]); a second Ctrl-C exits at once,
+/// which may leave a piece of a row at the CSV's end (`--resume` drops it).
+pub fn stop_on_ctrl_c() -> Result<(), String> {
+    ctrlc::set_handler(|| {
+        if STOP.swap(true, Ordering::SeqCst) {
+            eprintln!("\ninterrupted again: exiting at once");
+            std::process::exit(130);
+        }
+        eprintln!(
+            "\ninterrupted: stopping after the flights in progress (Ctrl-C again to exit at once)"
+        );
+    })
+    .map_err(|e| format!("cannot handle Ctrl-C: {e}"))
+}
+
+/// Run a campaign: check the plan, fly the nominal flight and every sample (or, resuming,
+/// the samples the CSV lacks), write the CSV as the samples are flown, then the JSON and
+/// the plots. `stop` ends it early ([`Ended::Interrupted`]), with no JSON or plots.
 pub fn campaign(
     fmu: &Arc<Fmu>,
     plan: &Plan,
     workers: usize,
     quiet: bool,
     files: &Files,
-) -> Result<String, String> {
+    stop: &AtomicBool,
+) -> Result<Ended, String> {
     let mut dispersed = Vec::new();
     for arg in &plan.sigma {
         dispersed.push(parse_sigma(arg)?);
@@ -65,12 +110,12 @@ pub fn campaign(
     for arg in &plan.uniform {
         dispersed.push(parse_uniform(arg)?);
     }
-    let (samples, seed) = match &plan.from_csv {
+    let (source, seed) = match &plan.from_csv {
         Some(path) => {
             let text =
                 std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
             let samples = from_csv(&text, fmu).map_err(|e| format!("{}: {e}", path.display()))?;
-            (samples, None)
+            (Source::Given(samples), None)
         }
         None => {
             if dispersed.is_empty() {
@@ -86,21 +131,14 @@ pub fn campaign(
             let names: Vec<String> = dispersed.iter().map(|d| d.name.clone()).collect();
             unused_by_the_vehicle(&plan.base, &names)?;
             let x0 = nominal(fmu, &plan.base, &names)?;
-            (
-                draw(&dispersed, &x0, plan.samples, plan.seed),
-                Some(plan.seed),
-            )
+            let draws = Draws::new(&dispersed, &x0, plan.seed);
+            let n = plan.samples;
+            (Source::Drawn { names, draws, n }, Some(plan.seed))
         }
     };
     let nominal_flight = ImpactFlyer::new(fmu, &plan.base, &[])?
         .fly(&[])
         .map_err(|e| format!("the nominal vehicle does not fly: {e}"))?;
-    let bar = progress(samples.rows.len() as u64, quiet);
-    let started = std::time::Instant::now();
-    let flown = fly_all(fmu, &plan.base, &samples, workers, &bar)?;
-    let wall_s = started.elapsed().as_secs_f64();
-    bar.finish_and_clear();
-    let r = report(&flown);
     for dir in [
         files.csv.parent(),
         files.json.parent(),
@@ -112,11 +150,113 @@ pub fn campaign(
     {
         crate::output::create_dir(dir)?;
     }
-    crate::output::write(&files.csv, &csv(&samples.names, &flown))?;
-    let json = json(&r, seed, wall_s, &nominal_flight, &dispersed, &flown);
+    let header = csv_header(source.names());
+    let mut tally = Tally::default();
+    let (resumed, mut writer) = if plan.resume && files.csv.exists() {
+        let prefix = stream::read_prefix(&files.csv, &header, &source, seed, &mut tally)?;
+        if let Some(last) = &prefix.last {
+            same_flight(fmu, &plan.base, &source, prefix.rows - 1, last, &files.csv)?;
+        }
+        if !quiet && prefix.dropped > 0 {
+            eprintln!(
+                "{}: dropped an incomplete last line ({} bytes)",
+                files.csv.display(),
+                prefix.dropped
+            );
+        }
+        (
+            prefix.rows,
+            stream::RowWriter::append(&files.csv, prefix.len)?,
+        )
+    } else {
+        if plan.resume {
+            eprintln!(
+                "nothing to resume at {}: the campaign starts at sample 1",
+                files.csv.display()
+            );
+        }
+        (0, stream::RowWriter::create(&files.csv, &header)?)
+    };
+    let total = source.len();
+    let bar = progress(total as u64, quiet);
+    bar.set_position(resumed as u64);
+    let started = std::time::Instant::now();
+    let flown = fly_in_order(
+        fmu,
+        &plan.base,
+        &source,
+        resumed..total,
+        workers,
+        stop,
+        &bar,
+        |f| {
+            tally.add(&f);
+            writer.push(&f)
+        },
+    );
+    // Whatever happened, the rows handed on go to the file.
+    let flushed = writer.flush();
+    let flown = flown?;
+    flushed?;
+    let wall_s = started.elapsed().as_secs_f64();
+    bar.finish_and_clear();
+    if resumed + flown < total {
+        return Ok(Ended::Interrupted {
+            written: resumed + flown,
+            total,
+            csv: files.csv.clone(),
+        });
+    }
+    let run = Run {
+        wall_s,
+        flown,
+        resumed,
+    };
+    let r = report(&tally);
+    let json = json(&r, seed, &run, &nominal_flight, &dispersed, &tally);
     crate::output::write_json(&files.json, &json)?;
-    plots(&files.plots, &flown, &nominal_flight)?;
-    Ok(summary_text(&r, wall_s, workers, &nominal_flight, files))
+    plots(&files.plots, &tally, &nominal_flight)?;
+    Ok(Ended::Done(summary_text(
+        &r,
+        &run,
+        workers,
+        &nominal_flight,
+        files,
+    )))
+}
+
+/// Fly the last row an interrupted run wrote again: the same results to the digit, or the
+/// vehicle, its `--set` or the FMU are not those of that run and the rows would mix two
+/// campaigns.
+fn same_flight(
+    fmu: &Arc<Fmu>,
+    base: &[(String, Value)],
+    source: &Source,
+    i: usize,
+    line: &str,
+    path: &std::path::Path,
+) -> Result<(), String> {
+    let (sample, values) = source.row(i);
+    let result = ImpactFlyer::new(fmu, base, source.names())?.fly(&values);
+    let mut again = String::new();
+    csv_row(
+        &Flown {
+            sample,
+            values,
+            result,
+        },
+        &mut again,
+    );
+    if again.trim_end_matches('\n') != line {
+        return Err(format!(
+            "cannot resume from {}: its sample {sample} flies again to other results:\n  in the \
+             CSV: {line}\n  now:    {}\nthe vehicle, its --set or the FMU differ from the \
+             interrupted run's",
+            path.display(),
+            again.trim_end()
+        ));
+    }
+    Ok(())
 }
 
 /// A dispersed parameter that the vehicle does not use would change nothing, silently: the
@@ -158,21 +298,18 @@ fn progress(total: u64, quiet: bool) -> indicatif::ProgressBar {
     bar
 }
 
-fn summary_text(
-    r: &Report,
-    wall_s: f64,
-    workers: usize,
-    nominal: &Outcome,
-    files: &Files,
-) -> String {
+fn summary_text(r: &Report, run: &Run, workers: usize, nominal: &Outcome, files: &Files) -> String {
     use std::fmt::Write as _;
     let mut s = String::new();
+    let _ = write!(s, "{} flights ({} failed)", r.samples, r.failed);
+    if run.resumed > 0 {
+        let _ = write!(s, ", {} of them from the interrupted run,", run.resumed);
+    }
     let _ = writeln!(
         s,
-        "{} flights ({} failed) in {wall_s:.2} s on {workers} workers: {:.0} flights/s",
-        r.samples,
-        r.failed,
-        r.samples as f64 / wall_s
+        " in {:.2} s on {workers} workers: {:.0} flights/s",
+        run.wall_s,
+        run.flights_per_s()
     );
     let _ = writeln!(
         s,

@@ -23,41 +23,109 @@ pub const RESULT_COLUMNS: [&str; 7] = [
 /// sample has empty results and the FMU's reason in `error`. Numbers are written in Rust's
 /// shortest form that reads back to the same f64.
 pub fn csv(names: &[String], flown: &[Flown]) -> String {
+    let mut out = csv_header(names);
+    for f in flown {
+        csv_row(f, &mut out);
+    }
+    out
+}
+
+/// The CSV's header line, with its newline.
+pub fn csv_header(names: &[String]) -> String {
     let mut out = String::from("sample");
     for n in names.iter().map(String::as_str).chain(RESULT_COLUMNS) {
         out.push(',');
         out.push_str(n);
     }
     out.push('\n');
-    for f in flown {
-        out.push_str(&f.sample.to_string());
-        for v in &f.values {
-            out.push(',');
-            out.push_str(&v.to_string());
-        }
-        match &f.result {
-            Ok(o) => {
-                for v in [
-                    o.h_max,
-                    o.t_apogee,
-                    o.r_impact,
-                    o.t_impact,
-                    o.g_load_max,
-                    o.q_max,
-                ] {
-                    out.push(',');
-                    out.push_str(&v.to_string());
-                }
+    out
+}
+
+/// The start of a sample's row: its number and its values, each followed by a comma (what
+/// resuming a campaign checks against the draws).
+pub fn csv_sample(sample: u64, values: &[f64], out: &mut String) {
+    out.push_str(&sample.to_string());
+    for v in values {
+        out.push(',');
+        out.push_str(&v.to_string());
+    }
+    out.push(',');
+}
+
+/// A failure's reason as the CSV and the JSON hold it: on one line.
+fn reason(e: &str) -> String {
+    e.replace('\n', " ")
+}
+
+/// One sample's row, with its newline, appended to `out`.
+pub fn csv_row(f: &Flown, out: &mut String) {
+    csv_sample(f.sample, &f.values, out);
+    match &f.result {
+        Ok(o) => {
+            for v in [
+                o.h_max,
+                o.t_apogee,
+                o.r_impact,
+                o.t_impact,
+                o.g_load_max,
+                o.q_max,
+            ] {
+                out.push_str(&v.to_string());
                 out.push(',');
             }
-            Err(e) => {
-                out.push_str(",,,,,,,");
-                out.push_str(&crate::output::csv_field(&e.replace('\n', " ")));
-            }
         }
-        out.push('\n');
+        Err(e) => {
+            out.push_str(",,,,,,");
+            out.push_str(&crate::output::csv_field(&reason(e)));
+        }
     }
-    out
+    out.push('\n');
+}
+
+/// What the statistics, the JSON and the plots need of a campaign, gathered row by row as
+/// the rows are written: the counts, the first failures, and two f64 columns, `h_max` and
+/// `r_impact` of the samples that flew.
+///
+/// The percentiles need every value, and these two columns are all they need: 16 bytes a
+/// sample (32 MB for two million), against the hundreds of bytes of a row. Keeping them
+/// rather than reading them back from the CSV at the end costs no second pass over a file
+/// of hundreds of MB, and the values are the very f64 written (Rust's shortest form reads
+/// back to the same f64, which is also why a resumed campaign, whose first rows are read
+/// from its CSV, has the same statistics as one flown at once).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Tally {
+    pub samples: usize,
+    pub failed: usize,
+    pub h_max: Vec<f64>,
+    pub r_impact: Vec<f64>,
+    /// The first [`FAILURES_KEPT`] failures: sample and reason.
+    pub failures: Vec<(u64, String)>,
+}
+
+/// How many failures the JSON lists.
+pub const FAILURES_KEPT: usize = 20;
+
+impl Tally {
+    pub fn add(&mut self, f: &Flown) {
+        match &f.result {
+            Ok(o) => self.add_flight(o.h_max, o.r_impact),
+            Err(e) => self.add_failure(f.sample, &reason(e)),
+        }
+    }
+
+    pub fn add_flight(&mut self, h_max: f64, r_impact: f64) {
+        self.samples += 1;
+        self.h_max.push(h_max);
+        self.r_impact.push(r_impact);
+    }
+
+    pub fn add_failure(&mut self, sample: u64, reason: &str) {
+        self.samples += 1;
+        self.failed += 1;
+        if self.failures.len() < FAILURES_KEPT {
+            self.failures.push((sample, reason.to_string()));
+        }
+    }
 }
 
 /// The campaign's statistics.
@@ -68,35 +136,50 @@ pub struct Report {
     pub r_impact: Option<Summary>,
 }
 
-pub fn report(flown: &[Flown]) -> Report {
-    let ok: Vec<&Outcome> = flown
-        .iter()
-        .filter_map(|f| f.result.as_ref().ok())
-        .collect();
+pub fn report(tally: &Tally) -> Report {
     Report {
-        samples: flown.len(),
-        failed: flown.len() - ok.len(),
-        h_max: summarize(ok.iter().map(|o| o.h_max)),
-        r_impact: summarize(ok.iter().map(|o| o.r_impact)),
+        samples: tally.samples,
+        failed: tally.failed,
+        h_max: summarize(tally.h_max.iter().copied()),
+        r_impact: summarize(tally.r_impact.iter().copied()),
+    }
+}
+
+/// What one run of a campaign did: its wall time, the samples it flew, and those it took
+/// from the CSV of an interrupted run (`--resume`).
+#[derive(Clone, Copy, Debug)]
+pub struct Run {
+    pub wall_s: f64,
+    pub flown: usize,
+    pub resumed: usize,
+}
+
+impl Run {
+    pub fn flights_per_s(&self) -> f64 {
+        if self.wall_s > 0.0 {
+            self.flown as f64 / self.wall_s
+        } else {
+            0.0
+        }
     }
 }
 
 /// The JSON of a campaign: `samples`, `seed`, `wall_s`, `flights_per_s`, `failed`, the
-/// statistics of `h_max` and `r_impact`, the nominal flight, and the first failures'
-/// reasons.
+/// statistics of `h_max` and `r_impact`, the nominal flight, the first failures' reasons,
+/// and `resumed`, the samples read back from an interrupted run's CSV (`wall_s` and
+/// `flights_per_s` are this run's).
 pub fn json(
     r: &Report,
     seed: Option<u64>,
-    wall_s: f64,
+    run: &Run,
     nominal: &Outcome,
     dispersed: &[Dispersed],
-    flown: &[Flown],
+    tally: &Tally,
 ) -> serde_json::Value {
     let summary = |s: &Option<Summary>| s.map_or(serde_json::Value::Null, |s| s.json());
-    let failures: Vec<serde_json::Value> = flown
+    let failures: Vec<serde_json::Value> = tally
+        .failures
         .iter()
-        .filter_map(|f| f.result.as_ref().err().map(|e| (f.sample, e)))
-        .take(20)
         .map(|(k, e)| serde_json::json!({"sample": k, "error": e}))
         .collect();
     let parameters: Vec<serde_json::Value> = dispersed
@@ -109,8 +192,9 @@ pub fn json(
     serde_json::json!({
         "samples": r.samples,
         "seed": seed,
-        "wall_s": wall_s,
-        "flights_per_s": r.samples as f64 / wall_s,
+        "wall_s": run.wall_s,
+        "flights_per_s": run.flights_per_s(),
+        "resumed": run.resumed,
         "failed": r.failed,
         "h_max": summary(&r.h_max),
         "r_impact": summary(&r.r_impact),
@@ -125,23 +209,24 @@ pub fn json(
 
 /// The apogee histogram and the impact points (downrange against apogee), the nominal
 /// flight marked, as SVG in `dir`.
-pub fn plots(dir: &Path, flown: &[Flown], nominal: &Outcome) -> Result<(), String> {
-    let ok: Vec<&Outcome> = flown
-        .iter()
-        .filter_map(|f| f.result.as_ref().ok())
-        .collect();
-    let apogees: Vec<f64> = ok.iter().map(|o| o.h_max).collect();
+pub fn plots(dir: &Path, tally: &Tally, nominal: &Outcome) -> Result<(), String> {
+    let flew = tally.h_max.len();
     crate::plot::histogram(
         &dir.join("apogee_histogram.svg"),
-        &format!("apogee, {} flights", ok.len()),
+        &format!("apogee, {flew} flights"),
         "apogee h_max, m",
-        &apogees,
+        &tally.h_max,
         nominal.h_max,
     )?;
-    let points: Vec<(f64, f64)> = ok.iter().map(|o| (o.r_impact, o.h_max)).collect();
+    let points: Vec<(f64, f64)> = tally
+        .r_impact
+        .iter()
+        .copied()
+        .zip(tally.h_max.iter().copied())
+        .collect();
     crate::plot::scatter(
         &dir.join("impact_points.svg"),
-        &format!("impact points, {} flights", ok.len()),
+        &format!("impact points, {flew} flights"),
         ("downrange at impact r_impact, m", "apogee h_max, m"),
         &points,
         (nominal.r_impact, nominal.h_max),
@@ -184,7 +269,10 @@ mod tests {
             lines[2],
             "2,0.1,,,,,,,\"m_fuel = 40 kg must be less than m0, really\""
         );
-        let r = report(&flown);
+        let mut tally = Tally::default();
+        flown.iter().for_each(|f| tally.add(f));
+        let r = report(&tally);
         assert_eq!((r.samples, r.failed), (2, 1));
+        assert_eq!(tally.failures[0].0, 2);
     }
 }

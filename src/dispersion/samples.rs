@@ -95,26 +95,90 @@ impl SplitMix {
     }
 }
 
+/// The draws of a campaign, one sample at a time: sample k's values come from its own
+/// stream seeded by (seed, k), so any sample can be drawn alone, in any order, and a
+/// campaign of two million samples never holds them all.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Draws {
+    dispersed: Vec<Dispersed>,
+    nominal: Vec<f64>,
+    seed: u64,
+}
+
+impl Draws {
+    /// The draws of the dispersed parameters around `nominal` (one value per dispersed
+    /// parameter, in order).
+    pub fn new(dispersed: &[Dispersed], nominal: &[f64], seed: u64) -> Self {
+        Self {
+            dispersed: dispersed.to_vec(),
+            nominal: nominal.to_vec(),
+            seed,
+        }
+    }
+
+    /// Sample k's values (samples are numbered from 1).
+    pub fn values(&self, k: u64) -> Vec<f64> {
+        let mut g = SplitMix::new(self.seed, k);
+        self.dispersed
+            .iter()
+            .zip(&self.nominal)
+            .map(|(d, &x0)| match d.spread {
+                Spread::Normal(sigma) => x0 + sigma * g.normal(),
+                Spread::Uniform(lo, hi) => lo + (hi - lo) * g.unit(),
+            })
+            .collect()
+    }
+}
+
 /// `n` samples, numbered 1..=n, of the dispersed parameters around `nominal` (one value per
 /// dispersed parameter, in order).
 pub fn draw(dispersed: &[Dispersed], nominal: &[f64], n: usize, seed: u64) -> Samples {
-    let rows = (1..=n as u64)
-        .map(|k| {
-            let mut g = SplitMix::new(seed, k);
-            let values = dispersed
-                .iter()
-                .zip(nominal)
-                .map(|(d, &x0)| match d.spread {
-                    Spread::Normal(sigma) => x0 + sigma * g.normal(),
-                    Spread::Uniform(lo, hi) => lo + (hi - lo) * g.unit(),
-                })
-                .collect();
-            (k, values)
-        })
-        .collect();
+    let draws = Draws::new(dispersed, nominal, seed);
     Samples {
         names: dispersed.iter().map(|d| d.name.clone()).collect(),
-        rows,
+        rows: (1..=n as u64).map(|k| (k, draws.values(k))).collect(),
+    }
+}
+
+/// What a campaign flies, sample by sample: `n` draws numbered 1..=n, drawn when flown, or
+/// the rows of a CSV.
+pub enum Source {
+    Drawn {
+        names: Vec<String>,
+        draws: Draws,
+        n: usize,
+    },
+    Given(Samples),
+}
+
+impl Source {
+    pub fn names(&self) -> &[String] {
+        match self {
+            Source::Drawn { names, .. } => names,
+            Source::Given(s) => &s.names,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        match self {
+            Source::Drawn { n, .. } => *n,
+            Source::Given(s) => s.rows.len(),
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The `i`-th sample (from 0): its number and values.
+    pub fn row(&self, i: usize) -> (u64, Vec<f64>) {
+        match self {
+            Source::Drawn { draws, .. } => {
+                let k = i as u64 + 1;
+                (k, draws.values(k))
+            }
+            Source::Given(s) => s.rows[i].clone(),
+        }
     }
 }
 
@@ -215,6 +279,15 @@ mod tests {
         assert_eq!(a.rows[..10], b.rows[..]);
         assert_ne!(draw(&d, &[0.24, 196.5], 10, 8).rows, b.rows);
         assert_eq!(a.names, ["CD", "Isp"]);
+        let source = Source::Drawn {
+            names: a.names.clone(),
+            draws: Draws::new(&d, &[0.24, 196.5], 7),
+            n: 1000,
+        };
+        assert_eq!(source.len(), 1000);
+        for i in [0, 1, 499, 999] {
+            assert_eq!(source.row(i), a.rows[i], "sample {} drawn alone", i + 1);
+        }
     }
 
     #[test]
