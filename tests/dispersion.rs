@@ -218,3 +218,156 @@ fn bad_options_are_errors_that_say_why() {
         assert!(r.stderr.contains(needle), "{args}: {}", r.stderr);
     }
 }
+
+/// The campaign of the interruption test: long enough (seconds on two cores) to be
+/// interrupted once its CSV has rows, short enough for CI.
+const LONG: &str = "dispersion --quiet --samples 60000 --seed 21 --workers 2 --sigma CD=0.012 \
+                    --sigma Isp=2 --uniform m0=34.2,35.2 --uniform m_fuel=10,36";
+
+/// The JSON without what differs from run to run (wall time, rate, rows resumed).
+fn statistics(j: &serde_json::Value) -> serde_json::Value {
+    let mut j = j.clone();
+    for key in ["wall_s", "flights_per_s", "resumed"] {
+        j.as_object_mut().unwrap().remove(key);
+    }
+    j
+}
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_campaign_resumes_to_the_rows_of_one_flown_at_once() {
+    use std::process::{Command, Stdio};
+    let (whole, cut) = (scratch("dispersion-whole"), scratch("dispersion-cut"));
+    let args = |dir: &Path| common::words(&format!("{LONG} --out {}", dir.display()));
+    let csv = cut.join("dispersion.csv");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_apogee"))
+        .args(args(&cut))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // SIGINT once the CSV holds rows past its header (the rows are flushed every second).
+    let started = std::time::Instant::now();
+    while std::fs::read(&csv).map_or(0, |b| b.iter().filter(|&&c| c == b'\n').count()) < 2 {
+        assert!(
+            started.elapsed().as_secs() < 60,
+            "no rows in {}",
+            csv.display()
+        );
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the campaign ended early"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let kill = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{stderr}");
+    assert!(stderr.contains("--resume"), "says how to resume: {stderr}");
+    // A valid CSV: the header and complete rows, numbered from 1, fewer than the campaign's.
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.ends_with('\n'), "no half-written line");
+    let (header, rows) = read_csv(&csv);
+    assert_eq!(header.len(), 1 + 4 + 7);
+    assert!(
+        !rows.is_empty() && rows.len() < 60000,
+        "{} rows",
+        rows.len()
+    );
+    for (k, row) in rows.iter().enumerate() {
+        assert_eq!(row[0], (k + 1).to_string());
+        assert_eq!(row.len(), header.len(), "row {}: {row:?}", k + 1);
+        let (results, error) = (&row[5..11], &row[11]);
+        if error.is_empty() {
+            assert!(results.iter().all(|x| x.parse::<f64>().is_ok()), "{row:?}");
+        } else {
+            assert!(results.iter().all(String::is_empty), "{row:?}");
+        }
+    }
+    assert!(
+        stderr.contains(&format!("interrupted: {} of 60000", rows.len())),
+        "{stderr}"
+    );
+    // A process killed in the middle of a write leaves a piece of a row: --resume drops it.
+    let piece = format!("{},0.2", rows.len() + 1);
+    std::fs::write(&csv, format!("{text}{piece}")).unwrap();
+    let resumed = ok(&{
+        let mut a = args(&cut);
+        a.push("--resume".into());
+        a
+    });
+    assert!(resumed.contains("from the interrupted run"), "{resumed}");
+    ok(&args(&whole));
+    let read = |d: &Path| std::fs::read_to_string(d.join("dispersion.csv")).unwrap();
+    assert!(read(&whole) == read(&cut), "the same rows, byte for byte");
+    let (jw, jc) = (
+        json(&whole.join("dispersion.json")),
+        json(&cut.join("dispersion.json")),
+    );
+    assert_eq!(statistics(&jw), statistics(&jc));
+    assert_eq!(num(&jc, "resumed") as usize, rows.len());
+    assert!(num(&jw, "failed") > 0.0, "failures are resumed too");
+}
+
+#[test]
+fn resume_refuses_the_csv_of_another_campaign() {
+    let dir = scratch("dispersion-other");
+    let line = |seed: u32, extra: &str| {
+        common::words(&format!(
+            "dispersion --quiet --samples 50 --seed {seed} --sigma CD=0.012 --out {} {extra}",
+            dir.display()
+        ))
+    };
+    ok(&line(11, ""));
+    let csv = dir.join("dispersion.csv");
+    let before = std::fs::read(&csv).unwrap();
+    for (args, needle) in [
+        (line(12, "--resume"), "sample 1 of seed 12 is"),
+        (line(11, "--sigma Isp=2 --resume"), "its header is"),
+        (
+            line(11, "--set skin_friction=true --resume"),
+            "flies again to other results",
+        ),
+    ] {
+        let r = apogee(&args);
+        assert_ne!(r.status, 0, "{args:?}");
+        assert!(
+            r.stderr.contains("cannot resume") && r.stderr.contains(needle),
+            "{}",
+            r.stderr
+        );
+        assert_eq!(
+            std::fs::read(&csv).unwrap(),
+            before,
+            "the CSV is left as it was"
+        );
+    }
+    // Fewer samples than the CSV's rows: not this campaign either.
+    let r = apogee(&common::words(&format!(
+        "dispersion --quiet --samples 40 --seed 11 --sigma CD=0.012 --out {} --resume",
+        dir.display()
+    )));
+    assert_ne!(r.status, 0);
+    assert!(
+        r.stderr.contains("more rows than the campaign's 40"),
+        "{}",
+        r.stderr
+    );
+    // More samples: the campaign goes on from its 50 rows to the rows of one of 80.
+    let more = |d: &Path, extra: &str| {
+        ok(&common::words(&format!(
+            "dispersion --quiet --samples 80 --seed 11 --sigma CD=0.012 --out {} {extra}",
+            d.display()
+        )))
+    };
+    more(&dir, "--resume");
+    let at_once = scratch("dispersion-other-80");
+    more(&at_once, "");
+    let read = |d: &Path| std::fs::read_to_string(d.join("dispersion.csv")).unwrap();
+    assert_eq!(read(&dir), read(&at_once));
+}
