@@ -16,8 +16,9 @@ FMU once, keeps one fmpy instance, and flies its batches with fmi2Reset, the sam
 initialization and one fmi2DoStep to the impact. OUT_CSV has the columns of the Rust CLI's
 CSV: `sample`, the parameters, then `h_max`, `t_apogee`, `r_impact`, `t_impact`,
 `g_load_max`, `q_max`, `error` (a sample the FMU refuses has empty results and the FMU's
-reason). The FMU is the same library the CLI drives, so for the same samples `h_max` agrees
-to rounding.
+reason), in SAMPLES_CSV's order. The rows are written as the batches complete (each batch
+once every batch before it is done), so an interrupted run keeps its completed batches. The
+FMU is the same library the CLI drives, so for the same samples `h_max` agrees to rounding.
 
 `--workers N` starts a LocalCluster of N single-threaded worker processes on this machine;
 `--scheduler tcp://host:8786` uses a running cluster. On a cluster, every worker needs Python
@@ -153,14 +154,36 @@ def number(x) -> str:
     return repr(x) if isinstance(x, float) else str(x)
 
 
-def write_csv(path: Path, names: Sequence[str], rows) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f, lineterminator="\n")
-        w.writerow(["sample", *names, *RESULTS])
-        for k, values, result in rows:
-            res = [number(result[c]) if c in result else "" for c in RESULTS[:-1]]
-            w.writerow([k, *[number(v) for v in values], *res, result.get("error", "")])
+class RowWriter:
+    """OUT_CSV written as the batches complete: the header first, then each batch's rows as
+    soon as it and every batch before it are done (a batch that finishes early waits in
+    `pending`), flushed at once. An interrupted run keeps the rows of its completed batches,
+    in the input's order, each line complete."""
+
+    def __init__(self, path: Path, names: Sequence[str]):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self.file = open(path, "w", newline="")
+        self.csv = csv.writer(self.file, lineterminator="\n")
+        self.csv.writerow(["sample", *names, *RESULTS])
+        self.file.flush()
+        self.pending: Dict[int, list] = {}
+        self.next = 0  # the next batch to write
+        self.rows = 0
+        self.failed = 0
+
+    def batch_done(self, index: int, rows) -> None:
+        self.pending[index] = rows
+        while self.next in self.pending:
+            for k, values, result in self.pending.pop(self.next):
+                res = [number(result[c]) if c in result else "" for c in RESULTS[:-1]]
+                self.csv.writerow([k, *[number(v) for v in values], *res, result.get("error", "")])
+                self.rows += 1
+                self.failed += bool(result.get("error"))
+            self.next += 1
+        self.file.flush()
+
+    def close(self) -> None:
+        self.file.close()
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -174,7 +197,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--batch", type=int, default=2000, help="rows per Dask task")
     args = ap.parse_args(argv)
 
-    from dask.distributed import Client, LocalCluster
+    from dask.distributed import Client, LocalCluster, as_completed
 
     names, samples = read_samples(args.samples)
     fmu_bytes = args.fmu.read_bytes()
@@ -185,23 +208,28 @@ def main(argv: Sequence[str] | None = None) -> int:
         cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
                                dashboard_address=None)
         client = Client(cluster)
+    out = RowWriter(args.out, names)
+    started = time.perf_counter()
     try:
-        started = time.perf_counter()
         fmu_future = client.scatter(fmu_bytes, broadcast=True)
         batches = [samples[i:i + args.batch] for i in range(0, len(samples), args.batch)]
         futures = client.map(fly_batch, [fmu_future] * len(batches), [names] * len(batches),
                              batches, pure=False)
-        rows = [row for batch in client.gather(futures) for row in batch]
-        wall = time.perf_counter() - started
+        index = {f.key: i for i, f in enumerate(futures)}
+        for future in as_completed(futures):
+            out.batch_done(index[future.key], future.result())
+    except KeyboardInterrupt:
+        print(f"interrupted: {out.rows} of {len(samples)} rows written to {args.out} "
+              f"(the completed batches, in order)", file=sys.stderr)
+        return 130
     finally:
+        out.close()
         client.close()
         if cluster is not None:
             cluster.close()
-    rows.sort(key=lambda r: r[0])
-    write_csv(args.out, names, rows)
-    failed = sum(1 for _, _, r in rows if r.get("error"))
-    print(f"{len(rows)} flights ({failed} failed) in {wall:.2f} s: "
-          f"{len(rows) / wall:.0f} flights/s; wrote {args.out}")
+    wall = time.perf_counter() - started
+    print(f"{out.rows} flights ({out.failed} failed) in {wall:.2f} s: "
+          f"{out.rows / wall:.0f} flights/s; wrote {args.out}")
     return 0
 
 
