@@ -196,10 +196,10 @@ pub fn campaign(
     );
     // Whatever happened, the rows handed on go to the file.
     let flushed = writer.flush();
-    let flown = flown?;
-    flushed?;
     let wall_s = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
+    let flown = flown?;
+    flushed?;
     if resumed + flown < total {
         return Ok(Ended::Interrupted {
             written: resumed + flown,
