@@ -15,6 +15,11 @@ use super::types::{Component, Status};
 const MAGIC: u64 = 0x5233_444f_465f_4649; // "R3DOF_FI"
 
 /// What a component pointer points to.
+///
+/// `repr(C)` with the magic number first: the first 8 bytes of any handle of either FMI
+/// version are its magic number, so a pointer to the other version's handle is read within
+/// its allocation and refused (a Rust layout may put the field anywhere).
+#[repr(C)]
 pub struct Handle {
     magic: u64,
     pub instance: Instance,
@@ -38,10 +43,14 @@ impl Handle {
 /// The instance behind a component pointer, or None for NULL or a freed instance.
 ///
 /// # Safety
-/// `c` is NULL or a pointer from fmi2Instantiate.
+/// `c` is NULL or a pointer from fmi2Instantiate (or, refused here, from fmi3Instantiate*).
 pub unsafe fn handle<'a>(c: Component) -> Option<&'a mut Handle> {
-    let h = (c as *mut Handle).as_mut()?;
-    (h.magic == MAGIC).then_some(h)
+    if c.is_null() {
+        return None;
+    }
+    // Only the magic number is read before the handle is known to be one of ours.
+    let magic = std::ptr::read(c as *const u64);
+    (magic == MAGIC).then(|| &mut *(c as *mut Handle))
 }
 
 /// Run `body` for function `f` on the instance behind `c`. A NULL or freed instance is
@@ -49,7 +58,7 @@ pub unsafe fn handle<'a>(c: Component) -> Option<&'a mut Handle> {
 /// states do; a panic becomes fmi2Error, a log message and the Error state.
 ///
 /// # Safety
-/// `c` is NULL or a pointer from fmi2Instantiate.
+/// `c` is NULL or a pointer from fmi2Instantiate (or, refused here, from fmi3Instantiate*).
 pub unsafe fn guarded(
     c: Component,
     f: Function,

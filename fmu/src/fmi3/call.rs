@@ -18,6 +18,11 @@ use crate::fmi2::logger::Category;
 /// refused by the fmi3 functions of the same library (and the other way round).
 const MAGIC: u64 = 0x5233_444f_465f_4633; // "R3DOF_F3"
 
+///
+/// `repr(C)` with the magic number first: the first 8 bytes of any handle of either FMI
+/// version are its magic number, so a pointer to the other version's handle is read within
+/// its allocation and refused (a Rust layout may put the field anywhere).
+#[repr(C)]
 pub struct Handle {
     magic: u64,
     pub instance: Instance,
@@ -41,8 +46,12 @@ impl Handle {
 /// # Safety
 /// `c` is NULL or a pointer from an instantiate function of this library.
 pub unsafe fn handle<'a>(c: CInstance) -> Option<&'a mut Handle> {
-    let h = (c as *mut Handle).as_mut()?;
-    (h.magic == MAGIC).then_some(h)
+    if c.is_null() {
+        return None;
+    }
+    // Only the magic number is read before the handle is known to be one of ours.
+    let magic = std::ptr::read(c as *const u64);
+    (magic == MAGIC).then(|| &mut *(c as *mut Handle))
 }
 
 /// Run `body` for `f` on the instance behind `c`.
