@@ -7,7 +7,7 @@ use std::cell::RefCell;
 
 use crate::atmosphere::{layer_base, layer_of, LAYERS};
 use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
-use crate::hybrid::Milestone;
+use crate::hybrid::{Event, Milestone};
 use crate::integrator::{self, Step, Tolerance};
 use crate::params::{AfterImpact, DragModel, Params, ThrustModel, CD_TABLE_POINTS, WIND_POINTS};
 use crate::peaks::{self, Peaks};
@@ -186,26 +186,6 @@ impl StageRecord {
     fn commands(&self) -> [f64; integrator::STAGES] {
         self.forces.map(|f| f.map_or(0.0, |f| f.command))
     }
-}
-
-/// A state event: something changes where its function crosses zero.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Event {
-    Liftoff,
-    RailExit,
-    FlameOut,
-    /// Crossing into ISA layer `0`.
-    Layer(usize),
-    /// Crossing into wind profile segment `0`.
-    Wind(usize),
-    /// Crossing into CD table segment `0`.
-    Mach(usize),
-    /// The Fourier series crosses zero: the delivered thrust max(0, command) has a kink
-    /// there (and the sensitivities' right-hand side a jump), so a step ends on it.
-    ThrustZero,
-    Impact,
-    /// Only with `end_at_apogee`: elsewhere the apogee is located without ending a step.
-    Apogee,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -727,7 +707,9 @@ impl Flight {
         tangent::jump(&mut self.tangent.s, before, &after, &dtau);
     }
 
-    /// The earliest state event inside the step, as a fraction of the step.
+    /// The earliest state event inside the step, as a fraction of the step: the crossings of
+    /// `hybrid::Indicator`'s functions on the step's continuous extension, written out per
+    /// event for speed (see there).
     fn first_event(
         &self,
         p: &Params,
@@ -845,7 +827,7 @@ impl Flight {
         best
     }
 
-    fn apply(&mut self, p: &Params, event: Event, log: &mut impl FnMut(Milestone)) {
+    pub(crate) fn apply(&mut self, p: &Params, event: Event, log: &mut impl FnMut(Milestone)) {
         let t = self.t;
         match event {
             Event::Liftoff => {

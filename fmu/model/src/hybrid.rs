@@ -17,7 +17,7 @@
 //! cross zero; it takes its real value from the event at which it starts to apply.
 
 use crate::atmosphere::{layer_base, layer_of, LAYERS};
-use crate::dynamics::{self, Mode, Phase, State, M, N, VZ, X, Z};
+use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, VZ, X, Z};
 use crate::flight::Flight;
 use crate::params::{AfterImpact, DragModel, Params, ThrustModel};
 use crate::{aero, peaks, thrust, wind};
@@ -28,7 +28,15 @@ pub const STATES: usize = N;
 /// The variables that hold the states, in the state vector's order (`dynamics::X` ..).
 pub const STATE_NAMES: [&str; N] = ["r", "h", "vx", "vz", "m", "negative_impulse"];
 
-/// The event indicators, in the order a host receives them.
+/// The event indicators, in the order a host receives them, each with its function
+/// ([`Indicator::value`]), the direction of the crossing that is the event
+/// ([`Indicator::rising`]) and what the flight does then ([`Indicator::event`]: one
+/// [`Event`], whose action, sensitivity jump and log line `flight.rs` gives, for both
+/// interfaces). Model exchange hands the indicators to the host. Co-simulation looks for the
+/// same crossings on its own steps in `Flight::first_event`, written out per event rather than
+/// as a loop over these functions: the loop cost 7 % more instructions per flight (callgrind,
+/// 199,837 against 186,181). `fmu/model/tests/hybrid.rs` holds the two to the same events in
+/// the same order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Indicator {
     /// On the pad: thrust along the launch direction minus the weight's component, per kg.
@@ -37,10 +45,10 @@ pub enum Indicator {
     RailExit,
     /// While the motor may burn: propellant left (mass minus dry mass).
     FlameOut,
-    /// In free flight: height above the pad.
-    Impact,
     /// In free flight: vertical velocity.
     Apogee,
+    /// In free flight: height above the pad.
+    Impact,
     /// Off the pad: ISA altitude minus the next layer's base above.
     LayerAbove,
     /// Off the pad: ISA altitude minus the current layer's base.
@@ -57,13 +65,33 @@ pub enum Indicator {
     ThrustZero,
 }
 
+/// What happens at an event: the flight's discrete change (`Flight::apply`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Event {
+    Liftoff,
+    RailExit,
+    FlameOut,
+    /// Crossing into ISA layer `0`.
+    Layer(usize),
+    /// Crossing into wind profile segment `0`.
+    Wind(usize),
+    /// Crossing into CD table segment `0`.
+    Mach(usize),
+    /// The Fourier series crosses zero: the delivered thrust max(0, command) has a kink
+    /// there (and the sensitivities' right-hand side a jump), so a step ends on it.
+    ThrustZero,
+    Impact,
+    /// Only with `end_at_apogee`: elsewhere the apogee is noted without a change of mode.
+    Apogee,
+}
+
 impl Indicator {
     pub const ALL: [Indicator; 12] = [
         Indicator::Liftoff,
         Indicator::RailExit,
         Indicator::FlameOut,
-        Indicator::Impact,
         Indicator::Apogee,
+        Indicator::Impact,
         Indicator::LayerAbove,
         Indicator::LayerBelow,
         Indicator::WindAbove,
@@ -72,6 +100,95 @@ impl Indicator {
         Indicator::MachBelow,
         Indicator::ThrustZero,
     ];
+
+    /// Whether the event is the indicator's rising crossing (else its falling one); None for
+    /// the series' zero crossings, which are kinks both ways.
+    pub fn rising(self) -> Option<bool> {
+        use Indicator::*;
+        match self {
+            Liftoff | RailExit | LayerAbove | WindAbove | MachAbove => Some(true),
+            FlameOut | Apogee | Impact | LayerBelow | WindBelow | MachBelow => Some(false),
+            ThrustZero => None,
+        }
+    }
+
+    /// Whether the indicator applies in `mode` (a phase, a burning motor, a table with a
+    /// point beyond the held segment).
+    pub(crate) fn applies(self, p: &Params, mode: &Mode) -> bool {
+        let off_pad = matches!(mode.phase, Phase::Rail | Phase::Free);
+        let free = mode.phase == Phase::Free;
+        let has = |xs: &[f64], k: usize| xs.len() >= 2 && k < xs.len();
+        let winds = || wind::table(p).0;
+        let machs = || aero::table(p).0;
+        let mach_table = off_pad && p.drag_model == DragModel::MachTable;
+        match self {
+            Indicator::Liftoff => mode.phase == Phase::Pad,
+            Indicator::RailExit => mode.phase == Phase::Rail,
+            Indicator::FlameOut => mode.thrust_on,
+            Indicator::Apogee | Indicator::Impact => free,
+            Indicator::LayerAbove => off_pad && mode.layer + 1 < LAYERS,
+            Indicator::LayerBelow => off_pad && mode.layer > 0,
+            Indicator::WindAbove => off_pad && has(winds(), mode.wind_segment),
+            Indicator::WindBelow => {
+                off_pad && mode.wind_segment >= 1 && has(winds(), mode.wind_segment - 1)
+            }
+            Indicator::MachAbove => mach_table && machs().get(mode.cd_segment).is_some(),
+            Indicator::MachBelow => {
+                mach_table && mode.cd_segment >= 1 && machs().get(mode.cd_segment - 1).is_some()
+            }
+            Indicator::ThrustZero => mode.thrust_on && p.thrust_model == ThrustModel::Fourier,
+        }
+    }
+
+    /// The indicator at time `t` and state `y` in `mode`, where it [`applies`](Self::applies).
+    /// `forces` gives the forces there (evaluated only by the indicators that need them).
+    pub(crate) fn value(
+        self,
+        p: &Params,
+        mode: &Mode,
+        t: f64,
+        y: &State,
+        forces: impl Fn() -> Forces,
+    ) -> f64 {
+        let at = |xs: &[f64], k: usize| xs[k];
+        match self {
+            Indicator::Liftoff => dynamics::liftoff_margin(p, mode, &forces(), y[M]),
+            Indicator::RailExit => {
+                let a = &mode.angles;
+                y[X] * a.cos_gamma0 + y[Z] * a.sin_gamma0 - p.rail_length
+            }
+            Indicator::FlameOut => y[M] - p.dry_mass(),
+            Indicator::Apogee => y[VZ],
+            Indicator::Impact => y[Z],
+            Indicator::LayerAbove => dynamics::isa_altitude(p, y[Z]) - layer_base(mode.layer + 1),
+            Indicator::LayerBelow => dynamics::isa_altitude(p, y[Z]) - layer_base(mode.layer),
+            Indicator::WindAbove => y[Z] - at(wind::table(p).0, mode.wind_segment),
+            Indicator::WindBelow => y[Z] - at(wind::table(p).0, mode.wind_segment - 1),
+            Indicator::MachAbove => forces().mach() - at(aero::table(p).0, mode.cd_segment),
+            Indicator::MachBelow => forces().mach() - at(aero::table(p).0, mode.cd_segment - 1),
+            Indicator::ThrustZero => thrust::command(p, t, mode.harmonics),
+        }
+    }
+
+    /// What the flight does at the event, in `mode`; None for the apogee of a flight that goes
+    /// on (noted, not a change of mode).
+    pub(crate) fn event(self, p: &Params, mode: &Mode) -> Option<Event> {
+        Some(match self {
+            Indicator::Liftoff => Event::Liftoff,
+            Indicator::RailExit => Event::RailExit,
+            Indicator::FlameOut => Event::FlameOut,
+            Indicator::Apogee if p.end_at_apogee => Event::Apogee,
+            Indicator::Apogee => return None,
+            Indicator::Impact => Event::Impact,
+            Indicator::LayerAbove => Event::Layer(mode.layer + 1),
+            Indicator::LayerBelow => Event::Layer(mode.layer.checked_sub(1)?),
+            Indicator::WindAbove => Event::Wind(mode.wind_segment + 1),
+            Indicator::WindBelow => Event::Wind(mode.wind_segment.checked_sub(1)?),
+            Indicator::MachAbove => Event::Mach(mode.cd_segment + 1),
+            Indicator::MachBelow => Event::Mach(mode.cd_segment.checked_sub(1)?),
+            Indicator::ThrustZero => Event::ThrustZero,
+        })
+    }
 }
 
 /// Number of event indicators.
@@ -170,10 +287,16 @@ impl Flight {
         next
     }
 
-    /// Distance travelled along the launch rail.
-    fn along_rail(&self, p: &Params) -> f64 {
-        let a = dynamics::Angles::of(p);
-        self.y[X] * a.cos_gamma0 + self.y[Z] * a.sin_gamma0
+    /// The apogee of a flight that goes on: noted, logged, no change of mode.
+    fn note_apogee(&mut self, log: &mut impl FnMut(Milestone)) {
+        if self.y[Z] >= self.h_max {
+            (self.h_max, self.t_h_max) = (self.y[Z], self.t);
+        }
+        self.apogee_reached = true;
+        log(Milestone::Apogee {
+            t: self.t_h_max,
+            h: self.h_max,
+        });
     }
 
     /// Take the continuous state from a host's solver.
@@ -195,54 +318,14 @@ impl Flight {
     /// The event indicators now, in the order of [`Indicator::ALL`].
     pub fn event_indicators(&self, p: &Params) -> [f64; INDICATORS] {
         let mode = self.held_mode(p);
-        let y = &self.y;
-        let off_pad = matches!(self.phase, Phase::Rail | Phase::Free);
-        let free = self.phase == Phase::Free;
-        let f = dynamics::forces(p, mode, self.t, y);
-        let isa_h = dynamics::isa_altitude(p, y[Z]);
-        let (hs, k_wind) = (wind::table(p).0, mode.wind_segment);
-        let (ms, k_cd) = (aero::table(p).0, mode.cd_segment);
-        let mach_table = off_pad && p.drag_model == DragModel::MachTable;
-        let value =
-            |i: Indicator| -> Option<f64> {
-                match i {
-                    Indicator::Liftoff => (self.phase == Phase::Pad)
-                        .then(|| dynamics::liftoff_margin(p, &mode, &f, y[M])),
-                    Indicator::RailExit => {
-                        (self.phase == Phase::Rail).then(|| self.along_rail(p) - p.rail_length)
-                    }
-                    Indicator::FlameOut => mode.thrust_on.then(|| y[M] - p.dry_mass()),
-                    Indicator::Impact => free.then_some(y[Z]),
-                    Indicator::Apogee => free.then_some(y[VZ]),
-                    Indicator::LayerAbove => (off_pad && mode.layer + 1 < LAYERS)
-                        .then(|| isa_h - layer_base(mode.layer + 1)),
-                    Indicator::LayerBelow => {
-                        (off_pad && mode.layer > 0).then(|| isa_h - layer_base(mode.layer))
-                    }
-                    Indicator::WindAbove => (off_pad && hs.len() >= 2)
-                        .then(|| hs.get(k_wind).map(|top| y[Z] - top))
-                        .flatten(),
-                    Indicator::WindBelow => (off_pad && hs.len() >= 2)
-                        .then(|| {
-                            let bottom = k_wind.checked_sub(1).and_then(|i| hs.get(i));
-                            bottom.map(|b| y[Z] - b)
-                        })
-                        .flatten(),
-                    Indicator::MachAbove => mach_table
-                        .then(|| ms.get(k_cd).map(|top| f.mach() - top))
-                        .flatten(),
-                    Indicator::MachBelow => mach_table
-                        .then(|| {
-                            let bottom = k_cd.checked_sub(1).and_then(|i| ms.get(i));
-                            bottom.map(|b| f.mach() - b)
-                        })
-                        .flatten(),
-                    Indicator::ThrustZero => (mode.thrust_on
-                        && p.thrust_model == ThrustModel::Fourier)
-                        .then_some(f.command),
-                }
-            };
-        Indicator::ALL.map(|i| value(i).unwrap_or(IDLE))
+        let forces = || dynamics::forces(p, mode, self.t, &self.y);
+        Indicator::ALL.map(|i| {
+            if i.applies(p, &mode) {
+                i.value(p, &mode, self.t, &self.y, forces)
+            } else {
+                IDLE
+            }
+        })
     }
 
     /// The next time event after now (time since ignition): the burn end, or the thrust
@@ -291,53 +374,42 @@ impl Flight {
             // the motion, `ahead`, so that an event located just short of its crossing
             // still happens: left undone, the host would restart with the indicator a hair
             // from zero and may never see it cross (CVode masks a root at its restart).
-            if !self.flamed_out && self.held_mode(p).thrust_on && self.ahead(p).y[M] <= p.dry_mass()
-            {
-                self.flamed_out = true;
-                log(Milestone::FlameOut { t });
-            }
-            if self.phase == Phase::Pad {
+            for indicator in Indicator::ALL {
+                if self.phase == Phase::Ended {
+                    break;
+                }
                 let next = self.ahead(p);
                 let mode = next.held_mode(p);
-                let f = dynamics::forces(p, mode, next.t, &next.y);
-                if dynamics::liftoff_margin(p, &mode, &f, next.y[M]) > 0.0 {
-                    self.lift_off(p);
-                    log(Milestone::Liftoff { t });
+                let forces = || dynamics::forces(p, mode, next.t, &next.y);
+                if !indicator.applies(p, &mode) {
+                    continue;
+                }
+                let v = indicator.value(p, &mode, next.t, &next.y, forces);
+                let crossed = match indicator.rising() {
+                    Some(true) => v > 0.0,
+                    Some(false) => v <= 0.0,
+                    None => false,
+                };
+                let happens = crossed
+                    && match indicator {
+                        // Through zero from above only: not at lift-off, nor a second time.
+                        Indicator::Impact => self.y[VZ] < 0.0,
+                        Indicator::Apogee => !self.apogee_reached && self.y[Z] > 0.0,
+                        _ => true,
+                    };
+                if !happens {
+                    continue;
+                }
+                match indicator.event(p, &self.held_mode(p)) {
+                    Some(event) => {
+                        states_changed |= event == Event::Impact;
+                        self.apply(p, event, log);
+                    }
+                    None => self.note_apogee(log),
                 }
             }
-            if self.phase == Phase::Rail && self.ahead(p).along_rail(p) >= p.rail_length {
-                self.phase = Phase::Free;
-                self.v_rail = self.ground_speed();
-                log(Milestone::RailExit {
-                    t,
-                    speed: self.v_rail,
-                });
-            }
-            let free = self.phase == Phase::Free;
-            if free && !self.apogee_reached && self.y[Z] > 0.0 && self.ahead(p).y[VZ] <= 0.0 {
-                self.apogee_reached = true;
-                if self.y[Z] >= self.h_max {
-                    (self.h_max, self.t_h_max) = (self.y[Z], t);
-                }
-                log(Milestone::Apogee {
-                    t: self.t_h_max,
-                    h: self.h_max,
-                });
-                if p.end_at_apogee {
-                    self.phase = Phase::Ended;
-                }
-            }
-            if self.phase == Phase::Free && self.y[VZ] < 0.0 && self.ahead(p).y[Z] <= 0.0 {
-                let speed = self.ground_speed();
-                self.touch_down(p);
-                states_changed = true;
-                log(Milestone::Impact {
-                    t,
-                    speed,
-                    rest: p.after_impact == AfterImpact::Rest,
-                });
-            }
-            // The held formulas: those of where the flight goes on from here.
+            // The held formulas: those of where the flight goes on from here (the events
+            // above have set them; this also puts right a state a host set far away).
             let next = self.ahead(p);
             self.layer = layer_of(dynamics::isa_altitude(p, next.y[Z]));
             self.wind_segment = wind::segment_of(p, next.y[Z]);

@@ -358,11 +358,22 @@ fn rest_after_impact_keeps_the_impact() {
     assert_eq!(fl.advance(&p, 1e-10, 1000.0), Ok(Outcome::Reached));
     assert!(fl.landed);
     let at_impact = fl.outputs(&p);
-    let rest = (at_impact.r, at_impact.h_max, at_impact.t_impact, at_impact.v_impact);
+    let rest = (
+        at_impact.r,
+        at_impact.h_max,
+        at_impact.t_impact,
+        at_impact.v_impact,
+    );
     assert_eq!(rest, (end.r, end.h_max, end.t_impact, end.v_impact));
     assert_eq!(end.v_impact, end.v);
     assert!(end.v > 300.0);
-    for x in [at_impact.v, at_impact.vx, at_impact.vz, at_impact.q, at_impact.mach] {
+    for x in [
+        at_impact.v,
+        at_impact.vx,
+        at_impact.vz,
+        at_impact.q,
+        at_impact.mach,
+    ] {
         assert_eq!(x, 0.0);
     }
     assert_eq!((at_impact.d, at_impact.f, at_impact.accel), (0.0, 0.0, 0.0));
