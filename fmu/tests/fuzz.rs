@@ -796,8 +796,9 @@ fn fix_checksum(bytes: &mut [u8]) {
     bytes[n..].copy_from_slice(&h.to_le_bytes());
 }
 
-/// The header of a serialized state (fmu/src/fmi2/snapshot.rs, version 6).
-const HEADER: &[u8; 12] = b"R3DOFSTA\x06\x00\x00\x00";
+/// The header of a serialized state (fmu/src/fmi2/snapshot.rs, version 8; this said 6 while
+/// the FMU wrote 7, so every "valid header" here was refused for its version).
+const HEADER: &[u8; 12] = b"R3DOFSTA\x08\x00\x00\x00";
 
 /// Words of the flight's sensitivities at the end of a state (5 rows of S and dh_max/dp,
 /// 68 lanes each: fmu/model/src/tangent.rs).
@@ -817,21 +818,21 @@ fn parameter_count() -> usize {
         .count()
 }
 
-/// Offsets of the fields of a serialized state (snapshot.rs, version 7): real-valued words
+/// Offsets of the fields of a serialized state (snapshot.rs, version 8): real-valued words
 /// and words that hold a flag, a count or an enumeration.
 fn layout(n: usize) -> (Vec<usize>, Vec<usize>) {
     let params = parameter_count();
-    let flight = 7 + params; // state, 5 times, ended; the parameters
+    let flight = 8 + params; // state, 5 times, ended, interface; the parameters
     assert_eq!(
         word(flight + 27 + TANGENT_WORDS) + 8,
         n,
         "the serialized layout changed"
     );
     let mut reals: Vec<usize> = (1..6).map(word).collect();
-    reals.extend((7..flight).map(word));
+    reals.extend((8..flight).map(word));
     reals.extend((flight..flight + 7).map(word)); // t, y[6]
     reals.extend((flight + 11..flight + 14).map(word)); // h_next, h_max, t_h_max
-    let mut flags = vec![word(0), word(6)]; // state, ended
+    let mut flags = vec![word(0), word(6), word(7)]; // state, ended, interface
     flags.extend((flight + 7..flight + 11).map(word)); // phase, flamed_out, layer, apogee
     flags.extend((flight + 14..flight + 17).map(word)); // the work counters
     reals.extend((flight + 17..flight + 21).map(word)); // q_max, mach_max, g_load_max, v_rail
@@ -1027,7 +1028,7 @@ fn regression_a_restored_state_at_a_huge_time_does_not_hang() {
     let fmu = Fmu::new();
     let mut bytes = seed_states(&fmu)[1].clone();
     layout(bytes.len());
-    let t_flight = word(7 + parameter_count());
+    let t_flight = word(8 + parameter_count());
     for at in [word(4), word(5), t_flight] {
         bytes[at..at + 8].copy_from_slice(&1e18f64.to_le_bytes()); // time, last, flight t
     }

@@ -523,13 +523,20 @@ impl Instance {
                 snapshot::SIZE
             )));
         }
-        snapshot::encode(sim, &mut buffer[..snapshot::SIZE]);
+        snapshot::encode(sim, self.interface, &mut buffer[..snapshot::SIZE]);
         Ok(())
     }
 
     pub fn deserialize(&mut self, bytes: &[u8], slot: &mut *mut Sim) -> Fmi2Result {
-        let sim = snapshot::decode(bytes)
+        let (sim, saved_by) = snapshot::decode(bytes)
             .map_err(|e| self.error(&format!("fmi2DeSerializeFMUstate: {e}")))?;
+        if saved_by != self.interface {
+            return Err(self.error(&format!(
+                "fmi2DeSerializeFMUstate: the state was saved by an instance for {saved_by:?}; \
+                 this instance is for {:?} (an FMU state belongs to one interface type)",
+                self.interface
+            )));
+        }
         self.store(slot, sim, Function::DeSerializeFmuState)
     }
 }

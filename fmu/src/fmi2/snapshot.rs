@@ -5,17 +5,23 @@
 //! Layout: magic (8 bytes), version (4), then little-endian f64 words: the instance's
 //! [`SIM_WORDS`], every parameter and input of the table in index order, the flight's
 //! `Flight::WORDS`; then an FNV-1a checksum (8) of all that precedes it.
+//!
+//! The bytes name the interface type of the instance that saved them: a co-simulation
+//! state is not a model-exchange one (the states of the two state machines differ, and
+//! so does who integrates the flight), so an instance refuses the other type's bytes.
 
 use rocket3dof_model::vars::{self, Type, Value};
 use rocket3dof_model::Flight;
 
+use super::instance::Interface;
 use super::sim::{Sim, State};
 
 const MAGIC: &[u8; 8] = b"R3DOFSTA";
 /// Bump when the layout changes; older bytes are then refused with a clear message.
-pub const VERSION: u32 = 7;
-/// state, start_time, stop_time, tolerance, time, last_successful_time, ended.
-const SIM_WORDS: usize = 7;
+pub const VERSION: u32 = 8;
+/// state, start_time, stop_time, tolerance, time, last_successful_time, ended, interface
+/// (0 model exchange, 1 co-simulation: fmi2Type).
+const SIM_WORDS: usize = 8;
 const HEADER: usize = MAGIC.len() + 4;
 const WORDS: usize = SIM_WORDS + vars::SETTABLE_COUNT + Flight::WORDS;
 /// Bytes of a serialized state.
@@ -31,8 +37,16 @@ fn settable() -> impl Iterator<Item = vars::Scalar> {
     vars::scalars().filter(|s| s.var.kind.is_settable())
 }
 
-/// Write `sim` into `buf`, which has exactly [`SIZE`] bytes.
-pub fn encode(sim: &Sim, buf: &mut [u8]) {
+fn interface_word(interface: Interface) -> f64 {
+    match interface {
+        Interface::ModelExchange => 0.0,
+        Interface::CoSimulation => 1.0,
+    }
+}
+
+/// Write `sim`, saved by an instance of `interface`, into `buf`, which has exactly [`SIZE`]
+/// bytes.
+pub fn encode(sim: &Sim, interface: Interface, buf: &mut [u8]) {
     let mut words = Vec::with_capacity(WORDS);
     words.extend([
         sim.state as u8 as f64,
@@ -42,6 +56,7 @@ pub fn encode(sim: &Sim, buf: &mut [u8]) {
         sim.time,
         sim.last_successful_time,
         sim.ended as u8 as f64,
+        interface_word(interface),
     ]);
     let outputs = sim.flight.outputs(&sim.params);
     words.extend(settable().map(|s| vars::get(s, &sim.params, &outputs).as_f64()));
@@ -56,8 +71,9 @@ pub fn encode(sim: &Sim, buf: &mut [u8]) {
     buf[SIZE - 8..].copy_from_slice(&sum.to_le_bytes());
 }
 
-/// Read a state written by [`encode`]; any inconsistency is an error naming what is wrong.
-pub fn decode(bytes: &[u8]) -> Result<Sim, String> {
+/// Read a state written by [`encode`], and the interface type of the instance that saved
+/// it; any inconsistency is an error naming what is wrong.
+pub fn decode(bytes: &[u8]) -> Result<(Sim, Interface), String> {
     if bytes.len() < HEADER || &bytes[..MAGIC.len()] != MAGIC {
         return Err("these bytes are not a Rocket3DOF FMU state (wrong magic number)".into());
     }
@@ -82,11 +98,23 @@ pub fn decode(bytes: &[u8]) -> Result<Sim, String> {
         .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")));
     let mut next = move || words.next().expect("SIZE holds WORDS words");
     let state = next();
-    let state = (state.fract() == 0.0 && (0.0..6.0).contains(&state))
+    let state = (state.fract() == 0.0 && (0.0..State::ALL.len() as f64).contains(&state))
         .then(|| State::from_u8(state as u8))
         .flatten()
         .ok_or_else(|| format!("the serialized state holds an unknown instance state {state}"))?;
-    let [start, stop, tol, time, last, ended] = std::array::from_fn(|_| next());
+    let [start, stop, tol, time, last, ended, interface] = std::array::from_fn(|_| next());
+    let interface = if interface == 0.0 {
+        Interface::ModelExchange
+    } else if interface == 1.0 {
+        Interface::CoSimulation
+    } else {
+        return Err(format!("interface = {interface} is not an fmi2Type"));
+    };
+    if !interface.states().contains(&state) {
+        return Err(format!(
+            "the serialized state is in {state:?}, not a state of {interface:?}"
+        ));
+    }
     if !(start.is_finite() && time.is_finite() && last.is_finite() && !stop.is_nan()) {
         return Err("the serialized state holds a non-finite time".into());
     }
@@ -123,7 +151,7 @@ pub fn decode(bytes: &[u8]) -> Result<Sim, String> {
     }
     let flight: [f64; Flight::WORDS] = std::array::from_fn(|_| next());
     sim.flight = Flight::from_words(&flight).map_err(|e| format!("the serialized state: {e}"))?;
-    Ok(sim)
+    Ok((sim, interface))
 }
 
 #[cfg(test)]
@@ -144,17 +172,36 @@ mod tests {
     fn round_trip_is_exact() {
         let sim = flown();
         let mut buf = vec![0; SIZE];
-        encode(&sim, &mut buf);
-        assert_eq!(decode(&buf).unwrap(), sim);
+        encode(&sim, Interface::CoSimulation, &mut buf);
+        assert_eq!(decode(&buf).unwrap(), (sim, Interface::CoSimulation));
+        // A model-exchange state in each of its own states.
+        for state in [
+            State::EventMode,
+            State::ContinuousTimeMode,
+            State::Terminated,
+        ] {
+            let me = Sim { state, ..sim };
+            encode(&me, Interface::ModelExchange, &mut buf);
+            assert_eq!(decode(&buf).unwrap(), (me, Interface::ModelExchange));
+        }
+    }
+
+    #[test]
+    fn a_state_of_the_other_interface_type_is_refused() {
+        let mut buf = vec![0; SIZE];
+        encode(&flown(), Interface::ModelExchange, &mut buf); // StepComplete: not ME
+        assert!(decode(&buf)
+            .unwrap_err()
+            .contains("not a state of ModelExchange"));
     }
 
     #[test]
     fn restored_state_continues_bit_identically() {
         let sim = flown();
         let mut buf = vec![0; SIZE];
-        encode(&sim, &mut buf);
+        encode(&sim, Interface::CoSimulation, &mut buf);
         let mut a: Flight = sim.flight;
-        let mut b: Flight = decode(&buf).unwrap().flight;
+        let mut b: Flight = decode(&buf).unwrap().0.flight;
         a.advance(&sim.params, 1e-10, 60.0).unwrap();
         b.advance(&sim.params, 1e-10, 60.0).unwrap();
         assert_eq!(a, b);
@@ -163,7 +210,7 @@ mod tests {
     #[test]
     fn damaged_bytes_are_refused_with_a_reason() {
         let mut buf = vec![0; SIZE];
-        encode(&flown(), &mut buf);
+        encode(&flown(), Interface::CoSimulation, &mut buf);
         assert!(decode(&buf[..buf.len() - 1]).unwrap_err().contains("bytes"));
         let mut bad = buf.clone();
         bad[40] ^= 1;
