@@ -91,12 +91,15 @@ functions! {
     NewDiscreteStates "fmi2NewDiscreteStates" EVENT;
     EnterContinuousTimeMode "fmi2EnterContinuousTimeMode" EVENT;
     CompletedIntegratorStep "fmi2CompletedIntegratorStep" CONT;
-    SetTime "fmi2SetTime" EVENT | CONT;
+    // FMI 2.0.4, 3.2.3, note 8: in event mode only for a pure discrete-time FMU, which this
+    // one (six continuous states) is not; time moves in continuous-time mode only.
+    SetTime "fmi2SetTime" CONT;
     SetContinuousStates "fmi2SetContinuousStates" CONT;
-    GetDerivatives "fmi2GetDerivatives" EVENT | CONT | TERM | ERR;
+    // Allowed in initialization mode since FMI 2.0.1 (the bugfix note of 3.2.3).
+    GetDerivatives "fmi2GetDerivatives" ME_GET;
     GetEventIndicators "fmi2GetEventIndicators" ME_GET;
     GetContinuousStates "fmi2GetContinuousStates" ME_GET;
-    GetNominalsOfContinuousStates "fmi2GetNominalsOfContinuousStates" INST | EVENT | CONT | TERM | ERR;
+    GetNominalsOfContinuousStates "fmi2GetNominalsOfContinuousStates" INST | ME_GET;
 }
 
 impl Function {
