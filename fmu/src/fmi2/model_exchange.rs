@@ -82,17 +82,54 @@ impl Instance {
         Ok(())
     }
 
-    pub fn get_derivatives(&self, dx: &mut [f64]) -> Fmi2Result {
+    /// Values the model computed for the host's solver: a value that is not finite means
+    /// that the equations overflow at these states and parameters. The host cannot go on
+    /// with it (and a solver fed an infinity or a NaN fails far from the cause), so the
+    /// call is fmi2Error with the reason, the host's array is left as it was, and the
+    /// instance is in the Error state, as a co-simulation step that fails.
+    fn computed(
+        &mut self,
+        f: Function,
+        name: impl Fn(usize) -> String,
+        values: &[f64],
+    ) -> Fmi2Result {
+        let Some(k) = values.iter().position(|v| !v.is_finite()) else {
+            return Ok(());
+        };
+        self.sim.state = State::Error;
+        let flight = self.me_flight();
+        Err(self.error(&format!(
+            "{}: {} = {} is not finite at t = {} s, x = {:?} ({}): the equations overflow \
+             double precision at these states and parameters. The instance is now in the \
+             Error state: fmi2Reset, or fmi2SetFMUstate to a saved state, to go on",
+            f.name(),
+            name(k),
+            values[k],
+            self.sim.start_time + flight.t,
+            flight.y,
+            hybrid::STATE_NAMES.join(", "),
+        )))
+    }
+
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Fmi2Result {
         let f = Function::GetDerivatives;
         self.expect_len(f, "nx", dx.len(), hybrid::STATES)?;
-        dx.copy_from_slice(&self.me_flight().derivatives(&self.sim.params));
+        let d = self.me_flight().derivatives(&self.sim.params);
+        self.computed(f, |k| format!("der({})", hybrid::STATE_NAMES[k]), &d)?;
+        dx.copy_from_slice(&d);
         Ok(())
     }
 
-    pub fn get_event_indicators(&self, z: &mut [f64]) -> Fmi2Result {
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Fmi2Result {
         let f = Function::GetEventIndicators;
         self.expect_len(f, "ni", z.len(), hybrid::INDICATORS)?;
-        z.copy_from_slice(&self.me_flight().event_indicators(&self.sim.params));
+        let values = self.me_flight().event_indicators(&self.sim.params);
+        self.computed(
+            f,
+            |k| format!("the event indicator {:?}", hybrid::Indicator::ALL[k]),
+            &values,
+        )?;
+        z.copy_from_slice(&values);
         Ok(())
     }
 
@@ -110,6 +147,12 @@ impl Instance {
         let p = self.sim.params;
         p.check_consistency()
             .map_err(|e| self.error(&format!("fmi2NewDiscreteStates: {e}")))?;
+        // The event's decisions are taken along the motion (`Flight::event_update`): with
+        // derivatives that overflow they would be nonsense (an infinite mass flow looks like
+        // a flame-out at ignition).
+        let d = self.sim.flight.derivatives(&p);
+        let f = Function::NewDiscreteStates;
+        self.computed(f, |k| format!("der({})", hybrid::STATE_NAMES[k]), &d)?;
         let (log, t0) = (&self.log, self.sim.start_time);
         let update = self.sim.flight.event_update(&p, &mut |m: Milestone| {
             if log.enabled(Category::Events) {
