@@ -6,7 +6,7 @@
 
 use std::ffi::CStr;
 
-use rocket3dof_model::hybrid::Milestone;
+use rocket3dof_model::hybrid::{self, Milestone};
 use rocket3dof_model::text::num;
 use rocket3dof_model::vars::{self, Kind, Scalar, Type, Value};
 use rocket3dof_model::{Flight, FlightError, Outcome, Outputs};
@@ -270,11 +270,29 @@ impl Instance {
     /// refuses the whole call and changes nothing.
     pub fn set(&mut self, vrs: &[u32], values: &[Value], ty: CType, f: Function) -> Fmi2Result {
         let mut params = self.sim.params;
+        let mut y = self.sim.flight.y;
+        let mut states_set = false;
         for (vr, value) in vrs.iter().zip(values) {
             let s = self.variable(*vr, ty, f)?;
+            if let Some(k) = self.continuous_state(s) {
+                let x = value.as_f64();
+                if !x.is_finite() {
+                    return Err(self.error(&format!(
+                        "{}: {} = {x} must be finite (a continuous state); nothing was changed",
+                        f.name(),
+                        s.name()
+                    )));
+                }
+                y[k] = x;
+                states_set = true;
+                continue;
+            }
             self.settable(s, f)?;
             vars::set(s, &mut params, *value)
                 .map_err(|e| self.error(&format!("{}: {e}", f.name())))?;
+        }
+        if states_set {
+            self.sim.flight.set_states(&y);
         }
         if matches!(self.sim.state, State::StepComplete | State::EventMode) {
             // During the flight the flight says what may change.
@@ -285,6 +303,16 @@ impl Instance {
         }
         self.sim.params = params;
         Ok(())
+    }
+
+    /// The index in the state vector of a continuous-time state variable that a host may
+    /// set now: in continuous-time mode of model exchange (FMI 2.0.4, 3.2.3, note 5: "and
+    /// for a continuous-time state variable"), like fmi2SetContinuousStates for one state.
+    fn continuous_state(&self, s: Scalar) -> Option<usize> {
+        if self.sim.state != State::ContinuousTimeMode || s.var.len != 1 {
+            return None;
+        }
+        hybrid::STATE_NAMES.iter().position(|n| *n == s.var.name)
     }
 
     fn settable(&self, s: Scalar, f: Function) -> Fmi2Result {
