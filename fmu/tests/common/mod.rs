@@ -12,8 +12,8 @@ use std::sync::Mutex;
 
 pub use rocket3dof::fmi2::api::*;
 pub use rocket3dof::fmi2::types::{
-    CallbackFunctions, CallbackLogger, Component, FmuStatePtr, Status, CO_SIMULATION,
-    DO_STEP_STATUS, LAST_SUCCESSFUL_TIME, PENDING_STATUS, TERMINATED,
+    CallbackFunctions, CallbackLogger, Component, EventInfo, FmuStatePtr, Status, CO_SIMULATION,
+    DO_STEP_STATUS, LAST_SUCCESSFUL_TIME, MODEL_EXCHANGE, PENDING_STATUS, TERMINATED,
 };
 use rocket3dof::GUID;
 
@@ -146,6 +146,15 @@ impl Fmu {
     }
 
     pub fn named(name: &str, logging_on: bool) -> Self {
+        Self::instantiate(name, CO_SIMULATION, logging_on)
+    }
+
+    /// An instance for model exchange (fmuType = fmi2ModelExchange).
+    pub fn model_exchange(name: &str, logging_on: bool) -> Self {
+        Self::instantiate(name, MODEL_EXCHANGE, logging_on)
+    }
+
+    pub fn instantiate(name: &str, fmu_type: i32, logging_on: bool) -> Self {
         let log = Box::<Log>::default();
         let callbacks = Box::new(callbacks(&log));
         let (name, guid) = (cstr(name), cstr(GUID));
@@ -153,7 +162,7 @@ impl Fmu {
         let c = unsafe {
             fmi2Instantiate(
                 name.as_ptr(),
-                CO_SIMULATION,
+                fmu_type,
                 guid.as_ptr(),
                 resources.as_ptr(),
                 &*callbacks,
@@ -528,5 +537,227 @@ pub fn probe(fmu: &Fmu) -> St {
             }
         }
         other => panic!("no state answers {other:?}"),
+    }
+}
+
+// Model exchange -------------------------------------------------------------------------
+
+/// The states of the FMI 2.0 model-exchange state machine (FMI 2.0.4, section 3.2.3;
+/// fatal is never entered).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MeSt {
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+}
+
+pub const ME_STATES: [MeSt; 6] = [
+    MeSt::Instantiated,
+    MeSt::InitializationMode,
+    MeSt::EventMode,
+    MeSt::ContinuousTimeMode,
+    MeSt::Terminated,
+    MeSt::Error,
+];
+
+/// The number of `<Unknown>`s in section `section` of the model description.
+pub fn unknowns_in(section: &str) -> usize {
+    let xml = std::fs::read_to_string(rocket3dof::MODEL_DESCRIPTION_PATH).unwrap();
+    xml.split(&format!("<{section}>")).nth(1).map_or(0, |rest| {
+        rest[..rest.find(&format!("</{section}>")).unwrap()]
+            .matches("<Unknown ")
+            .count()
+    })
+}
+
+/// numberOfEventIndicators of the model description.
+pub fn event_indicators_declared() -> usize {
+    let xml = std::fs::read_to_string(rocket3dof::MODEL_DESCRIPTION_PATH).unwrap();
+    let key = "numberOfEventIndicators=\"";
+    let at = xml.find(key).expect("declared") + key.len();
+    xml[at..at + xml[at..].find('"').unwrap()].parse().unwrap()
+}
+
+/// The numbers of continuous states and event indicators (checked against the model
+/// description by me_conformance.rs).
+pub const NX: usize = 6;
+pub const NI: usize = 12;
+
+impl Fmu {
+    pub fn enter_event_mode(&self) -> Status {
+        unsafe { fmi2EnterEventMode(self.c) }
+    }
+    pub fn enter_continuous_time_mode(&self) -> Status {
+        unsafe { fmi2EnterContinuousTimeMode(self.c) }
+    }
+    pub fn new_discrete_states(&self) -> (Status, EventInfo) {
+        let mut info = EventInfo {
+            new_discrete_states_needed: -1,
+            terminate_simulation: -1,
+            nominals_of_continuous_states_changed: -1,
+            values_of_continuous_states_changed: -1,
+            next_event_time_defined: -1,
+            next_event_time: f64::NAN,
+        };
+        let s = unsafe { fmi2NewDiscreteStates(self.c, &mut info) };
+        (s, info)
+    }
+    pub fn set_time(&self, t: f64) -> Status {
+        unsafe { fmi2SetTime(self.c, t) }
+    }
+    pub fn set_states(&self, x: &[f64]) -> Status {
+        unsafe { fmi2SetContinuousStates(self.c, x.as_ptr(), x.len()) }
+    }
+    pub fn states(&self) -> (Status, [f64; NX]) {
+        let mut x = [f64::NAN; NX];
+        let s = unsafe { fmi2GetContinuousStates(self.c, x.as_mut_ptr(), NX) };
+        (s, x)
+    }
+    pub fn derivatives(&self) -> (Status, [f64; NX]) {
+        let mut dx = [f64::NAN; NX];
+        let s = unsafe { fmi2GetDerivatives(self.c, dx.as_mut_ptr(), NX) };
+        (s, dx)
+    }
+    pub fn indicators(&self) -> (Status, [f64; NI]) {
+        let mut z = [f64::NAN; NI];
+        let s = unsafe { fmi2GetEventIndicators(self.c, z.as_mut_ptr(), NI) };
+        (s, z)
+    }
+    /// fmi2CompletedIntegratorStep: (status, enterEventMode, terminateSimulation).
+    pub fn completed_step(&self) -> (Status, i32, i32) {
+        let (mut enter, mut terminate) = (-1, -1);
+        let s = unsafe { fmi2CompletedIntegratorStep(self.c, 1, &mut enter, &mut terminate) };
+        (s, enter, terminate)
+    }
+
+    /// Event iteration at the current time: fmi2NewDiscreteStates until no new discrete
+    /// states are needed (asserts OK); the last event info.
+    pub fn event_iteration(&self) -> EventInfo {
+        for _ in 0..100 {
+            let (s, info) = self.new_discrete_states();
+            assert_eq!(s, OK, "fmi2NewDiscreteStates: {}", self.last_error());
+            if info.new_discrete_states_needed == 0 || info.terminate_simulation != 0 {
+                return info;
+            }
+        }
+        panic!("the event iteration does not converge");
+    }
+
+    /// Setup, enter and exit initialization mode, the initial event iteration: EventMode.
+    pub fn me_initialize(&self) -> EventInfo {
+        self.initialize();
+        self.event_iteration()
+    }
+
+    /// Drive a fresh model-exchange instance into state `st` by ordinary calls.
+    ///
+    /// ContinuousTimeMode: after the initial event iteration, time and states moved 0.1 s
+    /// along by an explicit Euler step. Error: see [`me_into_error`].
+    pub fn drive_me(&self, st: MeSt) {
+        match st {
+            MeSt::Instantiated => {}
+            MeSt::InitializationMode => {
+                assert_eq!(self.setup(None), OK);
+                assert_eq!(self.enter(), OK);
+            }
+            MeSt::EventMode => {
+                self.me_initialize();
+            }
+            MeSt::ContinuousTimeMode => {
+                self.me_initialize();
+                assert_eq!(self.enter_continuous_time_mode(), OK);
+                let (s, x) = self.states();
+                assert_eq!(s, OK);
+                let (s, dx) = self.derivatives();
+                assert_eq!(s, OK);
+                assert_eq!(self.set_time(0.1), OK);
+                let x: Vec<f64> = x.iter().zip(dx).map(|(x, d)| x + 0.1 * d).collect();
+                assert_eq!(self.set_states(&x), OK, "{}", self.last_error());
+                assert_eq!(self.completed_step().0, OK);
+            }
+            MeSt::Terminated => {
+                self.drive_me(MeSt::ContinuousTimeMode);
+                assert_eq!(self.terminate(), OK);
+            }
+            MeSt::Error => me_into_error(self),
+        }
+    }
+}
+
+/// Into the Error state of model exchange through legal calls only: a finite state whose
+/// speed (vx = 1e200 m/s) squared overflows double precision, so the drag and with it the
+/// derivatives are not finite: fmi2GetDerivatives returns fmi2Error with the reason, and
+/// the instance is in the Error state.
+pub fn me_into_error(fmu: &Fmu) {
+    fmu.me_initialize();
+    assert_eq!(fmu.enter_continuous_time_mode(), OK);
+    let (s, mut x) = fmu.states();
+    assert_eq!(s, OK);
+    x[2] = 1e200;
+    assert_eq!(fmu.set_time(0.5), OK);
+    assert_eq!(fmu.set_states(&x), OK);
+    let (s, why) = fmu.checked("fmi2GetDerivatives into Error", || fmu.derivatives().0);
+    assert_eq!(s, ERROR, "expected non-finite derivatives to be refused");
+    assert!(why.contains("is not finite"), "{why}");
+}
+
+/// Run `f` on the instance and put its FMU state back afterwards (for probes that change it).
+fn restored<T>(fmu: &Fmu, f: impl FnOnce() -> T) -> T {
+    let c = fmu.c;
+    let mut saved: FmuStatePtr = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(c, &mut saved) }, OK);
+    let r = f();
+    assert_eq!(unsafe { fmi2SetFMUstate(c, saved) }, OK);
+    assert_eq!(unsafe { fmi2FreeFMUstate(c, &mut saved) }, OK);
+    r
+}
+
+/// The model-exchange state the instance is in, found by calls that the standard's table
+/// allows in some states only (a refused call only logs an error; a call that changes
+/// something runs on a saved FMU state that is put back).
+///
+/// Terminated and Error allow the same calls (FMI 2.0.4, 3.2.3); they are told apart by
+/// the state word of a serialized FMU state (word 0 after the 12-byte header, fmu/src/
+/// fmi2/snapshot.rs: 4 Terminated, 5 Error).
+pub fn probe_me(fmu: &Fmu) -> MeSt {
+    let c = fmu.c;
+    let get = unsafe { fmi2GetReal(c, null(), 0, null_mut()) } == OK;
+    let set_int = unsafe { fmi2SetInteger(c, null(), 0, null()) } == OK;
+    let set_real = unsafe { fmi2SetReal(c, null(), 0, null()) } == OK;
+    let completed = restored(fmu, || fmu.completed_step().0 == OK);
+    match (get, set_int, set_real, completed) {
+        (false, true, true, false) => MeSt::Instantiated,
+        (true, true, true, false) => {
+            if restored(fmu, || fmu.new_discrete_states().0 == OK) {
+                MeSt::EventMode
+            } else {
+                MeSt::InitializationMode
+            }
+        }
+        (true, false, true, true) => MeSt::ContinuousTimeMode,
+        (true, false, false, false) => {
+            let mut p: FmuStatePtr = null_mut();
+            assert_eq!(unsafe { fmi2GetFMUstate(c, &mut p) }, OK);
+            let mut n = 0usize;
+            assert_eq!(unsafe { fmi2SerializedFMUstateSize(c, p, &mut n) }, OK);
+            let mut bytes = vec![0u8; n];
+            assert_eq!(
+                unsafe { fmi2SerializeFMUstate(c, p, bytes.as_mut_ptr() as *mut c_char, n) },
+                OK
+            );
+            assert_eq!(unsafe { fmi2FreeFMUstate(c, &mut p) }, OK);
+            let word = f64::from_le_bytes(bytes[12..20].try_into().unwrap());
+            if word == 4.0 {
+                MeSt::Terminated
+            } else if word == 5.0 {
+                MeSt::Error
+            } else {
+                panic!("refuses like Terminated or Error, but its state word is {word}")
+            }
+        }
+        other => panic!("no model-exchange state answers {other:?}"),
     }
 }
