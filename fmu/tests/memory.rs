@@ -1,7 +1,9 @@
 //! Leaks without valgrind: a counting allocator (bytes allocated minus bytes freed, per
 //! thread) around 10,000 instantiate/free cycles, 10,000 FMU-state get/set/serialize/
 //! deserialize/free cycles, and instances freed while holding states the host never freed
-//! (fmi2FreeInstance must free them; the Reference FMUs leak them). scripts/valgrind runs
+//! (fmi2FreeInstance must free them; the Reference FMUs leak them); the same for instances
+//! made for model exchange (FMU states in event and continuous-time mode), and a logged
+//! model-exchange flight. scripts/valgrind runs
 //! the same cycles under memcheck (fmu/examples/valgrind_driver.rs).
 
 mod common;
@@ -150,4 +152,56 @@ fn no_leaks() {
         live() - before > 1000,
         "the counting allocator sees nothing"
     );
+}
+
+#[test]
+fn no_leaks_in_model_exchange() {
+    // 10,000 instantiate/free cycles, each with a refused call that logs.
+    let n = leaked(|| {
+        for _ in 0..10_000 {
+            let fmu = Fmu::model_exchange("me", false);
+            assert_eq!(fmu.set_states(&[0.0; NX]), ERROR); // not in Instantiated
+        }
+    });
+    assert_eq!(n, 0, "10,000 ME instantiate/free cycles leaked {n} bytes");
+
+    // 10,000 FMU-state cycles in event mode and 10,000 in continuous-time mode.
+    for st in [MeSt::EventMode, MeSt::ContinuousTimeMode] {
+        let fmu = Fmu::model_exchange("me", false);
+        fmu.drive_me(st);
+        let n = leaked(|| {
+            for _ in 0..10_000 {
+                states_cycle(&fmu);
+            }
+        });
+        assert_eq!(
+            n, 0,
+            "10,000 ME FMU-state cycles in {st:?} leaked {n} bytes"
+        );
+        assert_eq!(probe_me(&fmu), st);
+    }
+
+    // States the host never freed, in every model-exchange state.
+    let n = leaked(|| {
+        for st in ME_STATES {
+            let fmu = Fmu::model_exchange("me", true);
+            fmu.drive_me(st);
+            for _ in 0..50 {
+                let mut p: FmuStatePtr = null_mut();
+                assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut p) }, OK);
+            }
+        }
+    });
+    assert_eq!(n, 0, "ME states left to fmi2FreeInstance leaked {n} bytes");
+
+    // A model-exchange flight to impact with every call and event logged, then free.
+    let n = leaked(|| {
+        let fmu = Fmu::model_exchange("logged", true);
+        let info = fmu.me_initialize();
+        let next = (info.next_event_time_defined != 0).then_some(info.next_event_time);
+        let (terminated, _) = fmu.fly_me_euler(next, 0.01, 1000.0);
+        assert!(terminated);
+        assert!(fmu.log.len() > 10_000);
+    });
+    assert_eq!(n, 0, "a logged ME flight leaked {n} bytes");
 }

@@ -761,3 +761,48 @@ pub fn probe_me(fmu: &Fmu) -> MeSt {
         other => panic!("no model-exchange state answers {other:?}"),
     }
 }
+
+impl Fmu {
+    /// A plain model-exchange host: explicit Euler at `dt` from the event mode the instance
+    /// is in (after [`Fmu::me_initialize`]), an event where an indicator changes sign at a
+    /// step's end (not located: for the tests of memory and threads, not accuracy), time
+    /// events met exactly, until terminateSimulation or `t_stop`. Every step's time and
+    /// states go into the returned trace as bits. Returns (terminated, trace).
+    pub fn fly_me_euler(&self, mut next: Option<f64>, dt: f64, t_stop: f64) -> (bool, Vec<u64>) {
+        let mut trace = Vec::new();
+        let mut t = 0.0;
+        assert_eq!(self.enter_continuous_time_mode(), OK);
+        while t < t_stop {
+            let (s, x) = self.states();
+            assert_eq!(s, OK, "{}", self.last_error());
+            let (s, dx) = self.derivatives();
+            assert_eq!(s, OK, "{}", self.last_error());
+            let (_, z0) = self.indicators();
+            let time_event = next.is_some_and(|te| te - t <= dt);
+            let t_end = if time_event { next.unwrap() } else { t + dt };
+            let h = t_end - t;
+            let y: Vec<f64> = x.iter().zip(dx).map(|(x, d)| x + h * d).collect();
+            assert_eq!(self.set_time(t_end), OK);
+            assert_eq!(self.set_states(&y), OK, "{}", self.last_error());
+            t = t_end;
+            let (s, z) = self.indicators();
+            assert_eq!(s, OK, "{}", self.last_error());
+            let (s, enter, _) = self.completed_step();
+            assert_eq!(s, OK);
+            trace.push(t.to_bits());
+            trace.extend(y.iter().map(|v| v.to_bits()));
+            let crossed = z0.iter().zip(&z).any(|(a, b)| (*a > 0.0) != (*b > 0.0));
+            if crossed || time_event || enter != 0 {
+                assert_eq!(self.enter_event_mode(), OK);
+                let info = self.event_iteration();
+                trace.push(info.terminate_simulation as u64);
+                if info.terminate_simulation != 0 {
+                    return (true, trace);
+                }
+                next = (info.next_event_time_defined != 0).then_some(info.next_event_time);
+                assert_eq!(self.enter_continuous_time_mode(), OK);
+            }
+        }
+        (false, trace)
+    }
+}
