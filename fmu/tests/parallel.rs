@@ -3,6 +3,8 @@
 //! flights flown one by one, while a 17th instance is driven into the Error state and kept
 //! busy there with refused calls, resets and new failures. Instances share nothing mutable
 //! (docs/fmi-hosts.md: no global mutable state), so nothing one does can show in another.
+//! The same for 16 model-exchange instances flown by a host loop of their own (every step's
+//! time and states and the final outputs), beside one kept failing in the Error state.
 
 mod common;
 
@@ -159,4 +161,80 @@ fn sixteen_parallel_flights_equal_the_same_flights_one_by_one() {
             sequential.iter().map(|b| b.len()).sum::<usize>() / FLIGHTS
         );
     }
+}
+
+/// Vehicle k flown for model exchange by the plain Euler host of `common`: every step's
+/// time and states, then every output at the end, as bits.
+fn fly_me(k: usize) -> Vec<u64> {
+    let fmu = Fmu::model_exchange(&format!("me flight {k}"), false);
+    for (name, x) in vehicle(k) {
+        fmu.put(name, x);
+    }
+    let info = fmu.me_initialize();
+    let next = (info.next_event_time_defined != 0).then_some(info.next_event_time);
+    let (terminated, mut bits) = fmu.fly_me_euler(next, 0.005, 2000.0);
+    assert!(terminated, "ME flight {k} did not end");
+    bits.extend(fmu.outputs().iter().map(|(_, x)| x.to_bits()));
+    bits
+}
+
+/// A model-exchange instance that goes into the Error state, is refused, resets and fails
+/// again until told to stop.
+fn me_troublemaker(stop: &AtomicBool) -> usize {
+    let fmu = Fmu::model_exchange("me trouble", true);
+    let mut rounds = 0;
+    while !stop.load(Ordering::Relaxed) || rounds == 0 {
+        me_into_error(&fmu);
+        assert_eq!(fmu.set_time(1.0), ERROR); // not allowed in Error
+        assert_eq!(fmu.enter_event_mode(), ERROR);
+        assert_eq!(fmu.set_states(&[0.0; NX]), ERROR);
+        let _ = fmu.outputs();
+        assert_eq!(fmu.reset(), OK);
+        rounds += 1;
+    }
+    rounds
+}
+
+#[test]
+fn sixteen_parallel_model_exchange_flights_equal_the_same_flights_one_by_one() {
+    let sequential: Vec<Vec<u64>> = (0..FLIGHTS).map(fly_me).collect();
+    for k in 1..FLIGHTS {
+        assert_ne!(
+            sequential[k], sequential[0],
+            "ME flight {k} equals flight 0"
+        );
+    }
+    let start = Arc::new(Barrier::new(FLIGHTS + 2));
+    let stop = Arc::new(AtomicBool::new(false));
+    let trouble = {
+        let (start, stop) = (start.clone(), stop.clone());
+        thread::spawn(move || {
+            start.wait();
+            me_troublemaker(&stop)
+        })
+    };
+    let flyers: Vec<_> = (0..FLIGHTS)
+        .map(|k| {
+            let start = start.clone();
+            thread::spawn(move || {
+                start.wait();
+                fly_me(k)
+            })
+        })
+        .collect();
+    start.wait();
+    let parallel: Vec<Vec<u64>> = flyers.into_iter().map(|h| h.join().unwrap()).collect();
+    stop.store(true, Ordering::Relaxed);
+    let rounds = trouble.join().unwrap();
+    for k in 0..FLIGHTS {
+        assert!(
+            parallel[k] == sequential[k],
+            "ME flight {k} differs between parallel and sequential runs"
+        );
+    }
+    println!(
+        "{FLIGHTS} parallel ME flights bit-identical ({} values each on average); the \
+         Error-state ME instance went through {rounds} fail/reset rounds",
+        sequential.iter().map(|b| b.len()).sum::<usize>() / FLIGHTS
+    );
 }
