@@ -244,9 +244,13 @@ impl Instance {
         Ok(s)
     }
 
-    /// fmi2GetReal / Integer / Boolean: all values or none.
+    /// fmi2GetReal / Integer / Boolean: all values or none. In model exchange, a computed
+    /// value that is not finite (the equations overflow at the states the host set) is
+    /// refused as fmi2GetDerivatives refuses it, except in the Error state, where values
+    /// are for debugging only (FMI 2.0.4, 3.2.3, condition 7) and are given as they are.
+    /// (In co-simulation the states are the FMU's own integrator's.)
     pub fn get<T>(
-        &self,
+        &mut self,
         vrs: &[u32],
         out: &mut [T],
         ty: CType,
@@ -259,6 +263,18 @@ impl Instance {
             self.variable(*vr, ty, f)?;
         }
         let outputs = self.outputs();
+        if ty == CType::Real
+            && self.interface == Interface::ModelExchange
+            && self.sim.state != State::Error
+        {
+            for vr in vrs {
+                let s = self.variable(*vr, ty, f)?;
+                let x = vars::get(s, &self.sim.params, &outputs).as_f64();
+                if !x.is_finite() {
+                    return self.computed(f, |_| s.name(), &[x]);
+                }
+            }
+        }
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let s = self.variable(*vr, ty, f)?;
             *slot = convert(vars::get(s, &self.sim.params, &outputs));

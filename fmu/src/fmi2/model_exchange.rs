@@ -82,12 +82,13 @@ impl Instance {
         Ok(())
     }
 
-    /// Values the model computed for the host's solver: a value that is not finite means
-    /// that the equations overflow at these states and parameters. The host cannot go on
+    /// Values the model computed for the host (its solver's derivatives and indicators, the
+    /// variables it reads): a value that is not finite means that the equations overflow
+    /// at these states and parameters. The host cannot go on
     /// with it (and a solver fed an infinity or a NaN fails far from the cause), so the
     /// call is fmi2Error with the reason, the host's array is left as it was, and the
     /// instance is in the Error state, as a co-simulation step that fails.
-    fn computed(
+    pub(super) fn computed(
         &mut self,
         f: Function,
         name: impl Fn(usize) -> String,
