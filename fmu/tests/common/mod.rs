@@ -731,7 +731,8 @@ pub fn probe_me(fmu: &Fmu) -> MeSt {
     match (get, set_int, set_real, completed) {
         (false, true, true, false) => MeSt::Instantiated,
         (true, true, true, false) => {
-            if restored(fmu, || fmu.new_discrete_states().0 == OK) {
+            // fmi2EnterContinuousTimeMode: allowed in event mode only, and computes nothing.
+            if restored(fmu, || fmu.enter_continuous_time_mode() == OK) {
                 MeSt::EventMode
             } else {
                 MeSt::InitializationMode
