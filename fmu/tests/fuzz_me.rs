@@ -642,12 +642,29 @@ fn prefix(k: usize) -> Vec<Op> {
         0 => vec![],
         1 => vec![Op::Setup(0.0), Op::Enter],
         2 => init,
-        _ => [
+        3 => [
             init,
             vec![
                 Op::EnterContinuousTimeMode,
                 Op::SetTime(0.5),
                 Op::CompletedStep { null: false },
+            ],
+        ]
+        .concat(),
+        // The Error state: a speed whose square overflows, then the derivatives.
+        _ => [
+            init,
+            vec![
+                Op::EnterContinuousTimeMode,
+                Op::SetStates {
+                    x: vec![0.0, 0.0, 1e200, 0.0, 30.0, 0.0],
+                    null: false,
+                },
+                Op::GetArray {
+                    which: 0,
+                    n: NX,
+                    null: false,
+                },
             ],
         ]
         .concat(),
@@ -659,8 +676,8 @@ proptest! {
 
     #[test]
     fn random_model_exchange_call_sequences(
-        prefix_a in 0..4usize,
-        prefix_b in 0..4usize,
+        prefix_a in 0..5usize,
+        prefix_b in 0..5usize,
         ops in proptest::collection::vec((op(), any::<bool>()), 1..60),
     ) {
         let mut a = Host::new("a");
