@@ -11,6 +11,12 @@ loads it) is driven directly:
   (section 4.2.4), independently of the FMU's own table. Calls the standard allows give
   their documented result; the others return fmi2Error with a logged reason and leave the
   state unchanged; the process survives all of it;
+* the model-exchange state machine: every exported function in every state of the FMI 2.0
+  model-exchange state machine (instantiated, initialization mode, event mode,
+  continuous-time mode, terminated, error), against the table of FMI 2.0.4 section 3.2.3
+  written here again; the co-simulation functions refused with a message that they belong
+  to co-simulation; a flight to ground impact integrated here through the ME functions; a
+  co-simulation state's bytes refused;
 * the bad-value battery, iterated over the model description: every parameter and input
   set to NaN, +-inf, 0, -1, +-1e300, its bounds and just beyond them. Refused values are
   named in the message with their rule; accepted ones are flown to impact or 1,000 s and
@@ -31,8 +37,8 @@ import pytest
 
 from rocket_harness import capi
 from rocket_harness.capi import (CO_SIMULATION, DISCARD, DO_STEP_STATUS, ERROR, LAST_SUCCESSFUL_TIME,
-                                 LOGGER, OK, PENDING_STATUS, TERMINATED_KIND, Callbacks, buf, doubles,
-                                 ints, uints)
+                                 LOGGER, MODEL_EXCHANGE, OK, PENDING_STATUS, TERMINATED_KIND, Callbacks,
+                                 EventInfo, buf, doubles, ints, uints)
 
 # States of the FMI 2.0 co-simulation state machine reachable by a synchronous slave.
 INST, INIT, STEP, FAIL, TERM, ERR = "Instantiated", "InitMode", "StepComplete", "StepFailed", "Terminated", "Error"
@@ -92,7 +98,8 @@ def md(model_description):
 class Host:
     """One instance with its own log, and the calls the tests need."""
 
-    def __init__(self, lib, md, name: str = "conformance", logging_on: bool = False):
+    def __init__(self, lib, md, name: str = "conformance", logging_on: bool = False,
+                 fmu_type: int = CO_SIMULATION):
         self.lib, self.md = lib, md
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.vars = {v.name: v for v in md.modelVariables}
@@ -104,7 +111,7 @@ class Host:
 
         self._logger = LOGGER(record)  # kept alive as long as the instance
         self._callbacks = Callbacks(self._logger, None, None, None, None)
-        self.c = lib.fmi2Instantiate(name.encode(), CO_SIMULATION, md.guid.encode(), b"file:///tmp",
+        self.c = lib.fmi2Instantiate(name.encode(), fmu_type, md.guid.encode(), b"file:///tmp",
                                      byref(self._callbacks), 0, int(logging_on))
         assert self.c, f"fmi2Instantiate failed: {self.log}"
 
@@ -392,7 +399,9 @@ def test_instantiate_refusals_are_logged(lib, md):
 
     logger = LOGGER(record)
     cb = Callbacks(logger, None, None, None, None)
-    for name, kind, guid in [(None, CO_SIMULATION, md.guid.encode()), (b"x", 0, md.guid.encode()),
+    # fmuType 7 is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1); 0 is accepted since
+    # the FMU provides model exchange (test_model_exchange_state_machine below).
+    for name, kind, guid in [(None, CO_SIMULATION, md.guid.encode()), (b"x", 7, md.guid.encode()),
                              (b"x", CO_SIMULATION, b"{wrong}"), (b"x", CO_SIMULATION, None)]:
         n = len(log)
         assert not lib.fmi2Instantiate(name, kind, guid, None, byref(cb), 0, 0)
@@ -401,6 +410,329 @@ def test_instantiate_refusals_are_logged(lib, md):
     assert c
     assert lib.fmi2DoStep(c, 0.0, 1.0, 0) == ERROR  # nowhere to log, still an error
     lib.fmi2FreeInstance(c)
+
+
+# ---------------------------------------------------------------------------
+# Model exchange
+# ---------------------------------------------------------------------------
+
+ME_INST, ME_INIT, ME_EVENT, ME_CONT, ME_TERM, ME_ERR = ("Instantiated", "InitMode", "EventMode",
+                                                        "ContinuousTimeMode", "Terminated", "Error")
+ME_STATES = (ME_INST, ME_INIT, ME_EVENT, ME_CONT, ME_TERM, ME_ERR)
+ME_ALL = set(ME_STATES)
+NX, NI = 6, 12
+GETS = {ME_INIT, ME_EVENT, ME_CONT, ME_TERM, ME_ERR}
+
+# FMI 2.0.4, section 3.2.3, "FMI 2.0 for Model Exchange": where each function may be called
+# (fatal never happens). Condition 8 (fmi2SetTime in event mode) is for pure discrete-time FMUs
+# only, which this one is not. The co-simulation functions: nowhere.
+ME_ALLOWED: Dict[str, set] = {
+    "fmi2SetDebugLogging": ME_ALL, "fmi2Reset": ME_ALL,
+    "fmi2SetupExperiment": {ME_INST}, "fmi2EnterInitializationMode": {ME_INST},
+    "fmi2ExitInitializationMode": {ME_INIT}, "fmi2Terminate": {ME_EVENT, ME_CONT},
+    "fmi2GetReal": GETS, "fmi2GetInteger": GETS, "fmi2GetBoolean": GETS, "fmi2GetString": GETS,
+    "fmi2SetReal": {ME_INST, ME_INIT, ME_EVENT, ME_CONT},
+    "fmi2SetInteger": {ME_INST, ME_INIT, ME_EVENT}, "fmi2SetBoolean": {ME_INST, ME_INIT, ME_EVENT},
+    "fmi2SetString": {ME_INST, ME_INIT, ME_EVENT},
+    "fmi2GetFMUstate": ME_ALL, "fmi2SetFMUstate": ME_ALL, "fmi2FreeFMUstate": ME_ALL,
+    "fmi2SerializedFMUstateSize": ME_ALL, "fmi2SerializeFMUstate": ME_ALL,
+    "fmi2DeSerializeFMUstate": ME_ALL, "fmi2GetDirectionalDerivative": GETS,
+    "fmi2EnterEventMode": {ME_EVENT, ME_CONT}, "fmi2NewDiscreteStates": {ME_EVENT},
+    "fmi2EnterContinuousTimeMode": {ME_EVENT}, "fmi2CompletedIntegratorStep": {ME_CONT},
+    "fmi2SetTime": {ME_CONT}, "fmi2SetContinuousStates": {ME_CONT},
+    "fmi2GetEventIndicators": GETS, "fmi2GetContinuousStates": GETS, "fmi2GetDerivatives": GETS,
+    "fmi2GetNominalsOfContinuousStates": ME_ALL,
+    **{f: set() for f in ("fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives",
+                          "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus",
+                          "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus")},
+}
+CS_ONLY = {f for f, states in ME_ALLOWED.items() if not states}
+
+
+class MeHost(Host):
+    """A model-exchange instance (fmuType 0) and the ME calls."""
+
+    def __init__(self, lib, md, name: str = "me", logging_on: bool = False):
+        super().__init__(lib, md, name, logging_on, fmu_type=MODEL_EXCHANGE)
+
+    def array(self, function: str, n: int) -> Tuple[int, List[float]]:
+        out = doubles([math.nan] * n)
+        return getattr(self.lib, function)(self.c, out, n), list(out)
+
+    def states(self) -> List[float]:
+        s, x = self.array("fmi2GetContinuousStates", NX)
+        assert s == OK, self.log[-1:]
+        return x
+
+    def new_discrete_states(self) -> Tuple[int, EventInfo]:
+        info = EventInfo()
+        return self.lib.fmi2NewDiscreteStates(self.c, byref(info)), info
+
+    def event_iteration(self) -> EventInfo:
+        while True:
+            s, info = self.new_discrete_states()
+            assert s == OK, self.log[-3:]
+            if not info.newDiscreteStatesNeeded or info.terminateSimulation:
+                return info
+
+    def completed(self) -> Tuple[int, int, int]:
+        enter, terminate = c_int(-1), c_int(-1)
+        s = self.lib.fmi2CompletedIntegratorStep(self.c, 1, byref(enter), byref(terminate))
+        return s, enter.value, terminate.value
+
+    def drive_me(self, state: str):
+        """Into `state` by ordinary calls (Error: a finite speed whose square overflows)."""
+        lib, c = self.lib, self.c
+        if state == ME_INST:
+            return
+        if state == ME_INIT:
+            assert (self.setup(), self.enter()) == (OK, OK)
+            return
+        self.initialize()
+        self.event_iteration()
+        if state == ME_EVENT:
+            return
+        assert lib.fmi2EnterContinuousTimeMode(c) == OK
+        x = self.states()
+        if state == ME_ERR:
+            x[2] = 1e200
+            assert lib.fmi2SetContinuousStates(c, doubles(x), NX) == OK
+            n = len(self.log)
+            assert self.array("fmi2GetDerivatives", NX)[0] == ERROR
+            assert any("is not finite" in m for m in self.errors_since(n)), self.log[n:]
+            return
+        assert lib.fmi2SetTime(c, 0.1) == OK
+        assert self.completed()[0] == OK
+        if state == ME_TERM:
+            assert lib.fmi2Terminate(c) == OK
+
+    def restored(self, call) -> int:
+        """`call()` on a saved FMU state, put back afterwards."""
+        saved = self.get_state()
+        s = call()
+        assert self.lib.fmi2SetFMUstate(self.c, saved) == OK
+        assert self.lib.fmi2FreeFMUstate(self.c, byref(saved)) == OK
+        return s
+
+    def probe_me(self) -> str:
+        """The state, by calls the table allows in some states only (changes undone);
+        terminated and error allow the same calls: the state word of a serialized state
+        (word 0 after the 12-byte header: 4 terminated, 5 error) tells them apart."""
+        lib, c = self.lib, self.c
+        get = lib.fmi2GetReal(c, None, 0, None) == OK
+        set_int = lib.fmi2SetInteger(c, None, 0, None) == OK
+        set_real = lib.fmi2SetReal(c, None, 0, None) == OK
+        completed = self.restored(lambda: self.completed()[0]) == OK
+        key = (get, set_int, set_real, completed)
+        if key == (False, True, True, False):
+            return ME_INST
+        if key == (True, True, True, False):
+            ct = self.restored(lambda: lib.fmi2EnterContinuousTimeMode(c)) == OK
+            return ME_EVENT if ct else ME_INIT
+        if key == (True, False, True, True):
+            return ME_CONT
+        assert key == (True, False, False, False), key
+        p = self.get_state()
+        blob = self.serialize(p)
+        assert lib.fmi2FreeFMUstate(c, byref(p)) == OK
+        word = ctypes.c_double.from_buffer_copy(blob[12:20]).value
+        return {4.0: ME_TERM, 5.0: ME_ERR}[word]
+
+
+class MeCtx:
+    def __init__(self, host: MeHost, state: str, pe: c_void_p, blob: bytes, cs_blob: bytes):
+        self.h, self.state, self.pe, self.blob, self.cs_blob = host, state, pe, blob, cs_blob
+
+
+def vr_array(x: MeCtx, names) -> ctypes.Array:
+    return uints([x.h.vr[n] for n in names])
+
+
+def set_states_then_check(x: MeCtx, values) -> int:
+    before = x.h.array("fmi2GetContinuousStates", NX)[1]
+    s = x.h.lib.fmi2SetContinuousStates(x.h.c, doubles(values), len(values))
+    if s != OK and x.state == ME_CONT:
+        assert x.h.states() == before, "a refused fmi2SetContinuousStates changed the states"
+    return s
+
+
+def moved(x: MeCtx) -> List[float]:
+    v = x.h.array("fmi2GetContinuousStates", NX)[1]
+    return [0.0 if math.isnan(a) else a for a in v]
+
+
+# (function, arguments, result where allowed: "ok" | "error" | set of states with OK, state after
+#  an OK call or None, the call)
+ME_CASES: List[Tuple[str, str, object, Optional[str], Callable[[MeCtx], int]]] = [
+    ("fmi2SetDebugLogging", "on", "ok", None, lambda x: x.h.lib.fmi2SetDebugLogging(x.h.c, 1, 0, None)),
+    ("fmi2SetupExperiment", "valid", "ok", None, lambda x: x.h.lib.fmi2SetupExperiment(x.h.c, 0, 0.0, 0.0, 0, 0.0)),
+    ("fmi2EnterInitializationMode", "", "ok", ME_INIT, lambda x: x.h.lib.fmi2EnterInitializationMode(x.h.c)),
+    ("fmi2ExitInitializationMode", "", "ok", ME_EVENT, lambda x: x.h.lib.fmi2ExitInitializationMode(x.h.c)),
+    ("fmi2Terminate", "", "ok", ME_TERM, lambda x: x.h.lib.fmi2Terminate(x.h.c)),
+    ("fmi2Reset", "", "ok", ME_INST, lambda x: x.h.lib.fmi2Reset(x.h.c)),
+    ("fmi2GetReal", "the states", "ok", None, lambda x: x.h.lib.fmi2GetReal(x.h.c, vr_array(x, ["r", "h", "vx", "vz", "m", "negative_impulse"]), 6, doubles([0.0] * 6))),
+    ("fmi2GetReal", "vr 9999", "error", None, lambda x: x.h.lib.fmi2GetReal(x.h.c, uints([9999]), 1, doubles([0.0]))),
+    ("fmi2GetInteger", "table_n", "ok", None, lambda x: x.h.lib.fmi2GetInteger(x.h.c, vr_array(x, ["table_n"]), 1, ints([0]))),
+    ("fmi2GetBoolean", "landed", "ok", None, lambda x: x.h.lib.fmi2GetBoolean(x.h.c, vr_array(x, ["landed"]), 1, ints([0]))),
+    ("fmi2GetString", "n = 0", "ok", None, lambda x: x.h.lib.fmi2GetString(x.h.c, None, 0, None)),
+    ("fmi2SetReal", "tunable CD", {ME_INST, ME_INIT, ME_EVENT}, None, lambda x: x.h.set("CD", 0.3)),
+    ("fmi2SetReal", "input F_in", {ME_INST, ME_INIT, ME_EVENT, ME_CONT}, None, lambda x: x.h.set("F_in", 10.0)),
+    ("fmi2SetReal", "fixed m0", {ME_INST, ME_INIT}, None, lambda x: x.h.set("m0", 30.0)),
+    ("fmi2SetReal", "the state h (condition 5)", {ME_CONT}, None, lambda x: x.h.set("h", 1.0)),
+    ("fmi2SetReal", "output h_max", "error", None, lambda x: x.h.set("h_max", 1.0)),
+    ("fmi2SetInteger", "tunable table_n", {ME_INST, ME_INIT, ME_EVENT}, None, lambda x: x.h.set("table_n", 3)),
+    ("fmi2SetBoolean", "tunable skin_friction", {ME_INST, ME_INIT, ME_EVENT}, None, lambda x: x.h.set("skin_friction", 1)),
+    ("fmi2SetString", "n = 0", {ME_INST, ME_INIT, ME_EVENT}, None, lambda x: x.h.lib.fmi2SetString(x.h.c, None, 0, None)),
+    ("fmi2GetFMUstate", "new", "ok", None, lambda x: x.h.lib.fmi2GetFMUstate(x.h.c, byref(c_void_p()))),
+    ("fmi2SetFMUstate", "from event mode", "ok", ME_EVENT, lambda x: x.h.lib.fmi2SetFMUstate(x.h.c, x.pe)),
+    ("fmi2FreeFMUstate", "own", "ok", None, lambda x: x.h.lib.fmi2FreeFMUstate(x.h.c, byref(x.pe))),
+    ("fmi2SerializedFMUstateSize", "own", "ok", None, lambda x: x.h.lib.fmi2SerializedFMUstateSize(x.h.c, x.pe, byref(c_size_t()))),
+    ("fmi2SerializeFMUstate", "exact size", "ok", None, lambda x: x.h.lib.fmi2SerializeFMUstate(x.h.c, x.pe, ctypes.create_string_buffer(len(x.blob)), len(x.blob))),
+    ("fmi2DeSerializeFMUstate", "event-mode bytes", "ok", None, lambda x: x.h.lib.fmi2DeSerializeFMUstate(x.h.c, buf(x.blob), len(x.blob), byref(c_void_p()))),
+    ("fmi2DeSerializeFMUstate", "a co-simulation state's bytes", "error", None, lambda x: x.h.lib.fmi2DeSerializeFMUstate(x.h.c, buf(x.cs_blob), len(x.cs_blob), byref(c_void_p()))),
+    ("fmi2GetDirectionalDerivative", "not provided", "error", None, lambda x: x.h.lib.fmi2GetDirectionalDerivative(x.h.c, uints([0]), 1, uints([0]), 1, doubles([1.0]), doubles([0.0]))),
+    ("fmi2EnterEventMode", "", "ok", ME_EVENT, lambda x: x.h.lib.fmi2EnterEventMode(x.h.c)),
+    ("fmi2NewDiscreteStates", "", "ok", None, lambda x: x.h.new_discrete_states()[0]),
+    ("fmi2NewDiscreteStates", "NULL", "error", None, lambda x: x.h.lib.fmi2NewDiscreteStates(x.h.c, None)),
+    ("fmi2EnterContinuousTimeMode", "", "ok", ME_CONT, lambda x: x.h.lib.fmi2EnterContinuousTimeMode(x.h.c)),
+    ("fmi2CompletedIntegratorStep", "", "ok", None, lambda x: x.h.completed()[0]),
+    ("fmi2CompletedIntegratorStep", "NULL", "error", None, lambda x: x.h.lib.fmi2CompletedIntegratorStep(x.h.c, 1, None, None)),
+    ("fmi2SetTime", "0.2", "ok", None, lambda x: x.h.lib.fmi2SetTime(x.h.c, 0.2)),
+    ("fmi2SetTime", "NaN", "error", None, lambda x: x.h.lib.fmi2SetTime(x.h.c, math.nan)),
+    ("fmi2SetContinuousStates", "as they are", "ok", None, lambda x: set_states_then_check(x, moved(x))),
+    ("fmi2SetContinuousStates", "nx = 5", "error", None, lambda x: set_states_then_check(x, moved(x)[:5])),
+    ("fmi2SetContinuousStates", "m = inf", "error", None, lambda x: set_states_then_check(x, moved(x)[:4] + [math.inf, 0.0])),
+    ("fmi2GetEventIndicators", "ni = 12", "ok", None, lambda x: x.h.array("fmi2GetEventIndicators", NI)[0]),
+    ("fmi2GetEventIndicators", "ni = 11", "error", None, lambda x: x.h.array("fmi2GetEventIndicators", 11)[0]),
+    ("fmi2GetContinuousStates", "nx = 6", "ok", None, lambda x: x.h.array("fmi2GetContinuousStates", NX)[0]),
+    ("fmi2GetContinuousStates", "NULL", "error", None, lambda x: x.h.lib.fmi2GetContinuousStates(x.h.c, None, NX)),
+    ("fmi2GetDerivatives", "nx = 6 (overflow in Error)", {ME_INIT, ME_EVENT, ME_CONT, ME_TERM}, None, lambda x: x.h.array("fmi2GetDerivatives", NX)[0]),
+    ("fmi2GetDerivatives", "nx = 7", "error", None, lambda x: x.h.array("fmi2GetDerivatives", 7)[0]),
+    ("fmi2GetNominalsOfContinuousStates", "nx = 6", "ok", None, lambda x: x.h.array("fmi2GetNominalsOfContinuousStates", NX)[0]),
+    ("fmi2GetNominalsOfContinuousStates", "nx = 0", "error", None, lambda x: x.h.lib.fmi2GetNominalsOfContinuousStates(x.h.c, None, 0)),
+    ("fmi2SetRealInputDerivatives", "", "error", None, lambda x: x.h.lib.fmi2SetRealInputDerivatives(x.h.c, uints([0]), 1, ints([1]), doubles([1.0]))),
+    ("fmi2GetRealOutputDerivatives", "", "error", None, lambda x: x.h.lib.fmi2GetRealOutputDerivatives(x.h.c, uints([0]), 1, ints([1]), doubles([0.0]))),
+    ("fmi2DoStep", "", "error", None, lambda x: x.h.step(0.0, 0.1)),
+    ("fmi2CancelStep", "", "error", None, lambda x: x.h.lib.fmi2CancelStep(x.h.c)),
+    ("fmi2GetStatus", "", "error", None, lambda x: x.h.lib.fmi2GetStatus(x.h.c, DO_STEP_STATUS, byref(c_int()))),
+    ("fmi2GetRealStatus", "", "error", None, lambda x: x.h.last_time()[0]),
+    ("fmi2GetIntegerStatus", "", "error", None, lambda x: x.h.lib.fmi2GetIntegerStatus(x.h.c, DO_STEP_STATUS, byref(c_int()))),
+    ("fmi2GetBooleanStatus", "", "error", None, lambda x: x.h.lib.fmi2GetBooleanStatus(x.h.c, TERMINATED_KIND, byref(c_int()))),
+    ("fmi2GetStringStatus", "", "error", None, lambda x: x.h.lib.fmi2GetStringStatus(x.h.c, PENDING_STATUS, byref(c_char_p()))),
+]
+
+
+def prepare_me(lib, md, state: str) -> MeCtx:
+    h = MeHost(lib, md)
+    h.drive_me(ME_EVENT)
+    pe = h.get_state()
+    blob = h.serialize(pe)
+    assert lib.fmi2Reset(h.c) == OK
+    h.drive_me(state)
+    cs = Host(lib, md)
+    try:
+        cs_blob = cs.serialize(cs.get_state())
+    finally:
+        cs.free()
+    return MeCtx(h, state, pe, blob, cs_blob)
+
+
+def test_every_function_has_a_model_exchange_row_and_case():
+    assert set(ME_ALLOWED) == set(capi.SIGNATURES) - {"fmi2GetTypesPlatform", "fmi2GetVersion",
+                                                      "fmi2Instantiate", "fmi2FreeInstance"}
+    for name in ME_ALLOWED:
+        assert any(c[0] == name for c in ME_CASES), f"no case for {name}"
+
+
+@pytest.mark.parametrize("state", ME_STATES)
+def test_model_exchange_state_machine(lib, md, state):
+    """Each case on a fresh model-exchange instance in `state`: status, reason, state after."""
+    for function, args, want, after, call in ME_CASES:
+        x = prepare_me(lib, md, state)
+        try:
+            assert x.h.probe_me() == state
+            n = len(x.h.log)
+            status = call(x)
+            what = f"{function} ({args}) in {state}"
+            if state not in ME_ALLOWED[function]:
+                expected_status = ERROR
+            elif isinstance(want, set):
+                expected_status = OK if state in want else ERROR
+            else:
+                expected_status = {"ok": OK, "error": ERROR}[want]
+            assert status == expected_status, f"{what}: {status}, log {x.h.log[n:]}"
+            errors = x.h.errors_since(n)
+            if status == ERROR:
+                assert errors, f"{what}: fmi2Error without a logged reason"
+            if function in CS_ONLY:
+                assert any("is a function of CoSimulation" in e for e in errors), f"{what}: {errors}"
+            elif state not in ME_ALLOWED[function]:
+                assert any("not allowed" in e for e in errors), f"{what}: {errors}"
+            assert not any("internal error" in m for _, _, m in x.h.log), f"{what}: a panic"
+            now = after if (status == OK and after) else state
+            assert x.h.probe_me() == now, f"{what}: wrong state afterwards"
+        finally:
+            x.h.free()
+
+
+def test_a_model_exchange_flight_through_ctypes(lib, md):
+    """Explicit Euler through the ME functions to terminateSimulation at ground impact; an FMU
+    state taken in continuous-time mode repeats the rest of the flight exactly."""
+    h = MeHost(lib, md)
+    try:
+        h.initialize()
+        info = h.event_iteration()
+
+        def fly(t, next_time, dt=0.01, keep_at=None, in_event=True):
+            kept, trace = None, []
+            if in_event:
+                assert lib.fmi2EnterContinuousTimeMode(h.c) == OK
+            while t < 1000.0:
+                x = h.states()
+                s, dx = h.array("fmi2GetDerivatives", NX)
+                assert s == OK, h.log[-1:]
+                z0 = h.array("fmi2GetEventIndicators", NI)[1]
+                time_event = next_time is not None and next_time - t <= dt
+                t_end = next_time if time_event else t + dt
+                x = [a + (t_end - t) * d for a, d in zip(x, dx)]
+                t = t_end
+                assert lib.fmi2SetTime(h.c, t) == OK
+                assert lib.fmi2SetContinuousStates(h.c, doubles(x), NX) == OK
+                z = h.array("fmi2GetEventIndicators", NI)[1]
+                s, enter, _ = h.completed()
+                assert s == OK
+                trace.append((t, tuple(x)))
+                if keep_at is not None and kept is None and t >= keep_at:
+                    kept = (h.get_state(), t, next_time, len(trace))
+                if any((a > 0) != (b > 0) for a, b in zip(z0, z)) or time_event or enter:
+                    assert lib.fmi2EnterEventMode(h.c) == OK
+                    info = h.event_iteration()
+                    if info.terminateSimulation:
+                        return trace, kept
+                    next_time = info.nextEventTime if info.nextEventTimeDefined else None
+                    assert lib.fmi2EnterContinuousTimeMode(h.c) == OK
+            raise AssertionError("no impact by 1000 s")
+
+        first = info.nextEventTime if info.nextEventTimeDefined else None
+        trace, kept = fly(0.0, first, keep_at=20.0)
+        assert h.get("landed") == 1 and h.get("apogee_reached") == 1
+        # Explicit Euler at 10 ms: first order, so only near the co-simulation flight's apogee.
+        cs = Host(lib, md)
+        try:
+            cs.initialize()
+            assert cs.step(0.0, 1000.0) == DISCARD
+            h_cs = cs.get("h_max")
+        finally:
+            cs.free()
+        print(f"ME Euler 10 ms h_max {h.get('h_max'):.3f} m, co-simulation {h_cs:.3f} m")
+        assert abs(h.get("h_max") - h_cs) < 1e-3 * h_cs  # measured: 5.7e-4 (7.3 m)
+        p, t, next_time, at = kept
+        assert lib.fmi2SetFMUstate(h.c, p) == OK
+        assert h.probe_me() == ME_CONT
+        again, _ = fly(t, next_time, in_event=False)
+        assert again == trace[at:], "the rewound flight differs"
+    finally:
+        h.free()
 
 
 # ---------------------------------------------------------------------------
@@ -454,7 +786,7 @@ def fly(h: Host, t: float = 0.0, t_end: float = 1000.0, dt: float = 5.0) -> Tupl
 def test_bad_value_battery(lib, md):
     tried, outcomes = 0, {}
     for v in md.modelVariables:
-        if v.causality == "output":
+        if v.causality in ("output", "local"):  # computed by the model (der(...) are locals)
             continue
         for x in battery_values(v):
             tried += 1

@@ -1,4 +1,5 @@
-"""The FMU's shared library through ctypes alone: every FMI 2.0 function with its C signature.
+"""The FMU's shared library through ctypes alone: every FMI 2.0 function (common,
+co-simulation and model exchange) with its C signature.
 
 No fmpy in between: ``load(path)`` opens binaries/linux64/Rocket3DOF.so (the path is
 ``fmu.RocketFMU.library``, or ``library_path`` of an extracted FMU) with ``ctypes.CDLL`` and
@@ -37,8 +38,18 @@ class Callbacks(ctypes.Structure):
                 ("stepFinished", c_void_p), ("componentEnvironment", c_void_p)]
 
 
+class EventInfo(ctypes.Structure):
+    """fmi2EventInfo."""
+
+    _fields_ = [("newDiscreteStatesNeeded", c_int), ("terminateSimulation", c_int),
+                ("nominalsOfContinuousStatesChanged", c_int),
+                ("valuesOfContinuousStatesChanged", c_int), ("nextEventTimeDefined", c_int),
+                ("nextEventTime", c_double)]
+
+
 P = c_void_p
 VRS = POINTER(c_uint)
+REALS = POINTER(c_double)
 SIGNATURES = {
     "fmi2GetTypesPlatform": (c_char_p, []),
     "fmi2GetVersion": (c_char_p, []),
@@ -74,6 +85,17 @@ SIGNATURES = {
     "fmi2GetIntegerStatus": (c_int, [P, c_int, POINTER(c_int)]),
     "fmi2GetBooleanStatus": (c_int, [P, c_int, POINTER(c_int)]),
     "fmi2GetStringStatus": (c_int, [P, c_int, POINTER(c_char_p)]),
+    # Model exchange
+    "fmi2EnterEventMode": (c_int, [P]),
+    "fmi2NewDiscreteStates": (c_int, [P, POINTER(EventInfo)]),
+    "fmi2EnterContinuousTimeMode": (c_int, [P]),
+    "fmi2CompletedIntegratorStep": (c_int, [P, c_int, POINTER(c_int), POINTER(c_int)]),
+    "fmi2SetTime": (c_int, [P, c_double]),
+    "fmi2SetContinuousStates": (c_int, [P, REALS, c_size_t]),
+    "fmi2GetDerivatives": (c_int, [P, REALS, c_size_t]),
+    "fmi2GetEventIndicators": (c_int, [P, REALS, c_size_t]),
+    "fmi2GetContinuousStates": (c_int, [P, REALS, c_size_t]),
+    "fmi2GetNominalsOfContinuousStates": (c_int, [P, REALS, c_size_t]),
 }
 
 
