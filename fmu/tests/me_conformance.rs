@@ -1161,3 +1161,63 @@ fn free_instance_in_every_state_with_states_left_over() {
         drop(fmu); // the leak check is memory.rs and scripts/valgrind
     }
 }
+
+/// A NULL component is refused by every model-exchange function (there is no instance to
+/// log through), and a model-exchange instance is made without callbacks or a logger too.
+#[test]
+fn null_component_and_instantiation_variants() {
+    let c: Component = null_mut();
+    let mut x = [0.0; NX];
+    let mut z = [0.0; NI];
+    let mut info = EventInfo::default();
+    let (mut enter, mut terminate) = (0, 0);
+    let statuses = unsafe {
+        [
+            fmi2EnterEventMode(c),
+            fmi2NewDiscreteStates(c, &mut info),
+            fmi2EnterContinuousTimeMode(c),
+            fmi2CompletedIntegratorStep(c, 1, &mut enter, &mut terminate),
+            fmi2SetTime(c, 0.0),
+            fmi2SetContinuousStates(c, x.as_ptr(), NX),
+            fmi2GetEventIndicators(c, z.as_mut_ptr(), NI),
+            fmi2GetContinuousStates(c, x.as_mut_ptr(), NX),
+            fmi2GetDerivatives(c, x.as_mut_ptr(), NX),
+            fmi2GetNominalsOfContinuousStates(c, x.as_mut_ptr(), NX),
+        ]
+    };
+    assert_eq!(statuses, [ERROR; 10]);
+    let guid = cstr(rocket3dof::GUID);
+    let name = cstr("me");
+    for functions in [
+        None,
+        Some(CallbackFunctions {
+            logger: None,
+            ..callbacks(&Log::default())
+        }),
+    ] {
+        let cb = functions
+            .as_ref()
+            .map_or(std::ptr::null(), |f| f as *const _);
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                MODEL_EXCHANGE,
+                guid.as_ptr(),
+                std::ptr::null(),
+                cb,
+                0,
+                1,
+            )
+        };
+        assert!(!c.is_null());
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(fmi2EnterInitializationMode(c), OK);
+            assert_eq!(fmi2ExitInitializationMode(c), OK);
+            assert_eq!(fmi2NewDiscreteStates(c, &mut info), OK);
+            assert_eq!(fmi2SetTime(c, 1.0), ERROR); // nowhere to log, still refused
+            assert_eq!(fmi2DoStep(c, 0.0, 1.0, 0), ERROR);
+            fmi2FreeInstance(c);
+        }
+    }
+}
