@@ -6,6 +6,7 @@
 
 use std::ffi::CStr;
 
+use rocket3dof_model::hybrid;
 use rocket3dof_model::vars::{self, Kind, Scalar, Type, Value};
 use rocket3dof_model::{Flight, Outcome, Outputs};
 
@@ -46,6 +47,20 @@ pub enum Interface {
 }
 
 impl Interface {
+    /// Its number in a serialized FMU state: the fmi2Type.
+    pub fn code(self) -> u8 {
+        match self {
+            Interface::ModelExchange => 0,
+            Interface::CoSimulation => 1,
+        }
+    }
+
+    pub fn from_code(code: u8) -> Option<Self> {
+        [Interface::ModelExchange, Interface::CoSimulation]
+            .into_iter()
+            .find(|i| i.code() == code)
+    }
+
     /// The states of its state machine.
     pub fn states(self) -> &'static [State] {
         match self {
@@ -218,9 +233,13 @@ impl Instance {
         Ok(s)
     }
 
-    /// fmi2GetReal / Integer / Boolean: all values or none.
+    /// fmi2GetReal / Integer / Boolean: all values or none. In model exchange, a computed
+    /// value that is not finite (the equations overflow at the states the host set) is
+    /// refused as fmi2GetDerivatives refuses it, except in the Error state, where values
+    /// are for debugging only (FMI 2.0.4, 3.2.3, condition 7) and are given as they are.
+    /// (In co-simulation the states are the FMU's own integrator's.)
     pub fn get<T>(
-        &self,
+        &mut self,
         vrs: &[u32],
         out: &mut [T],
         ty: CType,
@@ -233,6 +252,18 @@ impl Instance {
             self.variable(*vr, ty, f)?;
         }
         let outputs = self.outputs();
+        if ty == CType::Real
+            && self.interface == Interface::ModelExchange
+            && self.sim.state != State::Error
+        {
+            for vr in vrs {
+                let s = self.variable(*vr, ty, f)?;
+                let x = vars::get(s, &self.sim.params, &outputs).as_f64();
+                if !x.is_finite() {
+                    return self.computed(f, |_| s.name(), &[x]);
+                }
+            }
+        }
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let s = self.variable(*vr, ty, f)?;
             *slot = convert(vars::get(s, &self.sim.params, &outputs));
@@ -244,11 +275,29 @@ impl Instance {
     /// refuses the whole call and changes nothing.
     pub fn set(&mut self, vrs: &[u32], values: &[Value], ty: CType, f: Function) -> Fmi2Result {
         let mut params = self.sim.params;
+        let mut y = self.sim.flight.y;
+        let mut states_set = false;
         for (vr, value) in vrs.iter().zip(values) {
             let s = self.variable(*vr, ty, f)?;
+            if let Some(k) = self.continuous_state(s) {
+                let x = value.as_f64();
+                if !x.is_finite() {
+                    return Err(self.error(&format!(
+                        "{}: {} = {x} must be finite (a continuous state); nothing was changed",
+                        f.name(),
+                        s.name()
+                    )));
+                }
+                y[k] = x;
+                states_set = true;
+                continue;
+            }
             self.settable(s, f)?;
             vars::set(s, &mut params, *value)
                 .map_err(|e| self.error(&format!("{}: {e}", f.name())))?;
+        }
+        if states_set {
+            self.sim.flight.set_states(&y);
         }
         if matches!(self.sim.state, State::StepComplete | State::EventMode) {
             // During the flight the flight says what may change.
@@ -259,6 +308,16 @@ impl Instance {
         }
         self.sim.params = params;
         Ok(())
+    }
+
+    /// The index in the state vector of a continuous-time state variable that a host may
+    /// set now: in continuous-time mode of model exchange (FMI 2.0.4, 3.2.3, note 5: "and
+    /// for a continuous-time state variable"), like fmi2SetContinuousStates for one state.
+    fn continuous_state(&self, s: Scalar) -> Option<usize> {
+        if self.sim.state != State::ContinuousTimeMode || s.var.len != 1 {
+            return None;
+        }
+        hybrid::STATE_NAMES.iter().position(|n| *n == s.var.name)
     }
 
     fn settable(&self, s: Scalar, f: Function) -> Fmi2Result {
@@ -430,17 +489,19 @@ impl Instance {
                 snapshot::SIZE
             )));
         }
-        snapshot::encode(sim, &mut buffer[..snapshot::SIZE]);
+        snapshot::encode(sim, self.interface.code(), &mut buffer[..snapshot::SIZE]);
         Ok(())
     }
 
     pub fn deserialize(&mut self, bytes: &[u8], slot: &mut *mut Sim) -> Fmi2Result {
-        let sim = snapshot::decode(bytes)
+        let (sim, saved_by) = snapshot::decode(bytes)
             .map_err(|e| self.error(&format!("fmi2DeSerializeFMUstate: {e}")))?;
-        if !self.interface.states().contains(&sim.state) {
+        let saved_by = Interface::from_code(saved_by);
+        if saved_by != Some(self.interface) || !self.interface.states().contains(&sim.state) {
             return Err(self.error(&format!(
-                "fmi2DeSerializeFMUstate: the state was saved in {:?}, a state of the other \
-                 interface type; this instance is {:?}",
+                "fmi2DeSerializeFMUstate: the state was saved by an instance for {saved_by:?} \
+                 in {:?}; this instance is for {:?} (an FMU state belongs to one interface \
+                 type)",
                 sim.state, self.interface
             )));
         }

@@ -17,9 +17,11 @@ use super::sim::{Machine, Sim};
 /// `R3DOF3ST`; the layout is the same.
 const MAGIC_LEN: usize = 8;
 /// Bump when the layout changes; older bytes are then refused with a clear message.
-pub const VERSION: u32 = 7;
-/// state, start_time, stop_time, tolerance, time, last_successful_time, ended.
-const SIM_WORDS: usize = 7;
+pub const VERSION: u32 = 8;
+/// state, start_time, stop_time, tolerance, time, last_successful_time, ended, and the
+/// interface type of the instance that saved it (0 model exchange, 1 co-simulation: the
+/// fmi2Type and fmi3's order), so that a state goes back only to its own type.
+const SIM_WORDS: usize = 8;
 const HEADER: usize = MAGIC_LEN + 4;
 const WORDS: usize = SIM_WORDS + vars::SETTABLE_COUNT + Flight::WORDS;
 /// Bytes of a serialized state.
@@ -36,7 +38,7 @@ fn settable() -> impl Iterator<Item = vars::Scalar> {
 }
 
 /// Write `sim` into `buf`, which has exactly [`SIZE`] bytes.
-pub fn encode<S: Machine>(sim: &Sim<S>, buf: &mut [u8]) {
+pub fn encode<S: Machine>(sim: &Sim<S>, interface: u8, buf: &mut [u8]) {
     let mut words = Vec::with_capacity(WORDS);
     words.extend([
         sim.state.code() as f64,
@@ -46,6 +48,7 @@ pub fn encode<S: Machine>(sim: &Sim<S>, buf: &mut [u8]) {
         sim.time,
         sim.last_successful_time,
         sim.ended as u8 as f64,
+        interface as f64,
     ]);
     let outputs = sim.flight.outputs(&sim.params);
     words.extend(settable().map(|s| vars::get(s, &sim.params, &outputs).as_f64()));
@@ -61,7 +64,7 @@ pub fn encode<S: Machine>(sim: &Sim<S>, buf: &mut [u8]) {
 }
 
 /// Read a state written by [`encode`]; any inconsistency is an error naming what is wrong.
-pub fn decode<S: Machine>(bytes: &[u8]) -> Result<Sim<S>, String> {
+pub fn decode<S: Machine>(bytes: &[u8]) -> Result<(Sim<S>, u8), String> {
     if bytes.len() < HEADER || &bytes[..MAGIC_LEN] != S::MAGIC {
         return Err(format!(
             "these bytes are not a Rocket3DOF {} FMU state (wrong magic number)",
@@ -93,7 +96,12 @@ pub fn decode<S: Machine>(bytes: &[u8]) -> Result<Sim<S>, String> {
         .then(|| S::from_code(state as u8))
         .flatten()
         .ok_or_else(|| format!("the serialized state holds an unknown instance state {state}"))?;
-    let [start, stop, tol, time, last, ended] = std::array::from_fn(|_| next());
+    let [start, stop, tol, time, last, ended, interface] = std::array::from_fn(|_| next());
+    if interface != 0.0 && interface != 1.0 {
+        return Err(format!(
+            "interface = {interface} is neither model exchange (0) nor co-simulation (1)"
+        ));
+    }
     if !(start.is_finite() && time.is_finite() && last.is_finite() && !stop.is_nan()) {
         return Err("the serialized state holds a non-finite time".into());
     }
@@ -130,7 +138,7 @@ pub fn decode<S: Machine>(bytes: &[u8]) -> Result<Sim<S>, String> {
     }
     let flight: [f64; Flight::WORDS] = std::array::from_fn(|_| next());
     sim.flight = Flight::from_words(&flight).map_err(|e| format!("the serialized state: {e}"))?;
-    Ok(sim)
+    Ok((sim, interface as u8))
 }
 
 #[cfg(test)]
@@ -151,17 +159,17 @@ mod tests {
     fn round_trip_is_exact() {
         let sim = flown();
         let mut buf = vec![0; SIZE];
-        encode(&sim, &mut buf);
-        assert_eq!(decode(&buf).unwrap(), sim);
+        encode(&sim, 1, &mut buf);
+        assert_eq!(decode(&buf).unwrap(), (sim, 1));
     }
 
     #[test]
     fn restored_state_continues_bit_identically() {
         let sim = flown();
         let mut buf = vec![0; SIZE];
-        encode(&sim, &mut buf);
+        encode(&sim, 1, &mut buf);
         let mut a: Flight = sim.flight;
-        let mut b: Flight = decode::<State>(&buf).unwrap().flight;
+        let mut b: Flight = decode::<State>(&buf).unwrap().0.flight;
         a.advance(&sim.params, 1e-10, 60.0).unwrap();
         b.advance(&sim.params, 1e-10, 60.0).unwrap();
         assert_eq!(a, b);
@@ -170,7 +178,7 @@ mod tests {
     #[test]
     fn damaged_bytes_are_refused_with_a_reason() {
         let mut buf = vec![0; SIZE];
-        encode(&flown(), &mut buf);
+        encode(&flown(), 1, &mut buf);
         let decode = decode::<State>;
         assert!(decode(&buf[..buf.len() - 1]).unwrap_err().contains("bytes"));
         let mut bad = buf.clone();

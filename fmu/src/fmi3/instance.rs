@@ -87,6 +87,9 @@ pub struct Instance {
     snapshots: FmuStates<State>,
 }
 
+/// This instance's interface type in a serialized FMU state (`fmi2::snapshot`).
+const CO_SIMULATION: u8 = 1;
+
 impl Instance {
     pub fn new(log: Logger) -> Self {
         Self {
@@ -472,13 +475,19 @@ impl Instance {
                 snapshot::SIZE
             )));
         }
-        snapshot::encode(sim, &mut buffer[..snapshot::SIZE]);
+        snapshot::encode(sim, CO_SIMULATION, &mut buffer[..snapshot::SIZE]);
         Ok(())
     }
 
     pub fn deserialize(&mut self, bytes: &[u8], slot: &mut *mut Sim) -> Fmi3Result {
-        let sim = snapshot::decode(bytes)
+        let (sim, saved_by) = snapshot::decode(bytes)
             .map_err(|e| self.error(&format!("fmi3DeserializeFMUState: {e}")))?;
+        if saved_by != CO_SIMULATION {
+            return Err(self.error(
+                "fmi3DeserializeFMUState: the state was saved by a model-exchange instance; \
+                 this instance is for co-simulation (an FMU state belongs to one interface type)",
+            ));
+        }
         let f = Function::DeserializeFmuState;
         self.snapshots.store(slot, sim).map_err(|_| self.foreign(f))
     }
