@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Rocket3DOF" instantiationToken="{ae9458fa-c911-8333-6a4b-4dd4be25cea3}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Rocket3DOF" instantiationToken="{81a7179b-8927-0485-8371-cea6a49cc74a}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="Rocket3DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -175,14 +176,26 @@
       <Dimension start="64"/>
     </Float64>
     <Float64 name="dh_max_dCD" valueReference="392" description="d h_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table), valid once apogee_reached" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
-    <Float64 name="der(r)" valueReference="394" description="time derivative of the state r" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s"/>
-    <Float64 name="der(h)" valueReference="395" description="time derivative of the state h" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s"/>
-    <Float64 name="der(vx)" valueReference="396" description="time derivative of the state vx" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s2"/>
-    <Float64 name="der(vz)" valueReference="397" description="time derivative of the state vz" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s2"/>
-    <Float64 name="der(m)" valueReference="398" description="time derivative of the state m (propellant flow)" causality="local" variability="continuous" initial="calculated" declaredType="kg_per_s"/>
-    <Float64 name="der(negative_impulse)" valueReference="399" description="time derivative of the state negative_impulse" causality="local" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="der(r)" valueReference="394" description="time derivative of the state r" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s" derivative="278"/>
+    <Float64 name="der(h)" valueReference="395" description="time derivative of the state h" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s" derivative="277"/>
+    <Float64 name="der(vx)" valueReference="396" description="time derivative of the state vx" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s2" derivative="281"/>
+    <Float64 name="der(vz)" valueReference="397" description="time derivative of the state vz" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s2" derivative="282"/>
+    <Float64 name="der(m)" valueReference="398" description="time derivative of the state m (propellant flow)" causality="local" variability="continuous" initial="calculated" declaredType="kg_per_s" derivative="283"/>
+    <Float64 name="der(negative_impulse)" valueReference="399" description="time derivative of the state negative_impulse" causality="local" variability="continuous" initial="calculated" declaredType="N" derivative="296"/>
     <Float64 name="t_impact" valueReference="400" description="time of ground contact (0 before)" causality="output" variability="continuous" initial="calculated" declaredType="s"/>
     <Float64 name="v_impact" valueReference="401" description="speed at ground contact (0 before)" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s"/>
+    <Float64 name="event_indicator.liftoff" valueReference="100001" description="event indicator 1 of 12: on the pad: thrust along the launch direction minus the weight&apos;s component, per kg (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rail_exit" valueReference="100002" description="event indicator 2 of 12: on the rail: distance travelled along it minus its length (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.flame_out" valueReference="100003" description="event indicator 3 of 12: while the motor may burn: propellant left (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.impact" valueReference="100004" description="event indicator 4 of 12: in free flight: height above the pad (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.apogee" valueReference="100005" description="event indicator 5 of 12: in free flight: vertical velocity (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.layer_above" valueReference="100006" description="event indicator 6 of 12: off the pad: ISA altitude minus the next layer&apos;s base above (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.layer_below" valueReference="100007" description="event indicator 7 of 12: off the pad: ISA altitude minus the current layer&apos;s base (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.wind_above" valueReference="100008" description="event indicator 8 of 12: off the pad: height minus the wind profile&apos;s next point above (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.wind_below" valueReference="100009" description="event indicator 9 of 12: off the pad: height minus the wind profile&apos;s point below (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.mach_above" valueReference="100010" description="event indicator 10 of 12: off the pad, with drag_model = mach_table: Mach number minus the table&apos;s next point (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.mach_below" valueReference="100011" description="event indicator 11 of 12: off the pad, with drag_model = mach_table: Mach number minus the table&apos;s point below (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.thrust_zero" valueReference="100012" description="event indicator 12 of 12: while a Fourier series drives the motor: its value (1 when it does not apply)" causality="local" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="277"/>
@@ -218,6 +231,12 @@
     <Output valueReference="392"/>
     <Output valueReference="400"/>
     <Output valueReference="401"/>
+    <ContinuousStateDerivative valueReference="394"/>
+    <ContinuousStateDerivative valueReference="395"/>
+    <ContinuousStateDerivative valueReference="396"/>
+    <ContinuousStateDerivative valueReference="397"/>
+    <ContinuousStateDerivative valueReference="398"/>
+    <ContinuousStateDerivative valueReference="399"/>
     <InitialUnknown valueReference="277"/>
     <InitialUnknown valueReference="278"/>
     <InitialUnknown valueReference="279"/>
@@ -249,7 +268,25 @@
     <InitialUnknown valueReference="316"/>
     <InitialUnknown valueReference="328"/>
     <InitialUnknown valueReference="392"/>
+    <InitialUnknown valueReference="394"/>
+    <InitialUnknown valueReference="395"/>
+    <InitialUnknown valueReference="396"/>
+    <InitialUnknown valueReference="397"/>
+    <InitialUnknown valueReference="398"/>
+    <InitialUnknown valueReference="399"/>
     <InitialUnknown valueReference="400"/>
     <InitialUnknown valueReference="401"/>
+    <EventIndicator valueReference="100001"/>
+    <EventIndicator valueReference="100002"/>
+    <EventIndicator valueReference="100003"/>
+    <EventIndicator valueReference="100004"/>
+    <EventIndicator valueReference="100005"/>
+    <EventIndicator valueReference="100006"/>
+    <EventIndicator valueReference="100007"/>
+    <EventIndicator valueReference="100008"/>
+    <EventIndicator valueReference="100009"/>
+    <EventIndicator valueReference="100010"/>
+    <EventIndicator valueReference="100011"/>
+    <EventIndicator valueReference="100012"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,4 +1,4 @@
-//! The FMI 3.0 co-simulation interface, called in process through its exports (the same code
+//! The FMI 3.0 co-simulation and Model Exchange interfaces, called in process through its exports (the same code
 //! as the packaged .so). The expected table is written here from the standard (FMI 3.0.2,
 //! sections 2.3 "State Machine and Semantics" and 4.2.1 "State Machine for Co-Simulation"),
 //! independently of the FMU's own `fmi3::function` table:
@@ -8,13 +8,16 @@
 //! - any other call returns fmi3Error with a logged reason and leaves the instance
 //!   Terminated ("If any function called in super state FMU State Settable returns
 //!   fmi3Error, the FMU enters state Terminated");
-//! - functions of Model Exchange, Scheduled Execution, Event Mode, clocks, configuration and
-//!   derivatives are not provided: fmi3Error in every state, with the reason.
+//! - in a co-simulation instance, functions of Model Exchange, Scheduled Execution, Event
+//!   Mode, clocks, configuration and derivatives are not provided: fmi3Error in every
+//!   state, with the reason.
 //!
 //! Then bad values through the setters, the end of the flight, parallel instances and FMU
-//! states. The states this FMU can be in: Instantiated, Initialization Mode, Step Mode,
+//! states. The co-simulation states: Instantiated, Initialization Mode, Step Mode,
 //! Terminated (it declares no Event Mode, clocks, structural parameters or intermediate
-//! update).
+//! update). Model Exchange (at the end of the file, from sections 2.3 and 3.2.1): the
+//! same with Event Mode and Continuous-Time Mode instead of Step Mode, and a flight
+//! integrated here (RK4, events located by bisection) against the co-simulation one.
 
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr::{null, null_mut};
@@ -280,6 +283,7 @@ impl Fmu {
             State::InitializationMode => St::InitializationMode,
             State::StepMode => St::StepMode,
             State::Terminated => St::Terminated,
+            other => panic!("a co-simulation instance in the Model Exchange state {other:?}"),
         }
     }
 }
@@ -667,7 +671,7 @@ fn functions_not_provided_are_refused_in_every_state_with_the_reason() {
 }
 
 #[test]
-fn model_exchange_scheduled_execution_and_event_mode_cannot_be_instantiated() {
+fn scheduled_execution_and_event_mode_cannot_be_instantiated() {
     let log = Log::default();
     let env = &log as *const Log as *mut c_void;
     let name = CString::new("x").unwrap();
@@ -683,7 +687,9 @@ fn model_exchange_scheduled_execution_and_event_mode_cannot_be_instantiated() {
             Some(record),
         )
     };
-    assert!(me.is_null());
+    // Model Exchange can (its own tests are below).
+    assert!(!me.is_null());
+    unsafe { fmi3FreeInstance(me) };
     let se = unsafe {
         fmi3InstantiateScheduledExecution(
             name.as_ptr(),
@@ -703,13 +709,10 @@ fn model_exchange_scheduled_execution_and_event_mode_cannot_be_instantiated() {
     let wrong = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     assert!(instantiate(&log, false, &wrong).is_null());
     let text: Vec<String> = log.0.lock().unwrap().iter().map(|m| m.2.clone()).collect();
-    assert!(
-        text[0].contains("Model Exchange for FMI 3.0 is not yet provided"),
-        "{text:?}"
-    );
-    assert!(text[1].contains("Scheduled Execution"), "{text:?}");
-    assert!(text[2].contains("eventModeUsed"), "{text:?}");
-    assert!(text[3].contains("instantiationToken"), "{text:?}");
+    assert_eq!(text.len(), 3, "{text:?}");
+    assert!(text[0].contains("Scheduled Execution"), "{text:?}");
+    assert!(text[1].contains("eventModeUsed"), "{text:?}");
+    assert!(text[2].contains("instantiationToken"), "{text:?}");
     // An FMI 2.0 instance is not an FMI 3.0 one.
     assert_eq!(unsafe { fmi3Reset(null_mut()) }, ERROR);
 }
@@ -1252,4 +1255,602 @@ fn null_and_fmi2_instances_are_refused() {
     assert_eq!(unsafe { f2::fmi2Reset(f3.c) }, t2::Status::Error);
     assert_eq!(unsafe { fmi3Reset(f3.c) }, OK);
     unsafe { f2::fmi2FreeInstance(c2) };
+}
+
+// Model Exchange ------------------------------------------------------------------------------
+
+const R: u32 = 278;
+const VZ_: u32 = 282;
+const DER_H: u32 = 395;
+const SENSITIVITIES: u32 = 275;
+const INDICATOR_0: u32 = 100_001;
+/// The FMI 3.0 model description's ContinuousStateDerivative and EventIndicator counts.
+const NX: usize = 6;
+const NZ: usize = 12;
+
+/// The Model Exchange states, as the standard names them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Me {
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+}
+
+const ME_STATES: [Me; 5] = [
+    Me::Instantiated,
+    Me::InitializationMode,
+    Me::EventMode,
+    Me::ContinuousTimeMode,
+    Me::Terminated,
+];
+
+/// What fmi3UpdateDiscreteStates returned.
+#[derive(Debug, Default)]
+struct Update {
+    need: bool,
+    terminate: bool,
+    values_changed: bool,
+    next: Option<f64>,
+}
+
+impl Fmu {
+    fn new_me() -> Self {
+        let log = Box::<Log>::default();
+        let name = CString::new("rocket-me").unwrap();
+        let t = token();
+        let env = &*log as *const Log as *mut c_void;
+        let c = unsafe {
+            fmi3InstantiateModelExchange(
+                name.as_ptr(),
+                t.as_ptr(),
+                null(),
+                false,
+                true,
+                env,
+                Some(record),
+            )
+        };
+        assert!(!c.is_null());
+        Fmu { c, log }
+    }
+
+    fn update(&self) -> (Status, Update) {
+        let mut b = [true; 5];
+        let mut next = f64::NAN;
+        let [need, terminate, nominals, values, defined] = &mut b;
+        let s = unsafe {
+            fmi3UpdateDiscreteStates(
+                self.c, need, terminate, nominals, values, defined, &mut next,
+            )
+        };
+        let u = Update {
+            need: b[0],
+            terminate: b[1],
+            values_changed: b[3],
+            next: b[4].then_some(next),
+        };
+        if s == OK {
+            assert!(!b[2], "the nominals never change");
+        }
+        (s, u)
+    }
+
+    fn enter_ct(&self) -> Status {
+        unsafe { fmi3EnterContinuousTimeMode(self.c) }
+    }
+
+    fn states(&self) -> Vec<f64> {
+        let mut x = vec![f64::NAN; NX];
+        let s = unsafe { fmi3GetContinuousStates(self.c, x.as_mut_ptr(), NX) };
+        assert_eq!(s, OK, "{}", self.last_error());
+        x
+    }
+
+    fn indicators(&self) -> Vec<f64> {
+        let mut z = vec![f64::NAN; NZ];
+        let s = unsafe { fmi3GetEventIndicators(self.c, z.as_mut_ptr(), NZ) };
+        assert_eq!(s, OK, "{}", self.last_error());
+        z
+    }
+
+    /// dx/dt at (t, x).
+    fn rhs(&self, t: f64, x: &[f64]) -> Vec<f64> {
+        let mut dx = vec![f64::NAN; NX];
+        unsafe {
+            assert_eq!(fmi3SetTime(self.c, t), OK);
+            assert_eq!(fmi3SetContinuousStates(self.c, x.as_ptr(), NX), OK);
+            assert_eq!(
+                fmi3GetContinuousStateDerivatives(self.c, dx.as_mut_ptr(), NX),
+                OK
+            );
+        }
+        dx
+    }
+
+    /// Set time and states.
+    fn put(&self, t: f64, x: &[f64]) {
+        unsafe {
+            assert_eq!(fmi3SetTime(self.c, t), OK);
+            assert_eq!(fmi3SetContinuousStates(self.c, x.as_ptr(), NX), OK);
+        }
+    }
+
+    /// One classical Runge-Kutta step.
+    fn rk4(&self, t: f64, x: &[f64], h: f64) -> Vec<f64> {
+        let add = |a: &[f64], k: &[f64], c: f64| -> Vec<f64> {
+            a.iter().zip(k).map(|(a, k)| a + c * k).collect()
+        };
+        let k1 = self.rhs(t, x);
+        let k2 = self.rhs(t + h / 2.0, &add(x, &k1, h / 2.0));
+        let k3 = self.rhs(t + h / 2.0, &add(x, &k2, h / 2.0));
+        let k4 = self.rhs(t + h, &add(x, &k3, h));
+        (0..NX)
+            .map(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+            .collect()
+    }
+
+    /// Event iteration in Event Mode: the last update.
+    fn event_iteration(&self) -> Update {
+        loop {
+            let (s, u) = self.update();
+            assert_eq!(s, OK, "{}", self.last_error());
+            if !u.need || u.terminate {
+                return u;
+            }
+        }
+    }
+
+    /// Fly in Model Exchange as a host does (FMI 3.0, 3.1 and 3.2): RK4 with step `dt`
+    /// (graded after each event, 1 % of the time since it, where the flight starts from
+    /// rest and the direction of its velocity is not smooth), time events from
+    /// nextEventTime, state events where an indicator changes sign, located by bisection;
+    /// until terminateSimulation. The end time.
+    fn fly_me(&self, dt: f64) -> f64 {
+        self.initialize();
+        let mut u = self.event_iteration();
+        assert!(!u.terminate);
+        assert_eq!(self.enter_ct(), OK);
+        let mut t: f64 = 0.0;
+        let mut x = self.states();
+        let mut z = self.indicators();
+        let mut t_event: f64 = 0.0;
+        let crossed = |a: &[f64], b: &[f64]| {
+            a.iter()
+                .zip(b)
+                .any(|(a, b)| (*a > 0.0 && *b <= 0.0) || (*a < 0.0 && *b >= 0.0))
+        };
+        for _ in 0..1_000_000 {
+            let mut h = dt.min((0.01 * (t - t_event)).max(1e-7));
+            let mut time_event = false;
+            if let Some(te) = u.next {
+                if te - t <= h {
+                    h = te - t;
+                    time_event = true;
+                }
+            }
+            let mut x1 = self.rk4(t, &x, h);
+            self.put(t + h, &x1);
+            let z1 = self.indicators();
+            let state_event = crossed(&z, &z1);
+            if state_event {
+                // The smallest step after which an indicator has crossed.
+                let (mut lo, mut hi) = (0.0, h);
+                while hi - lo > 1e-13 * (1.0 + t) {
+                    let mid = 0.5 * (lo + hi);
+                    let xm = self.rk4(t, &x, mid);
+                    self.put(t + mid, &xm);
+                    if crossed(&z, &self.indicators()) {
+                        hi = mid;
+                    } else {
+                        lo = mid;
+                    }
+                }
+                h = hi;
+                x1 = self.rk4(t, &x, h);
+                self.put(t + h, &x1);
+                time_event = false;
+            }
+            t += h;
+            x = x1;
+            let (mut enter, mut terminate) = (true, true);
+            let s =
+                unsafe { fmi3CompletedIntegratorStep(self.c, true, &mut enter, &mut terminate) };
+            assert_eq!(s, OK);
+            assert!(!enter && !terminate);
+            if state_event || time_event {
+                assert_eq!(unsafe { fmi3EnterEventMode(self.c) }, OK);
+                t_event = t;
+                u = self.event_iteration();
+                if u.terminate {
+                    return t;
+                }
+                assert_eq!(self.enter_ct(), OK);
+                if u.values_changed {
+                    x = self.states();
+                }
+            }
+            z = self.indicators();
+        }
+        panic!("the flight never ended");
+    }
+
+    fn drive_me(&self, st: Me) {
+        match st {
+            Me::Instantiated => {}
+            Me::InitializationMode => assert_eq!(self.enter(), OK),
+            Me::EventMode => {
+                self.initialize();
+                assert_eq!(self.state_me(), Me::EventMode);
+            }
+            Me::ContinuousTimeMode => {
+                self.drive_me(Me::EventMode);
+                assert_eq!(self.update().0, OK, "{}", self.last_error());
+                assert_eq!(self.enter_ct(), OK, "{}", self.last_error());
+            }
+            Me::Terminated => {
+                self.drive_me(Me::ContinuousTimeMode);
+                assert_eq!(unsafe { fmi3Terminate(self.c) }, OK);
+            }
+        }
+    }
+
+    /// The state, read from the instance (observation only).
+    fn state_me(&self) -> Me {
+        use rocket3dof::fmi3::sim::State;
+        let h = unsafe { rocket3dof::fmi3::call::handle(self.c) }.expect("a live instance");
+        match h.instance.sim.state {
+            State::Instantiated => Me::Instantiated,
+            State::InitializationMode => Me::InitializationMode,
+            State::EventMode => Me::EventMode,
+            State::ContinuousTimeMode => Me::ContinuousTimeMode,
+            State::Terminated => Me::Terminated,
+            State::StepMode => panic!("a Model Exchange instance in Step Mode"),
+        }
+    }
+}
+
+/// Where the standard allows each function in Model Exchange (FMI 3.0.2): 2.3.1 (FMU State
+/// Settable: SetDebugLogging, Reset, the FMU-state functions in every state), 2.3.2
+/// (Instantiated: Set, Get of start values, GetNumberOfContinuousStates,
+/// GetNumberOfEventIndicators, EnterInitializationMode), 2.3.3 (Initialization Mode: Get,
+/// Set, GetContinuousStateDerivatives, GetContinuousStates, GetNominalsOfContinuousStates,
+/// GetEventIndicators, ExitInitializationMode), 2.3.4 (Initialized: GetNominals, Terminate),
+/// 2.3.5 (Event Mode: Set of inputs and tunable parameters, Get, GetContinuousStates,
+/// GetContinuousStateDerivatives, GetEventIndicators, GetNumberOf*, UpdateDiscreteStates,
+/// EnterContinuousTimeMode), 3.2.1 (Continuous-Time Mode: SetTime, Set of continuous inputs
+/// and states only, Get, SetContinuousStates, GetContinuousStates, derivatives, indicators,
+/// CompletedIntegratorStep, EnterEventMode), 2.3.8 (Terminated: Get, GetContinuousStates,
+/// derivatives, nominals, indicators).
+fn allowed_me(function: &str) -> &'static [Me] {
+    use Me::*;
+    match function {
+        "fmi3SetDebugLogging"
+        | "fmi3Reset"
+        | "fmi3GetFMUState"
+        | "fmi3SetFMUState"
+        | "fmi3FreeFMUState"
+        | "fmi3SerializedFMUStateSize"
+        | "fmi3SerializeFMUState"
+        | "fmi3DeserializeFMUState" => &ME_STATES,
+        "fmi3EnterInitializationMode" => &[Instantiated],
+        "fmi3ExitInitializationMode" => &[InitializationMode],
+        "fmi3Terminate" => &[EventMode, ContinuousTimeMode],
+        "fmi3GetNumberOfContinuousStates" | "fmi3GetNumberOfEventIndicators" => {
+            &[Instantiated, EventMode]
+        }
+        "fmi3GetContinuousStates"
+        | "fmi3GetContinuousStateDerivatives"
+        | "fmi3GetEventIndicators"
+        | "fmi3GetNominalsOfContinuousStates" => &[
+            InitializationMode,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+        ],
+        "fmi3UpdateDiscreteStates" | "fmi3EnterContinuousTimeMode" => &[EventMode],
+        "fmi3EnterEventMode"
+        | "fmi3CompletedIntegratorStep"
+        | "fmi3SetTime"
+        | "fmi3SetContinuousStates" => &[ContinuousTimeMode],
+        f if f.starts_with("fmi3Get") => &ME_STATES,
+        // Fixed parameters (every enumeration of this FMU is one).
+        "fmi3SetInt64" => &[Instantiated, InitializationMode],
+        // Tunable parameters: not in Continuous-Time Mode (only continuous inputs and
+        // states).
+        "fmi3SetFloat64" | "fmi3SetInt32" | "fmi3SetBoolean" => {
+            &[Instantiated, InitializationMode, EventMode]
+        }
+        // The empty calls of the types without variables.
+        f if f.starts_with("fmi3Set") => &[
+            Instantiated,
+            InitializationMode,
+            EventMode,
+            ContinuousTimeMode,
+        ],
+        _ => &[],
+    }
+}
+
+fn after_me(function: &str, before: Me) -> Me {
+    match function {
+        "fmi3EnterInitializationMode" => Me::InitializationMode,
+        "fmi3ExitInitializationMode" | "fmi3EnterEventMode" => Me::EventMode,
+        "fmi3EnterContinuousTimeMode" => Me::ContinuousTimeMode,
+        "fmi3Terminate" => Me::Terminated,
+        "fmi3Reset" => Me::Instantiated,
+        _ => before,
+    }
+}
+
+/// One call with valid arguments for each function a Model Exchange instance provides: the
+/// common ones of `provided()` and those of Model Exchange.
+fn provided_me() -> Vec<(&'static str, Call)> {
+    let mut calls: Vec<(&'static str, Call)> = provided()
+        .into_iter()
+        .filter(|(name, _)| *name != "fmi3DoStep")
+        .collect();
+    calls.extend([
+        (
+            "fmi3EnterEventMode",
+            (|f| unsafe { fmi3EnterEventMode(f.c) }) as Call,
+        ),
+        ("fmi3UpdateDiscreteStates", |f| f.update().0),
+        ("fmi3EnterContinuousTimeMode", |f| f.enter_ct()),
+        ("fmi3CompletedIntegratorStep", |f| unsafe {
+            let (mut a, mut b) = (true, true);
+            fmi3CompletedIntegratorStep(f.c, true, &mut a, &mut b)
+        }),
+        ("fmi3SetTime", |f| unsafe { fmi3SetTime(f.c, 0.25) }),
+        ("fmi3SetContinuousStates", |f| unsafe {
+            let x = [0.0, 0.0, 0.0, 0.0, 30.0, 0.0];
+            fmi3SetContinuousStates(f.c, x.as_ptr(), NX)
+        }),
+        ("fmi3GetContinuousStateDerivatives", |f| unsafe {
+            let mut x = [0.0; NX];
+            fmi3GetContinuousStateDerivatives(f.c, x.as_mut_ptr(), NX)
+        }),
+        ("fmi3GetEventIndicators", |f| unsafe {
+            let mut z = [0.0; NZ];
+            fmi3GetEventIndicators(f.c, z.as_mut_ptr(), NZ)
+        }),
+        ("fmi3GetContinuousStates", |f| unsafe {
+            let mut x = [0.0; NX];
+            fmi3GetContinuousStates(f.c, x.as_mut_ptr(), NX)
+        }),
+        ("fmi3GetNominalsOfContinuousStates", |f| unsafe {
+            let mut x = [0.0; NX];
+            fmi3GetNominalsOfContinuousStates(f.c, x.as_mut_ptr(), NX)
+        }),
+        ("fmi3GetNumberOfEventIndicators", |f| unsafe {
+            let mut n = 0;
+            fmi3GetNumberOfEventIndicators(f.c, &mut n)
+        }),
+        ("fmi3GetNumberOfContinuousStates", |f| unsafe {
+            let mut n = 0;
+            fmi3GetNumberOfContinuousStates(f.c, &mut n)
+        }),
+    ]);
+    calls
+}
+
+#[test]
+fn model_exchange_every_function_in_every_state() {
+    for (name, call) in provided_me() {
+        for st in ME_STATES {
+            let f = Fmu::new_me();
+            f.drive_me(st);
+            assert_eq!(f.errors(), 0, "driving to {st:?}: {}", f.last_error());
+            let status = call(&f);
+            if allowed_me(name).contains(&st) {
+                assert_eq!(status, OK, "{name} in {st:?}: {}", f.last_error());
+                assert_eq!(f.state_me(), after_me(name, st), "{name} in {st:?}");
+            } else {
+                assert_eq!(status, ERROR, "{name} in {st:?} must be refused");
+                let e = f.last_error();
+                assert!(e.contains(name), "{name} in {st:?}: {e}");
+                assert_eq!(f.state_me(), Me::Terminated, "{name} in {st:?}: {e}");
+            }
+            assert!(
+                !f.messages().iter().any(|m| m.contains("internal error")),
+                "{name} in {st:?}: {:?}",
+                f.messages()
+            );
+        }
+    }
+    // 37 common functions and 12 of Model Exchange.
+    assert_eq!(provided_me().len(), 49);
+}
+
+/// In a Model Exchange instance the co-simulation functions and the rest not provided are
+/// refused in every state, with the reason.
+#[test]
+fn model_exchange_refuses_co_simulation_and_what_is_not_provided() {
+    let calls: Vec<(&str, &str, Call)> = vec![
+        ("fmi3DoStep", "co-simulation", |f| f.step(0.0, 1.0).0),
+        ("fmi3EnterStepMode", "co-simulation", |f| unsafe {
+            fmi3EnterStepMode(f.c)
+        }),
+        ("fmi3GetOutputDerivatives", "co-simulation", |f| unsafe {
+            let (order, mut out) = (1, 0.0);
+            fmi3GetOutputDerivatives(f.c, &H, 1, &order, &mut out, 1)
+        }),
+        (
+            "fmi3EvaluateDiscreteStates",
+            "providesEvaluateDiscreteStates",
+            |f| unsafe { fmi3EvaluateDiscreteStates(f.c) },
+        ),
+        ("fmi3GetClock", "clocks", |f| unsafe {
+            let mut c = false;
+            fmi3GetClock(f.c, &H, 1, &mut c)
+        }),
+        (
+            "fmi3EnterConfigurationMode",
+            "structural parameters",
+            |f| unsafe { fmi3EnterConfigurationMode(f.c) },
+        ),
+    ];
+    for (name, why, call) in calls {
+        for st in ME_STATES {
+            let f = Fmu::new_me();
+            f.drive_me(st);
+            assert_eq!(call(&f), ERROR, "{name} in {st:?}");
+            let e = f.last_error();
+            assert!(e.contains(name) && e.contains(why), "{name}: {e}");
+            assert_eq!(f.state_me(), Me::Terminated, "{name} in {st:?}");
+        }
+    }
+}
+
+/// The flight integrated by a host (here: RK4 with 10 ms steps, events by bisection) ends
+/// with terminateSimulation from fmi3UpdateDiscreteStates at ground impact, at the apogee
+/// and impact time of the co-simulation flight.
+#[test]
+fn model_exchange_flight_ends_with_terminate_simulation_at_the_co_simulation_apogee() {
+    let f = Fmu::new_me();
+    let t_end = f.fly_me(0.01);
+    let h_max = f.f64(H_MAX);
+    let (h_cs, t_cs) = fmi2_flight(&[]);
+    println!("ME h_max {h_max} m at end {t_end} s; CS {h_cs} m, {t_cs} s");
+    assert!((h_max - h_cs).abs() < 1e-3, "{h_max} vs {h_cs}");
+    assert!((t_end - t_cs).abs() < 1e-6, "{t_end} vs {t_cs}");
+    assert!(f.get_bool(LANDED));
+    assert_eq!(f.f64(H), 0.0);
+    // The flight's events were located, each logged once (the end of the burn as the burn
+    // end or, as the integrated mass reaches the dry mass a hair earlier, as flame-out).
+    let m: Vec<String> = f
+        .messages()
+        .into_iter()
+        .filter(|l| !l.contains(" in state "))
+        .collect();
+    let once = |words: &[&str]| {
+        let n = m
+            .iter()
+            .filter(|l| words.iter().any(|w| l.contains(w)))
+            .count();
+        assert_eq!(n, 1, "{words:?}: {m:?}");
+    };
+    once(&["lift-off at"]);
+    once(&["burn end", "flame-out"]);
+    once(&["apogee h_max"]);
+    once(&["m/s: the flight has ended"]);
+    once(&["terminateSimulation = true"]);
+    // The host then terminates, from Event Mode.
+    assert_eq!(f.state_me(), Me::EventMode);
+    assert_eq!(unsafe { fmi3Terminate(f.c) }, OK);
+}
+
+/// With end_at_apogee the flight ends at the apogee.
+#[test]
+fn model_exchange_end_at_apogee() {
+    let f = Fmu::new_me();
+    assert_eq!(f.set_bool(END_AT_APOGEE, true), OK);
+    let t_end = f.fly_me(0.01);
+    assert!((t_end - f.f64(T_APOGEE)).abs() < 1e-9);
+    assert!(f.f64(VZ_).abs() < 1e-6, "{}", f.f64(VZ_));
+}
+
+/// The event indicators and derivatives are also variables (FMI 3.0 declares them so): the
+/// same values through fmi3GetFloat64; they cannot be set.
+#[test]
+fn model_exchange_indicators_and_derivatives_as_variables() {
+    let f = Fmu::new_me();
+    f.drive_me(Me::ContinuousTimeMode);
+    let x = [10.0, 500.0, 20.0, 150.0, 25.0, 0.0];
+    f.put(2.0, &x);
+    let z = f.indicators();
+    let vrs: Vec<u32> = (0..NZ as u32).map(|k| INDICATOR_0 + k).collect();
+    let (s, by_vr) = f.get_f64(&vrs, NZ);
+    assert_eq!(s, OK, "{}", f.last_error());
+    assert_eq!(by_vr, z);
+    let dx = f.rhs(2.0, &x);
+    assert_eq!(f.f64(DER_H), dx[1]);
+    assert_eq!(f.f64(R), 10.0);
+    assert_eq!(f.set_f64(&[INDICATOR_0], &[0.0]), ERROR);
+    assert!(
+        f.last_error().contains("event_indicator.liftoff"),
+        "{}",
+        f.last_error()
+    );
+}
+
+#[test]
+fn model_exchange_refuses_sensitivities_and_co_simulation_states() {
+    let f = Fmu::new_me();
+    assert_eq!(f.set_bool(SENSITIVITIES, true), OK);
+    assert_eq!(f.enter(), OK);
+    assert_eq!(f.exit(), ERROR);
+    let e = f.last_error();
+    assert!(
+        e.contains("sensitivities") && e.contains("co-simulation only"),
+        "{e}"
+    );
+    // A co-simulation state is not a Model Exchange one, and the other way round.
+    let cs = Fmu::new();
+    cs.initialize();
+    let mut s: FmuStatePtr = null_mut();
+    assert_eq!(unsafe { fmi3GetFMUState(cs.c, &mut s) }, OK);
+    let mut n = 0;
+    assert_eq!(unsafe { fmi3SerializedFMUStateSize(cs.c, s, &mut n) }, OK);
+    let mut bytes = vec![0u8; n];
+    assert_eq!(
+        unsafe { fmi3SerializeFMUState(cs.c, s, bytes.as_mut_ptr(), n) },
+        OK
+    );
+    let me = Fmu::new_me();
+    let mut s2: FmuStatePtr = null_mut();
+    assert_eq!(
+        unsafe { fmi3DeserializeFMUState(me.c, bytes.as_ptr(), n, &mut s2) },
+        ERROR
+    );
+    assert!(
+        me.last_error().contains("other interface type"),
+        "{}",
+        me.last_error()
+    );
+}
+
+/// An FMU state saved in Continuous-Time Mode in the middle of the flight, set again (and
+/// through its bytes, in another instance), flies on to the same end bit for bit.
+#[test]
+fn model_exchange_fmu_state_round_trip() {
+    let f = Fmu::new_me();
+    f.drive_me(Me::ContinuousTimeMode);
+    // Leave the pad: a few steps by hand to 1 s is enough for a state with a flight in it.
+    let mut x = f.states();
+    let mut t = 0.0;
+    while t < 1.0 {
+        x = f.rk4(t, &x, 0.001);
+        t += 0.001;
+    }
+    f.put(t, &x);
+    let mut s: FmuStatePtr = null_mut();
+    assert_eq!(unsafe { fmi3GetFMUState(f.c, &mut s) }, OK);
+    let mut n = 0;
+    assert_eq!(unsafe { fmi3SerializedFMUStateSize(f.c, s, &mut n) }, OK);
+    let mut bytes = vec![0u8; n];
+    assert_eq!(
+        unsafe { fmi3SerializeFMUState(f.c, s, bytes.as_mut_ptr(), n) },
+        OK
+    );
+    let ahead = |f: &Fmu| {
+        let x1 = f.rk4(t, &x, 0.5);
+        f.put(t + 0.5, &x1);
+        (f.indicators(), x1)
+    };
+    let first = ahead(&f);
+    assert_eq!(unsafe { fmi3SetFMUState(f.c, s) }, OK);
+    assert_eq!(f.state_me(), Me::ContinuousTimeMode);
+    assert_eq!(f.states(), x);
+    assert_eq!(ahead(&f), first);
+    let g = Fmu::new_me();
+    let mut s2: FmuStatePtr = null_mut();
+    assert_eq!(
+        unsafe { fmi3DeserializeFMUState(g.c, bytes.as_ptr(), n, &mut s2) },
+        OK
+    );
+    assert_eq!(unsafe { fmi3SetFMUState(g.c, s2) }, OK);
+    assert_eq!(g.state_me(), Me::ContinuousTimeMode);
+    assert_eq!(ahead(&g), first);
 }

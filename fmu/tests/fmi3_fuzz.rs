@@ -219,6 +219,7 @@ impl Host {
             State::InitializationMode => St::InitializationMode,
             State::StepMode => St::StepMode,
             State::Terminated => St::Terminated,
+            other => panic!("a co-simulation instance in the Model Exchange state {other:?}"),
         }
     }
 

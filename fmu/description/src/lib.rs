@@ -70,6 +70,32 @@ const _: () = assert!(
     "TIME_VR collides with the table of variables"
 );
 
+/// FMI 3.0: the value reference of the first event indicator (`event_indicator.liftoff`);
+/// the others follow in the order of `hybrid::Indicator::ALL`. Like [`TIME_VR`], variables of
+/// the FMI 3.0 model description only (FMI 2.0 has no event-indicator variables), above the
+/// table's value references.
+pub const EVENT_INDICATOR_VR: u32 = TIME_VR + 1;
+
+/// The FMI 3.0 event-indicator variable of value reference `vr`, if it is one.
+pub fn event_indicator(vr: u32) -> Option<rocket3dof_model::hybrid::Indicator> {
+    let k = vr.checked_sub(EVENT_INDICATOR_VR)?;
+    rocket3dof_model::hybrid::Indicator::ALL
+        .get(k as usize)
+        .copied()
+}
+
+/// FMI 3.0 Model Exchange capability attributes, as declared.
+pub const MODEL_EXCHANGE_CAPABILITIES_FMI3: &[(&str, &str)] = &[
+    ("needsExecutionTool", "false"),
+    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+    ("canGetAndSetFMUState", "true"),
+    ("canSerializeFMUState", "true"),
+    ("providesDirectionalDerivatives", "false"),
+    ("providesAdjointDerivatives", "false"),
+    ("needsCompletedIntegratorStep", "true"),
+    ("providesEvaluateDiscreteStates", "false"),
+];
+
 /// FMI 3.0 co-simulation capability attributes, as declared (hasEventMode is left out: it
 /// defaults to false, so hosts must not use Event Mode).
 pub const CAPABILITIES_FMI3: &[(&str, &str)] = &[

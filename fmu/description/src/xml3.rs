@@ -1,4 +1,4 @@
-//! The FMI 3.0 modelDescription.xml (co-simulation), written with quick-xml from the same
+//! The FMI 3.0 modelDescription.xml (Model Exchange and co-simulation), written with quick-xml from the same
 //! table of variables as the FMI 2.0 one, and its instantiation token: a hash of that XML
 //! with an empty token, as the FMI 2.0 GUID is.
 //!
@@ -10,11 +10,18 @@
 //! display unit) is given by its declared type, one `Float64Type` per unit of the table
 //! ([`unit_type`]): the standard allows both that and a `unit` attribute on the variable,
 //! and fmi-sim 0.7 (fmi-schema 0.8) reads only the first.
+//!
+//! Model Exchange: the states are the FMI 2.0 ones (`hybrid::STATE_NAMES`), each `der(x)`
+//! row carries `derivative` (the state's value reference); FMI 3.0 declares event indicators
+//! as variables, so the twelve of `hybrid::Indicator` are local Float64 variables
+//! `event_indicator.<name>` from [`EVENT_INDICATOR_VR`], of this XML only (the table and the
+//! FMI 2.0 XML are unchanged).
 
 use std::io;
 
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
+use rocket3dof_model::hybrid::{Indicator, STATE_NAMES};
 use rocket3dof_model::vars::{
     self, Kind, Rule, Type, Value, Variable, DISPLAY_UNITS, UNITS, VARIABLES,
 };
@@ -22,8 +29,8 @@ use rocket3dof_model::Params;
 
 use crate::xml::{attributes, braced_hash, enumerations, number, write_units};
 use crate::{
-    CAPABILITIES_FMI3, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, LOG_CATEGORIES, MODEL_IDENTIFIER,
-    TIME_VR,
+    CAPABILITIES_FMI3, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, EVENT_INDICATOR_VR, LOG_CATEGORIES,
+    MODEL_EXCHANGE_CAPABILITIES_FMI3, MODEL_IDENTIFIER, TIME_VR,
 };
 
 /// The instantiation token of this interface: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
@@ -60,6 +67,11 @@ fn write(token: &str) -> io::Result<String> {
             ("variableNamingConvention", "structured"),
         ])
         .write_inner_content(|w| {
+            let mut me = vec![("modelIdentifier", MODEL_IDENTIFIER)];
+            me.extend(MODEL_EXCHANGE_CAPABILITIES_FMI3.iter().copied());
+            w.create_element("ModelExchange")
+                .with_attributes(me)
+                .write_empty()?;
             let mut co = vec![("modelIdentifier", MODEL_IDENTIFIER)];
             co.extend(CAPABILITIES_FMI3.iter().copied());
             w.create_element("CoSimulation")
@@ -132,13 +144,53 @@ fn write(token: &str) -> io::Result<String> {
                     for v in VARIABLES {
                         write_variable(w, v)?;
                     }
+                    for (k, i) in Indicator::ALL.iter().enumerate() {
+                        let name = format!("event_indicator.{}", i.name());
+                        let vr = (EVENT_INDICATOR_VR + k as u32).to_string();
+                        let description = format!(
+                            "event indicator {} of {}: {} (1 when it does not apply)",
+                            k + 1,
+                            Indicator::ALL.len(),
+                            i.description()
+                        );
+                        w.create_element("Float64")
+                            .with_attributes([
+                                ("name", name.as_str()),
+                                ("valueReference", vr.as_str()),
+                                ("description", description.as_str()),
+                                ("causality", "local"),
+                                ("variability", "continuous"),
+                            ])
+                            .write_empty()?;
+                    }
                     Ok(())
                 })?;
             w.create_element("ModelStructure")
                 .write_inner_content(|w| {
-                    for element in ["Output", "InitialUnknown"] {
-                        for v in VARIABLES.iter().filter(|v| v.kind == Kind::Output) {
-                            let vr = v.vr.to_string();
+                    let outputs: Vec<u32> = VARIABLES
+                        .iter()
+                        .filter(|v| v.kind == Kind::Output)
+                        .map(|v| v.vr)
+                        .collect();
+                    // In the states' order: that of fmi3GetContinuousStates.
+                    let derivatives: Vec<u32> =
+                        STATE_NAMES.iter().map(|x| derivative_of(x).vr).collect();
+                    // The outputs (the states among them) and the derivatives: all
+                    // calculated.
+                    let mut initial: Vec<u32> =
+                        outputs.iter().chain(&derivatives).copied().collect();
+                    initial.sort_unstable();
+                    let indicators: Vec<u32> = (0..Indicator::ALL.len() as u32)
+                        .map(|k| EVENT_INDICATOR_VR + k)
+                        .collect();
+                    for (element, list) in [
+                        ("Output", &outputs),
+                        ("ContinuousStateDerivative", &derivatives),
+                        ("InitialUnknown", &initial),
+                        ("EventIndicator", &indicators),
+                    ] {
+                        for vr in list {
+                            let vr = vr.to_string();
                             w.create_element(element)
                                 .with_attribute(("valueReference", vr.as_str()))
                                 .write_empty()?;
@@ -151,6 +203,23 @@ fn write(token: &str) -> io::Result<String> {
     let mut xml = String::from_utf8(w.into_inner()).expect("UTF-8");
     xml.push('\n');
     Ok(xml)
+}
+
+/// The row `der(x)` of the state `x`.
+fn derivative_of(state: &str) -> &'static Variable {
+    let name = format!("der({state})");
+    VARIABLES
+        .iter()
+        .find(|v| v.name == name)
+        .expect("every state's derivative is a row of the table")
+}
+
+/// The state whose derivative the row `v` is: `der(h)` is the derivative of `h`.
+fn state_of(v: &Variable) -> Option<&'static Variable> {
+    let name = v.name.strip_prefix("der(")?.strip_suffix(')')?;
+    STATE_NAMES
+        .contains(&name)
+        .then(|| VARIABLES.iter().find(|s| s.name == name))?
 }
 
 /// The name of the Float64Type of a unit: `m/s` -> `m_per_s`, `N.s` -> `N_s`.
@@ -208,6 +277,9 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
         .collect();
     if let Some(starts) = starts {
         attrs.push(("start", starts.join(" ")));
+    }
+    if let Some(state) = state_of(v) {
+        attrs.push(("derivative", state.vr.to_string()));
     }
     match (v.rule, v.ty) {
         (Rule::Range { min, max, .. }, Type::Real) => {

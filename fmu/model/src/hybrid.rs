@@ -72,6 +72,52 @@ impl Indicator {
         Indicator::MachBelow,
         Indicator::ThrustZero,
     ];
+
+    /// A short name (FMI 3.0 declares each indicator as a variable
+    /// `event_indicator.<name>`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            Indicator::Liftoff => "liftoff",
+            Indicator::RailExit => "rail_exit",
+            Indicator::FlameOut => "flame_out",
+            Indicator::Impact => "impact",
+            Indicator::Apogee => "apogee",
+            Indicator::LayerAbove => "layer_above",
+            Indicator::LayerBelow => "layer_below",
+            Indicator::WindAbove => "wind_above",
+            Indicator::WindBelow => "wind_below",
+            Indicator::MachAbove => "mach_above",
+            Indicator::MachBelow => "mach_below",
+            Indicator::ThrustZero => "thrust_zero",
+        }
+    }
+
+    /// What it measures, and when it applies (1 when it does not).
+    pub const fn description(self) -> &'static str {
+        match self {
+            Indicator::Liftoff => {
+                "on the pad: thrust along the launch direction minus the weight's component, \
+                 per kg"
+            }
+            Indicator::RailExit => "on the rail: distance travelled along it minus its length",
+            Indicator::FlameOut => "while the motor may burn: propellant left",
+            Indicator::Impact => "in free flight: height above the pad",
+            Indicator::Apogee => "in free flight: vertical velocity",
+            Indicator::LayerAbove => "off the pad: ISA altitude minus the next layer's base above",
+            Indicator::LayerBelow => "off the pad: ISA altitude minus the current layer's base",
+            Indicator::WindAbove => "off the pad: height minus the wind profile's next point above",
+            Indicator::WindBelow => "off the pad: height minus the wind profile's point below",
+            Indicator::MachAbove => {
+                "off the pad, with drag_model = mach_table: Mach number minus the table's next \
+                 point"
+            }
+            Indicator::MachBelow => {
+                "off the pad, with drag_model = mach_table: Mach number minus the table's point \
+                 below"
+            }
+            Indicator::ThrustZero => "while a Fourier series drives the motor: its value",
+        }
+    }
 }
 
 /// Number of event indicators.

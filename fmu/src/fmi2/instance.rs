@@ -15,8 +15,8 @@ use super::sim::{Sim, State};
 use super::snapshot;
 use super::status::{Fmi2Error, Fmi2Result};
 use super::types::{Status, LAST_SUCCESSFUL_TIME, TERMINATED};
-use crate::shared::run;
 use crate::shared::states::FmuStates;
+use crate::shared::{me, run};
 
 /// The value type of an fmi2Get/fmi2Set function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -161,11 +161,9 @@ impl Instance {
         p.check_consistency().map_err(|e| refused(&e))?;
         p.check_launch().map_err(|e| refused(&e))?;
         if self.interface == Interface::ModelExchange && p.sensitivities {
-            return Err(refused(
-                "sensitivities = true is available in co-simulation only (the sensitivities \
-                 are integrated beside the flight by the FMU's own integrator); instantiate \
-                 the FMU for co-simulation, or set sensitivities = false",
-            ));
+            return Err(refused(&me::sensitivities_refused(
+                "fmi2Instantiate with fmi2CoSimulation",
+            )));
         }
         self.sim.flight = Flight::new(&p);
         self.sim.time = self.sim.start_time;

@@ -1,8 +1,9 @@
 //! The model-exchange half of an instance: time and states from the host's solver, the
 //! derivatives and event indicators back, and the event mode. No physics: the hybrid system
-//! is `rocket3dof_model::hybrid`, on the instance's `Flight`.
+//! is `rocket3dof_model::hybrid`, on the instance's `Flight`; what FMI 3.0 Model Exchange does
+//! alike is `shared::me`.
 
-use rocket3dof_model::hybrid::{self, Milestone};
+use rocket3dof_model::hybrid;
 use rocket3dof_model::Flight;
 
 use super::function::Function;
@@ -11,6 +12,7 @@ use super::logger::Category;
 use super::sim::State;
 use super::status::Fmi2Result;
 use super::types::{EventInfo, Status, FALSE, TRUE};
+use crate::shared::me;
 
 fn boolean(b: bool) -> i32 {
     if b {
@@ -23,48 +25,22 @@ fn boolean(b: bool) -> i32 {
 impl Instance {
     /// A host's array must have exactly `want` elements.
     fn expect_len(&self, f: Function, what: &str, n: usize, want: usize) -> Fmi2Result {
-        if n == want {
-            return Ok(());
-        }
-        Err(self.error(&format!(
-            "{}: {what} = {n}, but this FMU has {want}",
-            f.name()
-        )))
+        me::expect_len(f.name(), what, n, want).map_err(|e| self.error(&e))
     }
 
     /// The flight whose states and indicators a host reads: in initialization mode, the one
     /// that starts from the parameters as they are.
     fn me_flight(&self) -> Flight {
-        if self.sim.state == State::InitializationMode {
-            Flight::new(&self.sim.params)
-        } else {
-            self.sim.flight
-        }
+        me::flight(&self.sim, self.sim.state == State::InitializationMode)
     }
 
     pub fn set_time(&mut self, time: f64) -> Fmi2Result {
-        if !time.is_finite() {
-            return Err(self.error(&format!("fmi2SetTime: time = {time} must be finite")));
-        }
-        self.sim.time = time;
-        self.sim.flight.t = time - self.sim.start_time;
-        Ok(())
+        me::set_time(&mut self.sim, Function::SetTime.name(), time).map_err(|e| self.error(&e))
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Fmi2Result {
-        let f = Function::SetContinuousStates;
-        self.expect_len(f, "nx", x.len(), hybrid::STATES)?;
-        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
-            return Err(self.error(&format!(
-                "fmi2SetContinuousStates: x[{k}] ({}) = {} must be finite",
-                hybrid::STATE_NAMES[k],
-                x[k]
-            )));
-        }
-        self.sim
-            .flight
-            .set_states(x.try_into().expect("length checked"));
-        Ok(())
+        let f = Function::SetContinuousStates.name();
+        me::set_states(&mut self.sim, f, x).map_err(|e| self.error(&e))
     }
 
     pub fn get_continuous_states(&self, x: &mut [f64]) -> Fmi2Result {
@@ -75,11 +51,8 @@ impl Instance {
     }
 
     pub fn get_nominals(&self, x: &mut [f64]) -> Fmi2Result {
-        let f = Function::GetNominalsOfContinuousStates;
-        self.expect_len(f, "nx", x.len(), hybrid::STATES)?;
-        // The model description declares no nominal values: 1 for each.
-        x.fill(1.0);
-        Ok(())
+        let f = Function::GetNominalsOfContinuousStates.name();
+        me::nominals(f, x).map_err(|e| self.error(&e))
     }
 
     pub fn get_derivatives(&self, dx: &mut [f64]) -> Fmi2Result {
@@ -107,30 +80,28 @@ impl Instance {
     }
 
     pub fn new_discrete_states(&mut self, info: &mut EventInfo) -> Fmi2Result {
-        let p = self.sim.params;
-        p.check_consistency()
-            .map_err(|e| self.error(&format!("fmi2NewDiscreteStates: {e}")))?;
-        let (log, t0) = (&self.log, self.sim.start_time);
-        let update = self.sim.flight.event_update(&p, &mut |m: Milestone| {
+        let f = Function::NewDiscreteStates.name();
+        let log = &self.log;
+        let mut events = |line: &str| {
             if log.enabled(Category::Events) {
-                log.log(Status::Ok, Category::Events, &m.after(t0).to_string());
+                log.log(Status::Ok, Category::Events, line);
             }
-        });
-        self.sim.ended |= update.terminate;
+        };
+        let update = me::event_update(&mut self.sim, f, &mut events);
+        let update = update.map_err(|e| self.error(&e))?;
         *info = EventInfo {
             new_discrete_states_needed: FALSE,
             terminate_simulation: boolean(update.terminate),
             nominals_of_continuous_states_changed: FALSE,
             values_of_continuous_states_changed: boolean(update.states_changed),
             next_event_time_defined: boolean(update.next_time.is_some()),
-            next_event_time: update.next_time.map_or(0.0, |t| t0 + t),
+            next_event_time: update.next_time.unwrap_or(0.0),
         };
         Ok(())
     }
 
     pub fn completed_integrator_step(&mut self) -> Fmi2Result {
-        let p = self.sim.params;
-        self.sim.flight.completed_step(&p);
+        me::completed_step(&mut self.sim);
         Ok(())
     }
 }

@@ -1,6 +1,6 @@
 //! The exported FMI 3.0 functions: every function of fmi3Functions.h (FMI 3.0.2) with its C
-//! signature, Model Exchange, Scheduled Execution and clock functions included (hosts resolve
-//! them at load; those not provided log why and return fmi3Error). Each names itself with its
+//! signature, Scheduled Execution and clock functions included (hosts resolve them at load;
+//! those not provided log why and return fmi3Error). Each names itself with its
 //! `Function` token, goes through `call::guarded`, turns its pointers into slices and calls
 //! the safe `Instance`.
 
@@ -16,6 +16,7 @@ use rocket3dof_model::vars::Value;
 
 use super::call::{guarded, handle, Handle};
 use super::function::Function;
+use super::function::Interface;
 use super::instance::{CType, Instance};
 use super::logger::Logger;
 use super::sim::Sim;
@@ -57,27 +58,25 @@ unsafe fn log_without_instance(
     Logger::new(callback, environment, true).log(Status::Error, Category::Error, message);
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+/// The checks both instantiate functions make; the new instance, or NULL with the reason
+/// logged. `f`: the function; `refusal`: a co-simulation argument the FMU cannot honour.
+#[allow(clippy::too_many_arguments)]
+unsafe fn instantiate(
+    f: &str,
+    interface: Interface,
     instance_name: FmiString,
     instantiation_token: FmiString,
-    _resource_path: FmiString,
-    _visible: Boolean,
     logging_on: Boolean,
-    event_mode_used: Boolean,
-    _early_return_allowed: Boolean,
-    _required_intermediate_variables: *const ValueReference,
-    n_required_intermediate_variables: usize,
     instance_environment: InstanceEnvironment,
     log_message: LogMessageCallback,
-    _intermediate_update: IntermediateUpdateCallback,
+    refusal: Option<&str>,
 ) -> Instance3 {
     let result = catch_unwind(AssertUnwindSafe(|| {
         let refuse = |message: &str| {
             log_without_instance(
                 log_message,
                 instance_environment,
-                &format!("fmi3InstantiateCoSimulation: {message}"),
+                &format!("{f}: {message}"),
             );
             std::ptr::null_mut()
         };
@@ -95,47 +94,77 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
                  {INSTANTIATION_TOKEN}: the modelDescription.xml belongs to another build"
             ));
         }
-        if event_mode_used {
-            return refuse(
-                "eventModeUsed = true is not allowed: this FMU declares no Event Mode \
-                 (hasEventMode is false)",
-            );
-        }
-        if n_required_intermediate_variables != 0 {
-            return refuse(
-                "nRequiredIntermediateVariables must be 0: this FMU provides no intermediate \
-                 update (providesIntermediateUpdate is false)",
-            );
+        if let Some(why) = refusal {
+            return refuse(why);
         }
         // The resource path (a file path, or NULL) is not used: the FMU has no resources.
         let log = Logger::new(log_message, instance_environment, logging_on);
-        Box::into_raw(Box::new(Handle::new(Instance::new(log)))) as Instance3
+        let instance = Instance::new(log, interface);
+        Box::into_raw(Box::new(Handle::new(instance))) as Instance3
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-    _instance_name: FmiString,
-    _instantiation_token: FmiString,
+pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+    instance_name: FmiString,
+    instantiation_token: FmiString,
     _resource_path: FmiString,
     _visible: Boolean,
-    _logging_on: Boolean,
+    logging_on: Boolean,
+    event_mode_used: Boolean,
+    _early_return_allowed: Boolean,
+    _required_intermediate_variables: *const ValueReference,
+    n_required_intermediate_variables: usize,
+    instance_environment: InstanceEnvironment,
+    log_message: LogMessageCallback,
+    _intermediate_update: IntermediateUpdateCallback,
+) -> Instance3 {
+    let refusal = if event_mode_used {
+        Some(
+            "eventModeUsed = true is not allowed: this FMU declares no Event Mode in \
+             co-simulation (hasEventMode is false)",
+        )
+    } else if n_required_intermediate_variables != 0 {
+        Some(
+            "nRequiredIntermediateVariables must be 0: this FMU provides no intermediate \
+             update (providesIntermediateUpdate is false)",
+        )
+    } else {
+        None
+    };
+    instantiate(
+        "fmi3InstantiateCoSimulation",
+        Interface::CoSimulation,
+        instance_name,
+        instantiation_token,
+        logging_on,
+        instance_environment,
+        log_message,
+        refusal,
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+    instance_name: FmiString,
+    instantiation_token: FmiString,
+    _resource_path: FmiString,
+    _visible: Boolean,
+    logging_on: Boolean,
     instance_environment: InstanceEnvironment,
     log_message: LogMessageCallback,
 ) -> Instance3 {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        log_without_instance(
-            log_message,
-            instance_environment,
-            &format!(
-                "fmi3InstantiateModelExchange: Model Exchange for FMI 3.0 is not yet provided \
-                 by this FMU: {MODEL_IDENTIFIER} is a co-simulation FMU \
-                 (fmi3InstantiateCoSimulation)"
-            ),
-        )
-    }));
-    std::ptr::null_mut()
+    instantiate(
+        "fmi3InstantiateModelExchange",
+        Interface::ModelExchange,
+        instance_name,
+        instantiation_token,
+        logging_on,
+        instance_environment,
+        log_message,
+        None,
+    )
 }
 
 #[no_mangle]
@@ -157,8 +186,8 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
             instance_environment,
             &format!(
                 "fmi3InstantiateScheduledExecution: Scheduled Execution is not provided by \
-                 this FMU: {MODEL_IDENTIFIER} is a co-simulation FMU \
-                 (fmi3InstantiateCoSimulation)"
+                 this FMU: {MODEL_IDENTIFIER} is a co-simulation and Model Exchange FMU \
+                 (fmi3InstantiateCoSimulation, fmi3InstantiateModelExchange)"
             ),
         )
     }));
@@ -223,7 +252,7 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(c: Instance3) -> Status {
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterEventMode(c: Instance3) -> Status {
-    not_provided(c, Function::EnterEventMode)
+    guarded(c, Function::EnterEventMode, |i| i.enter_event_mode())
 }
 
 #[no_mangle]
@@ -772,97 +801,191 @@ pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: Instance3) -> Status {
 #[no_mangle]
 pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     c: Instance3,
-    _discrete_states_need_update: *mut Boolean,
-    _terminate_simulation: *mut Boolean,
-    _nominals_of_continuous_states_changed: *mut Boolean,
-    _values_of_continuous_states_changed: *mut Boolean,
-    _next_event_time_defined: *mut Boolean,
-    _next_event_time: *mut Float64,
+    discrete_states_need_update: *mut Boolean,
+    terminate_simulation: *mut Boolean,
+    nominals_of_continuous_states_changed: *mut Boolean,
+    values_of_continuous_states_changed: *mut Boolean,
+    next_event_time_defined: *mut Boolean,
+    next_event_time: *mut Float64,
 ) -> Status {
-    not_provided(c, Function::UpdateDiscreteStates)
+    let f = Function::UpdateDiscreteStates;
+    guarded(c, f, |inst| {
+        let (Some(need), Some(terminate), Some(nominals), Some(values), Some(defined), Some(next)) = (
+            discrete_states_need_update.as_mut(),
+            terminate_simulation.as_mut(),
+            nominals_of_continuous_states_changed.as_mut(),
+            values_of_continuous_states_changed.as_mut(),
+            next_event_time_defined.as_mut(),
+            next_event_time.as_mut(),
+        ) else {
+            return Err(null_argument(inst, f, "an output argument"));
+        };
+        let u = inst.update_discrete_states()?;
+        *need = u.discrete_states_need_update;
+        *terminate = u.terminate_simulation;
+        *nominals = u.nominals_of_continuous_states_changed;
+        *values = u.values_of_continuous_states_changed;
+        *defined = u.next_event_time.is_some();
+        *next = u.next_event_time.unwrap_or(0.0);
+        Ok(())
+    })
 }
 
-// Model Exchange: not provided -----------------------------------------------------------------
+// Model Exchange -------------------------------------------------------------------------------
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: Instance3) -> Status {
-    not_provided(c, Function::EnterContinuousTimeMode)
+    guarded(c, Function::EnterContinuousTimeMode, |i| {
+        i.enter_continuous_time_mode()
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     c: Instance3,
     _no_set_fmu_state_prior_to_current_point: Boolean,
-    _enter_event_mode: *mut Boolean,
-    _terminate_simulation: *mut Boolean,
+    enter_event_mode: *mut Boolean,
+    terminate_simulation: *mut Boolean,
 ) -> Status {
-    not_provided(c, Function::CompletedIntegratorStep)
+    let f = Function::CompletedIntegratorStep;
+    guarded(c, f, |inst| {
+        let (Some(event), Some(terminate)) =
+            (enter_event_mode.as_mut(), terminate_simulation.as_mut())
+        else {
+            return Err(null_argument(
+                inst,
+                f,
+                "enterEventMode or terminateSimulation",
+            ));
+        };
+        (*event, *terminate) = inst.completed_integrator_step()?;
+        Ok(())
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SetTime(c: Instance3, _time: Float64) -> Status {
-    not_provided(c, Function::SetTime)
+pub unsafe extern "C" fn fmi3SetTime(c: Instance3, time: Float64) -> Status {
+    guarded(c, Function::SetTime, |i| i.set_time(time))
+}
+
+/// A Model Exchange array argument (`n` values at `p`), or fmi3Error when NULL.
+unsafe fn me_array<'a>(
+    inst: &Instance,
+    f: Function,
+    what: &str,
+    p: *mut Float64,
+    n: usize,
+) -> Result<&'a mut [Float64], Fmi3Error> {
+    slice_mut(p, n).ok_or_else(|| null_argument(inst, f, what))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetContinuousStates(
     c: Instance3,
-    _continuous_states: *const Float64,
-    _n_continuous_states: usize,
+    continuous_states: *const Float64,
+    n_continuous_states: usize,
 ) -> Status {
-    not_provided(c, Function::SetContinuousStates)
+    let f = Function::SetContinuousStates;
+    guarded(c, f, |inst| {
+        let Some(x) = slice(continuous_states, n_continuous_states) else {
+            return Err(null_argument(inst, f, "continuousStates"));
+        };
+        inst.set_continuous_states(x)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
     c: Instance3,
-    _derivatives: *mut Float64,
-    _n_continuous_states: usize,
+    derivatives: *mut Float64,
+    n_continuous_states: usize,
 ) -> Status {
-    not_provided(c, Function::GetContinuousStateDerivatives)
+    let f = Function::GetContinuousStateDerivatives;
+    guarded(c, f, |inst| {
+        let dx = me_array(inst, f, "derivatives", derivatives, n_continuous_states)?;
+        inst.get_derivatives(dx)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetEventIndicators(
     c: Instance3,
-    _event_indicators: *mut Float64,
-    _n_event_indicators: usize,
+    event_indicators: *mut Float64,
+    n_event_indicators: usize,
 ) -> Status {
-    not_provided(c, Function::GetEventIndicators)
+    let f = Function::GetEventIndicators;
+    guarded(c, f, |inst| {
+        let z = me_array(
+            inst,
+            f,
+            "eventIndicators",
+            event_indicators,
+            n_event_indicators,
+        )?;
+        inst.get_event_indicators(z)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetContinuousStates(
     c: Instance3,
-    _continuous_states: *mut Float64,
-    _n_continuous_states: usize,
+    continuous_states: *mut Float64,
+    n_continuous_states: usize,
 ) -> Status {
-    not_provided(c, Function::GetContinuousStates)
+    let f = Function::GetContinuousStates;
+    guarded(c, f, |inst| {
+        let x = me_array(
+            inst,
+            f,
+            "continuousStates",
+            continuous_states,
+            n_continuous_states,
+        )?;
+        inst.get_continuous_states(x)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
     c: Instance3,
-    _nominals: *mut Float64,
-    _n_continuous_states: usize,
+    nominals: *mut Float64,
+    n_continuous_states: usize,
 ) -> Status {
-    not_provided(c, Function::GetNominalsOfContinuousStates)
+    let f = Function::GetNominalsOfContinuousStates;
+    guarded(c, f, |inst| {
+        let x = me_array(inst, f, "nominals", nominals, n_continuous_states)?;
+        inst.get_nominals(x)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
     c: Instance3,
-    _n_event_indicators: *mut usize,
+    n_event_indicators: *mut usize,
 ) -> Status {
-    not_provided(c, Function::GetNumberOfEventIndicators)
+    let f = Function::GetNumberOfEventIndicators;
+    guarded(c, f, |inst| match n_event_indicators.as_mut() {
+        None => Err(null_argument(inst, f, "nEventIndicators")),
+        Some(n) => {
+            *n = rocket3dof_model::hybrid::INDICATORS;
+            Ok(())
+        }
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
     c: Instance3,
-    _n_continuous_states: *mut usize,
+    n_continuous_states: *mut usize,
 ) -> Status {
-    not_provided(c, Function::GetNumberOfContinuousStates)
+    let f = Function::GetNumberOfContinuousStates;
+    guarded(c, f, |inst| match n_continuous_states.as_mut() {
+        None => Err(null_argument(inst, f, "nContinuousStates")),
+        Some(n) => {
+            *n = rocket3dof_model::hybrid::STATES;
+            Ok(())
+        }
+    })
 }
 
 // Co-simulation -------------------------------------------------------------------------------

@@ -1,28 +1,32 @@
-//! One FMI 3.0 co-simulation instance: the state machine over the shared `Sim`, values
-//! (scalars and arrays) through the model's table of variables, stepping, and FMU states.
+//! One FMI 3.0 instance, co-simulation or Model Exchange (`model_exchange.rs` has the
+//! latter's own functions): the state machine over the shared `Sim`, values (scalars and
+//! arrays) through the model's table of variables, stepping, and FMU states.
 //! Safe Rust: `api.rs` turns C pointers into slices, `call.rs` has checked the state
 //! ([`Instance::permit`]) before any method here runs. No physics: the flight is
 //! `rocket3dof_model::Flight`.
 //!
 //! Values: a row of the table is one FMI 3.0 variable, its value reference the row's `vr`;
 //! an array row takes `len` consecutive values, and `nValues` must be the sum over the value
-//! references of a call. The independent variable `time` is [`TIME_VR`].
+//! references of a call. The independent variable `time` is [`TIME_VR`], the event
+//! indicators (variables of FMI 3.0 only) follow it from
+//! [`rocket3dof_description::EVENT_INDICATOR_VR`].
 
 use std::ffi::CStr;
 
-use rocket3dof_description::TIME_VR;
+use rocket3dof_description::{event_indicator, TIME_VR};
+use rocket3dof_model::hybrid::Indicator;
 use rocket3dof_model::vars::{self, Kind, Type, Value, Variable};
 use rocket3dof_model::{Flight, Outcome, Outputs};
 
-use super::function::{Function, Use};
+use super::function::{Function, Interface, Use};
 use super::logger::Logger;
 use super::sim::{Sim, State};
 use super::status::{Fmi3Error, Fmi3Result};
 use super::types::Status;
 use crate::fmi2::logger::Category;
 use crate::fmi2::snapshot;
-use crate::shared::run;
 use crate::shared::states::FmuStates;
+use crate::shared::{me, run};
 
 /// The variable types this FMU has, with the function family that reads and writes each.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,13 +64,14 @@ fn type_name(ty: Type) -> &'static str {
 #[derive(Clone, Copy, Debug)]
 enum Target {
     Time,
+    Indicator(Indicator),
     Row(&'static Variable),
 }
 
 impl Target {
     fn len(self) -> usize {
         match self {
-            Target::Time => 1,
+            Target::Time | Target::Indicator(_) => 1,
             Target::Row(v) => v.len,
         }
     }
@@ -74,6 +79,7 @@ impl Target {
     fn name(self) -> &'static str {
         match self {
             Target::Time => "time",
+            Target::Indicator(i) => i.name(),
             Target::Row(v) => v.name,
         }
     }
@@ -81,6 +87,7 @@ impl Target {
 
 pub struct Instance {
     pub log: Logger,
+    pub interface: Interface,
     pub sim: Sim,
     /// FMU states handed to the host, owned here: freed by fmi3FreeFMUState or, for those a
     /// host never freed, when the instance is dropped.
@@ -88,9 +95,10 @@ pub struct Instance {
 }
 
 impl Instance {
-    pub fn new(log: Logger) -> Self {
+    pub fn new(log: Logger, interface: Interface) -> Self {
         Self {
             log,
+            interface,
             sim: Sim::default(),
             snapshots: FmuStates::default(),
         }
@@ -109,14 +117,16 @@ impl Instance {
             let message = format!("{} in state {:?}", f.name(), self.sim.state);
             self.log.log(Status::Ok, Category::Calls, &message);
         }
-        let allowed = match f.usage() {
+        let allowed = match f.usage(self.interface) {
             Use::No(why) => {
                 return Err(self.error(&format!("{} is not supported: {why}", f.name())))
             }
-            Use::In(_) if f.allows(self.sim.state) => return Ok(()),
-            Use::In(_) => State::ALL
+            Use::In(_) if f.allows(self.interface, self.sim.state) => return Ok(()),
+            Use::In(_) => self
+                .interface
+                .states()
                 .iter()
-                .filter(|s| f.allows(**s))
+                .filter(|s| f.allows(self.interface, **s))
                 .map(|s| format!("{s:?}"))
                 .collect::<Vec<_>>(),
         };
@@ -160,20 +170,33 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi3ExitInitializationMode: without Event Mode, straight to Step Mode.
+    /// fmi3ExitInitializationMode: in co-simulation (without Event Mode) straight to Step
+    /// Mode, in Model Exchange to Event Mode.
     pub fn exit_initialization_mode(&mut self) -> Fmi3Result {
-        self.sim.params.check_consistency().map_err(|e| {
+        let p = self.sim.params;
+        let refused = |e: &str| {
             self.error(&format!(
                 "fmi3ExitInitializationMode: {e}; the instance is now Terminated (fmi3Reset \
                  to start again)"
             ))
-        })?;
-        let p = self.sim.params;
+        };
+        p.check_consistency().map_err(|e| refused(&e))?;
+        if self.interface == Interface::ModelExchange {
+            p.check_launch().map_err(|e| refused(&e))?;
+            if p.sensitivities {
+                return Err(refused(&me::sensitivities_refused(
+                    "fmi3InstantiateCoSimulation",
+                )));
+            }
+        }
         self.sim.flight = Flight::new(&p);
         self.sim.time = self.sim.start_time;
         self.sim.last_successful_time = self.sim.start_time;
         self.sim.ended = false;
-        self.sim.state = State::StepMode;
+        self.sim.state = match self.interface {
+            Interface::CoSimulation => State::StepMode,
+            Interface::ModelExchange => State::EventMode,
+        };
         Ok(())
     }
 
@@ -193,11 +216,24 @@ impl Instance {
         let p = &self.sim.params;
         match self.sim.state {
             State::Instantiated | State::InitializationMode => Flight::new(p).outputs(p),
-            State::StepMode | State::Terminated => self.sim.flight.outputs(p),
+            State::StepMode | State::EventMode | State::ContinuousTimeMode | State::Terminated => {
+                self.sim.flight.outputs(p)
+            }
         }
     }
 
     fn target(&self, vr: u32, ty: CType, f: Function) -> Result<Target, Fmi3Error> {
+        if let Some(i) = event_indicator(vr) {
+            if ty != CType::Float64 {
+                return Err(self.error(&format!(
+                    "{}: value reference {vr} is event_indicator.{}, of type Float64 \
+                     (fmi3GetFloat64), not {ty:?}",
+                    f.name(),
+                    i.name()
+                )));
+            }
+            return Ok(Target::Indicator(i));
+        }
         if vr == TIME_VR {
             if ty != CType::Float64 {
                 return Err(self.error(&format!(
@@ -291,6 +327,11 @@ impl Instance {
                 Target::Time => {
                     *slots.next().expect("counted") = convert(Value::Real(self.sim.time));
                 }
+                Target::Indicator(i) => {
+                    let z = self.me_flight().event_indicators(&self.sim.params);
+                    let k = Indicator::ALL.iter().position(|x| *x == i).expect("listed");
+                    *slots.next().expect("counted") = convert(Value::Real(z[k]));
+                }
                 Target::Row(v) => {
                     for k in 0..v.len {
                         let s = vars::by_vr(v.vr + k as u32).expect("an element of the row");
@@ -310,12 +351,22 @@ impl Instance {
         let mut params = self.sim.params;
         let mut values = values.iter();
         for t in targets {
-            let Target::Row(v) = t else {
-                return Err(self.error(&format!(
-                    "{}: time is the independent variable and cannot be set: only fmi3DoStep \
-                     advances it",
-                    f.name()
-                )));
+            let v = match t {
+                Target::Row(v) => v,
+                Target::Time => {
+                    return Err(self.error(&format!(
+                        "{}: time is the independent variable and cannot be set: only \
+                         fmi3DoStep (co-simulation) or fmi3SetTime (Model Exchange) advances it",
+                        f.name()
+                    )))
+                }
+                Target::Indicator(i) => {
+                    return Err(self.error(&format!(
+                        "{}: event_indicator.{} cannot be set: it is computed by the model",
+                        f.name(),
+                        i.name()
+                    )))
+                }
             };
             self.settable(v, f)?;
             for k in 0..v.len {
@@ -325,7 +376,8 @@ impl Instance {
                     .map_err(|e| self.error(&format!("{}: {e}", f.name())))?;
             }
         }
-        if self.sim.state == State::StepMode {
+        if matches!(self.sim.state, State::StepMode | State::EventMode) {
+            // During the flight the flight says what may change.
             self.sim
                 .flight
                 .retune(&self.sim.params, &params)
@@ -336,11 +388,16 @@ impl Instance {
     }
 
     fn settable(&self, v: &Variable, f: Function) -> Fmi3Result {
+        use State::{ContinuousTimeMode, EventMode, StepMode};
         let why = match (v.kind, self.sim.state) {
             (Kind::Output, _) => "it is an output",
-            (Kind::FixedParameter, State::StepMode) => {
+            (Kind::FixedParameter, StepMode | EventMode | ContinuousTimeMode) => {
                 "it is a fixed parameter: set it before fmi3ExitInitializationMode, or call \
                  fmi3Reset first"
+            }
+            (Kind::TunableParameter, ContinuousTimeMode) => {
+                "in Continuous-Time Mode only continuous inputs can change: set a tunable \
+                 parameter in Event Mode (fmi3EnterEventMode)"
             }
             _ => return Ok(()),
         };
@@ -360,6 +417,11 @@ impl Instance {
         };
         let what = if *vr == TIME_VR {
             "time, of type Float64 (fmi3GetFloat64)".to_string()
+        } else if let Some(i) = event_indicator(*vr) {
+            format!(
+                "event_indicator.{}, of type Float64 (fmi3GetFloat64)",
+                i.name()
+            )
         } else {
             match vars::by_vr(*vr) {
                 Some(s) if s.index == 0 => {
@@ -447,8 +509,24 @@ impl Instance {
     }
 
     pub fn set_fmu_state(&mut self, p: *mut Sim) -> Fmi3Result {
-        self.sim = *self.saved(p, Function::SetFmuState)?;
+        let saved = *self.saved(p, Function::SetFmuState)?;
+        self.own_interface(Function::SetFmuState, &saved)?;
+        self.sim = saved;
         Ok(())
+    }
+
+    /// A state saved in a state of the other interface type cannot be set here.
+    fn own_interface(&self, f: Function, saved: &Sim) -> Fmi3Result {
+        if self.interface.states().contains(&saved.state) {
+            return Ok(());
+        }
+        Err(self.error(&format!(
+            "{}: the state was saved in {:?}, a state of the other interface type; this \
+             instance is {:?}",
+            f.name(),
+            saved.state,
+            self.interface
+        )))
     }
 
     pub fn free_fmu_state(&mut self, slot: &mut *mut Sim) -> Fmi3Result {
@@ -480,6 +558,7 @@ impl Instance {
         let sim = snapshot::decode(bytes)
             .map_err(|e| self.error(&format!("fmi3DeserializeFMUState: {e}")))?;
         let f = Function::DeserializeFmuState;
+        self.own_interface(f, &sim)?;
         self.snapshots.store(slot, sim).map_err(|_| self.foreign(f))
     }
 }

@@ -2,7 +2,8 @@
 //! here, and as little FMI logic of its own as the interface allows: the instance data is
 //! the FMI 2.0 `Sim` with this interface's states, FMU states are serialized by the same
 //! `fmi2::snapshot` layout (another magic number) and owned through `shared::states`, the
-//! experiment and step checks and the event messages are `shared::run`, values go through
+//! experiment and step checks and the event messages are `shared::run`, Model Exchange
+//! `shared::me`, values go through
 //! `rocket3dof_model::vars`.
 //!
 //! - `types`: the C types of fmi3PlatformTypes.h and fmi3FunctionTypes.h.
@@ -21,6 +22,7 @@ pub mod call;
 pub mod function;
 pub mod instance;
 pub mod logger;
+pub mod model_exchange;
 pub mod sim;
 pub mod status;
 pub mod types;

@@ -1,7 +1,10 @@
-//! The states of the FMI 3.0 co-simulation state machine that an instance of this FMU can be
-//! in. The FMU declares no Event Mode, no structural parameters, no intermediate update and
-//! no clocks, so Event Mode, Configuration and Reconfiguration Mode, Intermediate Update Mode
-//! and Clock Activation Mode are never entered. The instance data is the shared `Sim`.
+//! The states of the FMI 3.0 state machines that an instance of this FMU can be in:
+//! co-simulation (Instantiated, Initialization Mode, Step Mode, Terminated) and Model
+//! Exchange (Instantiated, Initialization Mode, Event Mode, Continuous-Time Mode,
+//! Terminated). Co-simulation declares no Event Mode, and the FMU has no structural
+//! parameters, intermediate update or clocks, so Configuration and Reconfiguration Mode,
+//! Intermediate Update Mode and Clock Activation Mode are never entered. The instance data is
+//! the shared `Sim`.
 
 use crate::fmi2::sim::Machine;
 
@@ -14,13 +17,36 @@ pub enum State {
     StepMode = 2,
     /// After fmi3Terminate, and after any call that returned fmi3Error.
     Terminated = 3,
+    /// Model Exchange only.
+    EventMode = 4,
+    /// Model Exchange only.
+    ContinuousTimeMode = 5,
 }
 
 impl State {
-    pub const ALL: [State; 4] = [
+    pub const ALL: [State; 6] = [
         State::Instantiated,
         State::InitializationMode,
         State::StepMode,
+        State::Terminated,
+        State::EventMode,
+        State::ContinuousTimeMode,
+    ];
+
+    /// The states of co-simulation.
+    pub const CO_SIMULATION: [State; 4] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepMode,
+        State::Terminated,
+    ];
+
+    /// The states of Model Exchange.
+    pub const MODEL_EXCHANGE: [State; 5] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::EventMode,
+        State::ContinuousTimeMode,
         State::Terminated,
     ];
 
