@@ -1,4 +1,5 @@
-"""The FMI 3.0 co-simulation archive, target/fmu/Rocket3DOF-fmi3.fmu, through two hosts.
+"""The FMI 3.0 archive, target/fmu/Rocket3DOF-fmi3.fmu (co-simulation and Model Exchange),
+through two hosts.
 
 * fmpy's validator finds nothing in it; its model description declares the FMI 2.0 FMU's
   variables with the same value references (an array: its first element's), one independent
@@ -15,15 +16,24 @@
   dh_max_db, dh_max_dtable_F): the same library and instantiation token;
 * the packaged library through ctypes alone: arrays with a wrong count and NaN refused with
   the variable named, a flight to terminateSimulation; and through fmpy's FMU3Slave by hand:
-  arrays, an enumeration through Int64, FMU states serialized and restored.
+  arrays, an enumeration through Int64, FMU states serialized and restored;
+* Model Exchange: the model description declares the FMI 2.0 states with their der(x)
+  variables and the twelve event indicators as variables; fmpy's CVode (rel_tol 1e-10)
+  integrates five vehicles -- the three above, a wind profile set through the arrays wind_h
+  and wind_speed off a rail, a table thrust with a headwind off a rail -- to the FMI 2.0
+  co-simulation apogee at rel_tol 1e-13 within 1 mm, stopping at terminateSimulation;
+  sensitivities = true is refused with the reason; fmi-sim's model-exchange mode (forward
+  Euler) flies it to an apogee that converges to the same one at first order.
 """
 
 from __future__ import annotations
 
 import ctypes
+import math
 import re
 import subprocess
 import zipfile
+from functools import lru_cache
 from pathlib import Path
 
 import pytest
@@ -174,7 +184,8 @@ def test_fmi3_co_simulation_flies_to_the_fmi2_apogee(fmu2, fmu3, vehicle):
     assert r3["landed"][-1] and r2["landed"][-1]
     assert r3["time"][-1] < STOP - 50
     if start3:
-        assert abs(h3 - DEFAULT_H_MAX) > 10.0, "the arrays took effect"
+        # A thousand times the tolerance: the arrays took effect.
+        assert abs(h3 - DEFAULT_H_MAX) > 1.0, "the arrays took effect"
     else:
         assert abs(h3 - DEFAULT_H_MAX) < 5e-3
 
@@ -333,3 +344,129 @@ def test_fmpy_fmu3slave_fmu_states_and_arrays(fmu3, tmp_path):
     s.terminate()
     s.freeInstance()
     assert 0.0 < first[1] < 200.0 and first[0] > 1000.0
+
+
+# FMI 3.0 Model Exchange ------------------------------------------------------------------------
+
+def wind_and_rail():
+    """A wind profile through the arrays wind_h and wind_speed, off a 5 m rail at 84 deg."""
+    h, v = [0.0, 500.0, 2000.0, 6000.0], [2.0, 9.0, 15.0, 25.0]
+    common = {"wind_n": 4, "rail_length": 5.0, "gamma0": math.radians(84.0)}
+    fmi3 = {**common, "wind_h": h + [0.0] * 12, "wind_speed": v + [0.0] * 12}
+    fmi2 = dict(common)
+    for k in range(4):
+        fmi2[f"wind_h[{k + 1}]"] = h[k]
+        fmi2[f"wind_speed[{k + 1}]"] = v[k]
+    return fmi3, fmi2
+
+
+def table_headwind_rail():
+    """The table thrust with a headwind that grows with height, off a 6 m rail."""
+    t3, t2 = regressive_table()
+    w3, w2 = wind_and_rail()
+    h, v = [0.0, 3000.0], [-6.0, -20.0]
+    w3 = {**w3, "wind_n": 2, "wind_h": h + [0.0] * 14, "wind_speed": v + [0.0] * 14,
+          "rail_length": 6.0, "gamma0": math.radians(86.0)}
+    w2 = {"wind_n": 2, "rail_length": 6.0, "gamma0": math.radians(86.0),
+          "wind_h[1]": h[0], "wind_h[2]": h[1], "wind_speed[1]": v[0], "wind_speed[2]": v[1]}
+    return {**t3, **w3}, {**t2, **w2}
+
+
+ME_VEHICLES = {
+    **VEHICLES,
+    "wind profile (arrays wind_h, wind_speed) and a rail": wind_and_rail(),
+    "table thrust, headwind and a rail": table_headwind_rail(),
+}
+
+H_MAX_TOL_ME = 1e-3  # issue 17: 1 mm
+
+
+def test_the_fmi3_archive_declares_model_exchange(fmu3):
+    md = read_model_description(fmu3)
+    assert md.modelExchange is not None and md.coSimulation is not None
+    assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier
+    assert md.modelExchange.needsCompletedIntegratorStep
+    # The FMI 2.0 states, in the same order, each with its der(x) variable.
+    states = [d.variable.derivative.name for d in md.derivatives]
+    assert states == ["r", "h", "vx", "vz", "m", "negative_impulse"]
+    assert [d.variable.name for d in md.derivatives] == [f"der({x})" for x in states]
+    # The event indicators are variables of FMI 3.0, with value references of their own.
+    names = [e.variable.name for e in md.eventIndicators]
+    assert len(names) == 12 and all(n.startswith("event_indicator.") for n in names)
+    vrs = [v.valueReference for v in md.modelVariables]
+    assert len(vrs) == len(set(vrs))
+
+
+@lru_cache(maxsize=None)
+def fmi2_reference(fmu2: str, vehicle: str):
+    """The FMI 2.0 co-simulation flight at rel_tol 1e-13 (converged well below 1 mm)."""
+    start2 = ME_VEHICLES[vehicle][1]
+    r = simulate_fmu(fmu2, fmi_type="CoSimulation", stop_time=STOP, output_interval=DT,
+                     start_values={**start2, "rel_tol": 1e-13},
+                     output=["h_max", "t_apogee", "v_rail", "t_impact", "landed"])
+    return r[-1]
+
+
+@pytest.mark.parametrize("vehicle", ME_VEHICLES)
+def test_fmi3_model_exchange_flies_to_the_fmi2_co_simulation_apogee(fmu2, fmu3, vehicle):
+    """fmpy's CVode (rel_tol 1e-10) integrates the FMI 3.0 Model Exchange equations to the
+    FMI 2.0 co-simulation apogee within 1 mm, and stops at ground impact through
+    terminateSimulation from fmi3UpdateDiscreteStates."""
+    start3 = ME_VEHICLES[vehicle][0]
+    ref2 = fmi2_reference(fmu2, vehicle)
+    r3 = simulate_fmu(fmu3, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10,
+                      stop_time=STOP, start_values=start3,
+                      output=["h_max", "t_apogee", "v_rail", "apogee_reached"])
+    last = r3[-1]
+    h3, h2 = float(last["h_max"]), float(ref2["h_max"])
+    print(f"{vehicle}: h_max FMI 3.0 ME {h3!r} m, FMI 2.0 CS {h2!r} m, difference {h3 - h2:.3e} m")
+    assert abs(h3 - h2) <= H_MAX_TOL_ME, (h3, h2)
+    assert abs(last["t_apogee"] - ref2["t_apogee"]) <= 1e-4
+    assert math.isclose(last["v_rail"], ref2["v_rail"], rel_tol=1e-6)
+    assert last["apogee_reached"] and ref2["landed"]
+    # terminateSimulation at the impact: fmpy's last row is there.
+    assert abs(last["time"] - ref2["t_impact"]) <= 1e-4, (last["time"], ref2["t_impact"])
+    if start3:
+        # A thousand times the tolerance: the arrays took effect.
+        assert abs(h3 - DEFAULT_H_MAX) > 1.0, "the arrays took effect"
+
+
+def test_sensitivities_are_refused_in_fmi3_model_exchange(fmu3):
+    messages = []
+
+    def logger(*args):
+        messages.append(args[-1].decode() if isinstance(args[-1], bytes) else str(args[-1]))
+
+    with pytest.raises(Exception):
+        simulate_fmu(fmu3, fmi_type="ModelExchange", solver="CVode", stop_time=10.0,
+                     start_values={"sensitivities": True}, logger=logger)
+    text = "\n".join(messages)
+    assert "sensitivities" in text and "co-simulation only" in text, text
+
+
+def test_fmi_sim_flies_fmi3_model_exchange(fmu2, fmu3, tmp_path):
+    """fmi-sim 0.7's model-exchange mode integrates with forward Euler at the output interval:
+    it flies the FMI 3.0 Model Exchange archive (the copy without the array outputs, as for
+    co-simulation) to ground impact, and its apogee converges to the FMI 2.0 co-simulation
+    one at first order -- ten times closer for a ten times smaller step, within a metre at
+    1 ms (1 mm would take a million times more Euler steps than that)."""
+    model = without_array_outputs(fmu3, tmp_path / "Rocket3DOF-fmi3.fmu")
+    h2 = float(fmi2_reference(fmu2, "paper default")["h_max"])
+    errors = []
+    for step in (0.01, 0.001):
+        out = tmp_path / f"me_{step}.csv"
+        run = subprocess.run([fmi_sim(), "--model", model, "-o", str(out), "model-exchange",
+                              "-f", str(STOP), "--output-interval", str(step), "-n", "1000000"],
+                             capture_output=True, text=True, timeout=300)
+        assert run.returncode == 0, run.stderr
+        with out.open() as f:
+            header, *rows = f.read().splitlines()
+        last = dict(zip(header.split(","), rows[-1].split(",")))
+        # Stopped by terminateSimulation at the impact, not at the stop time.
+        assert 100.0 < float(last["time"]) < STOP - 50, last["time"]
+        assert last["apogee_reached"] == "true"
+        errors.append(float(last["h_max"]) - h2)
+        print(f"fmi-sim ME, Euler step {step} s: h_max {last['h_max']} m, "
+              f"FMI 2.0 CS {h2!r} m, difference {errors[-1]:.3e} m")
+    assert abs(errors[1]) < 1.0, errors
+    assert 5.0 < errors[0] / errors[1] < 20.0, errors

@@ -338,6 +338,51 @@ mod tests {
         assert!(!xml.contains("ScalarVariable"));
     }
 
+    #[test]
+    fn model_exchange_declares_states_derivatives_and_event_indicators() {
+        let xml = xml3();
+        let me = xml
+            .find("<ModelExchange ")
+            .expect("a ModelExchange element");
+        assert!(me < xml.find("<CoSimulation ").expect("a CoSimulation element"));
+        assert!(xml.contains("needsCompletedIntegratorStep=\"true\""));
+        // Each state's derivative points at the state, in the states' order.
+        let mut last = 0;
+        for state in STATE_NAMES {
+            let s = VARIABLES.iter().find(|v| v.name == state).expect("a row");
+            let d = derivative_of(state);
+            let decl = format!("name=\"der({state})\" valueReference=\"{}\"", d.vr);
+            let at = xml.find(&decl).expect("declared");
+            let end = at + xml[at..].find("/>").expect("closed");
+            assert!(
+                xml[at..end].contains(&format!("derivative=\"{}\"", s.vr)),
+                "{state}"
+            );
+            let entry = format!("<ContinuousStateDerivative valueReference=\"{}\"/>", d.vr);
+            let k = xml.find(&entry).expect("in ModelStructure");
+            assert!(k > last, "{state} in order");
+            last = k;
+            let initial = format!("<InitialUnknown valueReference=\"{}\"/>", d.vr);
+            assert!(xml.contains(&initial), "{state}");
+        }
+        assert_eq!(xml.matches("derivative=\"").count(), STATE_NAMES.len());
+        // Twelve event indicators: variables of their own, above the table's references.
+        assert_eq!(
+            xml.matches("<EventIndicator ").count(),
+            Indicator::ALL.len()
+        );
+        for (k, i) in Indicator::ALL.iter().enumerate() {
+            let vr = EVENT_INDICATOR_VR + k as u32;
+            assert!(vars::by_vr(vr).is_none());
+            let decl = format!(
+                "name=\"event_indicator.{}\" valueReference=\"{vr}\"",
+                i.name()
+            );
+            assert_eq!(xml.matches(&decl).count(), 1, "{}", i.name());
+            assert!(xml.contains(&format!("<EventIndicator valueReference=\"{vr}\"/>")));
+        }
+    }
+
     /// The reviewed copy in modelDescription/ must equal the generated XML. After a
     /// deliberate interface change: `UPDATE_MODEL_DESCRIPTION=1 cargo test -p
     /// rocket3dof-description`.
