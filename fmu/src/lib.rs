@@ -1,6 +1,7 @@
 //! Rocket3DOF: the 3-DOF point-mass sounding rocket of Abdulkerim (2022) as an FMI 2.0
-//! and an FMI 3.0 co-simulation FMU: one library exports both interfaces' functions
-//! (`fmi2*` and `fmi3*`), packaged in two archives, each with its own modelDescription.xml.
+//! and an FMI 3.0 FMU (each co-simulation and Model Exchange): one library exports both
+//! versions' functions (`fmi2*` and `fmi3*`), packaged in two archives, each with its own
+//! modelDescription.xml.
 //! This crate is the C ABI only; the physics and the table of variables are
 //! `rocket3dof_model`, the declared interface is `rocket3dof_description`.
 //!

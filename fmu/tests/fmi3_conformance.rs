@@ -1,6 +1,7 @@
-//! The FMI 3.0 co-simulation and Model Exchange interfaces, called in process through its exports (the same code
-//! as the packaged .so). The expected table is written here from the standard (FMI 3.0.2,
-//! sections 2.3 "State Machine and Semantics" and 4.2.1 "State Machine for Co-Simulation"),
+//! The FMI 3.0 co-simulation and Model Exchange interfaces, called in process through their
+//! exports (the same code as the packaged .so). The expected tables are written here from the
+//! standard (FMI 3.0.2, sections 2.3 "State Machine and Semantics", 3.2 "State Machine for
+//! Model Exchange" and 4.2.1 "State Machine for Co-Simulation"),
 //! independently of the FMU's own `fmi3::function` table:
 //!
 //! - a provided function that the standard allows in the state, called with valid
