@@ -118,7 +118,12 @@ def test_the_fmi3_variables_are_the_fmi2_ones(fmu2, fmu3):
     for name, n in lengths.items():
         dims = [int(d.start) for d in v3[name].dimensions]
         assert dims == ([n] if n > 1 else []), (name, dims)
-    assert set(v3) == set(lengths) | {"time"}
+    # Beyond the FMI 2.0 variables: time, and the event indicators, which FMI 3.0 declares as
+    # variables (FMI 2.0 counts them in numberOfEventIndicators).
+    indicators = {u.variable.name for u in md3.eventIndicators}
+    assert len(indicators) == md2.numberOfEventIndicators
+    assert all(n.startswith("event_indicator.") for n in indicators)
+    assert set(v3) == set(lengths) | {"time"} | indicators
     vrs = [v.valueReference for v in md3.modelVariables]
     assert len(vrs) == len(set(vrs)), "value references are unique"
     # Units come with the declared types (one Float64Type per unit), as fmi-sim needs.
