@@ -237,6 +237,9 @@ pub struct Stage {
     /// Of `flights`, those flown with the FMU's sensitivities.
     pub gradient_flights: usize,
     pub wall_s: f64,
+    /// Of `wall_s`, the time in FMU flights and in the QP solver.
+    pub flight_s: f64,
+    pub qp_s: f64,
     /// Thrust curve sampled for tables and plots: (t, F).
     pub curve: Vec<(f64, f64)>,
     /// The curve's exact breakpoints (`Formulation::breakpoints`): the JSON's thrust_curve.
@@ -255,6 +258,9 @@ pub struct Report {
     /// Where the SQP's gradients came from.
     pub gradients: Gradients,
     pub wall_s: f64,
+    /// Of `wall_s`, the time in FMU flights (every pool's) and in the QP solver.
+    pub flight_s: f64,
+    pub qp_s: f64,
     pub limits: PathLimits,
     /// The FMU set-up around the formulation's (Options::before, Options::after).
     pub before: Vec<(String, Value)>,
@@ -289,7 +295,7 @@ fn describe(
     pool: &mut Pool,
     name: &str,
     z: Vec<f64>,
-    (flights, gradient_flights): (usize, usize),
+    spent: Spent,
     wall_s: f64,
 ) -> Result<Stage, String> {
     let flight = pool.fly(&[form.parameters(&z)]).remove(0)?;
@@ -315,11 +321,46 @@ fn describe(
         peak_thrust_n: peak,
         min_thrust_n: min,
         burnout_s: burnout,
-        flights,
-        gradient_flights,
+        flights: spent.flights,
+        gradient_flights: spent.gradient_flights,
         wall_s,
+        flight_s: spent.flight_s,
+        qp_s: spent.qp_s,
         curve,
     })
+}
+
+/// What a stage spent: flights (and of them with sensitivities), time in flights and in the
+/// QP solver.
+#[derive(Clone, Copy, Debug, Default)]
+struct Spent {
+    flights: usize,
+    gradient_flights: usize,
+    flight_s: f64,
+    qp_s: f64,
+}
+
+impl Spent {
+    /// The pool's and the QP solver's totals now.
+    fn now(pool: &Pool) -> Self {
+        Self {
+            flights: pool.flights(),
+            gradient_flights: pool.gradient_flights(),
+            flight_s: pool.flight_seconds(),
+            qp_s: sqp::qp_seconds(),
+        }
+    }
+
+    /// What was spent since `before`.
+    fn since(pool: &Pool, before: Spent) -> Self {
+        let now = Self::now(pool);
+        Self {
+            flights: now.flights - before.flights,
+            gradient_flights: now.gradient_flights - before.gradient_flights,
+            flight_s: now.flight_s - before.flight_s,
+            qp_s: now.qp_s - before.qp_s,
+        }
+    }
 }
 
 fn progress(total: u64, quiet: bool, label: &str) -> indicatif::ProgressBar {
@@ -346,6 +387,7 @@ pub fn run(
     opts: &Options,
 ) -> Result<Report, String> {
     let started = Instant::now();
+    let qp_at_start = sqp::qp_seconds();
     let mut setup = form.setup();
     setup.push(("rel_tol".into(), FLIGHT_RTOL.into()));
     let setup = opts.setup(setup);
@@ -375,7 +417,7 @@ pub fn run(
         &mut neutral_pool,
         "neutral",
         neutral_form.neutral(),
-        (0, 0),
+        Spent::default(),
         0.0,
     )?;
     let neutral_apogee = neutral.flight.apogee_m;
@@ -402,15 +444,13 @@ pub fn run(
             objective.pool,
             "original",
             original.clone(),
-            (0, 0),
+            Spent::default(),
             0.0,
         )?);
     }
-    let counts = |p: &Pool| (p.flights(), p.gradient_flights());
-    let since = |p: &Pool, (f0, g0): (usize, usize)| (p.flights() - f0, p.gradient_flights() - g0);
-    let (t, f0) = (Instant::now(), counts(objective.pool));
+    let (t, f0) = (Instant::now(), Spent::now(objective.pool));
     let local = sqp::minimize(&mut objective, z0, &settings);
-    let flights = since(objective.pool, f0);
+    let flights = Spent::since(objective.pool, f0);
     stages.push(describe(
         form,
         objective.pool,
@@ -421,7 +461,7 @@ pub fn run(
     )?);
 
     // Stage 2: multi-start, short SQP runs, then the best polished to convergence.
-    let (t, f0) = (Instant::now(), counts(objective.pool));
+    let (t, f0) = (Instant::now(), Spent::now(objective.pool));
     let bar = progress(opts.starts as u64, opts.quiet, form.name());
     let quick = Settings {
         max_iterations: 40,
@@ -441,7 +481,7 @@ pub fn run(
     bar.finish_and_clear();
     let polished = sqp::minimize(&mut objective, best.z.clone(), &settings);
     let best = if polished.f <= best.f { polished } else { best };
-    let flights = since(objective.pool, f0);
+    let flights = Spent::since(objective.pool, f0);
     stages.push(describe(
         form,
         objective.pool,
@@ -460,6 +500,8 @@ pub fn run(
         gradients,
         stages,
         wall_s: started.elapsed().as_secs_f64(),
+        flight_s: pool.flight_seconds() + neutral_pool.flight_seconds(),
+        qp_s: sqp::qp_seconds() - qp_at_start,
         limits: opts.limits,
         before: opts.before.clone(),
         after: opts.after.clone(),

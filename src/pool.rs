@@ -28,6 +28,8 @@ pub struct Pool {
     handles: Vec<JoinHandle<()>>,
     flights: usize,
     gradient_flights: usize,
+    /// Wall time spent flying batches, s.
+    flight_s: f64,
     /// Whether the workers have instances with sensitivities.
     gradients: bool,
 }
@@ -139,11 +141,13 @@ impl Pool {
             handles,
             flights: 0,
             gradient_flights: 0,
+            flight_s: 0.0,
             gradients: outputs.is_some(),
         })
     }
 
     fn run(&mut self, batch: &[Vec<f64>], gradient: bool) -> Vec<Flown> {
+        let started = std::time::Instant::now();
         for (i, values) in batch.iter().enumerate() {
             self.jobs[i % self.jobs.len()]
                 .send((i, values.clone(), gradient))
@@ -155,6 +159,7 @@ impl Pool {
             out[i] = Some(r);
         }
         self.flights += batch.len();
+        self.flight_s += started.elapsed().as_secs_f64();
         if gradient {
             self.gradient_flights += batch.len();
         }
@@ -195,6 +200,11 @@ impl Pool {
     /// Of `flights`, those flown with sensitivities.
     pub fn gradient_flights(&self) -> usize {
         self.gradient_flights
+    }
+
+    /// Wall time spent flying batches so far, s (the reports' `flight_s`).
+    pub fn flight_seconds(&self) -> f64 {
+        self.flight_s
     }
 }
 

@@ -107,6 +107,8 @@ pub fn json(r: &Report) -> serde_json::Value {
                 "flights": st.flights,
                 "gradient_flights": st.gradient_flights,
                 "wall_s": st.wall_s,
+                "flight_s": st.flight_s,
+                "qp_s": st.qp_s,
                 "z": st.z,
             })
         })
@@ -129,6 +131,8 @@ pub fn json(r: &Report) -> serde_json::Value {
             "reason": r.gradients.reason(),
         },
         "wall_s": r.wall_s,
+        "flight_s": r.flight_s,
+        "qp_s": r.qp_s,
         "stages": stages,
         "g_load_max": best.flight.g_load_max,
         "q_max_pa": best.flight.q_max_pa,
@@ -240,6 +244,8 @@ mod tests {
             flights: 0,
             gradient_flights: 0,
             wall_s: 0.0,
+            flight_s: 0.0,
+            qp_s: 0.0,
             curve: (0..points).map(|k| (k as f64, 100.0 * k as f64)).collect(),
             breakpoints: vec![(0.0, 5.0), (1.0, 5.0), (1.0, 2.0), (2.0, 0.0)],
         }
@@ -258,6 +264,8 @@ mod tests {
             gradient_flights: 5,
             gradients: Gradients::Fmu,
             wall_s: 1.0,
+            flight_s: 0.5,
+            qp_s: 0.25,
             limits: Default::default(),
             before: vec![],
             after: vec![],

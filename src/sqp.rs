@@ -132,8 +132,32 @@ fn csc(rows: &[Vec<f64>], n: usize) -> CscMatrix<f64> {
     CscMatrix::new(m, n, colptr, rowval, nzval)
 }
 
-/// Solve min 1/2 d'Pd + q'd subject to the constraints at z + d and |d_i| <= trust.
+thread_local! {
+    /// Time this thread has spent in the QP solver, s.
+    static QP_SECONDS: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
+}
+
+/// Time this thread has spent in the QP solver so far, s (the reports' `qp_s`).
+pub fn qp_seconds() -> f64 {
+    QP_SECONDS.with(|c| c.get())
+}
+
+/// [`solve_qp_timed`], its time added to [`qp_seconds`].
 fn solve_qp(
+    p: &DMatrix<f64>,
+    q: &[f64],
+    cons: &Constraints,
+    z: &[f64],
+    trust: f64,
+) -> Option<Vec<f64>> {
+    let started = std::time::Instant::now();
+    let d = solve_qp_timed(p, q, cons, z, trust);
+    QP_SECONDS.with(|c| c.set(c.get() + started.elapsed().as_secs_f64()));
+    d
+}
+
+/// Solve min 1/2 d'Pd + q'd subject to the constraints at z + d and |d_i| <= trust.
+fn solve_qp_timed(
     p: &DMatrix<f64>,
     q: &[f64],
     cons: &Constraints,

@@ -302,7 +302,34 @@ fn on_fmu_gradients(j: &serde_json::Value, what: &str) -> (f64, u64, u64) {
         "{}",
         j["gradients"]
     );
+    where_the_time_goes(j, what);
     (apogee, flights, gradient_flights)
+}
+
+/// The JSON tells where the time went (issue 19): `flight_s` and `qp_s`, for the run and each
+/// stage, are parts of its `wall_s` (they are timed on the same clock inside it), and a stage
+/// that flew spent time flying.
+fn where_the_time_goes(j: &serde_json::Value, what: &str) {
+    let parts = |x: &serde_json::Value| {
+        let get = |k: &str| x[k].as_f64().unwrap_or_else(|| panic!("{what}: no {k}"));
+        (get("wall_s"), get("flight_s"), get("qp_s"))
+    };
+    let (wall, flight, qp) = parts(j);
+    println!("{what}: wall {wall:.3} s, flights {flight:.3} s, QP {qp:.3} s");
+    assert!(
+        flight > 0.0 && qp > 0.0 && flight + qp <= wall,
+        "{what}: {wall} {flight} {qp}"
+    );
+    for st in j["stages"].as_array().unwrap() {
+        let (wall, flight, qp) = parts(st);
+        assert!(
+            flight >= 0.0 && qp >= 0.0 && flight + qp <= wall,
+            "{what}: {st}"
+        );
+        if st["flights"].as_u64().unwrap() > 0 {
+            assert!(flight > 0.0, "{what}: {st}");
+        }
+    }
 }
 
 /// The paper's case as `apogee optimize` runs it by default, on the FMU's gradients: the
