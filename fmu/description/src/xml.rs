@@ -137,9 +137,6 @@ fn write(guid: &str) -> io::Result<String> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let version = env!("CARGO_PKG_VERSION");
     let tool = format!("rocket3dof {version} (Rust, quick-xml)");
-    let stop = number(DEFAULT_STOP_TIME);
-    let step = number(DEFAULT_STEP_SIZE);
-    let tolerance = number(Params::default().rel_tol);
     let indicators = INDICATORS.to_string();
     w.create_element("fmiModelDescription")
         .with_attributes([
@@ -179,22 +176,7 @@ fn write(guid: &str) -> io::Result<String> {
                 .with_attributes(co)
                 .write_empty()?;
             write_units(w)?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for (name, description) in LOG_CATEGORIES {
-                    w.create_element("Category")
-                        .with_attributes([("name", *name), ("description", *description)])
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-            w.create_element("DefaultExperiment")
-                .with_attributes([
-                    ("startTime", "0"),
-                    ("stopTime", stop.as_str()),
-                    ("tolerance", tolerance.as_str()),
-                    ("stepSize", step.as_str()),
-                ])
-                .write_empty()?;
+            write_log_categories_and_experiment(w)?;
             write_annotations(w)?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
@@ -209,6 +191,30 @@ fn write(guid: &str) -> io::Result<String> {
     let mut xml = String::from_utf8(w.into_inner()).expect("UTF-8");
     xml.push('\n');
     Ok(xml)
+}
+
+/// `<LogCategories>` and `<DefaultExperiment>`, the same elements in both FMI versions.
+pub(crate) fn write_log_categories_and_experiment(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let stop = number(DEFAULT_STOP_TIME);
+    let step = number(DEFAULT_STEP_SIZE);
+    let tolerance = number(Params::default().rel_tol);
+    w.create_element("LogCategories").write_inner_content(|w| {
+        for (name, description) in LOG_CATEGORIES {
+            w.create_element("Category")
+                .with_attributes([("name", *name), ("description", *description)])
+                .write_empty()?;
+        }
+        Ok(())
+    })?;
+    w.create_element("DefaultExperiment")
+        .with_attributes([
+            ("startTime", "0"),
+            ("stopTime", stop.as_str()),
+            ("tolerance", tolerance.as_str()),
+            ("stepSize", step.as_str()),
+        ])
+        .write_empty()?;
+    Ok(())
 }
 
 pub(crate) fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {

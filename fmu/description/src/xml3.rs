@@ -25,12 +25,13 @@ use rocket3dof_model::hybrid::{Indicator, STATE_NAMES};
 use rocket3dof_model::vars::{
     self, Kind, Rule, Type, Value, Variable, DISPLAY_UNITS, UNITS, VARIABLES,
 };
-use rocket3dof_model::Params;
 
-use crate::xml::{attributes, braced_hash, enumerations, number, write_units};
+use crate::xml::{
+    attributes, braced_hash, enumerations, number, write_log_categories_and_experiment, write_units,
+};
 use crate::{
-    CAPABILITIES_FMI3, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, EVENT_INDICATOR_VR, LOG_CATEGORIES,
-    MODEL_EXCHANGE_CAPABILITIES_FMI3, MODEL_IDENTIFIER, TIME_VR,
+    CAPABILITIES_FMI3, EVENT_INDICATOR_VR, MODEL_EXCHANGE_CAPABILITIES_FMI3, MODEL_IDENTIFIER,
+    TIME_VR,
 };
 
 /// The instantiation token of this interface: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
@@ -48,9 +49,6 @@ fn write(token: &str) -> io::Result<String> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let version = env!("CARGO_PKG_VERSION");
     let tool = format!("rocket3dof {version} (Rust, quick-xml)");
-    let stop = number(DEFAULT_STOP_TIME);
-    let step = number(DEFAULT_STEP_SIZE);
-    let tolerance = number(Params::default().rel_tol);
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "3.0"),
@@ -111,22 +109,7 @@ fn write(token: &str) -> io::Result<String> {
                     }
                     Ok(())
                 })?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for (name, description) in LOG_CATEGORIES {
-                    w.create_element("Category")
-                        .with_attributes([("name", *name), ("description", *description)])
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-            w.create_element("DefaultExperiment")
-                .with_attributes([
-                    ("startTime", "0"),
-                    ("stopTime", stop.as_str()),
-                    ("tolerance", tolerance.as_str()),
-                    ("stepSize", step.as_str()),
-                ])
-                .write_empty()?;
+            write_log_categories_and_experiment(w)?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
                     let vr = TIME_VR.to_string();

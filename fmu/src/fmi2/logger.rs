@@ -31,6 +31,25 @@ impl Category {
             .map(|i| CATEGORIES[i])
     }
 
+    /// The categories a host named in fmi2SetDebugLogging / fmi3SetDebugLogging (`f`), or a
+    /// message naming the unknown one and the known ones.
+    pub fn parse_all(f: &str, categories: &[&std::ffi::CStr]) -> Result<Vec<Self>, String> {
+        categories
+            .iter()
+            .map(|c| {
+                c.to_str()
+                    .ok()
+                    .and_then(Category::from_name)
+                    .ok_or_else(|| {
+                        format!(
+                            "{f}: unknown log category {c:?} (known: {})",
+                            Category::names().join(", ")
+                        )
+                    })
+            })
+            .collect()
+    }
+
     pub fn names() -> Vec<&'static str> {
         LOG_CATEGORIES.iter().map(|(n, _)| *n).collect()
     }

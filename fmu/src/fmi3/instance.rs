@@ -142,18 +142,8 @@ impl Instance {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&CStr]) -> Fmi3Result {
-        let mut names = Vec::new();
-        for c in categories {
-            match c.to_str().ok().and_then(Category::from_name) {
-                Some(cat) => names.push(cat),
-                None => {
-                    return Err(self.error(&format!(
-                        "fmi3SetDebugLogging: unknown log category {c:?} (known: {})",
-                        Category::names().join(", ")
-                    )))
-                }
-            }
-        }
+        let names =
+            Category::parse_all("fmi3SetDebugLogging", categories).map_err(|e| self.error(&e))?;
         self.log.set_debug_logging(on, &names);
         Ok(())
     }
