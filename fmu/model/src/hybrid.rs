@@ -419,11 +419,12 @@ impl Flight {
             // the motion, `ahead`, so that an event located just short of its crossing
             // still happens: left undone, the host would restart with the indicator a hair
             // from zero and may never see it cross (CVode masks a root at its restart).
+            // Where the flight leads, found again only after an event changed it.
+            let mut next = self.ahead(p);
             for indicator in Indicator::ALL {
                 if self.phase == Phase::Ended {
                     break;
                 }
-                let next = self.ahead(p);
                 let mode = next.held_mode(p);
                 let forces = || dynamics::forces(p, mode, next.t, &next.y);
                 if !indicator.applies(p, &mode) {
@@ -452,10 +453,10 @@ impl Flight {
                     }
                     None => self.note_apogee(log),
                 }
+                next = self.ahead(p);
             }
             // The held formulas: those of where the flight goes on from here (the events
             // above have set them; this also puts right a state a host set far away).
-            let next = self.ahead(p);
             self.layer = layer_of(dynamics::isa_altitude(p, next.y[Z]));
             self.wind_segment = wind::segment_of(p, next.y[Z]);
             if p.drag_model == DragModel::MachTable {
