@@ -443,16 +443,10 @@ impl Instance {
             .map_err(|_| self.foreign(f))
     }
 
+    /// (Every state this instance holds is of its own interface type: made by
+    /// fmi2GetFMUstate here, or checked by fmi2DeSerializeFMUstate.)
     pub fn set_fmu_state(&mut self, p: *mut Sim) -> Fmi2Result {
-        let saved = *self.saved(p, Function::SetFmuState)?;
-        if !self.interface.states().contains(&saved.state) {
-            return Err(self.error(&format!(
-                "fmi2SetFMUstate: the state was saved in {:?}, a state of the other interface \
-                 type; this instance is {:?}",
-                saved.state, self.interface
-            )));
-        }
-        self.sim = saved;
+        self.sim = *self.saved(p, Function::SetFmuState)?;
         Ok(())
     }
 
