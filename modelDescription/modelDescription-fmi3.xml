@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Rocket3DOF" instantiationToken="{9646994c-f358-4143-6980-b1a9d3f68552}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Rocket3DOF" instantiationToken="{bba08b85-5ffe-51cd-9e0f-b7e40656f7c7}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Rocket3DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false"/>
   <UnitDefinitions>
@@ -75,6 +75,11 @@
       <Item name="end" value="1" description="the flight ends at ground impact"/>
       <Item name="rest" value="2" description="the vehicle rests at its impact point: time goes on, the outputs stay those of the impact, landed is true (end_at_apogee still ends the flight at apogee)"/>
     </EnumerationType>
+    <EnumerationType name="ChuteTrigger">
+      <Item name="apogee" value="1" description="the apogee"/>
+      <Item name="altitude" value="2" description="descending through chute_altitude above the pad"/>
+      <Item name="burnout" value="3" description="the end of the burn (flame-out or t_burn, whichever is first); with chute_delay, the ejection charge of a motor"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="errors: refused calls and values, with the reason"/>
@@ -133,17 +138,40 @@
     <Float64 name="wind_h" valueReference="242" description="wind profile height k above the pad; strictly increasing over the first wind_n points (k = 1..16)" causality="parameter" variability="tunable" initial="exact" declaredType="m" start="0 1000 2000 3000 4000 5000 6000 7000 8000 9000 10000 11000 12000 13000 14000 15000" min="0" max="100000">
       <Dimension start="16"/>
     </Float64>
-    <Float64 name="wind_speed" valueReference="258" description="horizontal wind at profile point k, positive blowing towards +r; linear in height between points, constant beyond the ends (k = 1..16)" causality="parameter" variability="tunable" initial="exact" declaredType="m_per_s" start="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0" min="-200" max="200">
+    <Float64 name="wind_speed" valueReference="258" description="horizontal wind speed at profile point k, blowing from wind_from[k] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends (k = 1..16)" causality="parameter" variability="tunable" initial="exact" declaredType="m_per_s" start="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0" min="-200" max="200">
       <Dimension start="16"/>
     </Float64>
     <Enumeration name="after_impact" valueReference="274" description="what happens at ground impact" causality="parameter" variability="fixed" initial="exact" declaredType="AfterImpact" start="1"/>
     <Boolean name="sensitivities" valueReference="275" description="integrate the forward sensitivities beside the flight and publish dh_max_da0, dh_max_da, dh_max_db, dh_max_dtable_F, dh_max_dCD" causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Float64 name="F_in" valueReference="276" description="thrust input for thrust_model = input; negative values deliver no thrust" causality="input" variability="continuous" declaredType="N" start="0" min="-1e9" max="1e9"/>
+    <Float64 name="azimuth" valueReference="402" description="launch azimuth, clockwise from north" causality="parameter" variability="fixed" initial="exact" declaredType="rad" start="0" min="-6.283185307179586" max="6.283185307179586"/>
+    <Float64 name="wind_from" valueReference="403" description="direction the wind at profile point k blows from, clockwise from north (default pi: from the south) (k = 1..16)" causality="parameter" variability="tunable" initial="exact" declaredType="rad" start="3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793 3.141592653589793" min="-6.283185307179586" max="6.283185307179586">
+      <Dimension start="16"/>
+    </Float64>
+    <Float64 name="wind_scale" valueReference="419" description="factor on every wind profile speed" causality="parameter" variability="tunable" initial="exact" start="1" min="0" max="100"/>
+    <Float64 name="wind_turn" valueReference="420" description="angle added to every wind_from (clockwise)" causality="parameter" variability="tunable" initial="exact" declaredType="rad" start="0" min="-6.283185307179586" max="6.283185307179586"/>
+    <Float64 name="thrust_scale" valueReference="421" description="factor on the thrust of every thrust model; the propellant flow follows it" causality="parameter" variability="tunable" initial="exact" start="1" min="0" max="100"/>
+    <Int32 name="chute_n" valueReference="422" description="number of recovery devices (parachutes) in use" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="4"/>
+    <Float64 name="chute_cds" valueReference="423" description="drag area CD * S of recovery device k when fully open (k = 1..4)" causality="parameter" variability="fixed" initial="exact" declaredType="m2" start="1 1 1 1" min="0" max="10000">
+      <Dimension start="4"/>
+    </Float64>
+    <Enumeration name="chute_trigger" valueReference="427" description="what starts the delay of recovery device k (k = 1..4)" causality="parameter" variability="fixed" initial="exact" declaredType="ChuteTrigger" start="1 1 1 1">
+      <Dimension start="4"/>
+    </Enumeration>
+    <Float64 name="chute_altitude" valueReference="431" description="height above the pad, descending through which recovery device k is triggered (chute_trigger = altitude) (k = 1..4)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="300 300 300 300" min="0" max="100000">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="chute_delay" valueReference="435" description="time from the trigger to the deployment of recovery device k (k = 1..4)" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0 0 0 0" min="0" max="100000">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="chute_fill" valueReference="439" description="time from deployment to the full drag area of recovery device k (linear growth) (k = 1..4)" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0 0 0 0" min="0" max="1000">
+      <Dimension start="4"/>
+    </Float64>
     <Float64 name="h" valueReference="277" description="height above the launch pad" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
-    <Float64 name="r" valueReference="278" description="downrange distance" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="r" valueReference="278" description="horizontal distance from the pad" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="V" valueReference="279" description="speed" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s"/>
-    <Float64 name="gamma" valueReference="280" description="flight-path angle" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
-    <Float64 name="vx" valueReference="281" description="horizontal velocity" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s"/>
+    <Float64 name="gamma" valueReference="280" description="flight-path angle in the launch plane, atan2(vz, vx)" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="vx" valueReference="281" description="horizontal velocity along the launch azimuth" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s"/>
     <Float64 name="vz" valueReference="282" description="vertical velocity" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s"/>
     <Float64 name="m" valueReference="283" description="mass" causality="output" variability="continuous" initial="calculated" declaredType="kg"/>
     <Float64 name="F" valueReference="284" description="delivered thrust" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
@@ -176,7 +204,7 @@
       <Dimension start="64"/>
     </Float64>
     <Float64 name="dh_max_dCD" valueReference="392" description="d h_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table), valid once apogee_reached" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
-    <Float64 name="der(r)" valueReference="394" description="time derivative of the state r" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s" derivative="278"/>
+    <Float64 name="der(downrange)" valueReference="394" description="time derivative of the state downrange" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s" derivative="445"/>
     <Float64 name="der(h)" valueReference="395" description="time derivative of the state h" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s" derivative="277"/>
     <Float64 name="der(vx)" valueReference="396" description="time derivative of the state vx" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s2" derivative="281"/>
     <Float64 name="der(vz)" valueReference="397" description="time derivative of the state vz" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s2" derivative="282"/>
@@ -184,18 +212,35 @@
     <Float64 name="der(negative_impulse)" valueReference="399" description="time derivative of the state negative_impulse" causality="local" variability="continuous" initial="calculated" declaredType="N" derivative="296"/>
     <Float64 name="t_impact" valueReference="400" description="time of ground contact (0 before)" causality="output" variability="continuous" initial="calculated" declaredType="s"/>
     <Float64 name="v_impact" valueReference="401" description="speed at ground contact (0 before)" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s"/>
-    <Float64 name="event_indicator.liftoff" valueReference="100001" description="event indicator 1 of 12: on the pad: thrust along the launch direction minus the weight&apos;s component, per kg (1 when it does not apply)" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rail_exit" valueReference="100002" description="event indicator 2 of 12: on the rail: distance travelled along it minus its length (1 when it does not apply)" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.flame_out" valueReference="100003" description="event indicator 3 of 12: while the motor may burn: propellant left (1 when it does not apply)" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.apogee" valueReference="100004" description="event indicator 4 of 12: in free flight: vertical velocity (1 when it does not apply)" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.impact" valueReference="100005" description="event indicator 5 of 12: in free flight: height above the pad (1 when it does not apply)" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.layer_above" valueReference="100006" description="event indicator 6 of 12: off the pad: ISA altitude minus the next layer&apos;s base above (1 when it does not apply)" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.layer_below" valueReference="100007" description="event indicator 7 of 12: off the pad: ISA altitude minus the current layer&apos;s base (1 when it does not apply)" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.wind_above" valueReference="100008" description="event indicator 8 of 12: off the pad: height minus the wind profile&apos;s next point above (1 when it does not apply)" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.wind_below" valueReference="100009" description="event indicator 9 of 12: off the pad: height minus the wind profile&apos;s point below (1 when it does not apply)" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.mach_above" valueReference="100010" description="event indicator 10 of 12: off the pad, with drag_model = mach_table: Mach number minus the table&apos;s next point (1 when it does not apply)" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.mach_below" valueReference="100011" description="event indicator 11 of 12: off the pad, with drag_model = mach_table: Mach number minus the table&apos;s point below (1 when it does not apply)" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.thrust_zero" valueReference="100012" description="event indicator 12 of 12: while a Fourier series drives the motor: its value (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="east" valueReference="443" description="distance east of the pad (the landing point once landed)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="north" valueReference="444" description="distance north of the pad (the landing point once landed)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="downrange" valueReference="445" description="distance along the launch azimuth" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="crossrange" valueReference="446" description="distance to the right of the launch azimuth" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="vy" valueReference="447" description="horizontal velocity to the right of the launch azimuth" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s"/>
+    <Float64 name="der(crossrange)" valueReference="448" description="time derivative of the state crossrange" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s" derivative="446"/>
+    <Float64 name="der(vy)" valueReference="449" description="time derivative of the state vy" causality="local" variability="continuous" initial="calculated" declaredType="m_per_s2" derivative="447"/>
+    <Float64 name="t_deploy" valueReference="450" description="deployment time of recovery device k (0 before) (k = 1..4)" causality="output" variability="continuous" initial="calculated" declaredType="s">
+      <Dimension start="4"/>
+    </Float64>
+    <Int32 name="chutes_deployed" valueReference="454" description="number of recovery devices deployed" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="apogee_east" valueReference="455" description="distance east of the pad of the highest point so far" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="apogee_north" valueReference="456" description="distance north of the pad of the highest point so far" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="event_indicator.liftoff" valueReference="100001" description="event indicator 1 of 16: on the pad: thrust along the launch direction minus the weight&apos;s component, per kg (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rail_exit" valueReference="100002" description="event indicator 2 of 16: on the rail: distance travelled along it minus its length (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.flame_out" valueReference="100003" description="event indicator 3 of 16: while the motor may burn: propellant left (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.apogee" valueReference="100004" description="event indicator 4 of 16: in free flight: vertical velocity (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.impact" valueReference="100005" description="event indicator 5 of 16: in free flight: height above the pad (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.layer_above" valueReference="100006" description="event indicator 6 of 16: off the pad: ISA altitude minus the next layer&apos;s base above (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.layer_below" valueReference="100007" description="event indicator 7 of 16: off the pad: ISA altitude minus the current layer&apos;s base (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.wind_above" valueReference="100008" description="event indicator 8 of 16: off the pad: height minus the wind profile&apos;s next point above (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.wind_below" valueReference="100009" description="event indicator 9 of 16: off the pad: height minus the wind profile&apos;s point below (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.mach_above" valueReference="100010" description="event indicator 10 of 16: off the pad, with drag_model = mach_table: Mach number minus the table&apos;s next point (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.mach_below" valueReference="100011" description="event indicator 11 of 16: off the pad, with drag_model = mach_table: Mach number minus the table&apos;s point below (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.thrust_zero" valueReference="100012" description="event indicator 12 of 16: while a Fourier series drives the motor: its value (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.chute_altitude_1" valueReference="100013" description="event indicator 13 of 16: while the recovery device waits for its trigger altitude (in free flight): height minus chute_altitude (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.chute_altitude_2" valueReference="100014" description="event indicator 14 of 16: while the recovery device waits for its trigger altitude (in free flight): height minus chute_altitude (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.chute_altitude_3" valueReference="100015" description="event indicator 15 of 16: while the recovery device waits for its trigger altitude (in free flight): height minus chute_altitude (1 when it does not apply)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.chute_altitude_4" valueReference="100016" description="event indicator 16 of 16: while the recovery device waits for its trigger altitude (in free flight): height minus chute_altitude (1 when it does not apply)" causality="local" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="277"/>
@@ -231,12 +276,23 @@
     <Output valueReference="392"/>
     <Output valueReference="400"/>
     <Output valueReference="401"/>
+    <Output valueReference="443"/>
+    <Output valueReference="444"/>
+    <Output valueReference="445"/>
+    <Output valueReference="446"/>
+    <Output valueReference="447"/>
+    <Output valueReference="450"/>
+    <Output valueReference="454"/>
+    <Output valueReference="455"/>
+    <Output valueReference="456"/>
     <ContinuousStateDerivative valueReference="394"/>
     <ContinuousStateDerivative valueReference="395"/>
     <ContinuousStateDerivative valueReference="396"/>
     <ContinuousStateDerivative valueReference="397"/>
     <ContinuousStateDerivative valueReference="398"/>
     <ContinuousStateDerivative valueReference="399"/>
+    <ContinuousStateDerivative valueReference="448"/>
+    <ContinuousStateDerivative valueReference="449"/>
     <InitialUnknown valueReference="277"/>
     <InitialUnknown valueReference="278"/>
     <InitialUnknown valueReference="279"/>
@@ -276,6 +332,17 @@
     <InitialUnknown valueReference="399"/>
     <InitialUnknown valueReference="400"/>
     <InitialUnknown valueReference="401"/>
+    <InitialUnknown valueReference="443"/>
+    <InitialUnknown valueReference="444"/>
+    <InitialUnknown valueReference="445"/>
+    <InitialUnknown valueReference="446"/>
+    <InitialUnknown valueReference="447"/>
+    <InitialUnknown valueReference="448"/>
+    <InitialUnknown valueReference="449"/>
+    <InitialUnknown valueReference="450"/>
+    <InitialUnknown valueReference="454"/>
+    <InitialUnknown valueReference="455"/>
+    <InitialUnknown valueReference="456"/>
     <EventIndicator valueReference="100001"/>
     <EventIndicator valueReference="100002"/>
     <EventIndicator valueReference="100003"/>
@@ -288,5 +355,9 @@
     <EventIndicator valueReference="100010"/>
     <EventIndicator valueReference="100011"/>
     <EventIndicator valueReference="100012"/>
+    <EventIndicator valueReference="100013"/>
+    <EventIndicator valueReference="100014"/>
+    <EventIndicator valueReference="100015"/>
+    <EventIndicator valueReference="100016"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{f2b06228-d521-ec3f-9bcc-d7cd9b35c20b}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="12">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{77532db9-5416-5039-e076-afed08d5af7d}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="16">
   <ModelExchange modelIdentifier="Rocket3DOF" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -69,6 +69,26 @@
         <Enumeration variable="after_impact" name="AfterImpact">
           <Item name="end" value="1" description="the flight ends at ground impact"/>
           <Item name="rest" value="2" description="the vehicle rests at its impact point: time goes on, the outputs stay those of the impact, landed is true (end_at_apogee still ends the flight at apogee)"/>
+        </Enumeration>
+        <Enumeration variable="chute_trigger[1]" name="ChuteTrigger">
+          <Item name="apogee" value="1" description="the apogee"/>
+          <Item name="altitude" value="2" description="descending through chute_altitude above the pad"/>
+          <Item name="burnout" value="3" description="the end of the burn (flame-out or t_burn, whichever is first); with chute_delay, the ejection charge of a motor"/>
+        </Enumeration>
+        <Enumeration variable="chute_trigger[2]" name="ChuteTrigger">
+          <Item name="apogee" value="1" description="the apogee"/>
+          <Item name="altitude" value="2" description="descending through chute_altitude above the pad"/>
+          <Item name="burnout" value="3" description="the end of the burn (flame-out or t_burn, whichever is first); with chute_delay, the ejection charge of a motor"/>
+        </Enumeration>
+        <Enumeration variable="chute_trigger[3]" name="ChuteTrigger">
+          <Item name="apogee" value="1" description="the apogee"/>
+          <Item name="altitude" value="2" description="descending through chute_altitude above the pad"/>
+          <Item name="burnout" value="3" description="the end of the burn (flame-out or t_burn, whichever is first); with chute_delay, the ejection charge of a motor"/>
+        </Enumeration>
+        <Enumeration variable="chute_trigger[4]" name="ChuteTrigger">
+          <Item name="apogee" value="1" description="the apogee"/>
+          <Item name="altitude" value="2" description="descending through chute_altitude above the pad"/>
+          <Item name="burnout" value="3" description="the end of the burn (flame-out or t_burn, whichever is first); with chute_delay, the ejection charge of a motor"/>
         </Enumeration>
       </Enumerations>
     </Tool>
@@ -851,52 +871,52 @@
     <ScalarVariable name="wind_h[16]" valueReference="257" description="wind profile height 16 above the pad; strictly increasing over the first wind_n points" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="15000" min="0" max="100000"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[1]" valueReference="258" description="horizontal wind at profile point 1, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[1]" valueReference="258" description="horizontal wind speed at profile point 1, blowing from wind_from[1] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[2]" valueReference="259" description="horizontal wind at profile point 2, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[2]" valueReference="259" description="horizontal wind speed at profile point 2, blowing from wind_from[2] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[3]" valueReference="260" description="horizontal wind at profile point 3, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[3]" valueReference="260" description="horizontal wind speed at profile point 3, blowing from wind_from[3] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[4]" valueReference="261" description="horizontal wind at profile point 4, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[4]" valueReference="261" description="horizontal wind speed at profile point 4, blowing from wind_from[4] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[5]" valueReference="262" description="horizontal wind at profile point 5, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[5]" valueReference="262" description="horizontal wind speed at profile point 5, blowing from wind_from[5] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[6]" valueReference="263" description="horizontal wind at profile point 6, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[6]" valueReference="263" description="horizontal wind speed at profile point 6, blowing from wind_from[6] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[7]" valueReference="264" description="horizontal wind at profile point 7, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[7]" valueReference="264" description="horizontal wind speed at profile point 7, blowing from wind_from[7] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[8]" valueReference="265" description="horizontal wind at profile point 8, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[8]" valueReference="265" description="horizontal wind speed at profile point 8, blowing from wind_from[8] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[9]" valueReference="266" description="horizontal wind at profile point 9, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[9]" valueReference="266" description="horizontal wind speed at profile point 9, blowing from wind_from[9] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[10]" valueReference="267" description="horizontal wind at profile point 10, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[10]" valueReference="267" description="horizontal wind speed at profile point 10, blowing from wind_from[10] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[11]" valueReference="268" description="horizontal wind at profile point 11, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[11]" valueReference="268" description="horizontal wind speed at profile point 11, blowing from wind_from[11] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[12]" valueReference="269" description="horizontal wind at profile point 12, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[12]" valueReference="269" description="horizontal wind speed at profile point 12, blowing from wind_from[12] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[13]" valueReference="270" description="horizontal wind at profile point 13, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[13]" valueReference="270" description="horizontal wind speed at profile point 13, blowing from wind_from[13] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[14]" valueReference="271" description="horizontal wind at profile point 14, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[14]" valueReference="271" description="horizontal wind speed at profile point 14, blowing from wind_from[14] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[15]" valueReference="272" description="horizontal wind at profile point 15, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[15]" valueReference="272" description="horizontal wind speed at profile point 15, blowing from wind_from[15] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_speed[16]" valueReference="273" description="horizontal wind at profile point 16, positive blowing towards +r; linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="wind_speed[16]" valueReference="273" description="horizontal wind speed at profile point 16, blowing from wind_from[16] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="0" min="-200" max="200"/>
     </ScalarVariable>
     <ScalarVariable name="after_impact" valueReference="274" description="what happens at ground impact: 1 = end, 2 = rest" causality="parameter" variability="fixed" initial="exact">
@@ -908,19 +928,142 @@
     <ScalarVariable name="F_in" valueReference="276" description="thrust input for thrust_model = input; negative values deliver no thrust" causality="input" variability="continuous">
       <Real unit="N" start="0" min="-1e9" max="1e9"/>
     </ScalarVariable>
+    <ScalarVariable name="azimuth" valueReference="402" description="launch azimuth, clockwise from north" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[1]" valueReference="403" description="direction the wind at profile point 1 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[2]" valueReference="404" description="direction the wind at profile point 2 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[3]" valueReference="405" description="direction the wind at profile point 3 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[4]" valueReference="406" description="direction the wind at profile point 4 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[5]" valueReference="407" description="direction the wind at profile point 5 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[6]" valueReference="408" description="direction the wind at profile point 6 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[7]" valueReference="409" description="direction the wind at profile point 7 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[8]" valueReference="410" description="direction the wind at profile point 8 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[9]" valueReference="411" description="direction the wind at profile point 9 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[10]" valueReference="412" description="direction the wind at profile point 10 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[11]" valueReference="413" description="direction the wind at profile point 11 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[12]" valueReference="414" description="direction the wind at profile point 12 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[13]" valueReference="415" description="direction the wind at profile point 13 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[14]" valueReference="416" description="direction the wind at profile point 14 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[15]" valueReference="417" description="direction the wind at profile point 15 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_from[16]" valueReference="418" description="direction the wind at profile point 16 blows from, clockwise from north (default pi: from the south)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_scale" valueReference="419" description="factor on every wind profile speed" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_turn" valueReference="420" description="angle added to every wind_from (clockwise)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_scale" valueReference="421" description="factor on the thrust of every thrust model; the propellant flow follows it" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1" min="0" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_n" valueReference="422" description="number of recovery devices (parachutes) in use" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_cds[1]" valueReference="423" description="drag area CD * S of recovery device 1 when fully open" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="1" min="0" max="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_cds[2]" valueReference="424" description="drag area CD * S of recovery device 2 when fully open" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="1" min="0" max="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_cds[3]" valueReference="425" description="drag area CD * S of recovery device 3 when fully open" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="1" min="0" max="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_cds[4]" valueReference="426" description="drag area CD * S of recovery device 4 when fully open" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="1" min="0" max="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_trigger[1]" valueReference="427" description="what starts the delay of recovery device 1: 1 = apogee, 2 = altitude, 3 = burnout" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_trigger[2]" valueReference="428" description="what starts the delay of recovery device 2: 1 = apogee, 2 = altitude, 3 = burnout" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_trigger[3]" valueReference="429" description="what starts the delay of recovery device 3: 1 = apogee, 2 = altitude, 3 = burnout" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_trigger[4]" valueReference="430" description="what starts the delay of recovery device 4: 1 = apogee, 2 = altitude, 3 = burnout" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_altitude[1]" valueReference="431" description="height above the pad, descending through which recovery device 1 is triggered (chute_trigger = altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="300" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_altitude[2]" valueReference="432" description="height above the pad, descending through which recovery device 2 is triggered (chute_trigger = altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="300" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_altitude[3]" valueReference="433" description="height above the pad, descending through which recovery device 3 is triggered (chute_trigger = altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="300" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_altitude[4]" valueReference="434" description="height above the pad, descending through which recovery device 4 is triggered (chute_trigger = altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="300" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_delay[1]" valueReference="435" description="time from the trigger to the deployment of recovery device 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_delay[2]" valueReference="436" description="time from the trigger to the deployment of recovery device 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_delay[3]" valueReference="437" description="time from the trigger to the deployment of recovery device 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_delay[4]" valueReference="438" description="time from the trigger to the deployment of recovery device 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_fill[1]" valueReference="439" description="time from deployment to the full drag area of recovery device 1 (linear growth)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_fill[2]" valueReference="440" description="time from deployment to the full drag area of recovery device 2 (linear growth)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_fill[3]" valueReference="441" description="time from deployment to the full drag area of recovery device 3 (linear growth)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="chute_fill[4]" valueReference="442" description="time from deployment to the full drag area of recovery device 4 (linear growth)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0" max="1000"/>
+    </ScalarVariable>
     <ScalarVariable name="h" valueReference="277" description="height above the launch pad" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="r" valueReference="278" description="downrange distance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r" valueReference="278" description="horizontal distance from the pad" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="V" valueReference="279" description="speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma" valueReference="280" description="flight-path angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gamma" valueReference="280" description="flight-path angle in the launch plane, atan2(vz, vx)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="vx" valueReference="281" description="horizontal velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vx" valueReference="281" description="horizontal velocity along the launch azimuth" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="vz" valueReference="282" description="vertical velocity" causality="output" variability="continuous" initial="calculated">
@@ -1256,23 +1399,23 @@
     <ScalarVariable name="dh_max_dCD" valueReference="392" description="d h_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table), valid once apogee_reached" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="der(r)" valueReference="394" description="time derivative of the state r" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="280"/>
+    <ScalarVariable name="der(downrange)" valueReference="394" description="time derivative of the state downrange" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="446"/>
     </ScalarVariable>
     <ScalarVariable name="der(h)" valueReference="395" description="time derivative of the state h" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="279"/>
+      <Real unit="m/s" derivative="320"/>
     </ScalarVariable>
     <ScalarVariable name="der(vx)" valueReference="396" description="time derivative of the state vx" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="283"/>
+      <Real unit="m/s2" derivative="324"/>
     </ScalarVariable>
     <ScalarVariable name="der(vz)" valueReference="397" description="time derivative of the state vz" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="284"/>
+      <Real unit="m/s2" derivative="325"/>
     </ScalarVariable>
     <ScalarVariable name="der(m)" valueReference="398" description="time derivative of the state m (propellant flow)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="kg/s" derivative="285"/>
+      <Real unit="kg/s" derivative="326"/>
     </ScalarVariable>
     <ScalarVariable name="der(negative_impulse)" valueReference="399" description="time derivative of the state negative_impulse" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" derivative="298"/>
+      <Real unit="N" derivative="339"/>
     </ScalarVariable>
     <ScalarVariable name="t_impact" valueReference="400" description="time of ground contact (0 before)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
@@ -1280,50 +1423,51 @@
     <ScalarVariable name="v_impact" valueReference="401" description="speed at ground contact (0 before)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
+    <ScalarVariable name="east" valueReference="443" description="distance east of the pad (the landing point once landed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="north" valueReference="444" description="distance north of the pad (the landing point once landed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="downrange" valueReference="445" description="distance along the launch azimuth" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="crossrange" valueReference="446" description="distance to the right of the launch azimuth" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vy" valueReference="447" description="horizontal velocity to the right of the launch azimuth" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(crossrange)" valueReference="448" description="time derivative of the state crossrange" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="447"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vy)" valueReference="449" description="time derivative of the state vy" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="448"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_deploy[1]" valueReference="450" description="deployment time of recovery device 1 (0 before)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_deploy[2]" valueReference="451" description="deployment time of recovery device 2 (0 before)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_deploy[3]" valueReference="452" description="deployment time of recovery device 3 (0 before)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_deploy[4]" valueReference="453" description="deployment time of recovery device 4 (0 before)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="chutes_deployed" valueReference="454" description="number of recovery devices deployed" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="apogee_east" valueReference="455" description="distance east of the pad of the highest point so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="apogee_north" valueReference="456" description="distance north of the pad of the highest point so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
-      <Unknown index="289"/>
-      <Unknown index="290"/>
-      <Unknown index="291"/>
-      <Unknown index="292"/>
-      <Unknown index="293"/>
-      <Unknown index="294"/>
-      <Unknown index="295"/>
-      <Unknown index="296"/>
-      <Unknown index="297"/>
-      <Unknown index="298"/>
-      <Unknown index="299"/>
-      <Unknown index="300"/>
-      <Unknown index="301"/>
-      <Unknown index="302"/>
-      <Unknown index="303"/>
-      <Unknown index="304"/>
-      <Unknown index="305"/>
-      <Unknown index="306"/>
-      <Unknown index="307"/>
-      <Unknown index="308"/>
-      <Unknown index="309"/>
-      <Unknown index="310"/>
-      <Unknown index="311"/>
-      <Unknown index="312"/>
-      <Unknown index="313"/>
-      <Unknown index="314"/>
-      <Unknown index="315"/>
-      <Unknown index="316"/>
-      <Unknown index="317"/>
-      <Unknown index="318"/>
-      <Unknown index="319"/>
       <Unknown index="320"/>
       <Unknown index="321"/>
       <Unknown index="322"/>
@@ -1399,59 +1543,73 @@
       <Unknown index="392"/>
       <Unknown index="393"/>
       <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
       <Unknown index="401"/>
       <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="395"/>
-      <Unknown index="396"/>
-      <Unknown index="397"/>
-      <Unknown index="398"/>
-      <Unknown index="399"/>
-      <Unknown index="400"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
-      <Unknown index="289"/>
-      <Unknown index="290"/>
-      <Unknown index="291"/>
-      <Unknown index="292"/>
-      <Unknown index="293"/>
-      <Unknown index="294"/>
-      <Unknown index="295"/>
-      <Unknown index="296"/>
-      <Unknown index="297"/>
-      <Unknown index="298"/>
-      <Unknown index="299"/>
-      <Unknown index="300"/>
-      <Unknown index="301"/>
-      <Unknown index="302"/>
-      <Unknown index="303"/>
-      <Unknown index="304"/>
-      <Unknown index="305"/>
-      <Unknown index="306"/>
-      <Unknown index="307"/>
-      <Unknown index="308"/>
-      <Unknown index="309"/>
-      <Unknown index="310"/>
-      <Unknown index="311"/>
-      <Unknown index="312"/>
-      <Unknown index="313"/>
-      <Unknown index="314"/>
-      <Unknown index="315"/>
-      <Unknown index="316"/>
-      <Unknown index="317"/>
-      <Unknown index="318"/>
-      <Unknown index="319"/>
       <Unknown index="320"/>
       <Unknown index="321"/>
       <Unknown index="322"/>
@@ -1535,6 +1693,61 @@
       <Unknown index="400"/>
       <Unknown index="401"/>
       <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

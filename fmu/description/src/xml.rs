@@ -467,6 +467,14 @@ mod tests {
             ),
             ("after_impact", 274, "AfterImpact", "1 = end, 2 = rest"),
         ];
+        let chute_items = "1 = apogee, 2 = altitude, 3 = burnout";
+        let chutes = [
+            ("chute_trigger[1]", 427, "ChuteTrigger", chute_items),
+            ("chute_trigger[2]", 428, "ChuteTrigger", chute_items),
+            ("chute_trigger[3]", 429, "ChuteTrigger", chute_items),
+            ("chute_trigger[4]", 430, "ChuteTrigger", chute_items),
+        ];
+        let expected: Vec<_> = expected.into_iter().chain(chutes).collect();
         assert_eq!(enumerated_scalars().count(), expected.len());
         for (name, vr, type_name, items) in expected {
             let s = vars::by_name(name).unwrap();

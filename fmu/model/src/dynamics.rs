@@ -1,27 +1,34 @@
 //! Equations of motion: the paper's eq. 2.4 to 2.7 for a point mass over a flat,
-//! non-rotating Earth with constant gravity, written in Cartesian velocity.
+//! non-rotating Earth with constant gravity, written in Cartesian velocity and in three
+//! dimensions.
 //!
 //! The paper integrates (V, gamma, h, r); its gamma-dot = (... - g cos gamma) / V is singular
-//! at V = 0, which is why it starts at V0 = 1e-3 m/s. In (vx, vz) the same equations are
-//! regular everywhere: gamma = atan2(vz, vx) and V = |v| are reported as outputs. The forces
-//! are the same: thrust at alpha_T to the velocity, drag along -v, lift normal to v (towards
-//! the upper side of the path), weight.
+//! at V = 0, which is why it starts at V0 = 1e-3 m/s. In Cartesian velocity the same
+//! equations are regular everywhere: V = |v| and gamma are reported as outputs. The frame is
+//! the launch frame: x along the launch azimuth (`azimuth`, downrange), y to its right
+//! (crossrange), z up; east and north are outputs. The forces are the same as the paper's:
+//! thrust at alpha_T to the velocity, drag along -v, lift normal to v (towards the upper side
+//! of the path), weight. Lift and alpha_T act in the pitch plane: the plane of the velocity
+//! and the launch plane's normal (the y axis), so a flight without crosswind stays in the
+//! launch plane and is the paper's, bit for bit (its y components are exact zeros).
 //!
 //! With wind (`wind.rs`) the aerodynamic forces, q and the Mach number follow the
 //! air-relative velocity v - w, and in free flight so does the thrust (a stable rocket
-//! weathercocks into the wind); on the rail the thrust acts along the rail and only the force
-//! components along the rail move the vehicle. In calm air v - w is v, bit for bit.
+//! weathercocks into the wind, a crosswind too); on the rail the thrust acts along the rail
+//! and only the force components along the rail move the vehicle. In calm air v - w is v, bit
+//! for bit. Deployed recovery devices add their drag area to the body's (`Mode::chute_area`).
 
 use crate::atmosphere::{self, Air};
 use crate::params::{DragModel, Params};
 use crate::{aero, thrust, wind};
 
 /// Length of the state vector.
-pub const N: usize = 6;
-/// The integrated state: position, velocity, mass, and the integral of the negative part of
-/// the thrust command.
+pub const N: usize = 8;
+/// The integrated state: position, velocity, mass, the integral of the negative part of
+/// the thrust command, then the crossrange position and velocity (appended, so that the
+/// planar components keep their places).
 pub type State = [f64; N];
-/// Downrange distance r, m.
+/// Downrange distance, along the launch azimuth, m.
 pub const X: usize = 0;
 /// Altitude h, m.
 pub const Z: usize = 1;
@@ -33,6 +40,10 @@ pub const VZ: usize = 3;
 pub const M: usize = 4;
 /// Integral of max(0, -command) over the burn, N s.
 pub const NEG_IMPULSE: usize = 5;
+/// Crossrange distance, to the right of the launch azimuth, m.
+pub const Y: usize = 6;
+/// Crossrange velocity, m/s.
+pub const VY: usize = 7;
 
 /// Where the vehicle is in its flight; the equations differ between phases.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -91,8 +102,13 @@ pub struct Mode {
     pub angles: Angles,
     /// Highest Fourier harmonic with a nonzero coefficient (the series stops there).
     pub harmonics: usize,
-    /// The wind profile's segment whose line gives the wind (see `wind::speed_in_segment`).
+    /// The wind profile's segment whose line gives the wind, and that line in the launch
+    /// frame.
     pub wind_segment: usize,
+    pub wind: wind::Segment,
+    /// The deployed recovery devices' drag area, m2: `chute_area.0 + chute_area.1 * t`
+    /// (each device's area grows linearly while it fills, then stays).
+    pub chute_area: (f64, f64),
     /// The CD table's segment whose line gives CD (see `aero::drag_coefficient_in_segment`).
     pub cd_segment: usize,
 }
@@ -109,11 +125,12 @@ pub struct Forces {
     pub lift: f64,
     /// Dynamic pressure of the air-relative speed, Pa.
     pub q: f64,
-    /// Horizontal wind, m/s (positive towards +r).
-    pub wind: f64,
+    /// Horizontal wind in the launch frame, m/s.
+    pub wind: (f64, f64),
     /// Air-relative velocity v - w, m/s.
     pub air_vx: f64,
     pub air_vz: f64,
+    pub air_vy: f64,
     /// Air-relative speed |v - w|, m/s.
     pub airspeed: f64,
     pub air: Air,
@@ -125,15 +142,31 @@ impl Forces {
         self.airspeed / self.air.speed_of_sound()
     }
 
-    /// Unit vector of the air-relative velocity; `fallback` when the vehicle moves with
-    /// the air.
+    /// Unit vector (x, z, y) of the air-relative velocity; `fallback` when the vehicle
+    /// moves with the air.
     #[inline]
-    fn air_direction(&self, fallback: (f64, f64)) -> (f64, f64) {
+    fn air_direction(&self, fallback: (f64, f64)) -> (f64, f64, f64) {
         if self.airspeed > 0.0 {
-            (self.air_vx / self.airspeed, self.air_vz / self.airspeed)
+            let inv = 1.0 / self.airspeed;
+            if self.air_vy == 0.0 {
+                // (Divisions, as the planar flight always took them: bit for bit.)
+                (
+                    self.air_vx / self.airspeed,
+                    self.air_vz / self.airspeed,
+                    0.0,
+                )
+            } else {
+                (self.air_vx * inv, self.air_vz * inv, self.air_vy * inv)
+            }
         } else {
-            fallback
+            (fallback.0, fallback.1, 0.0)
         }
+    }
+
+    /// Whether the vehicle moves through still air (no wind where it is).
+    #[inline]
+    fn calm(&self) -> bool {
+        self.wind.0 == 0.0 && self.wind.1 == 0.0
     }
 }
 
@@ -152,13 +185,13 @@ pub fn isa_altitude(p: &Params, z: f64) -> f64 {
 #[inline(always)]
 pub fn forces(p: &Params, mode: Mode, t: f64, y: &State) -> Forces {
     let command = if mode.thrust_on {
-        thrust::command(p, t, mode.harmonics)
+        thrust::command(p, t, mode.harmonics) * p.thrust_scale
     } else {
         0.0
     };
-    let wind = wind::speed_in_segment(p, y[Z], mode.wind_segment);
-    let (air_vx, air_vz) = (y[VX] - wind, y[VZ]);
-    let airspeed = (air_vx * air_vx + air_vz * air_vz).sqrt();
+    let wind = mode.wind.at(y[Z]);
+    let (air_vx, air_vz, air_vy) = (y[VX] - wind.0, y[VZ], y[VY] - wind.1);
+    let airspeed = (air_vx * air_vx + air_vz * air_vz + air_vy * air_vy).sqrt();
     let air = atmosphere::isa_in_layer(isa_altitude(p, y[Z]), mode.layer);
     let q = 0.5 * air.density * airspeed * airspeed;
     let cd = match p.drag_model {
@@ -171,6 +204,9 @@ pub fn forces(p: &Params, mode: Mode, t: f64, y: &State) -> Forces {
     if p.skin_friction {
         drag += aero::skin_friction_drag(p, &air, airspeed, q);
     }
+    if mode.chute_area != (0.0, 0.0) {
+        drag += q * (mode.chute_area.0 + mode.chute_area.1 * t);
+    }
     Forces {
         thrust: command.max(0.0),
         command,
@@ -180,6 +216,7 @@ pub fn forces(p: &Params, mode: Mode, t: f64, y: &State) -> Forces {
         wind,
         air_vx,
         air_vz,
+        air_vy,
         airspeed,
         air,
     }
@@ -203,12 +240,14 @@ pub fn specific_force(mode: &Mode, f: &Forces, m: f64) -> f64 {
         Phase::Pad | Phase::Rail => {
             // Thrust along the launch direction (rotated by alpha_T), drag and lift along
             // and normal to the air-relative velocity.
-            let (ux, uz) = f.air_direction((a.cos_gamma0, a.sin_gamma0));
+            let (ux, uz, uy) = f.air_direction((a.cos_gamma0, a.sin_gamma0));
+            let (nx, nz, ny) = pitch_normal(ux, uz, uy);
             let tx = a.cos_alpha * a.cos_gamma0 - a.sin_alpha * a.sin_gamma0;
             let tz = a.cos_alpha * a.sin_gamma0 + a.sin_alpha * a.cos_gamma0;
-            let ax = f.thrust * tx - f.drag * ux - f.lift * uz;
-            let az = f.thrust * tz - f.drag * uz + f.lift * ux;
-            (ax * ax + az * az).sqrt() / m
+            let ax = f.thrust * tx - f.drag * ux + f.lift * nx;
+            let az = f.thrust * tz - f.drag * uz + f.lift * nz;
+            let ay = -f.drag * uy + f.lift * ny;
+            (ax * ax + az * az + ay * ay).sqrt() / m
         }
     }
 }
@@ -251,6 +290,8 @@ fn motion(p: &Params, mode: Mode, f: &Forces, y: &State, dy: &mut State) -> f64 
             dy[Z] = 0.0;
             dy[VX] = 0.0;
             dy[VZ] = 0.0;
+            dy[Y] = 0.0;
+            dy[VY] = 0.0;
             0.0
         }
         Phase::Rail => {
@@ -258,10 +299,15 @@ fn motion(p: &Params, mode: Mode, f: &Forces, y: &State, dy: &mut State) -> f64 
             // air forces' components along the rail: drag along -(v - w), lift normal to it.
             let s = y[X] * cg0 + y[Z] * sg0;
             let v = y[VX] * cg0 + y[VZ] * sg0;
-            let aero = if f.airspeed > 0.0 {
+            let aero = if f.airspeed > 0.0 && f.air_vy == 0.0 {
                 (-f.drag * (f.air_vx * cg0 + f.air_vz * sg0)
                     + f.lift * (f.air_vx * sg0 - f.air_vz * cg0))
                     / f.airspeed
+            } else if f.airspeed > 0.0 {
+                // A crosswind: the lift's direction is the pitch normal.
+                let (ux, uz, uy) = f.air_direction((cg0, sg0));
+                let (nx, nz, _) = pitch_normal(ux, uz, uy);
+                -f.drag * (ux * cg0 + uz * sg0) + f.lift * (nx * cg0 + nz * sg0)
             } else {
                 0.0
             };
@@ -273,31 +319,51 @@ fn motion(p: &Params, mode: Mode, f: &Forces, y: &State, dy: &mut State) -> f64 
             dy[Z] = y[VZ];
             dy[VX] = a * cg0;
             dy[VZ] = a * sg0;
+            dy[Y] = 0.0;
+            dy[VY] = 0.0;
             a
         }
         Phase::Free => {
             // Along and normal to the air-relative velocity; at rest in the air: the launch
             // direction.
-            let (ux, uz) = f.air_direction((cg0, sg0));
-            let (nx, nz) = (-uz, ux);
+            let (ux, uz, uy) = f.air_direction((cg0, sg0));
+            let (nx, nz, ny) = pitch_normal(ux, uz, uy);
             let along = (f.thrust * ca - f.drag) / m;
             let normal = (f.thrust * sa + f.lift) / m;
             dy[X] = y[VX];
             dy[Z] = y[VZ];
+            dy[Y] = y[VY];
             dy[VX] = along * ux + normal * nx;
             dy[VZ] = along * uz + normal * nz - p.g;
-            if f.wind == 0.0 {
+            dy[VY] = along * uy + normal * ny;
+            if f.calm() {
                 along - p.g * uz
             } else {
                 // The ground speed's rate of change.
-                let speed = (y[VX] * y[VX] + y[VZ] * y[VZ]).sqrt();
+                let speed = (y[VX] * y[VX] + y[VZ] * y[VZ] + y[VY] * y[VY]).sqrt();
                 if speed > 0.0 {
-                    (dy[VX] * y[VX] + dy[VZ] * y[VZ]) / speed
+                    (dy[VX] * y[VX] + dy[VZ] * y[VZ] + dy[VY] * y[VY]) / speed
                 } else {
                     0.0
                 }
             }
         }
+    }
+}
+
+/// The unit normal (x, z, y) to the direction `u` in the pitch plane (the plane of `u` and
+/// the y axis), on the upper side of the path: `u` turned by +90 degrees about -y. In the
+/// launch plane (uy = 0) it is (-uz, ux, 0), the planar flight's normal, exactly.
+#[inline(always)]
+pub fn pitch_normal(ux: f64, uz: f64, uy: f64) -> (f64, f64, f64) {
+    if uy == 0.0 {
+        return (-uz, ux, 0.0);
+    }
+    let planar = (ux * ux + uz * uz).sqrt();
+    if planar > 0.0 {
+        (-uz / planar, ux / planar, 0.0)
+    } else {
+        (0.0, 1.0, 0.0) // moving straight across the launch plane: up
     }
 }
 
@@ -313,6 +379,8 @@ mod tests {
             angles: Angles::of(p),
             harmonics: thrust::harmonics_in_use(p),
             wind_segment: 0,
+            wind: wind::Segment::CALM,
+            chute_area: (0.0, 0.0),
             cd_segment: 0,
         }
     }
@@ -326,7 +394,7 @@ mod tests {
             ..Params::default()
         };
         let (v, gamma, h, m, t) = (250.0_f64, 1.2_f64, 3000.0, 30.0, 2.0);
-        let y = [10.0, h, v * gamma.cos(), v * gamma.sin(), m, 0.0];
+        let y = [10.0, h, v * gamma.cos(), v * gamma.sin(), m, 0.0, 0.0, 0.0];
         let mut dy = [0.0; N];
         let dvdt_out = rhs(&p, free(&p), t, &y, &mut dy);
         let f = forces(&p, free(&p), t, &y);
@@ -350,7 +418,7 @@ mod tests {
             a0: -500.0,
             ..Params::default()
         };
-        let y = [0.0, 100.0, 0.0, 50.0, 30.0, 0.0];
+        let y = [0.0, 100.0, 0.0, 50.0, 30.0, 0.0, 0.0, 0.0];
         let mut dy = [0.0; N];
         rhs(&p, free(&p), 1.0, &y, &mut dy);
         assert_eq!(dy[M], 0.0);
@@ -363,7 +431,7 @@ mod tests {
             skin_friction: true,
             ..Params::default()
         };
-        let y = [0.0, 0.0, 0.0, 200.0, 30.0, 0.0];
+        let y = [0.0, 0.0, 0.0, 200.0, 30.0, 0.0, 0.0, 0.0];
         let with = forces(&p, free(&p), 0.0, &y);
         let without = forces(&Params::default(), free(&p), 0.0, &y);
         assert_eq!(with.airspeed, 200.0);

@@ -6,11 +6,14 @@
 use std::cell::RefCell;
 
 use crate::atmosphere::{layer_base, layer_of, LAYERS};
-use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VZ, X, Z};
+use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VY, VZ, X, Y, Z};
 use crate::hybrid::{Event, Milestone};
 use crate::integrator::{self, Step, Tolerance};
-use crate::params::{AfterImpact, DragModel, Params, ThrustModel, CD_TABLE_POINTS, WIND_POINTS};
+use crate::params::{
+    AfterImpact, ChuteTrigger, DragModel, Params, ThrustModel, CD_TABLE_POINTS, CHUTES, WIND_POINTS,
+};
 use crate::peaks::{self, Peaks};
+use crate::recovery::Chutes;
 use crate::tangent::{self, Tangent, LANES};
 use crate::{aero, piecewise, thrust, wind};
 
@@ -97,12 +100,47 @@ impl std::fmt::Display for FlightError {
     }
 }
 
+/// The parts of a [`Mode`] that depend on the parameters alone, computed once per `advance`
+/// (two `sin_cos` and a scan of the harmonics were 5 % of a flight's instructions when they
+/// were taken at every step, callgrind on the `profile_flight` example; the wind's points in
+/// the launch frame take a `sin_cos` each).
+pub(crate) struct Setup {
+    angles: dynamics::Angles,
+    harmonics: usize,
+    wind: wind::Frame,
+}
+
+impl Setup {
+    pub(crate) fn of(p: &Params) -> Self {
+        Self {
+            angles: dynamics::Angles::of(p),
+            harmonics: thrust::harmonics_in_use(p),
+            wind: wind::Frame::of(p),
+        }
+    }
+}
+
 /// The values a host reads.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outputs {
     pub h: f64,
     pub altitude: f64,
+    /// Horizontal distance from the pad, m.
     pub r: f64,
+    /// Position from the pad, m: east and north, and along the launch azimuth and to its
+    /// right.
+    pub east: f64,
+    pub north: f64,
+    pub downrange: f64,
+    pub crossrange: f64,
+    /// Velocity to the right of the launch azimuth, m/s.
+    pub vy: f64,
+    /// East and north of the highest point so far, m.
+    pub apogee_east: f64,
+    pub apogee_north: f64,
+    /// Deployment time of each recovery device (0 before), s; how many have deployed.
+    pub t_deploy: [f64; CHUTES],
+    pub chutes_deployed: i32,
     pub v: f64,
     pub gamma: f64,
     pub vx: f64,
@@ -141,7 +179,7 @@ impl Outputs {
     fn at_rest_if(mut self, rest: bool) -> Self {
         if rest {
             (self.f, self.d, self.q, self.mach, self.accel) = (0.0, 0.0, 0.0, 0.0, 0.0);
-            (self.v, self.vx, self.vz, self.gamma) = (0.0, 0.0, 0.0, 0.0);
+            (self.v, self.vx, self.vz, self.vy, self.gamma) = (0.0, 0.0, 0.0, 0.0, 0.0);
         }
         self
     }
@@ -217,6 +255,10 @@ pub struct Flight {
     /// Time of ground contact (since ignition) and the speed then; 0 before.
     pub t_impact: f64,
     pub v_impact: f64,
+    /// Downrange and crossrange of the highest point so far, m.
+    pub apogee_xy: (f64, f64),
+    /// The recovery devices' trigger and deployment times.
+    pub chutes: Chutes,
     /// Wind profile segment and CD table segment the wind and CD formulas are held to.
     pub wind_segment: usize,
     pub cd_segment: usize,
@@ -236,7 +278,7 @@ impl Flight {
         let (s, c) = p.gamma0.sin_cos();
         Self {
             t: 0.0,
-            y: [0.0, 0.0, p.v0 * c, p.v0 * s, p.m0, 0.0],
+            y: [0.0, 0.0, p.v0 * c, p.v0 * s, p.m0, 0.0, 0.0, 0.0],
             phase: Phase::Pad,
             flamed_out: false,
             layer: layer_of(dynamics::isa_altitude(p, 0.0)),
@@ -251,6 +293,8 @@ impl Flight {
             landed: false,
             t_impact: 0.0,
             v_impact: 0.0,
+            apogee_xy: (0.0, 0.0),
+            chutes: Chutes::default(),
             wind_segment: wind::segment_of(p, 0.0),
             cd_segment: 0,
             tangent: Tangent::default(),
@@ -267,20 +311,20 @@ impl Flight {
 
     /// What is switched on from now until the next event.
     pub fn mode(&self, p: &Params) -> Mode {
-        self.mode_with(p, dynamics::Angles::of(p), thrust::harmonics_in_use(p))
+        self.mode_with(p, &Setup::of(p))
     }
 
-    /// [`Flight::mode`] with the parts that depend on the parameters only (two `sin_cos`
-    /// and a scan of the harmonics: 5 % of a flight's instructions when they were taken at
-    /// every step, callgrind on the `profile_flight` example) computed once per `advance`.
-    fn mode_with(&self, p: &Params, angles: dynamics::Angles, harmonics: usize) -> Mode {
+    /// [`Flight::mode`] with the parts that depend on the parameters only computed once.
+    pub(crate) fn mode_with(&self, p: &Params, setup: &Setup) -> Mode {
         Mode {
             phase: self.phase,
             thrust_on: self.thrust_on_at(p, self.t),
             layer: self.layer,
-            angles,
-            harmonics,
+            angles: setup.angles,
+            harmonics: setup.harmonics,
             wind_segment: self.wind_segment,
+            wind: setup.wind.segment(self.wind_segment),
+            chute_area: self.chutes.area(p, self.t),
             cd_segment: self.cd_segment,
         }
     }
@@ -290,8 +334,14 @@ impl Flight {
         !self.flamed_out && t < p.t_burn && thrust::window(p).contains(&t)
     }
 
-    /// The end of the current smooth stretch in time: burn end or a table point.
+    /// The end of the current smooth stretch in time: burn end, a table point, or a change
+    /// of the recovery devices' drag area.
     fn time_limit(&self, p: &Params, t_end: f64) -> f64 {
+        let t_end = if p.chute_n > 0 {
+            t_end.min(self.chutes.next_time(p, self.t))
+        } else {
+            t_end
+        };
         // After a flame-out the motor stays off: t_burn and the table's points change
         // nothing (a neutral curve flames out within rounding before t_burn, and the limit
         // then cost a step of 4e-15 s).
@@ -299,6 +349,33 @@ impl Flight {
             return t_end;
         }
         t_end.min(p.t_burn).min(thrust::next_breakpoint(p, self.t))
+    }
+
+    /// The motor's end (flame-out, or the burn end first): devices waiting for it are
+    /// triggered.
+    pub(crate) fn motor_ends(&mut self, p: &Params, log: &mut impl FnMut(Milestone)) {
+        if p.chute_n > 0 {
+            self.chutes.trigger_all(p, ChuteTrigger::Burnout, self.t);
+            self.deploy_due(p, log);
+        }
+    }
+
+    /// Deploy the devices whose delay has run out now; whether any did.
+    pub(crate) fn deploy_due(&mut self, p: &Params, log: &mut impl FnMut(Milestone)) -> bool {
+        let (t, h, speed) = (self.t, self.y[Z], self.ground_speed());
+        self.chutes.deploy_due(p, t, |k| {
+            log(Milestone::Deploy {
+                device: k + 1,
+                t,
+                h,
+                speed,
+            })
+        })
+    }
+
+    /// The apogee's position is the current one (with the highest altitude just set).
+    fn note_apogee_position(&mut self, y: &State) {
+        self.apogee_xy = (y[X], y[Y]);
     }
 
     /// Lift off now if the thrust already exceeds the weight (checked at every step start,
@@ -352,7 +429,8 @@ impl Flight {
     }
 
     pub(crate) fn ground_speed(&self) -> f64 {
-        (self.y[VX] * self.y[VX] + self.y[VZ] * self.y[VZ]).sqrt()
+        let y = &self.y;
+        (y[VX] * y[VX] + y[VZ] * y[VZ] + y[VY] * y[VY]).sqrt()
     }
 
     /// Integrate to `t_end` (time since ignition), or to ground impact if that comes first.
@@ -380,12 +458,18 @@ impl Flight {
         // The relative part weighs position and velocity as vectors (by |r| and |v|), not per
         // component: in a near-vertical flight vx stays ~1e-4 of V, and weighting it by its
         // own size made the integrator resolve it to 1e-10 of itself for the whole flight.
+        //
+        // The crossrange pair (y, vy) joins the position and the velocity vectors; it is not
+        // counted in the norm's mean, so a flight in the launch plane takes the steps it
+        // took before the third dimension.
         let v_scale = p.v0.clamp(1e-6, 1.0);
-        let (angles, harmonics) = (dynamics::Angles::of(p), thrust::harmonics_in_use(p));
+        let setup = Setup::of(p);
+        let (vtol, rtol8) = (rtol * v_scale, rtol);
         let tol = Tolerance {
             rtol,
-            atol: [rtol, rtol, rtol * v_scale, rtol * v_scale, rtol, rtol],
-            group: [0, 0, 1, 1, 2, 3],
+            atol: [rtol8, rtol8, vtol, vtol, rtol8, rtol8, rtol8, vtol],
+            group: [0, 0, 1, 1, 2, 3, 0, 1],
+            count: 6.0,
         };
         let mut k1 = [0.0; N];
         let mut k1_valid = false;
@@ -414,6 +498,10 @@ impl Flight {
                 // The flame-out event only sees the mass cross the dry mass.
                 self.flamed_out = true;
                 log(Milestone::FlameOut { t: self.t });
+                self.motor_ends(p, log);
+            }
+            if p.chute_n > 0 && self.deploy_due(p, log) {
+                k1_valid = false;
             }
             let phase_before = self.phase;
             self.check_liftoff_now(p, log);
@@ -423,7 +511,7 @@ impl Flight {
             if self.phase != phase_before {
                 k1_valid = false;
             }
-            let mode = self.mode_with(p, angles, harmonics);
+            let mode = self.mode_with(p, &setup);
             if mode.phase == Phase::Pad && !mode.thrust_on {
                 // Resting on the pad with the motor off, nothing changes (every derivative
                 // is zero): jump, rather than walk a long wait in steps of MAX_STEP, to the
@@ -551,7 +639,7 @@ impl Flight {
                 self.apply(p, event, log);
                 self.controller.forget();
                 if p.sensitivities {
-                    self.jump(p, mode, event, &s_event.k_new, angles, harmonics);
+                    self.jump(p, mode, event, &s_event.k_new, &setup);
                 }
                 k1_valid = false;
             } else {
@@ -570,6 +658,10 @@ impl Flight {
                 self.accept(p, mode, &s, t_new, work.as_ref(), log)?;
                 if to_limit && t_limit == p.t_burn && !self.flamed_out {
                     log(Milestone::BurnEnd { t: self.t });
+                    self.motor_ends(p, log);
+                }
+                if to_limit && p.chute_n > 0 {
+                    self.deploy_due(p, log);
                 }
                 k1 = s.k_new;
                 k1_forces = record.borrow().forces[integrator::STAGES - 1];
@@ -602,10 +694,12 @@ impl Flight {
             return Err(FlightError::NotFinite { t: self.t });
         }
         if let Some(theta) = self.apogee_inside(mode, s) {
-            let h_top = s.at(theta)[Z];
+            let top = s.at(theta);
+            let h_top = top[Z];
             if h_top > self.h_max {
                 self.h_max = h_top;
                 self.t_h_max = self.t + theta * s.h;
+                self.note_apogee_position(&top);
                 if let Some(w) = sens {
                     self.tangent.h_max = tangent::height_at(p, s, &self.tangent.s, theta, w);
                 }
@@ -626,6 +720,7 @@ impl Flight {
         if self.y[Z] > self.h_max {
             self.h_max = self.y[Z];
             self.t_h_max = self.t;
+            self.apogee_xy = (self.y[X], self.y[Y]);
             // (Only with sensitivities: the 544-byte copy at every step of the ascent was 1 %
             // of a plain flight's instructions.)
             if sens.is_some() {
@@ -647,15 +742,8 @@ impl Flight {
     /// parameters: S += (f- - f+) dtau/dp, where dtau/dp = -(dg/dy S + dg/dp) / (dg/dt)
     /// for the event function g (see `first_event`) and f- (`before`) is the right-hand side
     /// at the event in the mode before it (`mode`).
-    fn jump(
-        &mut self,
-        p: &Params,
-        mode: Mode,
-        event: Event,
-        before: &State,
-        angles: dynamics::Angles,
-        harmonics: usize,
-    ) {
+    fn jump(&mut self, p: &Params, mode: Mode, event: Event, before: &State, setup: &Setup) {
+        let harmonics = setup.harmonics;
         use tangent::{ROW_M, ROW_VZ, ROW_X, ROW_Z};
         let s = &self.tangent.s;
         let (sg0, cg0) = (mode.angles.sin_gamma0, mode.angles.cos_gamma0);
@@ -689,6 +777,7 @@ impl Flight {
                 (before[VZ], s[ROW_VZ])
             }
             Event::Impact => (before[Z], s[ROW_Z]),
+            Event::ChuteAltitude(_) => (before[Z], s[ROW_Z]),
             // The right-hand side is continuous across these: no jump.
             Event::Layer(_) | Event::Wind(_) | Event::Mach(_) | Event::ThrustZero => return,
         };
@@ -696,13 +785,7 @@ impl Flight {
             return;
         }
         let mut after = [0.0; N];
-        dynamics::rhs(
-            p,
-            self.mode_with(p, angles, harmonics),
-            self.t,
-            &self.y,
-            &mut after,
-        );
+        dynamics::rhs(p, self.mode_with(p, setup), self.t, &self.y, &mut after);
         let dtau: [f64; LANES] = std::array::from_fn(|l| -dg[l] / rate);
         tangent::jump(&mut self.tangent.s, before, &after, &dtau);
     }
@@ -758,8 +841,14 @@ impl Flight {
             Phase::Rail => consider(&rail, true, Event::RailExit),
             Phase::Free => {
                 consider(&altitude, false, Event::Impact);
-                if p.end_at_apogee {
+                if p.end_at_apogee || self.chutes.any_waits_for(p, ChuteTrigger::Apogee) {
                     consider(&|th| s.at(th)[VZ], false, Event::Apogee);
+                }
+                for k in p.chutes() {
+                    if self.chutes.waits_for(p, k, ChuteTrigger::Altitude) {
+                        let h = p.chute_altitude[k];
+                        consider(&|th| s.at(th)[Z] - h, false, Event::ChuteAltitude(k));
+                    }
                 }
             }
             Phase::Ended => {}
@@ -845,6 +934,11 @@ impl Flight {
             Event::FlameOut => {
                 self.flamed_out = true;
                 log(Milestone::FlameOut { t });
+                self.motor_ends(p, log);
+            }
+            Event::ChuteAltitude(k) => {
+                self.chutes.trigger(k, t);
+                self.deploy_due(p, log);
             }
             Event::Layer(i) => self.layer = i,
             Event::Wind(k) => self.wind_segment = k,
@@ -859,9 +953,9 @@ impl Flight {
                 self.touch_down(p);
             }
             Event::Apogee => {
-                self.phase = Phase::Ended;
                 if self.y[Z] >= self.h_max {
                     (self.h_max, self.t_h_max) = (self.y[Z], self.t);
+                    self.apogee_xy = (self.y[X], self.y[Y]);
                 }
                 if !self.apogee_reached {
                     log(Milestone::Apogee {
@@ -870,6 +964,12 @@ impl Flight {
                     });
                 }
                 self.apogee_reached = true;
+                if p.end_at_apogee {
+                    self.phase = Phase::Ended;
+                } else {
+                    self.chutes.trigger_all(p, ChuteTrigger::Apogee, t);
+                    self.deploy_due(p, log);
+                }
             }
         }
     }
@@ -916,7 +1016,7 @@ impl Flight {
     }
 
     /// Number of words of [`Flight::to_words`].
-    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 7 + 2 + 3 + TANGENT_WORDS;
+    pub const WORDS: usize = 1 + N + 4 + 3 + 3 + 7 + 2 + 3 + 2 + 2 * CHUTES + TANGENT_WORDS;
 
     /// The flight as numbers (a saved state written to bytes). Counts and flags are exact in
     /// an f64.
@@ -948,8 +1048,12 @@ impl Flight {
             self.t_event,
             self.t_impact,
             self.v_impact,
+            self.apogee_xy.0,
+            self.apogee_xy.1,
         ];
         w[1 + N..1 + N + rest.len()].copy_from_slice(&rest);
+        let chutes = 1 + N + rest.len();
+        w[chutes..chutes + 2 * CHUTES].copy_from_slice(&self.chutes.to_words());
         let tangent = &mut w[Self::WORDS - TANGENT_WORDS..];
         for (chunk, row) in tangent.chunks_mut(LANES).zip(&self.tangent.s) {
             chunk.copy_from_slice(row);
@@ -1005,6 +1109,8 @@ impl Flight {
             t_event: r[19],
             t_impact: r[20],
             v_impact: r[21],
+            apogee_xy: (r[22], r[23]),
+            chutes: Chutes::from_words(&r[24..24 + 2 * CHUTES])?,
             tangent: {
                 let words = &w[Self::WORDS - TANGENT_WORDS..];
                 let lanes = |k: usize| -> [f64; LANES] {
@@ -1044,10 +1150,24 @@ impl Flight {
         }
         let f = dynamics::forces(p, mode, self.t, &self.y);
         let fuel_used = p.m0 - self.y[M];
+        let (sin_az, cos_az) = wind::sin_cos_snapped(p.azimuth);
+        let east_north = |(x, y): (f64, f64)| (x * sin_az + y * cos_az, x * cos_az - y * sin_az);
+        let (east, north) = east_north((self.y[X], self.y[Y]));
+        let (apogee_east, apogee_north) = east_north(self.apogee_xy);
+        let t_deploy = std::array::from_fn(|k| self.chutes.deployed[k].max(0.0));
         Outputs {
             h: self.y[Z],
             altitude: p.h0 + self.y[Z],
-            r: self.y[X],
+            r: self.y[X].hypot(self.y[Y]),
+            east,
+            north,
+            downrange: self.y[X],
+            crossrange: self.y[Y],
+            vy: self.y[VY],
+            apogee_east,
+            apogee_north,
+            t_deploy,
+            chutes_deployed: self.chutes.count() as i32,
             v: self.ground_speed(),
             gamma: self.y[VZ].atan2(self.y[VX]),
             vx: self.y[VX],
@@ -1088,7 +1208,7 @@ impl Flight {
         self.v_impact = self.ground_speed();
         self.y[Z] = 0.0;
         if p.after_impact == AfterImpact::Rest {
-            (self.y[VX], self.y[VZ]) = (0.0, 0.0);
+            (self.y[VX], self.y[VZ], self.y[VY]) = (0.0, 0.0, 0.0);
         }
     }
 }

@@ -9,9 +9,11 @@
 //! would not be smooth is an event:
 //!
 //! - state events, by the indicators of [`Indicator`]: lift-off, rail exit, flame-out, ground
-//!   impact, apogee, ISA layer bases, wind profile heights, CD table Mach numbers, and the
-//!   Fourier series' zero crossings (the delivered thrust max(0, command) has a kink there);
-//! - time events ([`Flight::next_time_event`]): the burn end, the thrust table's points.
+//!   impact, apogee, ISA layer bases, wind profile heights, CD table Mach numbers, the
+//!   Fourier series' zero crossings (the delivered thrust max(0, command) has a kink there),
+//!   and the recovery devices' trigger altitudes;
+//! - time events ([`Flight::next_time_event`]): the burn end, the thrust table's points, the
+//!   recovery devices' deployments and ends of fill.
 //!
 //! An indicator that does not apply in the current phase holds a constant, so it cannot
 //! cross zero; it takes its real value from the event at which it starts to apply.
@@ -19,14 +21,23 @@
 use crate::atmosphere::{layer_base, layer_of, LAYERS};
 use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, VZ, X, Z};
 use crate::flight::Flight;
-use crate::params::{AfterImpact, DragModel, Params, ThrustModel};
+use crate::params::{AfterImpact, ChuteTrigger, DragModel, Params, ThrustModel};
 use crate::{aero, peaks, thrust, wind};
 
 /// Number of continuous states.
 pub const STATES: usize = N;
 
 /// The variables that hold the states, in the state vector's order (`dynamics::X` ..).
-pub const STATE_NAMES: [&str; N] = ["r", "h", "vx", "vz", "m", "negative_impulse"];
+pub const STATE_NAMES: [&str; N] = [
+    "downrange",
+    "h",
+    "vx",
+    "vz",
+    "m",
+    "negative_impulse",
+    "crossrange",
+    "vy",
+];
 
 /// The event indicators, in the order a host receives them, each with its function
 /// ([`Indicator::value`]), the direction of the crossing that is the event
@@ -63,6 +74,8 @@ pub enum Indicator {
     MachBelow,
     /// While a Fourier series drives the motor: its value.
     ThrustZero,
+    /// While recovery device `0` waits for its trigger altitude: height minus it.
+    ChuteAltitude(usize),
 }
 
 /// What happens at an event: the flight's discrete change (`Flight::apply`).
@@ -81,12 +94,16 @@ pub(crate) enum Event {
     /// there (and the sensitivities' right-hand side a jump), so a step ends on it.
     ThrustZero,
     Impact,
-    /// Only with `end_at_apogee`: elsewhere the apogee is noted without a change of mode.
+    /// The apogee: the end with `end_at_apogee`; else the trigger of the devices that wait
+    /// for it (co-simulation ends a step on it only then; elsewhere the apogee is located
+    /// inside a step without a change of mode).
     Apogee,
+    /// Descending through recovery device `0`'s trigger altitude.
+    ChuteAltitude(usize),
 }
 
 impl Indicator {
-    pub const ALL: [Indicator; 12] = [
+    pub const ALL: [Indicator; 16] = [
         Indicator::Liftoff,
         Indicator::RailExit,
         Indicator::FlameOut,
@@ -99,6 +116,10 @@ impl Indicator {
         Indicator::MachAbove,
         Indicator::MachBelow,
         Indicator::ThrustZero,
+        Indicator::ChuteAltitude(0),
+        Indicator::ChuteAltitude(1),
+        Indicator::ChuteAltitude(2),
+        Indicator::ChuteAltitude(3),
     ];
 
     /// A short name (FMI 3.0 declares each indicator as a variable
@@ -117,6 +138,10 @@ impl Indicator {
             Indicator::MachAbove => "mach_above",
             Indicator::MachBelow => "mach_below",
             Indicator::ThrustZero => "thrust_zero",
+            Indicator::ChuteAltitude(0) => "chute_altitude_1",
+            Indicator::ChuteAltitude(1) => "chute_altitude_2",
+            Indicator::ChuteAltitude(2) => "chute_altitude_3",
+            Indicator::ChuteAltitude(_) => "chute_altitude_4",
         }
     }
 
@@ -144,6 +169,10 @@ impl Indicator {
                  below"
             }
             Indicator::ThrustZero => "while a Fourier series drives the motor: its value",
+            Indicator::ChuteAltitude(_) => {
+                "while the recovery device waits for its trigger altitude (in free flight): \
+                 height minus chute_altitude"
+            }
         }
     }
     /// Whether the event is the indicator's rising crossing (else its falling one); None for
@@ -152,14 +181,16 @@ impl Indicator {
         use Indicator::*;
         match self {
             Liftoff | RailExit | LayerAbove | WindAbove | MachAbove => Some(true),
-            FlameOut | Apogee | Impact | LayerBelow | WindBelow | MachBelow => Some(false),
+            FlameOut | Apogee | Impact | LayerBelow | WindBelow | MachBelow | ChuteAltitude(_) => {
+                Some(false)
+            }
             ThrustZero => None,
         }
     }
 
     /// Whether the indicator applies in `mode` (a phase, a burning motor, a table with a
     /// point beyond the held segment).
-    pub(crate) fn applies(self, p: &Params, mode: &Mode) -> bool {
+    pub(crate) fn applies(self, p: &Params, mode: &Mode, flight: &Flight) -> bool {
         let off_pad = matches!(mode.phase, Phase::Rail | Phase::Free);
         let free = mode.phase == Phase::Free;
         let has = |xs: &[f64], k: usize| xs.len() >= 2 && k < xs.len();
@@ -182,6 +213,9 @@ impl Indicator {
                 mach_table && mode.cd_segment >= 1 && machs().get(mode.cd_segment - 1).is_some()
             }
             Indicator::ThrustZero => mode.thrust_on && p.thrust_model == ThrustModel::Fourier,
+            Indicator::ChuteAltitude(k) => {
+                free && flight.chutes.waits_for(p, k, ChuteTrigger::Altitude)
+            }
         }
     }
 
@@ -212,18 +246,17 @@ impl Indicator {
             Indicator::MachAbove => forces().mach() - at(aero::table(p).0, mode.cd_segment),
             Indicator::MachBelow => forces().mach() - at(aero::table(p).0, mode.cd_segment - 1),
             Indicator::ThrustZero => thrust::command(p, t, mode.harmonics),
+            Indicator::ChuteAltitude(k) => y[Z] - p.chute_altitude[k],
         }
     }
 
-    /// What the flight does at the event, in `mode`; None for the apogee of a flight that goes
-    /// on (noted, not a change of mode).
-    pub(crate) fn event(self, p: &Params, mode: &Mode) -> Option<Event> {
+    /// What the flight does at the event, in `mode`.
+    pub(crate) fn event(self, mode: &Mode) -> Option<Event> {
         Some(match self {
             Indicator::Liftoff => Event::Liftoff,
             Indicator::RailExit => Event::RailExit,
             Indicator::FlameOut => Event::FlameOut,
-            Indicator::Apogee if p.end_at_apogee => Event::Apogee,
-            Indicator::Apogee => return None,
+            Indicator::Apogee => Event::Apogee,
             Indicator::Impact => Event::Impact,
             Indicator::LayerAbove => Event::Layer(mode.layer + 1),
             Indicator::LayerBelow => Event::Layer(mode.layer.checked_sub(1)?),
@@ -232,6 +265,7 @@ impl Indicator {
             Indicator::MachAbove => Event::Mach(mode.cd_segment + 1),
             Indicator::MachBelow => Event::Mach(mode.cd_segment.checked_sub(1)?),
             Indicator::ThrustZero => Event::ThrustZero,
+            Indicator::ChuteAltitude(k) => Event::ChuteAltitude(k),
         })
     }
 }
@@ -245,15 +279,52 @@ const IDLE: f64 = 1.0;
 /// A flight event, as a host's log shows it; times since ignition.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Milestone {
-    Liftoff { t: f64 },
-    RailExit { t: f64, speed: f64 },
-    FlameOut { t: f64 },
-    BurnEnd { t: f64 },
-    Apogee { t: f64, h: f64 },
-    Impact { t: f64, speed: f64, rest: bool },
+    Liftoff {
+        t: f64,
+    },
+    RailExit {
+        t: f64,
+        speed: f64,
+    },
+    FlameOut {
+        t: f64,
+    },
+    BurnEnd {
+        t: f64,
+    },
+    Apogee {
+        t: f64,
+        h: f64,
+    },
+    Impact {
+        t: f64,
+        speed: f64,
+        rest: bool,
+    },
+    /// Recovery device `device` (1-based) deploys at height `h` above the pad and ground
+    /// speed `speed`.
+    Deploy {
+        device: usize,
+        t: f64,
+        h: f64,
+        speed: f64,
+    },
 }
 
 impl Milestone {
+    /// When it happens.
+    pub fn t(&self) -> f64 {
+        match *self {
+            Milestone::Liftoff { t }
+            | Milestone::RailExit { t, .. }
+            | Milestone::FlameOut { t }
+            | Milestone::BurnEnd { t }
+            | Milestone::Apogee { t, .. }
+            | Milestone::Impact { t, .. }
+            | Milestone::Deploy { t, .. } => t,
+        }
+    }
+
     /// The same event with its time `t0` later (a host's time, when the flight starts at
     /// `t0`).
     pub fn after(self, t0: f64) -> Self {
@@ -267,6 +338,17 @@ impl Milestone {
                 t: t + t0,
                 speed,
                 rest,
+            },
+            Milestone::Deploy {
+                device,
+                t,
+                h,
+                speed,
+            } => Milestone::Deploy {
+                device,
+                t: t + t0,
+                h,
+                speed,
             },
         }
     }
@@ -292,6 +374,15 @@ impl std::fmt::Display for Milestone {
                 } else {
                     ": the flight has ended"
                 }
+            ),
+            Milestone::Deploy {
+                device,
+                t,
+                h,
+                speed,
+            } => write!(
+                f,
+                "recovery device {device} deploys at t = {t} s at h = {h} m, {speed} m/s"
             ),
         }
     }
@@ -332,18 +423,6 @@ impl Flight {
         next
     }
 
-    /// The apogee of a flight that goes on: noted, logged, no change of mode.
-    fn note_apogee(&mut self, log: &mut impl FnMut(Milestone)) {
-        if self.y[Z] >= self.h_max {
-            (self.h_max, self.t_h_max) = (self.y[Z], self.t);
-        }
-        self.apogee_reached = true;
-        log(Milestone::Apogee {
-            t: self.t_h_max,
-            h: self.h_max,
-        });
-    }
-
     /// Take the continuous state from a host's solver.
     pub fn set_states(&mut self, x: &State) {
         if self.phase != Phase::Ended {
@@ -365,7 +444,7 @@ impl Flight {
         let mode = self.held_mode(p);
         let forces = || dynamics::forces(p, mode, self.t, &self.y);
         Indicator::ALL.map(|i| {
-            if i.applies(p, &mode) {
+            if i.applies(p, &mode, self) {
                 i.value(p, &mode, self.t, &self.y, forces)
             } else {
                 IDLE
@@ -373,17 +452,23 @@ impl Flight {
         })
     }
 
-    /// The next time event after now (time since ignition): the burn end, or the thrust
-    /// table's next point (its start, where a table that starts late ignites, and its end).
+    /// The next time event after now (time since ignition): the burn end, the thrust
+    /// table's next point (its start, where a table that starts late ignites, and its end),
+    /// a recovery device's deployment or end of fill.
     pub fn next_time_event(&self, p: &Params) -> Option<f64> {
-        if self.phase == Phase::Ended || self.flamed_out || self.t >= p.t_burn {
+        if self.phase == Phase::Ended {
             return None;
+        }
+        let chutes = self.chutes.next_time(p, self.t);
+        if self.flamed_out || self.t >= p.t_burn {
+            return chutes.is_finite().then_some(chutes);
         }
         let start = thrust::window(p).start;
         let next = p
             .t_burn
             .min(thrust::next_breakpoint(p, self.t))
-            .min(if start > self.t { start } else { f64::INFINITY });
+            .min(if start > self.t { start } else { f64::INFINITY })
+            .min(chutes);
         Some(next)
     }
 
@@ -413,7 +498,9 @@ impl Flight {
             self.t_event = t;
             if !self.flamed_out && t >= p.t_burn && t - p.t_burn < 1e-9 * p.t_burn.max(1.0) {
                 log(Milestone::BurnEnd { t });
+                self.motor_ends(p, log);
             }
+            self.deploy_due(p, log);
             // A host locates a crossing to within its root tolerance (CVode: about 1e-14 of
             // the time), on either side of it. Each decision is taken a moment later along
             // the motion, `ahead`, so that an event located just short of its crossing
@@ -427,7 +514,7 @@ impl Flight {
                 }
                 let mode = next.held_mode(p);
                 let forces = || dynamics::forces(p, mode, next.t, &next.y);
-                if !indicator.applies(p, &mode) {
+                if !indicator.applies(p, &mode, &next) {
                     continue;
                 }
                 let v = indicator.value(p, &mode, next.t, &next.y, forces);
@@ -446,12 +533,9 @@ impl Flight {
                 if !happens {
                     continue;
                 }
-                match indicator.event(p, &self.held_mode(p)) {
-                    Some(event) => {
-                        states_changed |= event == Event::Impact;
-                        self.apply(p, event, log);
-                    }
-                    None => self.note_apogee(log),
+                if let Some(event) = indicator.event(&self.held_mode(p)) {
+                    states_changed |= event == Event::Impact;
+                    self.apply(p, event, log);
                 }
                 next = self.ahead(p);
             }

@@ -84,6 +84,10 @@ pub struct Tolerance<const N: usize> {
     /// weighted by the vector's length, not each by its own size). Distinct numbers: the
     /// classical per-component weights.
     pub group: [u8; N],
+    /// What the root-mean-square error norm divides the sum of squares by: N, or fewer when
+    /// some components are zero in the flights the tolerance was tuned for (the flight's
+    /// crossrange pair: appended to the planar state, they leave its steps as they were).
+    pub count: f64,
 }
 
 impl<const N: usize> Tolerance<N> {
@@ -93,6 +97,7 @@ impl<const N: usize> Tolerance<N> {
             rtol,
             atol,
             group: std::array::from_fn(|i| i as u8),
+            count: N as f64,
         }
     }
 
@@ -215,7 +220,7 @@ where
         let scale = tol.atol[i] + tol.rtol * size[i].max(size_new[i]);
         sum += (e / scale) * (e / scale);
     }
-    let error = (sum / N as f64).sqrt();
+    let error = (sum / tol.count).sqrt();
 
     let dense = {
         let dy: [f64; N] = std::array::from_fn(|i| y_new[i] - y[i]);
@@ -346,7 +351,7 @@ where
             .zip(&scale)
             .map(|(x, s)| (x / s) * (x / s))
             .sum::<f64>()
-            / N as f64)
+            / tol.count)
             .sqrt()
     };
     let (d0, d1) = (norm(y), norm(k1));
@@ -491,6 +496,7 @@ mod tests {
             rtol: 1e-8,
             atol: [1e-8 * tau; 2],
             group: [0, 0],
+            count: 2.0,
         };
         let exact = 1e-3 * (1.0 + 1.0 / tau).ln();
         let (y_std, n_std) = integrate_adaptive(&mut f, [tau, 0.0], 1.0, &tol, None);

@@ -28,6 +28,7 @@ pub mod linearization;
 pub mod params;
 pub mod peaks;
 pub mod piecewise;
+pub mod recovery;
 pub mod tangent;
 pub mod text;
 pub mod thrust;

@@ -18,7 +18,7 @@
 use crate::atmosphere;
 use crate::dynamics::{Forces, Mode, Phase, State, M, VX, VZ, X, Z};
 use crate::params::{DragModel, Params};
-use crate::{aero, piecewise, wind};
+use crate::{aero, piecewise};
 
 /// The columns of [`Linearization::accel`]: the state components the accelerations depend on.
 pub const COLUMNS: [usize; 4] = [Z, VX, VZ, M];
@@ -98,12 +98,8 @@ fn air_force_slopes(p: &Params, mode: &Mode, f: &Forces, z: f64) -> AirForceSlop
         d_v += friction * (2.0 - k) / v;
         d_z += friction * ((1.0 - k) * dln_rho + k * dln_mu);
     }
-    let wind = if p.wind_n > 0 {
-        let (hs, ws) = wind::table(p);
-        piecewise::slope_in_segment(hs, ws, mode.wind_segment)
-    } else {
-        0.0
-    };
+    // (The planar flight's: the wind along the launch plane.)
+    let wind = mode.wind.slope().0;
     AirForceSlopes {
         d_v,
         d_z,
@@ -211,7 +207,7 @@ mod tests {
     use super::*;
     use crate::dynamics::{self, Angles, N};
     use crate::params::{DragModel, CD_TABLE_POINTS};
-    use crate::thrust;
+    use crate::{thrust, wind};
 
     fn mode(p: &Params, phase: Phase, y: &State) -> Mode {
         let h = dynamics::isa_altitude(p, y[Z]);
@@ -222,6 +218,8 @@ mod tests {
             angles: Angles::of(p),
             harmonics: thrust::harmonics_in_use(p),
             wind_segment: wind::segment_of(p, y[Z]),
+            wind: wind::Frame::of(p).segment(wind::segment_of(p, y[Z])),
+            chute_area: (0.0, 0.0),
             cd_segment: 0,
         };
         m.cd_segment = aero::segment_of(p, dynamics::forces(p, m, 1.0, y).mach());
@@ -240,32 +238,52 @@ mod tests {
             alpha_t: 0.03,
             ..Params::default()
         };
-        vehicles.push((p, Phase::Free, [10.0, 2500.0, 40.0, 300.0, 30.0, 0.0]));
+        vehicles.push((
+            p,
+            Phase::Free,
+            [10.0, 2500.0, 40.0, 300.0, 30.0, 0.0, 0.0, 0.0],
+        ));
         p.wind_n = 3;
         p.wind_h[..3].copy_from_slice(&[0.0, 1000.0, 5000.0]);
         p.wind_speed[..3].copy_from_slice(&[3.0, 12.0, -4.0]);
         p.skin_friction = true;
         p.geopotential = true;
         p.h0 = 1400.0;
-        vehicles.push((p, Phase::Free, [10.0, 2500.0, 40.0, 300.0, 30.0, 0.0]));
-        vehicles.push((p, Phase::Free, [10.0, 12500.0, 40.0, 80.0, 25.0, 0.0]));
+        vehicles.push((
+            p,
+            Phase::Free,
+            [10.0, 2500.0, 40.0, 300.0, 30.0, 0.0, 0.0, 0.0],
+        ));
+        vehicles.push((
+            p,
+            Phase::Free,
+            [10.0, 12500.0, 40.0, 80.0, 25.0, 0.0, 0.0, 0.0],
+        ));
         // Laminar skin friction: a slow, short body high up.
         let mut slow = p;
         slow.l = 0.05;
-        vehicles.push((slow, Phase::Free, [10.0, 9000.0, 2.0, 6.0, 30.0, 0.0]));
+        vehicles.push((
+            slow,
+            Phase::Free,
+            [10.0, 9000.0, 2.0, 6.0, 30.0, 0.0, 0.0, 0.0],
+        ));
         p.drag_model = DragModel::MachTable;
         p.cd_table_n = 4;
         p.cd_table_mach[..4].copy_from_slice(&[0.3, 0.8, 1.2, 2.0]);
         p.cd_table_cd[..4].copy_from_slice(&[0.3, 0.35, 0.6, 0.4]);
         assert!(p.cd_table_n as usize <= CD_TABLE_POINTS);
-        vehicles.push((p, Phase::Free, [10.0, 2500.0, 40.0, 300.0, 30.0, 0.0]));
+        vehicles.push((
+            p,
+            Phase::Free,
+            [10.0, 2500.0, 40.0, 300.0, 30.0, 0.0, 0.0, 0.0],
+        ));
         p.rail_length = 5.0;
         p.gamma0 = 80_f64.to_radians();
         let (c, s) = (p.gamma0.cos(), p.gamma0.sin());
         vehicles.push((
             p,
             Phase::Rail,
-            [2.0 * c, 2.0 * s, 30.0 * c, 30.0 * s, 34.0, 0.0],
+            [2.0 * c, 2.0 * s, 30.0 * c, 30.0 * s, 34.0, 0.0, 0.0, 0.0],
         ));
         for (p, phase, y) in vehicles {
             let md = mode(&p, phase, &y);

@@ -18,6 +18,8 @@ pub const TABLE_POINTS: usize = 64;
 pub const CD_TABLE_POINTS: usize = 32;
 /// Most points of the wind profile.
 pub const WIND_POINTS: usize = 16;
+/// Most recovery devices (parachutes).
+pub const CHUTES: usize = 4;
 
 enumerated! {
     /// How the thrust is given.
@@ -53,6 +55,19 @@ enumerated! {
         /// stay those of the impact, `landed` is true.
         Rest = 2, "rest",
             "the vehicle rests at its impact point: time goes on, the outputs stay those of the impact, landed is true (end_at_apogee still ends the flight at apogee)";
+    }
+}
+
+enumerated! {
+    /// What starts a recovery device's delay (`chute_delay`), after which it deploys.
+    ChuteTrigger as "ChuteTrigger" {
+        /// The apogee (the vertical velocity crosses zero downwards in free flight).
+        Apogee = 1, "apogee", "the apogee";
+        /// Descending through `chute_altitude` above the pad.
+        Altitude = 2, "altitude", "descending through chute_altitude above the pad";
+        /// The motor's end: flame-out or the burn end, whichever comes first (plus a delay,
+        /// a motor's ejection charge).
+        Burnout = 3, "burnout", "the end of the burn (flame-out or t_burn, whichever is first); with chute_delay, the ejection charge of a motor";
     }
 }
 
@@ -230,9 +245,10 @@ parameters! {
     /// Heights above the pad of the wind profile's points, m.
     wind_h: [f64; WIND_POINTS] = std::array::from_fn(|k| 1000.0 * k as f64),
         242, "wind_h", WIND_POINTS, Real, TunableParameter, M, range(0.0, 1e5), "wind profile height {} above the pad; strictly increasing over the first wind_n points";
-    /// Horizontal wind speed at each point, m/s, positive blowing towards +r.
+    /// Horizontal wind speed at each point, m/s, blowing from `wind_from` (negative: towards
+    /// it).
     wind_speed: [f64; WIND_POINTS] = [0.0; WIND_POINTS],
-        258, "wind_speed", WIND_POINTS, Real, TunableParameter, MPS, range(-200.0, 200.0), "horizontal wind at profile point {}, positive blowing towards +r; linear in height between points, constant beyond the ends";
+        258, "wind_speed", WIND_POINTS, Real, TunableParameter, MPS, range(-200.0, 200.0), "horizontal wind speed at profile point {}, blowing from wind_from[{}] (a negative speed blows towards it); east and north components linear in height between points, constant beyond the ends";
     after_impact: AfterImpact = AfterImpact::End,
         274, "after_impact", 1, Type::Enumeration(AfterImpact::TYPE), FixedParameter, None, Rule::None, "what happens at ground impact";
     /// Integrate the forward sensitivities of the flight beside it (`tangent.rs`) and
@@ -242,6 +258,41 @@ parameters! {
     /// Thrust input for the `Input` model, N.
     f_in: f64 = 0.0,
         276, "F_in", 1, Real, Input, N, range(-BIG, BIG), "thrust input for thrust_model = input; negative values deliver no thrust";
+    /// Launch azimuth, rad clockwise from north: the direction of the launch plane (the
+    /// flight's frame: x along it, y to its right, z up).
+    azimuth: f64 = 0.0,
+        402, "azimuth", 1, Real, FixedParameter, RAD, range(-2.0 * PI, 2.0 * PI), "launch azimuth, clockwise from north";
+    /// Direction each wind profile point blows from, rad clockwise from north (pi: from
+    /// the south, so that with azimuth 0 a positive wind_speed is a tailwind).
+    wind_from: [f64; WIND_POINTS] = [PI; WIND_POINTS],
+        403, "wind_from", WIND_POINTS, Real, TunableParameter, RAD, range(-2.0 * PI, 2.0 * PI), "direction the wind at profile point {} blows from, clockwise from north (default pi: from the south)";
+    /// Factor on every wind profile speed (a campaign's wind dispersion).
+    wind_scale: f64 = 1.0,
+        419, "wind_scale", 1, Real, TunableParameter, None, range(0.0, 100.0), "factor on every wind profile speed";
+    /// Angle added to every `wind_from`, rad (a campaign's wind-direction dispersion).
+    wind_turn: f64 = 0.0,
+        420, "wind_turn", 1, Real, TunableParameter, RAD, range(-2.0 * PI, 2.0 * PI), "angle added to every wind_from (clockwise)";
+    /// Factor on the thrust of every thrust model, the propellant flow following it (a
+    /// campaign's motor-to-motor impulse spread).
+    thrust_scale: f64 = 1.0,
+        421, "thrust_scale", 1, Real, TunableParameter, None, positive(100.0), "factor on the thrust of every thrust model; the propellant flow follows it";
+    /// Recovery devices in use (the first `chute_n` of the chute arrays).
+    chute_n: i32 = 0,
+        422, "chute_n", 1, Integer, FixedParameter, None, range(0.0, CHUTES as f64), "number of recovery devices (parachutes) in use";
+    /// Each device's drag area CD * S, m2; deployed areas add to each other and to the body.
+    chute_cds: [f64; CHUTES] = [1.0; CHUTES],
+        423, "chute_cds", CHUTES, Real, FixedParameter, Some("m2"), range(0.0, 1e4), "drag area CD * S of recovery device {} when fully open";
+    chute_trigger: [ChuteTrigger; CHUTES] = [ChuteTrigger::Apogee; CHUTES],
+        427, "chute_trigger", CHUTES, Type::Enumeration(ChuteTrigger::TYPE), FixedParameter, None, Rule::None, "what starts the delay of recovery device {}";
+    /// Height above the pad at which an `altitude` device's delay starts, descending, m.
+    chute_altitude: [f64; CHUTES] = [300.0; CHUTES],
+        431, "chute_altitude", CHUTES, Real, FixedParameter, M, range(0.0, 1e5), "height above the pad, descending through which recovery device {} is triggered (chute_trigger = altitude)";
+    /// Time from the trigger to deployment, s.
+    chute_delay: [f64; CHUTES] = [0.0; CHUTES],
+        435, "chute_delay", CHUTES, Real, FixedParameter, S, range(0.0, 1e5), "time from the trigger to the deployment of recovery device {}";
+    /// Time from deployment to the full drag area (linear), s.
+    chute_fill: [f64; CHUTES] = [0.0; CHUTES],
+        439, "chute_fill", CHUTES, Real, FixedParameter, S, range(0.0, 1e3), "time from deployment to the full drag area of recovery device {} (linear growth)";
 }
 
 impl Params {
@@ -263,13 +314,19 @@ impl Params {
     /// `MAX_LIFTOFF_TURN_DEG` of gamma0. A rail (`rail_length`) holds the launch angle until
     /// the vehicle is fast, as real launchers do.
     pub fn check_launch(&self) -> Result<(), String> {
-        let w = crate::wind::speed_at(self, 0.0);
-        if self.rail_length > 0.0 || w == 0.0 {
+        let wind = crate::wind::Frame::of(self);
+        let (wx, wy) = wind.segment(crate::wind::segment_of(self, 0.0)).at(0.0);
+        if self.rail_length > 0.0 || (wx == 0.0 && wy == 0.0) {
             return Ok(());
         }
+        let w = wx.hypot(wy);
         let (s, c) = self.gamma0.sin_cos();
-        let (ax, az) = (self.v0 * c - w, self.v0 * s);
-        let turn = (az.atan2(ax) - self.gamma0).abs().to_degrees();
+        // The angle between the air-relative velocity (V0 along the launch direction minus
+        // the wind) and the launch direction (c, 0, s).
+        let (ax, ay, az) = (self.v0 * c - wx, -wy, self.v0 * s);
+        let along = ax * c + az * s;
+        let across = ((ax * s - az * c).powi(2) + ay * ay).sqrt();
+        let turn = across.atan2(along).to_degrees();
         if turn.is_finite() && turn <= MAX_LIFTOFF_TURN_DEG {
             return Ok(());
         }
@@ -308,6 +365,11 @@ impl Params {
         }
         increasing("wind_h", "m", &self.wind_h, "wind_n", self.wind_n)?;
         Ok(())
+    }
+
+    /// The recovery devices in use.
+    pub fn chutes(&self) -> std::ops::Range<usize> {
+        0..(self.chute_n.clamp(0, CHUTES as i32) as usize)
     }
 }
 

@@ -14,7 +14,7 @@ use std::f64::consts::PI;
 
 use crate::dynamics;
 pub use crate::enumeration::{Enumerated, Enumeration, Item};
-use crate::params::{Params, HARMONICS, PARAMETERS, TABLE_POINTS};
+use crate::params::{Params, CHUTES, HARMONICS, PARAMETERS, TABLE_POINTS};
 use crate::text::num;
 use crate::Outputs;
 
@@ -149,12 +149,12 @@ impl<T: Field> Slot for T {
     }
 }
 
-impl<const LEN: usize> Slot for [f64; LEN] {
+impl<T: Field, const LEN: usize> Slot for [T; LEN] {
     fn get_slot(&self, i: usize) -> Value {
         self[i].value()
     }
     fn set_slot(&mut self, i: usize, v: Value) -> Result<(), String> {
-        self[i] = f64::from_value(v)?;
+        self[i] = T::from_value(v)?;
         Ok(())
     }
 }
@@ -227,6 +227,9 @@ macro_rules! output {
     ($field:ident . $part:ident[]) => {
         Access::Output(|o, i| Field::value(&o.$field.$part[i]))
     };
+    ($field:ident[]) => {
+        Access::Output(|o, i| Field::value(&o.$field[i]))
+    };
     ($field:ident[$k:expr]) => {
         Access::Output(|o, _| Field::value(&o.$field[$k]))
     };
@@ -289,10 +292,10 @@ const fn concat<const C: usize>(a: &[Variable], b: &[Variable]) -> [Variable; C]
 #[rustfmt::skip]
 const OUTPUTS: &[Variable] = &[
     row!(277, "h", 1, Real, Output, M, Rule::None, output!(h), "height above the launch pad"),
-    row!(278, "r", 1, Real, Output, M, Rule::None, output!(r), "downrange distance"),
+    row!(278, "r", 1, Real, Output, M, Rule::None, output!(r), "horizontal distance from the pad"),
     row!(279, "V", 1, Real, Output, MPS, Rule::None, output!(v), "speed"),
-    row!(280, "gamma", 1, Real, Output, RAD, Rule::None, output!(gamma), "flight-path angle"),
-    row!(281, "vx", 1, Real, Output, MPS, Rule::None, output!(vx), "horizontal velocity"),
+    row!(280, "gamma", 1, Real, Output, RAD, Rule::None, output!(gamma), "flight-path angle in the launch plane, atan2(vz, vx)"),
+    row!(281, "vx", 1, Real, Output, MPS, Rule::None, output!(vx), "horizontal velocity along the launch azimuth"),
     row!(282, "vz", 1, Real, Output, MPS, Rule::None, output!(vz), "vertical velocity"),
     row!(283, "m", 1, Real, Output, KG, Rule::None, output!(m), "mass"),
     row!(284, "F", 1, Real, Output, N, Rule::None, output!(f), "delivered thrust"),
@@ -319,7 +322,7 @@ const OUTPUTS: &[Variable] = &[
     row!(316, "dh_max_db", HARMONICS, Real, Output, M_PER_N, Rule::None, output!(dh_max.b[]), "d h_max / d b[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
     row!(328, "dh_max_dtable_F", TABLE_POINTS, Real, Output, M_PER_N, Rule::None, output!(dh_max.table_f[]), "d h_max / d table_F[{}] with sensitivities on (0 otherwise), valid once apogee_reached"),
     row!(392, "dh_max_dCD", 1, Real, Output, M, Rule::None, output!(dh_max.cd), "d h_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table), valid once apogee_reached"),
-    row!(394, "der(r)", 1, Real, Local, MPS, Rule::None, output!(der[dynamics::X]), "time derivative of the state r"),
+    row!(394, "der(downrange)", 1, Real, Local, MPS, Rule::None, output!(der[dynamics::X]), "time derivative of the state downrange"),
     row!(395, "der(h)", 1, Real, Local, MPS, Rule::None, output!(der[dynamics::Z]), "time derivative of the state h"),
     row!(396, "der(vx)", 1, Real, Local, Some("m/s2"), Rule::None, output!(der[dynamics::VX]), "time derivative of the state vx"),
     row!(397, "der(vz)", 1, Real, Local, Some("m/s2"), Rule::None, output!(der[dynamics::VZ]), "time derivative of the state vz"),
@@ -327,6 +330,17 @@ const OUTPUTS: &[Variable] = &[
     row!(399, "der(negative_impulse)", 1, Real, Local, N, Rule::None, output!(der[dynamics::NEG_IMPULSE]), "time derivative of the state negative_impulse"),
     row!(400, "t_impact", 1, Real, Output, S, Rule::None, output!(t_impact), "time of ground contact (0 before)"),
     row!(401, "v_impact", 1, Real, Output, MPS, Rule::None, output!(v_impact), "speed at ground contact (0 before)"),
+    row!(443, "east", 1, Real, Output, M, Rule::None, output!(east), "distance east of the pad (the landing point once landed)"),
+    row!(444, "north", 1, Real, Output, M, Rule::None, output!(north), "distance north of the pad (the landing point once landed)"),
+    row!(445, "downrange", 1, Real, Output, M, Rule::None, output!(downrange), "distance along the launch azimuth"),
+    row!(446, "crossrange", 1, Real, Output, M, Rule::None, output!(crossrange), "distance to the right of the launch azimuth"),
+    row!(447, "vy", 1, Real, Output, MPS, Rule::None, output!(vy), "horizontal velocity to the right of the launch azimuth"),
+    row!(448, "der(crossrange)", 1, Real, Local, MPS, Rule::None, output!(der[dynamics::Y]), "time derivative of the state crossrange"),
+    row!(449, "der(vy)", 1, Real, Local, Some("m/s2"), Rule::None, output!(der[dynamics::VY]), "time derivative of the state vy"),
+    row!(450, "t_deploy", CHUTES, Real, Output, S, Rule::None, output!(t_deploy[]), "deployment time of recovery device {} (0 before)"),
+    row!(454, "chutes_deployed", 1, Type::Integer, Output, None, Rule::None, output!(chutes_deployed), "number of recovery devices deployed"),
+    row!(455, "apogee_east", 1, Real, Output, M, Rule::None, output!(apogee_east), "distance east of the pad of the highest point so far"),
+    row!(456, "apogee_north", 1, Real, Output, M, Rule::None, output!(apogee_north), "distance north of the pad of the highest point so far"),
 ];
 
 /// Index of the first scalar of each row, and (last) the number of scalars.

@@ -4,6 +4,7 @@
 //! exactly. The apogee it finds must be the co-simulation flight's, and every event must be
 //! reported once, in time order.
 
+use rocket3dof_model::dynamics::N;
 use rocket3dof_model::hybrid::{Milestone, INDICATORS};
 use rocket3dof_model::params::ThrustModel;
 use rocket3dof_model::{AfterImpact, DragModel, Flight, Params};
@@ -14,19 +15,19 @@ fn fly_as_model_exchange(p: &Params, dt: f64, t_stop: f64) -> (Flight, Vec<Miles
     let mut f = Flight::new(p);
     let mut next_time = f.event_update(p, &mut |m| log.push(m)).next_time;
     let rk4 = |f: &Flight, h: f64| -> Flight {
-        let stage = |g: &Flight, t: f64, y: &[f64; 6]| {
+        let stage = |g: &Flight, t: f64, y: &[f64; N]| {
             let mut g = *g;
             g.t = t;
             g.set_states(y);
             g.derivatives(p)
         };
         let (t, y) = (f.t, f.y);
-        let add = |k: &[f64; 6], c: f64| std::array::from_fn(|i| y[i] + c * k[i]);
+        let add = |k: &[f64; N], c: f64| std::array::from_fn(|i| y[i] + c * k[i]);
         let k1 = stage(f, t, &y);
         let k2 = stage(f, t + h / 2.0, &add(&k1, h / 2.0));
         let k3 = stage(f, t + h / 2.0, &add(&k2, h / 2.0));
         let k4 = stage(f, t + h, &add(&k3, h));
-        let y_new: [f64; 6] =
+        let y_new: [f64; N] =
             std::array::from_fn(|i| y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
         let mut g = *f;
         g.t = t + h;
@@ -137,6 +138,7 @@ fn model_exchange_reaches_the_co_simulation_apogee_and_impact() {
                     Milestone::FlameOut { .. } | Milestone::BurnEnd { .. } => "motor stops",
                     Milestone::Apogee { .. } => "apogee",
                     Milestone::Impact { .. } => "impact",
+                    Milestone::Deploy { .. } => "deploy",
                 })
                 .collect()
         };
@@ -152,15 +154,7 @@ fn model_exchange_reaches_the_co_simulation_apogee_and_impact() {
 fn every_event_is_logged_once_in_time_order() {
     for (name, p) in vehicles() {
         let (_, log) = co_simulation(&p);
-        let time = |m: &Milestone| match *m {
-            Milestone::Liftoff { t }
-            | Milestone::RailExit { t, .. }
-            | Milestone::FlameOut { t }
-            | Milestone::BurnEnd { t }
-            | Milestone::Apogee { t, .. }
-            | Milestone::Impact { t, .. } => t,
-        };
-        let times: Vec<f64> = log.iter().map(time).collect();
+        let times: Vec<f64> = log.iter().map(Milestone::t).collect();
         assert!(times.windows(2).all(|w| w[0] <= w[1]), "{name}: {log:?}");
         let count = |k: fn(&Milestone) -> bool| log.iter().filter(|m| k(m)).count();
         assert_eq!(
@@ -192,6 +186,6 @@ fn resting_after_impact_freezes_the_state_in_model_exchange() {
     let (f, _) = fly_as_model_exchange(&p, 1e-2, 200.0);
     assert!(f.landed);
     assert_eq!(f.y[1], 0.0);
-    assert_eq!(f.derivatives(&p), [0.0; 6]);
+    assert_eq!(f.derivatives(&p), [0.0; N]);
     assert!((f.t - 200.0).abs() < 1e-9, "time goes on: {}", f.t);
 }

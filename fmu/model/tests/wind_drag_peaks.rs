@@ -148,7 +148,8 @@ fn shear_wind_with_drag_matches_a_hand_integration() {
 }
 
 /// A stable rocket weathercocks: launched vertically from a rail into a crosswind towards
-/// +r, it drifts upwind (r < 0 at apogee).
+/// +x (downrange), it drifts upwind (downrange < 0 at apogee; r, the horizontal distance, is
+/// its size).
 #[test]
 fn vertical_launch_weathercocks_into_the_wind() {
     let p = with_wind(
@@ -170,8 +171,10 @@ fn vertical_launch_weathercocks_into_the_wind() {
     let full = fly(&p, 1e-10);
     let mut at_apogee = Flight::new(&p);
     at_apogee.advance(&p, 1e-10, full.t_h_max).unwrap();
-    let r = at_apogee.outputs(&p).r;
-    assert!(r < -100.0, "r at apogee {r} m");
+    let out = at_apogee.outputs(&p);
+    let r = out.downrange;
+    assert!(r < -100.0, "downrange at apogee {r} m");
+    assert_eq!(out.r, -r);
     assert!(
         full.h_max < 12694.0,
         "a crosswind costs height: {}",
