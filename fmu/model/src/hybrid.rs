@@ -528,6 +528,10 @@ impl Flight {
                         // Through zero from above only: not at lift-off, nor a second time.
                         Indicator::Impact => self.y[VZ] < 0.0,
                         Indicator::Apogee => !self.apogee_reached && self.y[Z] > 0.0,
+                        // Descending through it, from above it.
+                        Indicator::ChuteAltitude(k) => {
+                            self.y[VZ] < 0.0 && self.h_max > p.chute_altitude[k]
+                        }
                         _ => true,
                     };
                 if !happens {
