@@ -11,6 +11,8 @@ Modules (import the one you need; this file imports none of them, so that import
   its C signature (no fmpy in between).
 * ``reference``: an independent scipy DOP853 integration of the model, written from the
   specification; it imports neither the FMU nor the modules above.
+* ``reference3d``: the same in three dimensions, with a wind that has a direction and
+  parachutes (issue 18); numpy, scipy and ``reference`` only.
 * ``jsbsim_rocket``: the rocket as a JSBSim model (tests/python/jsbsim/), its own scipy
   reference, and the FMU flown through fmpy's ``simulate_fmu`` for the comparison.
 * ``jsbsim_fig6``: the paper's Fig. 6 redone, FMU against JSBSim.
