@@ -109,6 +109,10 @@ pub struct Mode {
     /// The deployed recovery devices' drag area, m2: `chute_area.0 + chute_area.1 * t`
     /// (each device's area grows linearly while it fills, then stays).
     pub chute_area: (f64, f64),
+    /// The flight leaves the launch plane: the wind crosses it, or the vehicle moves across
+    /// it. Otherwise the crossrange components stay exact zeros, and the sensitivities skip
+    /// them (`linearization.rs`, `tangent.rs`).
+    pub cross: bool,
     /// The CD table's segment whose line gives CD (see `aero::drag_coefficient_in_segment`).
     pub cd_segment: usize,
 }
@@ -120,8 +124,10 @@ pub struct Forces {
     pub thrust: f64,
     /// Thrust command of the model, N (the Fourier series may be negative).
     pub command: f64,
-    /// Drag, pressure plus (when on) skin friction, N.
+    /// Drag, pressure plus (when on) skin friction plus the recovery devices', N.
     pub drag: f64,
+    /// The deployed recovery devices' drag area, m2.
+    pub chute_area: f64,
     pub lift: f64,
     /// Dynamic pressure of the air-relative speed, Pa.
     pub q: f64,
@@ -204,13 +210,16 @@ pub fn forces(p: &Params, mode: Mode, t: f64, y: &State) -> Forces {
     if p.skin_friction {
         drag += aero::skin_friction_drag(p, &air, airspeed, q);
     }
+    let mut chute_area = 0.0;
     if mode.chute_area != (0.0, 0.0) {
-        drag += q * (mode.chute_area.0 + mode.chute_area.1 * t);
+        chute_area = mode.chute_area.0 + mode.chute_area.1 * t;
+        drag += q * chute_area;
     }
     Forces {
         thrust: command.max(0.0),
         command,
         drag,
+        chute_area,
         lift: q * p.s_ref * p.cl,
         q,
         wind,
@@ -381,6 +390,7 @@ mod tests {
             wind_segment: 0,
             wind: wind::Segment::CALM,
             chute_area: (0.0, 0.0),
+            cross: false,
             cd_segment: 0,
         }
     }

@@ -108,14 +108,18 @@ pub(crate) struct Setup {
     angles: dynamics::Angles,
     harmonics: usize,
     wind: wind::Frame,
+    /// The wind crosses the launch plane somewhere.
+    cross: bool,
 }
 
 impl Setup {
     pub(crate) fn of(p: &Params) -> Self {
+        let wind = wind::Frame::of(p);
         Self {
             angles: dynamics::Angles::of(p),
             harmonics: thrust::harmonics_in_use(p),
-            wind: wind::Frame::of(p),
+            cross: wind.crosses(),
+            wind,
         }
     }
 }
@@ -325,6 +329,7 @@ impl Flight {
             wind_segment: self.wind_segment,
             wind: setup.wind.segment(self.wind_segment),
             chute_area: self.chutes.area(p, self.t),
+            cross: setup.cross || self.y[VY] != 0.0,
             cd_segment: self.cd_segment,
         }
     }
@@ -755,13 +760,17 @@ impl Flight {
                 let lin = crate::linearization::linearize(p, &mode, &f, &self.y);
                 let ca = mode.angles.cos_alpha;
                 let m = self.y[M];
+                // (The delivered thrust is thrust_scale times the command.)
                 let f_rate = if lin.delivers {
-                    thrust::rate(p, self.t, harmonics)
+                    p.thrust_scale * thrust::rate(p, self.t, harmonics)
                 } else {
                     0.0
                 };
                 let mut g_f = [0.0; LANES];
                 tangent::thrust_gradient(p, self.t, lin.delivers, &mut g_f);
+                if p.thrust_scale != 1.0 {
+                    g_f = g_f.map(|x| x * p.thrust_scale);
+                }
                 let rate = ca * (f_rate / m - f.thrust * before[M] / (m * m));
                 let dg =
                     std::array::from_fn(|l| ca * (g_f[l] / m - f.thrust * s[ROW_M][l] / (m * m)));

@@ -14,25 +14,34 @@
 //! n n' / V and dn/dv_a = -u n' / V,
 //!
 //!   d(accel)/dv_a = -(dD/dV / m) u u' + (alpha / V) n n' + (dL/dV / m) n u' - (beta / V) u n'.
+//!
+//! Out of the launch plane (`Mode::cross`: a crosswind) the same holds in three dimensions
+//! with n n' replaced by I - u u', for beta = 0: without lift and thrust angle (`CL` = 0,
+//! `alpha_T` = 0, which `Params::check_consistency` requires of sensitivities in a
+//! crosswind), so the normal's own derivative does not enter. In the launch plane the
+//! crossrange rows and column are zero and left out (the crossrange velocity then neither
+//! moves nor feeds the other rows).
 
 use crate::atmosphere;
-use crate::dynamics::{Forces, Mode, Phase, State, M, VX, VZ, X, Z};
+use crate::dynamics::{Forces, Mode, Phase, State, M, VX, VY, VZ, X, Z};
 use crate::params::{DragModel, Params};
 use crate::{aero, piecewise};
 
 /// The columns of [`Linearization::accel`]: the state components the accelerations depend on.
-pub const COLUMNS: [usize; 4] = [Z, VX, VZ, M];
+pub const COLUMNS: [usize; 5] = [Z, VX, VZ, M, VY];
 
 /// Partial derivatives of the right-hand side at one point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Linearization {
-    /// d(dvx/dt, dvz/dt) / d(z, vx, vz, m).
-    pub accel: [[f64; 4]; 2],
-    /// d(dvx/dt, dvz/dt) / dF, per newton of delivered thrust.
-    pub thrust: [f64; 2],
-    /// d(dvx/dt, dvz/dt) / dCD (zero unless the drag model is the constant CD).
-    pub cd: [f64; 2],
-    /// d(dm/dt) / dF.
+    /// d(dvx/dt, dvz/dt, dvy/dt) / d(z, vx, vz, m, vy) (the crossrange row and column zero in
+    /// the launch plane).
+    pub accel: [[f64; 5]; 3],
+    /// d(dvx/dt, dvz/dt, dvy/dt) / d(thrust command): per newton of the command, which
+    /// `thrust_scale` times delivers.
+    pub thrust: [f64; 3],
+    /// d(dvx/dt, dvz/dt, dvy/dt) / dCD (zero unless the drag model is the constant CD).
+    pub cd: [f64; 3],
+    /// d(dm/dt) / d(thrust command).
     pub mass_thrust: f64,
     /// The delivered thrust follows the command here (the motor burns and the command is
     /// not negative): dF/dcommand is 1, else 0.
@@ -50,8 +59,9 @@ struct AirForceSlopes {
     d_cd: f64,
     l_v: f64,
     l_z: f64,
-    /// The wind's slope dw/dz.
+    /// The wind's slope dw/dz, along and across the launch plane.
     wind: f64,
+    wind_y: f64,
 }
 
 fn air_force_slopes(p: &Params, mode: &Mode, f: &Forces, z: f64) -> AirForceSlopes {
@@ -95,11 +105,16 @@ fn air_force_slopes(p: &Params, mode: &Mode, f: &Forces, z: f64) -> AirForceSlop
         let k = if re < 5e5 { 0.5 } else { 1.0 / 7.0 };
         let t = f.air.temperature;
         let dln_mu = (1.5 - t / (t + 110.4)) * dln_t;
+        let friction = friction - f.q * f.chute_area;
         d_v += friction * (2.0 - k) / v;
         d_z += friction * ((1.0 - k) * dln_rho + k * dln_mu);
     }
-    // (The planar flight's: the wind along the launch plane.)
-    let wind = mode.wind.slope().0;
+    if f.chute_area != 0.0 {
+        // The recovery devices' q CD S.
+        d_v += f.chute_area * f.air.density * v;
+        d_z += f.chute_area * f.q * dln_rho;
+    }
+    let (wind, wind_y) = mode.wind.slope();
     AirForceSlopes {
         d_v,
         d_z,
@@ -107,6 +122,7 @@ fn air_force_slopes(p: &Params, mode: &Mode, f: &Forces, z: f64) -> AirForceSlop
         l_v: if v > 0.0 { 2.0 * f.lift / v } else { 0.0 },
         l_z: f.lift * dln_rho,
         wind,
+        wind_y,
     }
 }
 
@@ -125,6 +141,10 @@ pub fn linearize(p: &Params, mode: &Mode, f: &Forces, y: &State) -> Linearizatio
     let m = y[M];
     let v = f.airspeed;
     let slopes = air_force_slopes(p, mode, f, y[Z]);
+    if mode.cross {
+        linearize_across(p, mode, f, y, &slopes, &mut lin);
+        return scaled(p, lin);
+    }
     let (u, n) = if v > 0.0 {
         let u = [f.air_vx / v, f.air_vz / v];
         (u, [-u[1], u[0]])
@@ -157,7 +177,7 @@ pub fn linearize(p: &Params, mode: &Mode, f: &Forces, y: &State) -> Linearizatio
                     cuu * u[r] * u[c] + cnn * n[r] * n[c] + cnu * n[r] * u[c] + cun * u[r] * n[c]
                 });
                 let dz = (-slopes.d_z * u[r] + slopes.l_z * n[r]) * inv_m - dv[0] * slopes.wind;
-                lin.accel[r] = [dz, dv[0], dv[1], -(alpha * u[r] + beta * n[r]) * inv_m];
+                lin.accel[r] = [dz, dv[0], dv[1], -(alpha * u[r] + beta * n[r]) * inv_m, 0.0];
                 lin.thrust[r] = (ca * u[r] + sa * n[r]) * inv_m;
                 lin.cd[r] = -slopes.d_cd * inv_m * u[r];
             }
@@ -191,6 +211,7 @@ pub fn linearize(p: &Params, mode: &Mode, f: &Forces, y: &State) -> Linearizatio
                 dv[0] / m,
                 dv[1] / m,
                 -(f.thrust * ca + aero) / (m * m),
+                0.0,
             ];
             for (r, dir) in [cg0, sg0].into_iter().enumerate() {
                 lin.accel[r] = row.map(|x| x * dir);
@@ -199,7 +220,98 @@ pub fn linearize(p: &Params, mode: &Mode, f: &Forces, y: &State) -> Linearizatio
             }
         }
     }
+    scaled(p, lin)
+}
+
+/// The thrust partials per newton of the command: `thrust_scale` times those per newton
+/// delivered.
+#[inline(always)]
+fn scaled(p: &Params, mut lin: Linearization) -> Linearization {
+    let k = p.thrust_scale;
+    if k != 1.0 {
+        lin.thrust = lin.thrust.map(|x| x * k);
+        lin.mass_thrust *= k;
+    }
     lin
+}
+
+/// [`linearize`] out of the launch plane, for beta = 0 (no lift, no thrust angle): the
+/// components in the order (x, z, y); rows vx, vz, vy; columns z, vx, vz, m, vy.
+fn linearize_across(
+    p: &Params,
+    mode: &Mode,
+    f: &Forces,
+    y: &State,
+    slopes: &AirForceSlopes,
+    lin: &mut Linearization,
+) {
+    let a = &mode.angles;
+    let (cg0, sg0, ca) = (a.cos_gamma0, a.sin_gamma0, a.cos_alpha);
+    let (m, v) = (y[M], f.airspeed);
+    let inv_m = 1.0 / m;
+    let u = if v > 0.0 {
+        [f.air_vx / v, f.air_vz / v, f.air_vy / v]
+    } else {
+        [cg0, sg0, 0.0]
+    };
+    let dot = |x: [f64; 3], y: [f64; 3]| x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+    // -(d accel / d v_a) dw/dz, the wind's share of d accel / dz (w has no z component).
+    let wind = |dv: &[f64; 3]| -(dv[0] * slopes.wind + dv[2] * slopes.wind_y);
+    match mode.phase {
+        Phase::Pad | Phase::Ended => {}
+        Phase::Free => {
+            lin.moves = 1.0;
+            let alpha = (f.thrust * ca - f.drag) * inv_m;
+            let (cuu, cii) = if v > 0.0 {
+                (-slopes.d_v * inv_m, alpha / v)
+            } else {
+                (0.0, 0.0)
+            };
+            for r in 0..3 {
+                let dv: [f64; 3] = std::array::from_fn(|c| {
+                    let identity = if r == c { 1.0 } else { 0.0 };
+                    cuu * u[r] * u[c] + cii * (identity - u[r] * u[c])
+                });
+                let dz = -slopes.d_z * u[r] * inv_m + wind(&dv);
+                lin.accel[r] = [dz, dv[0], dv[1], -alpha * u[r] * inv_m, dv[2]];
+                lin.thrust[r] = ca * u[r] * inv_m;
+                lin.cd[r] = -slopes.d_cd * inv_m * u[r];
+            }
+        }
+        Phase::Rail => {
+            lin.moves = 1.0;
+            // The drag's component along the rail e: -D (u . e).
+            let e = [cg0, sg0, 0.0];
+            let ue = dot(u, e);
+            let aero = -f.drag * ue;
+            let along = (f.thrust * ca + aero) * inv_m - p.g * sg0;
+            let s = y[X] * cg0 + y[Z] * sg0;
+            let speed = y[VX] * cg0 + y[VZ] * sg0;
+            if s <= 0.0 && speed <= 0.0 && along < 0.0 {
+                return; // resting against the rail's foot: nothing moves
+            }
+            let dv: [f64; 3] = std::array::from_fn(|c| {
+                if v > 0.0 {
+                    -slopes.d_v * ue * u[c] - f.drag / v * (e[c] - ue * u[c])
+                } else {
+                    0.0
+                }
+            });
+            let dz = -slopes.d_z * ue + wind(&dv);
+            let row = [
+                dz * inv_m,
+                dv[0] * inv_m,
+                dv[1] * inv_m,
+                -(f.thrust * ca + aero) * inv_m * inv_m,
+                dv[2] * inv_m,
+            ];
+            for (r, dir) in [cg0, sg0].into_iter().enumerate() {
+                lin.accel[r] = row.map(|x| x * dir);
+                lin.thrust[r] = ca * inv_m * dir;
+                lin.cd[r] = -slopes.d_cd * ue * inv_m * dir;
+            }
+        }
+    }
 }
 
 #[cfg(test)]
@@ -220,6 +332,7 @@ mod tests {
             wind_segment: wind::segment_of(p, y[Z]),
             wind: wind::Frame::of(p).segment(wind::segment_of(p, y[Z])),
             chute_area: (0.0, 0.0),
+            cross: wind::Frame::of(p).crosses() || y[VY] != 0.0,
             cd_segment: 0,
         };
         m.cd_segment = aero::segment_of(p, dynamics::forces(p, m, 1.0, y).mach());
@@ -285,18 +398,46 @@ mod tests {
             Phase::Rail,
             [2.0 * c, 2.0 * s, 30.0 * c, 30.0 * s, 34.0, 0.0, 0.0, 0.0],
         ));
+        // Out of the launch plane: a sheared crosswind turning with height, on the rail and
+        // in free flight (no lift, no thrust angle), and under a parachute.
+        let mut q = p;
+        (q.cl, q.alpha_t, q.drag_model) = (0.0, 0.0, DragModel::Constant);
+        q.wind_from[..3].copy_from_slice(&[4.0, 4.5, 5.5]);
+        q.wind_scale = 1.3;
+        q.thrust_scale = 1.2;
+        vehicles.push((
+            q,
+            Phase::Rail,
+            [2.0 * c, 2.0 * s, 30.0 * c, 30.0 * s, 34.0, 0.0, 0.0, 0.0],
+        ));
+        vehicles.push((
+            q,
+            Phase::Free,
+            [10.0, 2500.0, 40.0, 300.0, 30.0, 0.0, 3.0, -7.0],
+        ));
+        q.skin_friction = false;
+        vehicles.push((
+            q,
+            Phase::Free,
+            [10.0, 800.0, 20.0, -30.0, 24.0, 0.0, 3.0, -7.0],
+        ));
         for (p, phase, y) in vehicles {
-            let md = mode(&p, phase, &y);
+            let mut md = mode(&p, phase, &y);
+            if y[Z] == 800.0 {
+                md.chute_area = (3.0, 0.25); // a device filling
+            }
+            let rows = if md.cross { 3 } else { 2 };
+            let columns = if md.cross { 5 } else { 4 };
             let f = dynamics::forces(&p, md, 1.0, &y);
             let lin = linearize(&p, &md, &f, &y);
             let accel = |p: &Params, y: &State| {
                 let mut dy = [0.0; N];
                 dynamics::rhs(p, md, 1.0, y, &mut dy);
-                [dy[VX], dy[VZ]]
+                [dy[VX], dy[VZ], dy[VY]]
             };
-            let central = |g: &dyn Fn(f64) -> [f64; 2], d: f64| {
+            let central = |g: &dyn Fn(f64) -> [f64; 3], d: f64| {
                 let (hi, lo) = (g(d), g(-d));
-                [(hi[0] - lo[0]) / (2.0 * d), (hi[1] - lo[1]) / (2.0 * d)]
+                std::array::from_fn::<f64, 3, _>(|r| (hi[r] - lo[r]) / (2.0 * d))
             };
             let close = |a: f64, b: f64, what: &str| {
                 assert!(
@@ -304,7 +445,8 @@ mod tests {
                     "{what} in {phase:?}: analytic {a}, central difference {b}"
                 )
             };
-            for (col, &i) in COLUMNS.iter().enumerate() {
+            assert!(md.cross || lin.accel[2] == [0.0; 5]);
+            for (col, &i) in COLUMNS.iter().enumerate().take(columns) {
                 let d = 1e-4 * y[i].abs().max(1.0);
                 let fd = central(
                     &|e| {
@@ -314,7 +456,7 @@ mod tests {
                     },
                     d,
                 );
-                for r in 0..2 {
+                for r in 0..rows {
                     close(
                         lin.accel[r][col],
                         fd[r],
@@ -331,7 +473,7 @@ mod tests {
                 },
                 1.0,
             );
-            for r in 0..2 {
+            for r in 0..rows {
                 close(lin.thrust[r], fd[r], "d accel / dF");
             }
             let fd = central(
@@ -342,11 +484,15 @@ mod tests {
                 },
                 1e-3,
             );
-            for r in 0..2 {
+            for r in 0..rows {
                 close(lin.cd[r], fd[r], "d accel / dCD");
             }
             assert!(lin.delivers);
-            assert_eq!(lin.mass_thrust, -1.0 / p.exhaust_velocity());
+            close(
+                lin.mass_thrust,
+                -p.thrust_scale / p.exhaust_velocity(),
+                "d mdot / dF",
+            );
         }
     }
 }

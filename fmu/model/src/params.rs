@@ -364,6 +364,19 @@ impl Params {
             )?;
         }
         increasing("wind_h", "m", &self.wind_h, "wind_n", self.wind_n)?;
+        if self.sensitivities
+            && crate::wind::Frame::of(self).crosses()
+            && (self.cl != 0.0 || self.alpha_t != 0.0)
+        {
+            return Err(format!(
+                "sensitivities in a crosswind (wind_from + wind_turn not along azimuth) need \
+                 CL = 0 and alpha_T = 0, not CL = {} and alpha_T = {} rad (the lift's and the \
+                 thrust angle's plane then turns with the flight, and its derivative is not \
+                 modelled)",
+                crate::text::num(self.cl),
+                crate::text::num(self.alpha_t)
+            ));
+        }
         Ok(())
     }
 

@@ -18,9 +18,11 @@
 //!
 //! Lanes: lane 0 is CD, lanes 1.. the thrust parameters in the order of
 //! `thrust::gradient` (a0, a[1..12], b[1..12] for the series; table_F[1..table_n] for the
-//! table). The rows are the state components x, z, vx, vz, m.
+//! table). The rows are the state components x, z, vx, vz, vy, m. The crossrange velocity's
+//! row is taken only out of the launch plane (`Mode::cross`); in the plane it neither moves
+//! nor feeds the others. No row is needed for the crossrange position: nothing depends on it.
 
-use crate::dynamics::{self, Forces, Mode, Phase, State, M, VX, VZ, X, Z};
+use crate::dynamics::{self, Forces, Mode, Phase, State, M, VX, VY, VZ, X, Z};
 use crate::integrator::{Step, DENSE_WEIGHTS, ERROR_WEIGHTS, STAGES, STAGE_TIMES, TABLEAU};
 use crate::linearization;
 use crate::params::{Params, ThrustModel, HARMONICS, TABLE_POINTS};
@@ -28,9 +30,9 @@ use crate::thrust;
 
 /// Rows of S: the state components that the parameters move (the negative-impulse
 /// integral is not among them).
-pub const ROWS: usize = 5;
+pub const ROWS: usize = 6;
 /// The state component of each row.
-pub const ROW_OF: [usize; ROWS] = [X, Z, VX, VZ, M];
+pub const ROW_OF: [usize; ROWS] = [X, Z, VX, VZ, VY, M];
 /// The most lanes: CD and the 64 table values (the series needs 25), padded to a multiple
 /// of 4 so that the lane loops run whole AVX2 vectors (lanes beyond those in use stay 0).
 pub const LANES: usize = (1 + TABLE_POINTS).next_multiple_of(4);
@@ -72,7 +74,8 @@ pub struct Work {
 /// flight's steps in the burn are 0.3 to 0.5 s long. Over a step from t0, with
 /// b0 = b(t0), the steps take S~ = S - G instead of S, where
 ///
-///   G = (b0_vx Psi, b0_vz Psi, b0_vx Phi, b0_vz Phi, b0_m Phi)   (rows x, z, vx, vz, m)
+///   G = (b0_vx Psi, b0_vz Psi, b0_vx Phi, b0_vz Phi, b0_vy Phi, b0_m Phi)
+///                                                     (rows x, z, vx, vz, vy, m)
 ///
 /// and Phi, Psi are the basis integrated once and twice from t0 (`thrust::basis_integrals`,
 /// exact). G(t0) = 0, so S~ = S at the step's start, and S = S~ + G at every stage. S~ is
@@ -82,9 +85,9 @@ pub struct Work {
 /// approximation of the variational equations' solution of the method's order (no longer
 /// the exact derivative of the computed flight).
 struct Forcing {
-    /// b0 = d(dvx/dt, dvz/dt, dm/dt)/dF at the step's start; zero when off (the table, the
-    /// input, a motor that does not deliver there, omega = 0).
-    b0: [f64; 3],
+    /// b0 = d(dvx/dt, dvz/dt, dm/dt, dvy/dt)/dF at the step's start; zero when off (the
+    /// table, the input, a motor that does not deliver there, omega = 0).
+    b0: [f64; 4],
     on: bool,
     /// The basis at the step's start.
     basis0: [f64; LANES],
@@ -94,19 +97,19 @@ struct Forcing {
     /// 1 / (i omega), i = 1..12.
     inverse_frequency: [f64; HARMONICS],
     /// b at the last stage where the thrust delivers there (else 0): the next step's b0.
-    b_last: [f64; 3],
+    b_last: [f64; 4],
 }
 
 impl Forcing {
     fn off() -> Self {
         Self {
-            b0: [0.0; 3],
+            b0: [0.0; 4],
             on: false,
             basis0: [0.0; LANES],
             phi: [0.0; LANES],
             psi: [0.0; LANES],
             inverse_frequency: [0.0; HARMONICS],
-            b_last: [0.0; 3],
+            b_last: [0.0; 4],
         }
     }
 
@@ -116,18 +119,18 @@ impl Forcing {
     }
 
     /// b where the thrust delivers, else 0.
-    fn b(p: &Params, lin: &linearization::Linearization) -> [f64; 3] {
+    fn b(p: &Params, lin: &linearization::Linearization) -> [f64; 4] {
         if Self::applies(p) && lin.delivers {
-            [lin.thrust[0], lin.thrust[1], lin.mass_thrust]
+            [lin.thrust[0], lin.thrust[1], lin.mass_thrust, lin.thrust[2]]
         } else {
-            [0.0; 3]
+            [0.0; 4]
         }
     }
 
     /// A step that starts afresh, at a point with linearization `lin` and the basis `basis`.
     fn start(&mut self, p: &Params, lin: &linearization::Linearization, basis: &[f64; LANES]) {
         self.b0 = Self::b(p, lin);
-        self.on = self.b0 != [0.0; 3];
+        self.on = self.b0 != [0.0; 4];
         (self.phi, self.psi) = ([0.0; LANES], [0.0; LANES]);
         self.basis0 = *basis;
         if Self::applies(p) {
@@ -149,13 +152,13 @@ impl Forcing {
     }
 
     /// The forcing's coefficient at a stage with linearization `lin`: b - b0.
-    fn coefficient(&self, p: &Params, lin: &linearization::Linearization) -> [f64; 3] {
+    fn coefficient(&self, p: &Params, lin: &linearization::Linearization) -> [f64; 4] {
         let b = Self::b(p, lin);
-        if self.on || b != [0.0; 3] {
-            [b[0] - self.b0[0], b[1] - self.b0[1], b[2] - self.b0[2]]
+        if self.on || b != [0.0; 4] {
+            std::array::from_fn(|r| b[r] - self.b0[r])
         } else {
             // Off, and the lane forcing as the table's or input's: b dF/dp.
-            [lin.thrust[0], lin.thrust[1], lin.mass_thrust]
+            [lin.thrust[0], lin.thrust[1], lin.mass_thrust, lin.thrust[2]]
         }
     }
 }
@@ -187,10 +190,10 @@ impl Work {
         // b0 the last stage's b: dS~/dt differs by the step's dG/dt and the change of b0.
         self.start_mass_zero = self.last_mass_zero;
         let f = &mut self.forcing;
-        if f.on || f.b_last != [0.0; 3] {
-            let [kx, kz, kvx, kvz, km] = &mut self.k[0];
+        if f.on || f.b_last != [0.0; 4] {
+            let [kx, kz, kvx, kvz, kvy, km] = &mut self.k[0];
             let (phi, basis) = (&f.phi, &self.thrust);
-            let d = [0, 1, 2].map(|r| f.b0[r] - f.b_last[r]);
+            let d = [0, 1, 2, 3].map(|r| f.b0[r] - f.b_last[r]);
             self.start_mass_zero &= d[2] == 0.0;
             for l in 0..n {
                 kx[l] += f.b0[0] * phi[l];
@@ -199,8 +202,13 @@ impl Work {
                 kvz[l] += d[1] * basis[l];
                 km[l] += d[2] * basis[l];
             }
+            if d[3] != 0.0 {
+                for l in 0..n {
+                    kvy[l] += d[3] * basis[l];
+                }
+            }
             f.b0 = f.b_last;
-            f.on = f.b0 != [0.0; 3];
+            f.on = f.b0 != [0.0; 4];
             f.basis0[..n].copy_from_slice(&basis[..n]);
             f.phi[..n].fill(0.0);
             f.psi[..n].fill(0.0);
@@ -365,17 +373,17 @@ impl Stage {
     fn derivative<const CLOSED: bool>(
         &self,
         thrust: &[f64; LANES],
-        coefficient: [f64; 3],
+        coefficient: [f64; 4],
         f: &Forcing,
         s: &mut Lanes,
         n: usize,
-        x_row: bool,
+        (x_row, cross): (bool, bool),
         k: &mut Lanes,
     ) {
         let lin = &self.lin;
         let moves = lin.moves;
-        let [kx, kz, kvx, kvz, km] = k;
-        let [sx, sz, svx, svz, sm] = s;
+        let [kx, kz, kvx, kvz, kvy, km] = k;
+        let [sx, sz, svx, svz, svy, sm] = s;
         let (b0, phi, psi) = (f.b0, &f.phi[..n], &f.psi[..n]);
         // d(S - G)/dt = moves S_v - b0 Phi = moves S~_v + (moves - 1) b0 Phi: the second
         // term only where the rocket stops moving (against the rail's foot) while it burns.
@@ -391,6 +399,34 @@ impl Stage {
         }
         let (j, c, g) = (&lin.accel, coefficient, &thrust[..n]);
         let (sz, svx, svz, sm) = (&mut sz[..n], &mut svx[..n], &mut svz[..n], &mut sm[..n]);
+        if cross {
+            // Out of the launch plane: the crossrange velocity's row and column too.
+            let svy = &mut svy[..n];
+            for l in 0..n {
+                let (mut z, mut vx, mut vz, mut m, mut vy) = (sz[l], svx[l], svz[l], sm[l], svy[l]);
+                kz[l] = moves * vz;
+                if CLOSED {
+                    kz[l] += gz * phi[l];
+                    z += b0[1] * psi[l];
+                    vx += b0[0] * phi[l];
+                    vz += b0[1] * phi[l];
+                    m += b0[2] * phi[l];
+                    vy += b0[3] * phi[l];
+                    (sz[l], svx[l], svz[l], sm[l], svy[l]) = (z, vx, vz, m, vy);
+                }
+                let row = |r: usize| {
+                    j[r][0] * z + j[r][1] * vx + j[r][2] * vz + j[r][3] * m + j[r][4] * vy
+                };
+                kvx[l] = row(0) + c[0] * g[l];
+                kvz[l] = row(1) + c[1] * g[l];
+                kvy[l] = row(2) + c[3] * g[l];
+                km[l] = c[2] * g[l];
+            }
+            kvx[CD_LANE] += lin.cd[0];
+            kvz[CD_LANE] += lin.cd[1];
+            kvy[CD_LANE] += lin.cd[2];
+            return;
+        }
         for l in 0..n {
             let (mut z, mut vx, mut vz, mut m) = (sz[l], svx[l], svz[l], sm[l]);
             kz[l] = moves * vz;
@@ -511,12 +547,18 @@ fn step_body(
     };
     let h = step.h;
     // S's x row matters only on the rail (its exit's time depends on it); elsewhere it is
-    // left as it was, and four rows are taken through the stages.
+    // left as it was, and four rows are taken through the stages. The vy row only out of the
+    // launch plane.
     let x_row = mode.phase == Phase::Rail;
+    let cross = mode.cross;
     let first_row = if x_row { ROW_X } else { ROW_Z };
     if !x_row {
         si[ROW_X] = s[ROW_X];
     }
+    if !cross {
+        si[ROW_VY] = s[ROW_VY];
+    }
+    let rows = (x_row, cross);
     if !*start_valid {
         // The basis at the start, unclipped, in case the closed form is on (it is not where
         // the motor does not deliver: then dF/dp, which is 0).
@@ -534,7 +576,7 @@ fn step_body(
         // (A copy of S as the first stage's values: only after an event.)
         *si = *s;
         let c = forcing.coefficient(p, &at.lin);
-        at.derivative::<false>(thrust, c, forcing, si, n, x_row, &mut k[0]);
+        at.derivative::<false>(thrust, c, forcing, si, n, rows, &mut k[0]);
         *start_valid = true;
         *start_mass_zero = c[2] == 0.0;
     }
@@ -542,14 +584,21 @@ fn step_body(
     let mut mass_zero = *start_mass_zero;
     for i in 1..STAGES {
         let row = &TABLEAU[i - 1];
-        let rows = first_row..if mass_zero { ROW_M } else { ROWS };
-        match i {
+        // The rows taken: from the first to vz, vy out of the plane, m unless it is S's.
+        let last = if cross { ROW_VY + 1 } else { ROW_VY };
+        let mut take = |rows: std::ops::Range<usize>| match i {
             1 => combine::<1>(s, k, row, h, n, rows, si),
             2 => combine::<2>(s, k, row, h, n, rows, si),
             3 => combine::<3>(s, k, row, h, n, rows, si),
             4 => combine::<4>(s, k, row, h, n, rows, si),
             5 => combine::<5>(s, k, row, h, n, rows, si),
             _ => combine::<6>(s, k, row, h, n, rows, si),
+        };
+        if mass_zero || cross {
+            take(first_row..if mass_zero { last } else { ROWS });
+        } else {
+            take(first_row..ROW_VY);
+            take(ROW_M..ROWS);
         }
         if mass_zero {
             si[ROW_M][..n].copy_from_slice(&s[ROW_M][..n]);
@@ -568,9 +617,9 @@ fn step_body(
             if !same_time {
                 forcing.integrate(p, thrust, STAGE_TIMES[i] * h);
             }
-            at.derivative::<true>(thrust, c, forcing, si, n, x_row, &mut rest[0]);
+            at.derivative::<true>(thrust, c, forcing, si, n, rows, &mut rest[0]);
         } else {
-            at.derivative::<false>(thrust, c, forcing, si, n, x_row, &mut rest[0]);
+            at.derivative::<false>(thrust, c, forcing, si, n, rows, &mut rest[0]);
         }
         mass_zero &= c[2] == 0.0;
         if i == STAGES - 1 {
@@ -763,7 +812,8 @@ pub const ROW_X: usize = 0;
 pub const ROW_Z: usize = 1;
 pub const ROW_VX: usize = 2;
 pub const ROW_VZ: usize = 3;
-pub const ROW_M: usize = 4;
+pub const ROW_VY: usize = 4;
+pub const ROW_M: usize = 5;
 
 const _: () = assert!(ROW_OF[ROW_X] == X && ROW_OF[ROW_Z] == Z && ROW_OF[ROW_M] == M);
-const _: () = assert!(ROW_OF[ROW_VX] == VX && ROW_OF[ROW_VZ] == VZ);
+const _: () = assert!(ROW_OF[ROW_VX] == VX && ROW_OF[ROW_VZ] == VZ && ROW_OF[ROW_VY] == VY);

@@ -84,6 +84,11 @@ impl Frame {
         f
     }
 
+    /// Whether the wind has a component across the launch plane at some point.
+    pub fn crosses(&self) -> bool {
+        self.y[..self.n].iter().any(|&y| y != 0.0)
+    }
+
     /// The formula of segment `k` (`piecewise::in_segment`).
     pub fn segment(&self, k: usize) -> Segment {
         let n = self.n;
@@ -148,11 +153,6 @@ impl Segment {
         }
         let dh = self.hi - self.lo;
         ((self.x.1 - self.x.0) / dh, (self.y.1 - self.y.0) / dh)
-    }
-
-    /// Whether the wind has a component across the launch plane anywhere on the segment.
-    pub fn crosses(&self) -> bool {
-        self.y.0 != 0.0 || self.y.1 != 0.0
     }
 }
 

@@ -271,3 +271,41 @@ fn neutral_curve_is_one_sided_in_a0() {
         "output {s}, one-sided {up} and {down}"
     );
 }
+
+/// Out of the launch plane: a sheared crosswind that turns with height (from the west at the
+/// pad to the north-west aloft) carries the rocket across its launch plane from the rail on,
+/// with the thrust spread of a campaign (`thrust_scale`) and a launch azimuth.
+#[test]
+fn a_turning_crosswind_out_of_the_launch_plane() {
+    let mut p = random_series(7, 300.0, 4);
+    p.rail_length = 5.0;
+    p.gamma0 = 85_f64.to_radians();
+    p.azimuth = 0.6;
+    p.thrust_scale = 0.97;
+    p.wind_n = 3;
+    p.wind_h[..3].copy_from_slice(&[0.0, 2000.0, 7000.0]);
+    p.wind_speed[..3].copy_from_slice(&[6.0, 14.0, 25.0]);
+    p.wind_from[..3].copy_from_slice(&[270_f64, 300.0, 320.0].map(f64::to_radians));
+    let (_, fl) = h_max(&p);
+    assert!(
+        fl.outputs(&p).crossrange.abs() > 100.0,
+        "the flight leaves its launch plane"
+    );
+    check("turning crosswind", p, 1e-5);
+}
+
+/// A drogue deployed on the way up, 2 s after the burn end (a motor's ejection charge, at a
+/// time fixed by t_burn), filling over 1 s: its drag enters the sensitivities.
+#[test]
+fn a_drogue_deployed_before_the_apogee() {
+    let mut p = random_series(3, 300.0, 3);
+    p.a0 *= 0.97; // no flame-out: the burn ends at t_burn
+    p.chute_n = 1;
+    p.chute_trigger[0] = rocket3dof_model::params::ChuteTrigger::Burnout;
+    p.chute_delay[0] = 2.0;
+    p.chute_fill[0] = 1.0;
+    p.chute_cds[0] = 0.02;
+    let (_, fl) = h_max(&p);
+    assert!(fl.outputs(&p).t_deploy[0] > 0.0 && fl.outputs(&p).t_deploy[0] < fl.t_h_max);
+    check("drogue before the apogee", p, 1e-5);
+}

@@ -185,8 +185,8 @@ mod tests {
         bad[40] ^= 1;
         assert!(decode(&bad).unwrap_err().contains("checksum"));
         let mut old = buf.clone();
-        old[8] = 9;
-        assert!(decode(&old).unwrap_err().contains("version 9"));
+        old[8] = 8;
+        assert!(decode(&old).unwrap_err().contains("version 8"));
         assert!(decode(b"hello").unwrap_err().contains("magic"));
     }
 }

@@ -317,7 +317,12 @@ impl Fmu {
                         assert_eq!(s, OK, "get {}: {}", v.name, self.last_error());
                         x
                     }
-                    _ => {
+                    Ty::Integer => {
+                        let (s, i) = self.get_integer(v.vr);
+                        assert_eq!(s, OK, "get {}: {}", v.name, self.last_error());
+                        i as f64
+                    }
+                    Ty::Boolean => {
                         let (s, b) = self.get_boolean(v.vr);
                         assert_eq!(s, OK, "get {}: {}", v.name, self.last_error());
                         b as f64
