@@ -123,6 +123,11 @@ class Rocket3D(Rocket):
         t_deploy, filling) in deployment order. They add (the drogue stays attached)."""
         return sum(c.area(t, td, filling) for c, td, filling in parts)
 
+    def drag_area(self, mach: float, cda_chutes: float) -> float:
+        """The drag area [m2] at a Mach number with the canopies' area: the body's S_ref CD
+        keeps acting under the canopies."""
+        return self.S_ref * self.drag_coefficient(mach) + cda_chutes
+
     def levels(self) -> List[float]:
         """Heights above the pad where the right-hand side has a kink: wind points and the
         ISA layer bases (the atmosphere is evaluated at h0 + h)."""
@@ -164,7 +169,7 @@ def air(rocket: Rocket3D, y: Sequence[float], cda_chutes: float):
     V = float(np.linalg.norm(va))
     T, P, rho, a_snd = atmosphere(rocket.h0 + U, rocket.geopotential)
     q = 0.5 * rho * V * V
-    D = q * (rocket.S_ref * rocket.drag_coefficient(V / a_snd) + cda_chutes)
+    D = q * rocket.drag_area(V / a_snd, cda_chutes)
     return va, V, q, D, rho
 
 
