@@ -91,13 +91,51 @@ VEHICLES: Dict[str, Rocket3D] = {
                                                         altitude=450.0, delay=0.4, fill=2.5)]),
 }
 
+# Corner cases of the recovery devices, each flown in co-simulation and model exchange.
+_W = dict(wind_h=[0.0, 300.0, 1200.0], wind_speed=[3.0, 6.0, 11.0], wind_from=deg([250.0, 265.0, 290.0]))
+EDGE_CASES: Dict[str, Rocket3D] = {
+    # never reached: the trigger altitude is above the apogee
+    "altitude_above_the_apogee": Rocket3D(**_W, chutes=[Chute(1.0, "altitude", 20000.0)]),
+    # below the top of the rail (4.98 m): not at lift-off, only descending
+    "altitude_below_the_rail_top": Rocket3D(**_W, chutes=[Chute(1.0, "altitude", 2.0)]),
+    # the main's trigger altitude is a wind point (two events at one height)
+    "altitude_at_a_wind_point": Rocket3D(**_W, chutes=[Chute(1.0, "apogee"),
+                                                       Chute(5.0, "altitude", 300.0)]),
+    # deploys after the landing: not deployed, t_deploy 0
+    "delay_past_the_landing": Rocket3D(**_W, chutes=[Chute(1.0, "apogee", delay=2000.0)]),
+    # at burn-out without a delay, with the propellant lasting past t_burn (the burn ends by time)
+    "burnout_by_time_no_delay": Rocket3D(**_W, thrust_scale=0.9,
+                                         chutes=[Chute(0.3, "burnout", fill=2.0)]),
+    # all four devices, every trigger
+    "four_devices": Rocket3D(**_W, chutes=[Chute(0.2, "burnout", delay=5.0),
+                                           Chute(0.5, "apogee", delay=1.0, fill=1.0),
+                                           Chute(2.0, "altitude", 2000.0, fill=4.0),
+                                           Chute(6.0, "altitude", 500.0, delay=2.0, fill=3.0)]),
+    # vertical launch (the azimuth then changes nothing but the names)
+    "vertical_launch": Rocket3D(**_W, gamma0=D(90.0), azimuth=D(45.0),
+                                chutes=[Chute(1.0, "apogee")]),
+    # a 25 m/s tailwind off a 3 m rail
+    "strong_wind_short_rail": Rocket3D(wind_h=[0.0], wind_speed=[25.0], rail_length=3.0,
+                                       gamma0=D(80.0), chutes=[Chute(1.0, "apogee")]),
+    # still filling at the ground
+    "fill_longer_than_the_descent": Rocket3D(**_W, chutes=[Chute(3.0, "altitude", 200.0,
+                                                                 fill=100.0)]),
+    # a thrust table, the ejection charge 3 s after t_burn
+    "table_thrust_ejection": Rocket3D(**_W, thrust_model=ref2.TABLE,
+                                      table_t=[0.0, 0.5, 4.0, 8.0],
+                                      table_F=[0.0, 2600.0, 2300.0, 900.0],
+                                      chutes=[Chute(1.0, "burnout", delay=3.0)]),
+}
+
 RESULTS = ["east", "north", "t_impact", "v_impact", "h_max", "t_apogee", "apogee_east",
-           "apogee_north", "chutes_deployed", "t_deploy[1]", "t_deploy[2]"]
+           "apogee_north", "chutes_deployed", "t_deploy[1]", "t_deploy[2]", "t_deploy[3]",
+           "t_deploy[4]"]
+ALL = {**VEHICLES, **EDGE_CASES}
 
 
 @lru_cache(maxsize=None)
 def reference_flight(name: str) -> ref.Flight3D:
-    return ref.simulate(VEHICLES[name])
+    return ref.simulate(ALL[name])
 
 
 def stop_time(name: str) -> float:
@@ -108,7 +146,7 @@ def stop_time(name: str) -> float:
 def co_simulation(name: str, fmu_path: str, **extra) -> Dict[str, float]:
     """FMI 2.0 co-simulation: one doStep well past the landing (after_impact = rest)."""
     with RocketFMU(fmu_path) as model, model.instance() as inst:
-        inst.initialize(VEHICLES[name].start_values(), stop_time=stop_time(name))
+        inst.initialize(ALL[name].start_values(), stop_time=stop_time(name))
         assert inst.step_to(stop_time(name)), f"{name}: doStep discarded\n{inst.log_text()}"
         out = inst.get_many(RESULTS + ["landed"])
     return out
@@ -119,7 +157,7 @@ def model_exchange(name: str, fmu_path: str) -> Dict[str, float]:
     """FMI 2.0 model exchange, fmpy's CVode at rtol 1e-10: the last row (at rest)."""
     res = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="CVode",
                        relative_tolerance=1e-10, stop_time=stop_time(name), output_interval=5.0,
-                       start_values=VEHICLES[name].start_values(), output=RESULTS + ["landed"])
+                       start_values=ALL[name].start_values(), output=RESULTS + ["landed"])
     return {n: res[-1][n].item() for n in res.dtype.names}
 
 
@@ -162,9 +200,10 @@ def check_against_reference(name: str, out: Dict[str, float], how: str) -> None:
     assert abs(out["h_max"] - r["h_max"]) < H_MAX_TOL_M, (name, how)
     assert d_apo < APOGEE_POINT_TOL_M, (name, how)
     assert int(out["chutes_deployed"]) == r["chutes_deployed"], (name, how)
-    for k in (1, 2):
+    for k in (1, 2, 3, 4):
         key = f"t_deploy[{k}]"
-        assert abs(out[key] - r[key]) < T_DEPLOY_TOL_S, (name, how, key, out[key], r[key])
+        if key in out:
+            assert abs(out[key] - r[key]) < T_DEPLOY_TOL_S, (name, how, key, out[key], r[key])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -245,6 +284,19 @@ def test_fmi3_co_simulation_lands_on_the_reference():
     out = {n: last[n] for n in names if n != "t_deploy"}
     out["t_deploy[1]"], out["t_deploy[2]"] = (float(x) for x in last["t_deploy"][:2])
     check_against_reference(name, out, "FMI 3.0 CS")
+
+
+@pytest.mark.parametrize("name", list(EDGE_CASES))
+def test_recovery_corner_cases_land_on_the_reference(name, fmu_path):
+    check_against_reference(name, co_simulation(name, fmu_path), "FMI 2.0 CS")
+    check_against_reference(name, model_exchange(name, fmu_path), "FMI 2.0 ME, CVode")
+    fl = reference_flight(name)
+    if name == "altitude_above_the_apogee" or name == "delay_past_the_landing":
+        assert fl.chutes_deployed == 0
+    if name == "four_devices":
+        assert fl.chutes_deployed == 4
+    if name == "fill_longer_than_the_descent":
+        assert fl.t_impact < fl.t_deploy[0] + 100.0
 
 
 def test_the_vehicles_are_what_they_say():
