@@ -103,14 +103,17 @@ impl<const N: usize> Tolerance<N> {
 
     /// The magnitude each component's relative tolerance applies to: the Euclidean norm
     /// of its group (groups are numbered below N), summed once per group.
-    #[inline]
+    #[inline(always)]
     fn magnitudes(&self, y: &[f64; N]) -> [f64; N] {
         let mut squares = [0.0; N];
         for i in 0..N {
             squares[self.group[i] as usize] += y[i] * y[i];
         }
-        let norms = squares.map(f64::sqrt);
-        std::array::from_fn(|i| norms[self.group[i] as usize])
+        let mut out = [0.0; N];
+        for i in 0..N {
+            out[i] = squares[self.group[i] as usize].sqrt();
+        }
+        out
     }
 }
 
@@ -146,9 +149,13 @@ impl<const N: usize> Step<N> {
         }
         let [r1, r2, r3, r4, r5] = &self.dense;
         let t1 = 1.0 - theta;
-        std::array::from_fn(|i| {
-            r1[i] + theta * (r2[i] + t1 * (r3[i] + theta * (r4[i] + t1 * r5[i])))
-        })
+        // (Loops rather than `array::from_fn` here and below: with the state's 8 components
+        // the FMU's build stopped inlining `from_fn`, 2 % of a flight's instructions.)
+        let mut out = [0.0; N];
+        for i in 0..N {
+            out[i] = r1[i] + theta * (r2[i] + t1 * (r3[i] + theta * (r4[i] + t1 * r5[i])));
+        }
+        out
     }
 }
 
@@ -223,12 +230,14 @@ where
     let error = (sum / tol.count).sqrt();
 
     let dense = {
-        let dy: [f64; N] = std::array::from_fn(|i| y_new[i] - y[i]);
-        let bspl: [f64; N] = std::array::from_fn(|i| h * k1[i] - dy[i]);
-        let r4: [f64; N] = std::array::from_fn(|i| dy[i] - h * k7[i] - bspl[i]);
-        let r5: [f64; N] = std::array::from_fn(|i| {
-            h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i])
-        });
+        let (mut dy, mut bspl, mut r4, mut r5) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+        for i in 0..N {
+            dy[i] = y_new[i] - y[i];
+            bspl[i] = h * k1[i] - dy[i];
+            r4[i] = dy[i] - h * k7[i] - bspl[i];
+            r5[i] =
+                h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+        }
         [*y, dy, bspl, r4, r5]
     };
     Step {

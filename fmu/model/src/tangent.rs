@@ -585,20 +585,23 @@ fn step_body(
     for i in 1..STAGES {
         let row = &TABLEAU[i - 1];
         // The rows taken: from the first to vz, vy out of the plane, m unless it is S's.
+        // (A loop, not a closure: a closure inside `step_avx2` is compiled without AVX2,
+        // which cost a quarter more instructions per flight with sensitivities.)
         let last = if cross { ROW_VY + 1 } else { ROW_VY };
-        let mut take = |rows: std::ops::Range<usize>| match i {
-            1 => combine::<1>(s, k, row, h, n, rows, si),
-            2 => combine::<2>(s, k, row, h, n, rows, si),
-            3 => combine::<3>(s, k, row, h, n, rows, si),
-            4 => combine::<4>(s, k, row, h, n, rows, si),
-            5 => combine::<5>(s, k, row, h, n, rows, si),
-            _ => combine::<6>(s, k, row, h, n, rows, si),
-        };
-        if mass_zero || cross {
-            take(first_row..if mass_zero { last } else { ROWS });
+        let ranges = if mass_zero || cross {
+            [first_row..if mass_zero { last } else { ROWS }, 0..0]
         } else {
-            take(first_row..ROW_VY);
-            take(ROW_M..ROWS);
+            [first_row..ROW_VY, ROW_M..ROWS]
+        };
+        for rows in ranges.into_iter().filter(|r| !r.is_empty()) {
+            match i {
+                1 => combine::<1>(s, k, row, h, n, rows, si),
+                2 => combine::<2>(s, k, row, h, n, rows, si),
+                3 => combine::<3>(s, k, row, h, n, rows, si),
+                4 => combine::<4>(s, k, row, h, n, rows, si),
+                5 => combine::<5>(s, k, row, h, n, rows, si),
+                _ => combine::<6>(s, k, row, h, n, rows, si),
+            }
         }
         if mass_zero {
             si[ROW_M][..n].copy_from_slice(&s[ROW_M][..n]);
