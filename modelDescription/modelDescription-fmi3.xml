@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Rocket3DOF" instantiationToken="{bba08b85-5ffe-51cd-9e0f-b7e40656f7c7}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Rocket3DOF" instantiationToken="{4449d9cf-56a6-fd78-12da-f8c6c6f5144a}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Rocket3DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false"/>
   <UnitDefinitions>
@@ -46,6 +46,12 @@
     <Unit name="m/N">
       <BaseUnit kg="-1" s="2"/>
     </Unit>
+    <Unit name="1/N">
+      <BaseUnit kg="-1" m="-1" s="2"/>
+    </Unit>
+    <Unit name="1/m2">
+      <BaseUnit m="-2"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="kg" unit="kg"/>
@@ -62,6 +68,8 @@
     <Float64Type name="rad" unit="rad" displayUnit="deg"/>
     <Float64Type name="rad_per_s" unit="rad/s"/>
     <Float64Type name="m_per_N" unit="m/N"/>
+    <Float64Type name="1_per_N" unit="1/N"/>
+    <Float64Type name="1_per_m2" unit="1/m2"/>
     <EnumerationType name="ThrustModel">
       <Item name="fourier" value="1" description="Fourier series a0 + sum a[i] cos(i omega t) + b[i] sin(i omega t) (paper eq. 2.1)"/>
       <Item name="table" value="2" description="linear interpolation of table_t, table_F; zero outside the table"/>
@@ -225,6 +233,28 @@
     <Int32 name="chutes_deployed" valueReference="454" description="number of recovery devices deployed" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="apogee_east" valueReference="455" description="distance east of the pad of the highest point so far" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="apogee_north" valueReference="456" description="distance north of the pad of the highest point so far" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="dg_load_max_da0" valueReference="457" description="d g_load_max / d a0 with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated" declaredType="1_per_N"/>
+    <Float64 name="dg_load_max_da" valueReference="458" description="d g_load_max / d a[k] with sensitivities on (0 otherwise) (k = 1..12)" causality="output" variability="continuous" initial="calculated" declaredType="1_per_N">
+      <Dimension start="12"/>
+    </Float64>
+    <Float64 name="dg_load_max_db" valueReference="470" description="d g_load_max / d b[k] with sensitivities on (0 otherwise) (k = 1..12)" causality="output" variability="continuous" initial="calculated" declaredType="1_per_N">
+      <Dimension start="12"/>
+    </Float64>
+    <Float64 name="dg_load_max_dtable_F" valueReference="482" description="d g_load_max / d table_F[k] with sensitivities on (0 otherwise) (k = 1..64)" causality="output" variability="continuous" initial="calculated" declaredType="1_per_N">
+      <Dimension start="64"/>
+    </Float64>
+    <Float64 name="dg_load_max_dCD" valueReference="546" description="d g_load_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="dq_max_da0" valueReference="547" description="d q_max / d a0 with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated" declaredType="1_per_m2"/>
+    <Float64 name="dq_max_da" valueReference="548" description="d q_max / d a[k] with sensitivities on (0 otherwise) (k = 1..12)" causality="output" variability="continuous" initial="calculated" declaredType="1_per_m2">
+      <Dimension start="12"/>
+    </Float64>
+    <Float64 name="dq_max_db" valueReference="560" description="d q_max / d b[k] with sensitivities on (0 otherwise) (k = 1..12)" causality="output" variability="continuous" initial="calculated" declaredType="1_per_m2">
+      <Dimension start="12"/>
+    </Float64>
+    <Float64 name="dq_max_dtable_F" valueReference="572" description="d q_max / d table_F[k] with sensitivities on (0 otherwise) (k = 1..64)" causality="output" variability="continuous" initial="calculated" declaredType="1_per_m2">
+      <Dimension start="64"/>
+    </Float64>
+    <Float64 name="dq_max_dCD" valueReference="636" description="d q_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table)" causality="output" variability="continuous" initial="calculated" declaredType="Pa"/>
     <Float64 name="event_indicator.liftoff" valueReference="100001" description="event indicator 1 of 16: on the pad: thrust along the launch direction minus the weight&apos;s component, per kg (1 when it does not apply)" causality="local" variability="continuous"/>
     <Float64 name="event_indicator.rail_exit" valueReference="100002" description="event indicator 2 of 16: on the rail: distance travelled along it minus its length (1 when it does not apply)" causality="local" variability="continuous"/>
     <Float64 name="event_indicator.flame_out" valueReference="100003" description="event indicator 3 of 16: while the motor may burn: propellant left (1 when it does not apply)" causality="local" variability="continuous"/>
@@ -285,6 +315,16 @@
     <Output valueReference="454"/>
     <Output valueReference="455"/>
     <Output valueReference="456"/>
+    <Output valueReference="457"/>
+    <Output valueReference="458"/>
+    <Output valueReference="470"/>
+    <Output valueReference="482"/>
+    <Output valueReference="546"/>
+    <Output valueReference="547"/>
+    <Output valueReference="548"/>
+    <Output valueReference="560"/>
+    <Output valueReference="572"/>
+    <Output valueReference="636"/>
     <ContinuousStateDerivative valueReference="394"/>
     <ContinuousStateDerivative valueReference="395"/>
     <ContinuousStateDerivative valueReference="396"/>
@@ -343,6 +383,16 @@
     <InitialUnknown valueReference="454"/>
     <InitialUnknown valueReference="455"/>
     <InitialUnknown valueReference="456"/>
+    <InitialUnknown valueReference="457"/>
+    <InitialUnknown valueReference="458"/>
+    <InitialUnknown valueReference="470"/>
+    <InitialUnknown valueReference="482"/>
+    <InitialUnknown valueReference="546"/>
+    <InitialUnknown valueReference="547"/>
+    <InitialUnknown valueReference="548"/>
+    <InitialUnknown valueReference="560"/>
+    <InitialUnknown valueReference="572"/>
+    <InitialUnknown valueReference="636"/>
     <EventIndicator valueReference="100001"/>
     <EventIndicator valueReference="100002"/>
     <EventIndicator valueReference="100003"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{77532db9-5416-5039-e076-afed08d5af7d}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="16">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{23e4309f-85fe-7e80-429f-5386d17e4bbd}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="16">
   <ModelExchange modelIdentifier="Rocket3DOF" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -45,6 +45,12 @@
     </Unit>
     <Unit name="m/N">
       <BaseUnit kg="-1" s="2"/>
+    </Unit>
+    <Unit name="1/N">
+      <BaseUnit kg="-1" m="-1" s="2"/>
+    </Unit>
+    <Unit name="1/m2">
+      <BaseUnit m="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -1465,6 +1471,546 @@
     <ScalarVariable name="apogee_north" valueReference="456" description="distance north of the pad of the highest point so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da0" valueReference="457" description="d g_load_max / d a0 with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da[1]" valueReference="458" description="d g_load_max / d a[1] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da[2]" valueReference="459" description="d g_load_max / d a[2] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da[3]" valueReference="460" description="d g_load_max / d a[3] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da[4]" valueReference="461" description="d g_load_max / d a[4] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da[5]" valueReference="462" description="d g_load_max / d a[5] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da[6]" valueReference="463" description="d g_load_max / d a[6] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da[7]" valueReference="464" description="d g_load_max / d a[7] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da[8]" valueReference="465" description="d g_load_max / d a[8] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da[9]" valueReference="466" description="d g_load_max / d a[9] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da[10]" valueReference="467" description="d g_load_max / d a[10] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da[11]" valueReference="468" description="d g_load_max / d a[11] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_da[12]" valueReference="469" description="d g_load_max / d a[12] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_db[1]" valueReference="470" description="d g_load_max / d b[1] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_db[2]" valueReference="471" description="d g_load_max / d b[2] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_db[3]" valueReference="472" description="d g_load_max / d b[3] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_db[4]" valueReference="473" description="d g_load_max / d b[4] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_db[5]" valueReference="474" description="d g_load_max / d b[5] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_db[6]" valueReference="475" description="d g_load_max / d b[6] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_db[7]" valueReference="476" description="d g_load_max / d b[7] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_db[8]" valueReference="477" description="d g_load_max / d b[8] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_db[9]" valueReference="478" description="d g_load_max / d b[9] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_db[10]" valueReference="479" description="d g_load_max / d b[10] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_db[11]" valueReference="480" description="d g_load_max / d b[11] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_db[12]" valueReference="481" description="d g_load_max / d b[12] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[1]" valueReference="482" description="d g_load_max / d table_F[1] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[2]" valueReference="483" description="d g_load_max / d table_F[2] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[3]" valueReference="484" description="d g_load_max / d table_F[3] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[4]" valueReference="485" description="d g_load_max / d table_F[4] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[5]" valueReference="486" description="d g_load_max / d table_F[5] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[6]" valueReference="487" description="d g_load_max / d table_F[6] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[7]" valueReference="488" description="d g_load_max / d table_F[7] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[8]" valueReference="489" description="d g_load_max / d table_F[8] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[9]" valueReference="490" description="d g_load_max / d table_F[9] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[10]" valueReference="491" description="d g_load_max / d table_F[10] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[11]" valueReference="492" description="d g_load_max / d table_F[11] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[12]" valueReference="493" description="d g_load_max / d table_F[12] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[13]" valueReference="494" description="d g_load_max / d table_F[13] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[14]" valueReference="495" description="d g_load_max / d table_F[14] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[15]" valueReference="496" description="d g_load_max / d table_F[15] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[16]" valueReference="497" description="d g_load_max / d table_F[16] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[17]" valueReference="498" description="d g_load_max / d table_F[17] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[18]" valueReference="499" description="d g_load_max / d table_F[18] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[19]" valueReference="500" description="d g_load_max / d table_F[19] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[20]" valueReference="501" description="d g_load_max / d table_F[20] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[21]" valueReference="502" description="d g_load_max / d table_F[21] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[22]" valueReference="503" description="d g_load_max / d table_F[22] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[23]" valueReference="504" description="d g_load_max / d table_F[23] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[24]" valueReference="505" description="d g_load_max / d table_F[24] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[25]" valueReference="506" description="d g_load_max / d table_F[25] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[26]" valueReference="507" description="d g_load_max / d table_F[26] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[27]" valueReference="508" description="d g_load_max / d table_F[27] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[28]" valueReference="509" description="d g_load_max / d table_F[28] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[29]" valueReference="510" description="d g_load_max / d table_F[29] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[30]" valueReference="511" description="d g_load_max / d table_F[30] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[31]" valueReference="512" description="d g_load_max / d table_F[31] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[32]" valueReference="513" description="d g_load_max / d table_F[32] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[33]" valueReference="514" description="d g_load_max / d table_F[33] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[34]" valueReference="515" description="d g_load_max / d table_F[34] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[35]" valueReference="516" description="d g_load_max / d table_F[35] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[36]" valueReference="517" description="d g_load_max / d table_F[36] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[37]" valueReference="518" description="d g_load_max / d table_F[37] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[38]" valueReference="519" description="d g_load_max / d table_F[38] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[39]" valueReference="520" description="d g_load_max / d table_F[39] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[40]" valueReference="521" description="d g_load_max / d table_F[40] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[41]" valueReference="522" description="d g_load_max / d table_F[41] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[42]" valueReference="523" description="d g_load_max / d table_F[42] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[43]" valueReference="524" description="d g_load_max / d table_F[43] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[44]" valueReference="525" description="d g_load_max / d table_F[44] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[45]" valueReference="526" description="d g_load_max / d table_F[45] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[46]" valueReference="527" description="d g_load_max / d table_F[46] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[47]" valueReference="528" description="d g_load_max / d table_F[47] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[48]" valueReference="529" description="d g_load_max / d table_F[48] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[49]" valueReference="530" description="d g_load_max / d table_F[49] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[50]" valueReference="531" description="d g_load_max / d table_F[50] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[51]" valueReference="532" description="d g_load_max / d table_F[51] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[52]" valueReference="533" description="d g_load_max / d table_F[52] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[53]" valueReference="534" description="d g_load_max / d table_F[53] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[54]" valueReference="535" description="d g_load_max / d table_F[54] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[55]" valueReference="536" description="d g_load_max / d table_F[55] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[56]" valueReference="537" description="d g_load_max / d table_F[56] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[57]" valueReference="538" description="d g_load_max / d table_F[57] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[58]" valueReference="539" description="d g_load_max / d table_F[58] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[59]" valueReference="540" description="d g_load_max / d table_F[59] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[60]" valueReference="541" description="d g_load_max / d table_F[60] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[61]" valueReference="542" description="d g_load_max / d table_F[61] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[62]" valueReference="543" description="d g_load_max / d table_F[62] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[63]" valueReference="544" description="d g_load_max / d table_F[63] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dtable_F[64]" valueReference="545" description="d g_load_max / d table_F[64] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dg_load_max_dCD" valueReference="546" description="d g_load_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da0" valueReference="547" description="d q_max / d a0 with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da[1]" valueReference="548" description="d q_max / d a[1] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da[2]" valueReference="549" description="d q_max / d a[2] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da[3]" valueReference="550" description="d q_max / d a[3] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da[4]" valueReference="551" description="d q_max / d a[4] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da[5]" valueReference="552" description="d q_max / d a[5] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da[6]" valueReference="553" description="d q_max / d a[6] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da[7]" valueReference="554" description="d q_max / d a[7] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da[8]" valueReference="555" description="d q_max / d a[8] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da[9]" valueReference="556" description="d q_max / d a[9] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da[10]" valueReference="557" description="d q_max / d a[10] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da[11]" valueReference="558" description="d q_max / d a[11] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_da[12]" valueReference="559" description="d q_max / d a[12] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_db[1]" valueReference="560" description="d q_max / d b[1] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_db[2]" valueReference="561" description="d q_max / d b[2] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_db[3]" valueReference="562" description="d q_max / d b[3] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_db[4]" valueReference="563" description="d q_max / d b[4] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_db[5]" valueReference="564" description="d q_max / d b[5] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_db[6]" valueReference="565" description="d q_max / d b[6] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_db[7]" valueReference="566" description="d q_max / d b[7] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_db[8]" valueReference="567" description="d q_max / d b[8] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_db[9]" valueReference="568" description="d q_max / d b[9] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_db[10]" valueReference="569" description="d q_max / d b[10] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_db[11]" valueReference="570" description="d q_max / d b[11] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_db[12]" valueReference="571" description="d q_max / d b[12] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[1]" valueReference="572" description="d q_max / d table_F[1] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[2]" valueReference="573" description="d q_max / d table_F[2] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[3]" valueReference="574" description="d q_max / d table_F[3] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[4]" valueReference="575" description="d q_max / d table_F[4] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[5]" valueReference="576" description="d q_max / d table_F[5] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[6]" valueReference="577" description="d q_max / d table_F[6] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[7]" valueReference="578" description="d q_max / d table_F[7] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[8]" valueReference="579" description="d q_max / d table_F[8] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[9]" valueReference="580" description="d q_max / d table_F[9] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[10]" valueReference="581" description="d q_max / d table_F[10] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[11]" valueReference="582" description="d q_max / d table_F[11] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[12]" valueReference="583" description="d q_max / d table_F[12] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[13]" valueReference="584" description="d q_max / d table_F[13] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[14]" valueReference="585" description="d q_max / d table_F[14] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[15]" valueReference="586" description="d q_max / d table_F[15] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[16]" valueReference="587" description="d q_max / d table_F[16] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[17]" valueReference="588" description="d q_max / d table_F[17] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[18]" valueReference="589" description="d q_max / d table_F[18] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[19]" valueReference="590" description="d q_max / d table_F[19] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[20]" valueReference="591" description="d q_max / d table_F[20] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[21]" valueReference="592" description="d q_max / d table_F[21] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[22]" valueReference="593" description="d q_max / d table_F[22] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[23]" valueReference="594" description="d q_max / d table_F[23] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[24]" valueReference="595" description="d q_max / d table_F[24] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[25]" valueReference="596" description="d q_max / d table_F[25] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[26]" valueReference="597" description="d q_max / d table_F[26] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[27]" valueReference="598" description="d q_max / d table_F[27] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[28]" valueReference="599" description="d q_max / d table_F[28] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[29]" valueReference="600" description="d q_max / d table_F[29] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[30]" valueReference="601" description="d q_max / d table_F[30] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[31]" valueReference="602" description="d q_max / d table_F[31] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[32]" valueReference="603" description="d q_max / d table_F[32] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[33]" valueReference="604" description="d q_max / d table_F[33] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[34]" valueReference="605" description="d q_max / d table_F[34] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[35]" valueReference="606" description="d q_max / d table_F[35] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[36]" valueReference="607" description="d q_max / d table_F[36] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[37]" valueReference="608" description="d q_max / d table_F[37] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[38]" valueReference="609" description="d q_max / d table_F[38] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[39]" valueReference="610" description="d q_max / d table_F[39] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[40]" valueReference="611" description="d q_max / d table_F[40] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[41]" valueReference="612" description="d q_max / d table_F[41] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[42]" valueReference="613" description="d q_max / d table_F[42] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[43]" valueReference="614" description="d q_max / d table_F[43] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[44]" valueReference="615" description="d q_max / d table_F[44] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[45]" valueReference="616" description="d q_max / d table_F[45] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[46]" valueReference="617" description="d q_max / d table_F[46] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[47]" valueReference="618" description="d q_max / d table_F[47] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[48]" valueReference="619" description="d q_max / d table_F[48] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[49]" valueReference="620" description="d q_max / d table_F[49] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[50]" valueReference="621" description="d q_max / d table_F[50] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[51]" valueReference="622" description="d q_max / d table_F[51] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[52]" valueReference="623" description="d q_max / d table_F[52] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[53]" valueReference="624" description="d q_max / d table_F[53] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[54]" valueReference="625" description="d q_max / d table_F[54] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[55]" valueReference="626" description="d q_max / d table_F[55] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[56]" valueReference="627" description="d q_max / d table_F[56] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[57]" valueReference="628" description="d q_max / d table_F[57] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[58]" valueReference="629" description="d q_max / d table_F[58] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[59]" valueReference="630" description="d q_max / d table_F[59] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[60]" valueReference="631" description="d q_max / d table_F[60] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[61]" valueReference="632" description="d q_max / d table_F[61] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[62]" valueReference="633" description="d q_max / d table_F[62] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[63]" valueReference="634" description="d q_max / d table_F[63] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dtable_F[64]" valueReference="635" description="d q_max / d table_F[64] with sensitivities on (0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq_max_dCD" valueReference="636" description="d q_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1598,6 +2144,186 @@
       <Unknown index="455"/>
       <Unknown index="456"/>
       <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
+      <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
+      <Unknown index="518"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
+      <Unknown index="524"/>
+      <Unknown index="525"/>
+      <Unknown index="526"/>
+      <Unknown index="527"/>
+      <Unknown index="528"/>
+      <Unknown index="529"/>
+      <Unknown index="530"/>
+      <Unknown index="531"/>
+      <Unknown index="532"/>
+      <Unknown index="533"/>
+      <Unknown index="534"/>
+      <Unknown index="535"/>
+      <Unknown index="536"/>
+      <Unknown index="537"/>
+      <Unknown index="538"/>
+      <Unknown index="539"/>
+      <Unknown index="540"/>
+      <Unknown index="541"/>
+      <Unknown index="542"/>
+      <Unknown index="543"/>
+      <Unknown index="544"/>
+      <Unknown index="545"/>
+      <Unknown index="546"/>
+      <Unknown index="547"/>
+      <Unknown index="548"/>
+      <Unknown index="549"/>
+      <Unknown index="550"/>
+      <Unknown index="551"/>
+      <Unknown index="552"/>
+      <Unknown index="553"/>
+      <Unknown index="554"/>
+      <Unknown index="555"/>
+      <Unknown index="556"/>
+      <Unknown index="557"/>
+      <Unknown index="558"/>
+      <Unknown index="559"/>
+      <Unknown index="560"/>
+      <Unknown index="561"/>
+      <Unknown index="562"/>
+      <Unknown index="563"/>
+      <Unknown index="564"/>
+      <Unknown index="565"/>
+      <Unknown index="566"/>
+      <Unknown index="567"/>
+      <Unknown index="568"/>
+      <Unknown index="569"/>
+      <Unknown index="570"/>
+      <Unknown index="571"/>
+      <Unknown index="572"/>
+      <Unknown index="573"/>
+      <Unknown index="574"/>
+      <Unknown index="575"/>
+      <Unknown index="576"/>
+      <Unknown index="577"/>
+      <Unknown index="578"/>
+      <Unknown index="579"/>
+      <Unknown index="580"/>
+      <Unknown index="581"/>
+      <Unknown index="582"/>
+      <Unknown index="583"/>
+      <Unknown index="584"/>
+      <Unknown index="585"/>
+      <Unknown index="586"/>
+      <Unknown index="587"/>
+      <Unknown index="588"/>
+      <Unknown index="589"/>
+      <Unknown index="590"/>
+      <Unknown index="591"/>
+      <Unknown index="592"/>
+      <Unknown index="593"/>
+      <Unknown index="594"/>
+      <Unknown index="595"/>
+      <Unknown index="596"/>
+      <Unknown index="597"/>
+      <Unknown index="598"/>
+      <Unknown index="599"/>
+      <Unknown index="600"/>
+      <Unknown index="601"/>
+      <Unknown index="602"/>
+      <Unknown index="603"/>
+      <Unknown index="604"/>
+      <Unknown index="605"/>
+      <Unknown index="606"/>
+      <Unknown index="607"/>
+      <Unknown index="608"/>
+      <Unknown index="609"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="613"/>
+      <Unknown index="614"/>
+      <Unknown index="615"/>
+      <Unknown index="616"/>
+      <Unknown index="617"/>
+      <Unknown index="618"/>
+      <Unknown index="619"/>
+      <Unknown index="620"/>
+      <Unknown index="621"/>
+      <Unknown index="622"/>
+      <Unknown index="623"/>
+      <Unknown index="624"/>
+      <Unknown index="625"/>
+      <Unknown index="626"/>
+      <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
     </Outputs>
     <Derivatives>
       <Unknown index="436"/>
@@ -1748,6 +2474,186 @@
       <Unknown index="455"/>
       <Unknown index="456"/>
       <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
+      <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
+      <Unknown index="518"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
+      <Unknown index="524"/>
+      <Unknown index="525"/>
+      <Unknown index="526"/>
+      <Unknown index="527"/>
+      <Unknown index="528"/>
+      <Unknown index="529"/>
+      <Unknown index="530"/>
+      <Unknown index="531"/>
+      <Unknown index="532"/>
+      <Unknown index="533"/>
+      <Unknown index="534"/>
+      <Unknown index="535"/>
+      <Unknown index="536"/>
+      <Unknown index="537"/>
+      <Unknown index="538"/>
+      <Unknown index="539"/>
+      <Unknown index="540"/>
+      <Unknown index="541"/>
+      <Unknown index="542"/>
+      <Unknown index="543"/>
+      <Unknown index="544"/>
+      <Unknown index="545"/>
+      <Unknown index="546"/>
+      <Unknown index="547"/>
+      <Unknown index="548"/>
+      <Unknown index="549"/>
+      <Unknown index="550"/>
+      <Unknown index="551"/>
+      <Unknown index="552"/>
+      <Unknown index="553"/>
+      <Unknown index="554"/>
+      <Unknown index="555"/>
+      <Unknown index="556"/>
+      <Unknown index="557"/>
+      <Unknown index="558"/>
+      <Unknown index="559"/>
+      <Unknown index="560"/>
+      <Unknown index="561"/>
+      <Unknown index="562"/>
+      <Unknown index="563"/>
+      <Unknown index="564"/>
+      <Unknown index="565"/>
+      <Unknown index="566"/>
+      <Unknown index="567"/>
+      <Unknown index="568"/>
+      <Unknown index="569"/>
+      <Unknown index="570"/>
+      <Unknown index="571"/>
+      <Unknown index="572"/>
+      <Unknown index="573"/>
+      <Unknown index="574"/>
+      <Unknown index="575"/>
+      <Unknown index="576"/>
+      <Unknown index="577"/>
+      <Unknown index="578"/>
+      <Unknown index="579"/>
+      <Unknown index="580"/>
+      <Unknown index="581"/>
+      <Unknown index="582"/>
+      <Unknown index="583"/>
+      <Unknown index="584"/>
+      <Unknown index="585"/>
+      <Unknown index="586"/>
+      <Unknown index="587"/>
+      <Unknown index="588"/>
+      <Unknown index="589"/>
+      <Unknown index="590"/>
+      <Unknown index="591"/>
+      <Unknown index="592"/>
+      <Unknown index="593"/>
+      <Unknown index="594"/>
+      <Unknown index="595"/>
+      <Unknown index="596"/>
+      <Unknown index="597"/>
+      <Unknown index="598"/>
+      <Unknown index="599"/>
+      <Unknown index="600"/>
+      <Unknown index="601"/>
+      <Unknown index="602"/>
+      <Unknown index="603"/>
+      <Unknown index="604"/>
+      <Unknown index="605"/>
+      <Unknown index="606"/>
+      <Unknown index="607"/>
+      <Unknown index="608"/>
+      <Unknown index="609"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="613"/>
+      <Unknown index="614"/>
+      <Unknown index="615"/>
+      <Unknown index="616"/>
+      <Unknown index="617"/>
+      <Unknown index="618"/>
+      <Unknown index="619"/>
+      <Unknown index="620"/>
+      <Unknown index="621"/>
+      <Unknown index="622"/>
+      <Unknown index="623"/>
+      <Unknown index="624"/>
+      <Unknown index="625"/>
+      <Unknown index="626"/>
+      <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

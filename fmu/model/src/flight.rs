@@ -15,7 +15,7 @@ use crate::params::{
 use crate::peaks::{self, Peaks};
 use crate::recovery::Chutes;
 use crate::tangent::{self, Tangent, LANES};
-use crate::{aero, piecewise, thrust, wind};
+use crate::{aero, maxima, piecewise, thrust, wind};
 
 /// The largest step the integrator may take, s. The coast is smooth; this only keeps an
 /// event function from changing sign twice inside one step.
@@ -171,8 +171,10 @@ pub struct Outputs {
     /// Time of ground contact and the speed then; 0 before.
     pub t_impact: f64,
     pub v_impact: f64,
-    /// dh_max/dp, with `sensitivities` on (zero otherwise).
+    /// dh_max/dp, dq_max/dp and dg_load_max/dp, with `sensitivities` on (zero otherwise).
     pub dh_max: tangent::Gradient,
+    pub dq_max: tangent::Gradient,
+    pub dg_load_max: tangent::Gradient,
     /// The state's time derivatives (`hybrid::STATE_NAMES`); zero once the flight has ended.
     pub der: State,
 }
@@ -558,7 +560,12 @@ impl Flight {
                     continue;
                 }
                 // The values at the step's start; after an event, on its far side.
-                self.peaks.note(start);
+                let new = self.peaks.note(start);
+                if p.sensitivities && (new[0] || new[2]) {
+                    let (t, y, s) = (self.t, self.y, self.tangent.s);
+                    let f = k1_forces.expect("k1 is evaluated");
+                    self.take_maxima(p, &mode, t, &y, &f, &s, [new[0], new[2]]);
+                }
             } else if self.resync_cd(p, start[1]) {
                 k1_valid = false;
                 continue;
@@ -635,16 +642,19 @@ impl Flight {
                 let s_event = integrator::step(&mut f, self.t, &self.y, &k1, h_event, &tol);
                 self.stats.rhs_evaluations += 6;
                 let end = quantities(&s_event.y_new);
-                self.peaks.over_step(p, &mode, &s_event, start, end);
                 if let Some(w) = work.as_mut() {
                     let forces = record.borrow().forces;
                     tangent::step(p, &mode, &s_event, &forces, &self.tangent.s, w);
+                }
+                let at = self.peaks.over_step(p, &mode, &s_event, start, end);
+                if let Some(w) = work.as_ref() {
+                    self.maxima_in_step(p, &mode, &s_event, w, at);
                 }
                 self.accept(p, mode, &s_event, self.t + h_event, work.as_ref(), log)?;
                 self.apply(p, event, log);
                 self.controller.forget();
                 if p.sensitivities {
-                    self.jump(p, mode, event, &s_event.k_new, &setup);
+                    self.jump(p, mode, event, &s_event.k_new, &setup, at);
                 }
                 k1_valid = false;
             } else {
@@ -657,7 +667,10 @@ impl Flight {
                 } else {
                     sens_limit(self.controller.accepted(h, s.error, rejected), rejected)
                 };
-                self.peaks.over_step(p, &mode, &s, start, end);
+                let at = self.peaks.over_step(p, &mode, &s, start, end);
+                if let Some(w) = work.as_ref() {
+                    self.maxima_in_step(p, &mode, &s, w, at);
+                }
                 start = end;
                 let t_new = if to_limit { t_limit } else { self.t + h };
                 self.accept(p, mode, &s, t_new, work.as_ref(), log)?;
@@ -747,7 +760,15 @@ impl Flight {
     /// parameters: S += (f- - f+) dtau/dp, where dtau/dp = -(dg/dy S + dg/dp) / (dg/dt)
     /// for the event function g (see `first_event`) and f- (`before`) is the right-hand side
     /// at the event in the mode before it (`mode`).
-    fn jump(&mut self, p: &Params, mode: Mode, event: Event, before: &State, setup: &Setup) {
+    fn jump(
+        &mut self,
+        p: &Params,
+        mode: Mode,
+        event: Event,
+        before: &State,
+        setup: &Setup,
+        maxima_at: [Option<f64>; 3],
+    ) {
         let harmonics = setup.harmonics;
         use tangent::{ROW_M, ROW_VZ, ROW_X, ROW_Z};
         let s = &self.tangent.s;
@@ -797,6 +818,76 @@ impl Flight {
         dynamics::rhs(p, self.mode_with(p, setup), self.t, &self.y, &mut after);
         let dtau: [f64; LANES] = std::array::from_fn(|l| -dg[l] / rate);
         tangent::jump(&mut self.tangent.s, before, &after, &dtau);
+        // A maximum at the event (the end of the step to it, in the mode before it) moves
+        // with its time: dQ/dt(tau-) dtau/dp more (`maxima.rs`).
+        let (at_q, at_g) = (maxima_at[0] == Some(1.0), maxima_at[2] == Some(1.0));
+        if at_q || at_g {
+            let f = dynamics::forces(p, mode, self.t, &self.y);
+            let df = if mode.thrust_on && f.command >= 0.0 {
+                p.thrust_scale * thrust::rate(p, self.t, harmonics)
+            } else {
+                0.0
+            };
+            let (q_rate, g_rate) = maxima::Point::new(p, &mode, &self.y, &f).rates(before, df);
+            for l in 0..LANES {
+                if at_q {
+                    self.tangent.q_max[l] += q_rate * dtau[l];
+                }
+                if at_g {
+                    self.tangent.g_load_max[l] += g_rate * dtau[l];
+                }
+            }
+        }
+    }
+
+    /// The derivatives of the new maxima of q and the g-load (`which`) at time `t` in state
+    /// `y` with forces `f` and sensitivities `s`.
+    #[allow(clippy::too_many_arguments)]
+    fn take_maxima(
+        &mut self,
+        p: &Params,
+        mode: &Mode,
+        t: f64,
+        y: &State,
+        f: &Forces,
+        s: &tangent::Lanes,
+        which: [bool; 2],
+    ) {
+        let (q, g) = maxima::Point::new(p, mode, y, f).gradients(t, s);
+        if which[0] {
+            self.tangent.q_max = q;
+        }
+        if which[1] {
+            self.tangent.g_load_max = g;
+        }
+    }
+
+    /// The derivatives of the maxima that the step `s` just taken (from the current state,
+    /// its sensitivities through `w`) raised, at the fractions `at` of it (`Peaks::over_step`).
+    fn maxima_in_step(
+        &mut self,
+        p: &Params,
+        mode: &Mode,
+        s: &Step<N>,
+        w: &tangent::Work,
+        at: [Option<f64>; 3],
+    ) {
+        let (q, g) = (at[0], at[2]);
+        let points = match (q, g) {
+            (Some(a), Some(b)) if a == b => [q, None],
+            _ => [q, g],
+        };
+        for theta in points.into_iter().flatten() {
+            let which = [q == Some(theta), g == Some(theta)];
+            let y = s.at(theta);
+            let f = dynamics::forces(p, *mode, s.t + theta * s.h, &y);
+            let sens = if theta == 1.0 {
+                *w.end()
+            } else {
+                tangent::rows_at(p, s, &self.tangent.s, theta, w, &maxima::ROWS)
+            };
+            self.take_maxima(p, mode, s.t + theta * s.h, &y, &f, &sens, which);
+        }
     }
 
     /// The earliest state event inside the step, as a fraction of the step: the crossings of
@@ -1067,7 +1158,10 @@ impl Flight {
         for (chunk, row) in tangent.chunks_mut(LANES).zip(&self.tangent.s) {
             chunk.copy_from_slice(row);
         }
-        tangent[tangent::ROWS * LANES..].copy_from_slice(&self.tangent.h_max);
+        let r = tangent::ROWS * LANES;
+        tangent[r..r + LANES].copy_from_slice(&self.tangent.h_max);
+        tangent[r + LANES..r + 2 * LANES].copy_from_slice(&self.tangent.q_max);
+        tangent[r + 2 * LANES..].copy_from_slice(&self.tangent.g_load_max);
         w
     }
 
@@ -1130,6 +1224,8 @@ impl Flight {
                 Tangent {
                     s: std::array::from_fn(lanes),
                     h_max: lanes(tangent::ROWS),
+                    q_max: lanes(tangent::ROWS + 1),
+                    g_load_max: lanes(tangent::ROWS + 2),
                 }
             },
         };
@@ -1202,7 +1298,9 @@ impl Flight {
             landed: self.landed,
             t_impact: self.t_impact,
             v_impact: self.v_impact,
-            dh_max: tangent::Gradient::of(p, &self.tangent),
+            dh_max: tangent::Gradient::of(p, &self.tangent.h_max),
+            dq_max: tangent::Gradient::of(p, &self.tangent.q_max),
+            dg_load_max: tangent::Gradient::of(p, &self.tangent.g_load_max),
             der: dy,
         }
         .at_rest_if(self.landed && p.after_impact == AfterImpact::Rest)
@@ -1222,8 +1320,9 @@ impl Flight {
     }
 }
 
-/// Words of the sensitivities in [`Flight::to_words`]: S and dh_max/dp.
-const TANGENT_WORDS: usize = (tangent::ROWS + 1) * LANES;
+/// Words of the sensitivities in [`Flight::to_words`]: S, dh_max/dp, dq_max/dp and
+/// dg_load_max/dp.
+const TANGENT_WORDS: usize = (tangent::ROWS + 3) * LANES;
 
 /// A root of `g` on [0, 1], where g(0) = g0 and g(1) = g1 have opposite signs, by the
 /// Illinois variant of regula falsi. Returns the end of the final bracket on the far side of

@@ -25,6 +25,7 @@ pub mod flight;
 pub mod hybrid;
 pub mod integrator;
 pub mod linearization;
+mod maxima;
 pub mod params;
 pub mod peaks;
 pub mod piecewise;

@@ -52,19 +52,21 @@ pub struct Linearization {
 
 /// Derivatives of the drag and lift magnitudes.
 #[derive(Clone, Copy, Debug, Default)]
-struct AirForceSlopes {
+pub(crate) struct AirForceSlopes {
     /// dD/dV, dD/dz (at fixed air-relative velocity), dD/dCD.
-    d_v: f64,
-    d_z: f64,
-    d_cd: f64,
-    l_v: f64,
-    l_z: f64,
+    pub d_v: f64,
+    pub d_z: f64,
+    pub d_cd: f64,
+    pub l_v: f64,
+    pub l_z: f64,
     /// The wind's slope dw/dz, along and across the launch plane.
-    wind: f64,
-    wind_y: f64,
+    pub wind: f64,
+    pub wind_y: f64,
+    /// d ln(rho) / dz.
+    pub dln_rho: f64,
 }
 
-fn air_force_slopes(p: &Params, mode: &Mode, f: &Forces, z: f64) -> AirForceSlopes {
+pub(crate) fn air_force_slopes(p: &Params, mode: &Mode, f: &Forces, z: f64) -> AirForceSlopes {
     let v = f.airspeed;
     let (dln_t_dh, dln_rho_dh) = atmosphere::log_slopes_in_layer(&f.air, mode.layer);
     let dh_dz = if p.geopotential {
@@ -123,6 +125,7 @@ fn air_force_slopes(p: &Params, mode: &Mode, f: &Forces, z: f64) -> AirForceSlop
         l_z: f.lift * dln_rho,
         wind,
         wind_y,
+        dln_rho,
     }
 }
 

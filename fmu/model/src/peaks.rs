@@ -28,6 +28,11 @@ use crate::params::Params;
 /// Golden-section probes per refined step: the bracket shrinks to 0.618^30 = 5e-7 of the
 /// step, so the located maximum is within (5e-7 h)^2 |Q''| / 2 of the true one.
 const REFINE_PROBES: usize = 30;
+/// With sensitivities, the maximum's time to 0.618^60 = 3e-13 of the step: its derivatives
+/// are taken there, and the derivative of a harmonic's lane turns with the harmonic's
+/// frequency, so a time 5e-7 of the step off moved dg_load_max/da[6] by 1e-5 of itself
+/// (a headwind flight whose g-load peaks inside the burn, tests/sensitivities.rs).
+const REFINE_PROBES_SENSITIVITIES: usize = 60;
 
 /// The quantities whose maxima are kept: q (Pa), Mach number, g-load.
 pub type Quantities = [f64; 3];
@@ -54,13 +59,19 @@ impl Peaks {
     /// Take the values at one point. A value that overflows (q of a speed near 1e154 m/s,
     /// reachable from a hostile saved state) saturates at the largest finite number, so the
     /// maxima stay finite, as a saved state requires; NaN is ignored (`f64::max`).
-    pub fn note(&mut self, v: Quantities) {
+    /// Returns which of them are new maxima.
+    pub fn note(&mut self, v: Quantities) -> [bool; 3] {
+        let before = self.as_array();
         self.q_max = self.q_max.max(v[0].min(f64::MAX));
         self.mach_max = self.mach_max.max(v[1].min(f64::MAX));
         self.g_load_max = self.g_load_max.max(v[2].min(f64::MAX));
+        let after = self.as_array();
+        std::array::from_fn(|i| after[i] > before[i])
     }
 
-    /// Take an accepted step whose ends have the values `start` and `end`.
+    /// Take an accepted step whose ends have the values `start` and `end`. Returns, for each
+    /// quantity whose maximum the step raised, where in the step (a fraction of it) the new
+    /// maximum lies.
     pub fn over_step(
         &mut self,
         p: &Params,
@@ -68,29 +79,44 @@ impl Peaks {
         s: &Step<N>,
         start: Quantities,
         end: Quantities,
-    ) {
+    ) -> [Option<f64>; 3] {
+        let mut at_theta = [None; 3];
         if mode.phase == Phase::Ended {
-            return;
+            return at_theta;
         }
         let at = |theta: f64| {
             let y = s.at(theta);
             let f = dynamics::forces(p, *mode, s.t + theta * s.h, &y);
             quantities(mode, &f, &y)
         };
+        let mut note = |peaks: &mut Self, v: Quantities, theta: f64| {
+            for (i, new) in peaks.note(v).into_iter().enumerate() {
+                if new {
+                    at_theta[i] = Some(theta);
+                }
+            }
+        };
         let mid = at(0.5);
-        self.note(start);
-        self.note(mid);
-        self.note(end);
+        note(self, start, 0.0);
+        note(self, mid, 0.5);
+        note(self, end, 1.0);
         for i in 0..3 {
             // P(theta) = q0 + b theta + c theta^2 through the three values.
             let (q0, qm, q1) = (start[i], mid[i], end[i]);
             let c = 2.0 * (q0 - 2.0 * qm + q1);
             let b = -3.0 * q0 + 4.0 * qm - q1;
-            // Concave, with its vertex inside the step (NaN fails both tests).
+            // Concave, with its vertex inside the step (NaN fails both tests). With
+            // sensitivities also a vertex just beyond an end: a peak that close to the end
+            // is then located (at the end, or inside the step), where otherwise neither this
+            // step nor the next would search it, and the maximum's derivatives would be
+            // taken at a sample a little off the peak (the headwind flight of
+            // tests/sensitivities.rs: dg_load_max/da[6] 1e-5 of itself off).
             let vertex = -b / (2.0 * c);
-            if c >= 0.0 || c.is_nan() || !(vertex > 0.0 && vertex < 1.0) {
+            let reach = if p.sensitivities { 0.25 } else { 0.0 };
+            if c >= 0.0 || c.is_nan() || !(vertex > -reach && vertex < 1.0 + reach) {
                 continue;
             }
+            let vertex = vertex.clamp(0.0, 1.0);
             if q0 + b * vertex + c * vertex * vertex <= self.as_array()[i] {
                 continue;
             }
@@ -99,21 +125,27 @@ impl Peaks {
             let (mut a, mut bb) = (0.0, 1.0);
             let (mut x1, mut x2) = (bb - r * (bb - a), a + r * (bb - a));
             let (mut v1, mut v2) = (at(x1), at(x2));
-            self.note(v1);
-            self.note(v2);
-            for _ in 2..REFINE_PROBES {
+            note(self, v1, x1);
+            note(self, v2, x2);
+            let probes = if p.sensitivities {
+                REFINE_PROBES_SENSITIVITIES
+            } else {
+                REFINE_PROBES
+            };
+            for _ in 2..probes {
                 if v1[i] > v2[i] {
                     (bb, x2, v2) = (x2, x1, v1);
                     x1 = bb - r * (bb - a);
                     v1 = at(x1);
-                    self.note(v1);
+                    note(self, v1, x1);
                 } else {
                     (a, x1, v1) = (x1, x2, v2);
                     x2 = a + r * (bb - a);
                     v2 = at(x2);
-                    self.note(v2);
+                    note(self, v2, x2);
                 }
             }
         }
+        at_theta
     }
 }

@@ -65,6 +65,8 @@ pub struct Work {
     /// on, S's mass row is all in G and the stages need not combine it.
     start_mass_zero: bool,
     last_mass_zero: bool,
+    /// The last step took the crossrange velocity's row (`Mode::cross`).
+    cross: bool,
 }
 
 /// The part of the thrust lanes' forcing integrated in closed form over the current step.
@@ -174,6 +176,7 @@ impl Work {
             lanes: LANES,
             start_mass_zero: false,
             last_mass_zero: false,
+            cross: false,
         }
     }
 
@@ -240,6 +243,9 @@ pub struct Tangent {
     pub s: Lanes,
     /// d(h_max) / d(lane).
     pub h_max: [f64; LANES],
+    /// d(q_max) / d(lane) and d(g_load_max) / d(lane) (`maxima.rs`).
+    pub q_max: [f64; LANES],
+    pub g_load_max: [f64; LANES],
 }
 
 impl Default for Tangent {
@@ -247,6 +253,8 @@ impl Default for Tangent {
         Self {
             s: [[0.0; LANES]; ROWS],
             h_max: [0.0; LANES],
+            q_max: [0.0; LANES],
+            g_load_max: [0.0; LANES],
         }
     }
 }
@@ -267,16 +275,17 @@ pub struct Gradient {
 }
 
 impl Gradient {
-    /// dh_max/dp by parameter; zero for the parameters the thrust model does not use.
-    pub fn of(p: &Params, t: &Tangent) -> Self {
+    /// The derivatives by parameter of a quantity whose derivatives by lane are `lanes`;
+    /// zero for the parameters the thrust model does not use.
+    pub fn of(p: &Params, lanes_of: &[f64; LANES]) -> Self {
         let mut g = Gradient {
             a0: 0.0,
             a: [0.0; HARMONICS],
             b: [0.0; HARMONICS],
             table_f: [0.0; TABLE_POINTS],
-            cd: t.h_max[CD_LANE],
+            cd: lanes_of[CD_LANE],
         };
-        let thrust = &t.h_max[1..lanes(p)];
+        let thrust = &lanes_of[1..lanes(p)];
         match p.thrust_model {
             ThrustModel::Fourier => {
                 g.a0 = thrust[0];
@@ -536,8 +545,10 @@ fn step_body(
         lanes: lanes_taken,
         start_mass_zero,
         last_mass_zero,
+        cross: cross_taken,
     } = work;
     *lanes_taken = n;
+    *cross_taken = mode.cross;
     let stage = |i: usize, basis: Basis, thrust: &mut [f64; LANES]| {
         let t = step.t + STAGE_TIMES[i] * step.h;
         let y = &step.stages[i];
@@ -714,11 +725,20 @@ fn error_body(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f64 {
         *w = h * e;
     }
     let mut worst = [0.0f64; V];
+    // Out of the launch plane the crossrange velocity's row too, weighted as the velocity's:
+    // the path maxima depend on it (with the planar rows alone a turning crosswind's
+    // dg_load_max/da[9] was 2.7e-5 off at rel_tol 1e-13, tests/sensitivities.rs).
+    let (rows, groups) = if work.cross {
+        ([ROW_Z, ROW_VZ, ROW_VY, ROW_VX], [0, 1, 1, 1])
+    } else {
+        ([ROW_Z, ROW_VZ, ROW_VZ, ROW_VZ], [0, 1, 1, 1])
+    };
+    let taken = if work.cross { 4 } else { 2 };
     for c in 0..n / V {
         // (The lanes innermost, so that they make the vector.)
-        let mut e = [[0.0; V]; 2];
+        let mut e = [[0.0; V]; 4];
         for (j, k) in k.iter().enumerate() {
-            for (e, row) in e.iter_mut().zip([ROW_Z, ROW_VZ]) {
+            for (e, &row) in e.iter_mut().zip(&rows).take(taken) {
                 for i in 0..V {
                     e[i] += w[j] * k[row][c * V + i];
                 }
@@ -727,7 +747,7 @@ fn error_body(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f64 {
         for i in 0..V {
             let l = c * V + i;
             let mut q = 0.0;
-            for (g, e) in e.iter().enumerate() {
+            for (e, &g) in e.iter().zip(&groups).take(taken) {
                 let size = sizes[g][l];
                 let floor = thrust(l) * floors[g] + (1.0 - thrust(l)) * 1e-3 * size;
                 let e = e[i] / (rtol * (size + floor) + f64::MIN_POSITIVE);
@@ -766,12 +786,27 @@ pub fn height_at(
     theta: f64,
     work: &Work,
 ) -> [f64; LANES] {
+    rows_at(p, step, s, theta, work, &[ROW_Z])[ROW_Z]
+}
+
+/// The rows `rows` of S at `t + theta h` inside the step just taken from `s` by [`step`]
+/// (the others zero): the continuous extension of `Step::at`, lane by lane. Only rows the
+/// step took (z, vx, vz always; vy out of the launch plane; m) are right; the x row is not.
+pub fn rows_at(
+    p: &Params,
+    step: &Step<{ dynamics::N }>,
+    s: &Lanes,
+    theta: f64,
+    work: &Work,
+    rows: &[usize],
+) -> Lanes {
     let (k, h, t1) = (&work.k, step.h, 1.0 - theta);
-    // The interpolant is S~'s; S = S~ + G, with G's height row b0_vz Psi (`Forcing`).
+    // The interpolant is S~'s; S = S~ + G (`Forcing`): rows z of b0_vz Psi, vx, vz, vy and m
+    // of b0 Phi.
     let f = &work.forcing;
-    let mut psi = [0.0; LANES];
+    let (mut phi, mut psi) = ([0.0; LANES], [0.0; LANES]);
     if f.on {
-        let (mut basis, mut phi) = ([0.0; LANES], [0.0; LANES]);
+        let mut basis = [0.0; LANES];
         thrust_gradient(p, step.t + theta * h, true, &mut basis);
         let tau = theta * h;
         integrals(
@@ -784,18 +819,29 @@ pub fn height_at(
             &mut psi,
         );
     }
-    let mut out = [0.0; LANES];
-    for (l, out) in out.iter_mut().enumerate().take(lanes(p)) {
-        let y0 = s[ROW_Z][l];
-        let y1 = work.end()[ROW_Z][l] - f.b0[1] * f.psi[l];
-        let dy = y1 - y0;
-        let bspl = h * k[0][ROW_Z][l] - dy;
-        let r4 = dy - h * k[STAGES - 1][ROW_Z][l] - bspl;
-        let r5 = h
-            * (0..STAGES)
-                .map(|j| DENSE_WEIGHTS[j] * k[j][ROW_Z][l])
-                .sum::<f64>();
-        *out = y0 + theta * (dy + t1 * (bspl + theta * (r4 + t1 * r5))) + f.b0[1] * psi[l];
+    let mut out = [[0.0; LANES]; ROWS];
+    for &r in rows {
+        // G's coefficient and basis integral for this row, at theta and at the step's end.
+        let (b, g, g_end) = match r {
+            ROW_Z => (f.b0[1], &psi, &f.psi),
+            ROW_VX => (f.b0[0], &phi, &f.phi),
+            ROW_VZ => (f.b0[1], &phi, &f.phi),
+            ROW_VY => (f.b0[3], &phi, &f.phi),
+            ROW_M => (f.b0[2], &phi, &f.phi),
+            _ => (0.0, &phi, &f.phi),
+        };
+        for l in 0..lanes(p) {
+            let y0 = s[r][l];
+            let y1 = work.end()[r][l] - b * g_end[l];
+            let dy = y1 - y0;
+            let bspl = h * k[0][r][l] - dy;
+            let r4 = dy - h * k[STAGES - 1][r][l] - bspl;
+            let r5 = h
+                * (0..STAGES)
+                    .map(|j| DENSE_WEIGHTS[j] * k[j][r][l])
+                    .sum::<f64>();
+            out[r][l] = y0 + theta * (dy + t1 * (bspl + theta * (r4 + t1 * r5))) + b * g[l];
+        }
     }
     out
 }

@@ -211,6 +211,8 @@ pub const UNITS: &[(&str, [i32; 4])] = &[
     ("rad", [0, 0, 0, 1]),
     ("rad/s", [0, 0, -1, 1]),
     ("m/N", [-1, 0, 2, 0]),
+    ("1/N", [-1, -1, 2, 0]),
+    ("1/m2", [0, -2, 0, 0]),
 ];
 
 /// Display units: (unit, display unit, factor from unit to display unit).
@@ -261,11 +263,13 @@ pub(crate) mod units {
     pub const RAD: Option<&str> = Some("rad");
     pub const MPS: Option<&str> = Some("m/s");
     pub const M_PER_N: Option<&str> = Some("m/N");
+    pub const PER_N: Option<&str> = Some("1/N");
+    pub const PA_PER_N: Option<&str> = Some("1/m2");
     /// Bound of the thrust coefficients, N: far beyond any motor, far below overflow.
     pub const BIG: f64 = 1e9;
 }
 
-use units::{KG, M, MPS, M_PER_N, N, RAD, S};
+use units::{KG, M, MPS, M_PER_N, N, PA_PER_N, PER_N, RAD, S};
 
 use Type::{Boolean, Real};
 
@@ -341,6 +345,16 @@ const OUTPUTS: &[Variable] = &[
     row!(454, "chutes_deployed", 1, Type::Integer, Output, None, Rule::None, output!(chutes_deployed), "number of recovery devices deployed"),
     row!(455, "apogee_east", 1, Real, Output, M, Rule::None, output!(apogee_east), "distance east of the pad of the highest point so far"),
     row!(456, "apogee_north", 1, Real, Output, M, Rule::None, output!(apogee_north), "distance north of the pad of the highest point so far"),
+    row!(457, "dg_load_max_da0", 1, Real, Output, PER_N, Rule::None, output!(dg_load_max.a0), "d g_load_max / d a0 with sensitivities on (0 otherwise)"),
+    row!(458, "dg_load_max_da", HARMONICS, Real, Output, PER_N, Rule::None, output!(dg_load_max.a[]), "d g_load_max / d a[{}] with sensitivities on (0 otherwise)"),
+    row!(470, "dg_load_max_db", HARMONICS, Real, Output, PER_N, Rule::None, output!(dg_load_max.b[]), "d g_load_max / d b[{}] with sensitivities on (0 otherwise)"),
+    row!(482, "dg_load_max_dtable_F", TABLE_POINTS, Real, Output, PER_N, Rule::None, output!(dg_load_max.table_f[]), "d g_load_max / d table_F[{}] with sensitivities on (0 otherwise)"),
+    row!(546, "dg_load_max_dCD", 1, Real, Output, None, Rule::None, output!(dg_load_max.cd), "d g_load_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table)"),
+    row!(547, "dq_max_da0", 1, Real, Output, PA_PER_N, Rule::None, output!(dq_max.a0), "d q_max / d a0 with sensitivities on (0 otherwise)"),
+    row!(548, "dq_max_da", HARMONICS, Real, Output, PA_PER_N, Rule::None, output!(dq_max.a[]), "d q_max / d a[{}] with sensitivities on (0 otherwise)"),
+    row!(560, "dq_max_db", HARMONICS, Real, Output, PA_PER_N, Rule::None, output!(dq_max.b[]), "d q_max / d b[{}] with sensitivities on (0 otherwise)"),
+    row!(572, "dq_max_dtable_F", TABLE_POINTS, Real, Output, PA_PER_N, Rule::None, output!(dq_max.table_f[]), "d q_max / d table_F[{}] with sensitivities on (0 otherwise)"),
+    row!(636, "dq_max_dCD", 1, Real, Output, Some("Pa"), Rule::None, output!(dq_max.cd), "d q_max / d CD with sensitivities on (0 otherwise; 0 with drag_model = mach_table)"),
 ];
 
 /// Index of the first scalar of each row, and (last) the number of scalars.

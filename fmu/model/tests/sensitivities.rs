@@ -18,6 +18,8 @@ use rocket3dof_model::{Flight, Outcome, Params, ThrustModel};
 const RTOL: f64 = 1e-13;
 const FD_RTOL: f64 = 1e-14;
 const FD_STEP: f64 = 4.0;
+/// The path maxima's steps (see `path_maxima_derivatives_match_central_differences`).
+const MAXIMA_STEP: f64 = 0.25;
 
 fn h_max(p: &Params) -> (f64, Flight) {
     fly(p, RTOL)
@@ -56,8 +58,31 @@ fn parameters(p: &Params) -> Vec<Parameter> {
     out
 }
 
-fn output(fl: &Flight, p: &Params, name: &str) -> f64 {
-    let g = fl.outputs(p).dh_max;
+/// The quantity whose derivatives are checked: the apogee, or a path maximum.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Quantity {
+    HMax,
+    QMax,
+    GLoadMax,
+}
+
+impl Quantity {
+    fn of(self, fl: &Flight) -> f64 {
+        match self {
+            Quantity::HMax => fl.h_max,
+            Quantity::QMax => fl.peaks.q_max,
+            Quantity::GLoadMax => fl.peaks.g_load_max,
+        }
+    }
+}
+
+fn output(fl: &Flight, p: &Params, name: &str, quantity: Quantity) -> f64 {
+    let out = fl.outputs(p);
+    let g = match quantity {
+        Quantity::HMax => out.dh_max,
+        Quantity::QMax => out.dq_max,
+        Quantity::GLoadMax => out.dg_load_max,
+    };
     let index = |s: &str| {
         s[s.find('[').unwrap() + 1..s.len() - 1]
             .parse::<usize>()
@@ -81,6 +106,10 @@ fn check(what: &str, p: Params, rel: f64) {
 }
 
 fn check_with_step(what: &str, p: Params, rel: f64, fd_step: f64) {
+    check_quantity(what, p, rel, fd_step, Quantity::HMax)
+}
+
+fn check_quantity(what: &str, p: Params, rel: f64, fd_step: f64, quantity: Quantity) {
     let mut on = p;
     on.sensitivities = true;
     let (h0, fl) = h_max(&on);
@@ -93,18 +122,24 @@ fn check_with_step(what: &str, p: Params, rel: f64, fd_step: f64) {
     let scale = params
         .iter()
         .skip(1)
-        .map(|(n, _, _)| output(&fl, &on, n).abs())
+        .map(|(n, _, _)| output(&fl, &on, n, quantity).abs())
         .fold(0.0, f64::max);
     for (name, field, k) in params {
-        let step = if name == "CD" { 1e-4 } else { fd_step };
+        let mut step = if name == "CD" { 1e-4 } else { fd_step };
+        if quantity != Quantity::HMax && (name.starts_with("a[") || name.starts_with("b[")) {
+            // A peak moves with harmonic k's coefficient at k times the rate: k times
+            // shorter steps keep the difference quotient's curvature the same.
+            let k: f64 = name[2..name.len() - 1].parse().unwrap();
+            step /= k;
+        }
         let fly = |d: f64| {
             let mut q = p;
             *field(&mut q, k) += d;
-            fly(&q, FD_RTOL).0
+            quantity.of(&fly(&q, FD_RTOL).1)
         };
         let central = |d: f64| (fly(d) - fly(-d)) / (2.0 * d);
         let fd = (4.0 * central(step / 2.0) - central(step)) / 3.0;
-        let s = output(&fl, &on, &name);
+        let s = output(&fl, &on, &name, quantity);
         let floor = if name == "CD" { s.abs() } else { 1e-3 * scale };
         if std::env::var("SHOW").is_ok() {
             eprintln!(
@@ -114,7 +149,7 @@ fn check_with_step(what: &str, p: Params, rel: f64, fd_step: f64) {
         }
         assert!(
             (s - fd).abs() <= rel * s.abs().max(floor),
-            "{what}: dh_max/d{name} = {s}, central difference {fd} (relative {:e})",
+            "{what}: d{quantity:?}/d{name} = {s}, central difference {fd} (relative {:e})",
             (s - fd).abs() / s.abs().max(floor)
         );
     }
@@ -308,4 +343,54 @@ fn a_drogue_deployed_before_the_apogee() {
     let (_, fl) = h_max(&p);
     assert!(fl.outputs(&p).t_deploy[0] > 0.0 && fl.outputs(&p).t_deploy[0] < fl.t_h_max);
     check("drogue before the apogee", p, 1e-5);
+}
+
+/// The path maxima's derivatives against central differences, on vehicles where the maximum
+/// lies inside a step (q in the boost), at the burn end (the g-load of a regressive curve,
+/// a fixed time), at a flame-out (a time that moves with the parameters), on a rail with a
+/// table, and out of the launch plane. The steps are small (0.25 N): a maximum has a kink
+/// where another peak overtakes it, and at 4 N the 97 % neutral curve's g-load peak at the
+/// burn end was overtaken by one inside the burn for b[6] (the central difference jumped from
+/// 1.9e-5 at 0.5 to 2 N to 1.4e-5 at 4 N and -6.9e-4 at 8 N; the derivative is 1.853647e-5);
+/// and a peak inside the burn moves with a harmonic's coefficient, so the difference quotient
+/// curves: the headwind's dg_load_max/da[6] is -5.68932e-4, the plain central differences at
+/// 2, 1, 0.5, 0.25, 0.125 N -5.5590e-4, -5.6561e-4, -5.6810e-4, -5.6872e-4, -5.6888e-4.
+#[test]
+fn path_maxima_derivatives_match_central_differences() {
+    let mut cases = vec![
+        ("97 % neutral curve", random_series(0, 0.0, 0), MAXIMA_STEP),
+        ("random series", random_series(2, 400.0, 6), MAXIMA_STEP),
+    ];
+    let mut table = Params {
+        thrust_model: ThrustModel::Table,
+        table_n: 4,
+        rail_length: 3.0,
+        cd: 0.35,
+        ..Params::default()
+    };
+    table.table_t[..4].copy_from_slice(&[0.0, 0.5, 4.0, 6.16]);
+    table.table_f[..4].copy_from_slice(&[1500.0, 5000.0, 3000.0, 2000.0]);
+    cases.push(("table on a rail", table, MAXIMA_STEP));
+    let flame_out = Params {
+        a0: 1.3 * Params::default().a0,
+        ..random_series(11, 300.0, 4)
+    };
+    cases.push(("early flame-out", flame_out, MAXIMA_STEP));
+    let mut cross = random_series(7, 300.0, 4);
+    cross.rail_length = 5.0;
+    cross.azimuth = 0.6;
+    cross.wind_n = 2;
+    cross.wind_h[..2].copy_from_slice(&[0.0, 5000.0]);
+    cross.wind_speed[..2].copy_from_slice(&[8.0, 30.0]);
+    // A headwind along the launch plane: the g-load peaks inside the burn.
+    let mut headwind = cross;
+    headwind.wind_from[..2].copy_from_slice(&[0.6, 0.6]);
+    cases.push(("headwind", headwind, MAXIMA_STEP));
+    cross.wind_from[..2].copy_from_slice(&[4.4, 5.0]);
+    cases.push(("turning crosswind", cross, MAXIMA_STEP));
+    for (what, p, step) in cases {
+        for quantity in [Quantity::QMax, Quantity::GLoadMax] {
+            check_quantity(what, p, 1e-5, step, quantity);
+        }
+    }
 }
