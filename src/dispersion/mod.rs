@@ -20,6 +20,7 @@
 //! - `stream`: the CSV written as it is flown, and read back to resume.
 
 mod flights;
+pub mod landing;
 mod results;
 mod samples;
 mod stream;
