@@ -10,26 +10,31 @@ use std::path::Path;
 
 use common::{apogee, json, num, ok, scratch};
 
+/// The fields of a CSV line: a field in quotes may hold commas, and "" is a quote.
+fn fields(line: &str) -> Vec<String> {
+    let (mut out, mut field, mut quoted, mut chars) =
+        (Vec::new(), String::new(), false, line.chars().peekable());
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                field.push('"');
+                chars.next();
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => out.push(std::mem::take(&mut field)),
+            (c, _) => field.push(c),
+        }
+    }
+    out.push(field);
+    out
+}
+
 /// The rows of a campaign's CSV: header and fields.
 fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines
-        .map(|l| {
-            // The error column (last) may be quoted and hold commas.
-            let (head, error) = match l.find(",\"") {
-                Some(at) => (&l[..at], l[at + 1..].trim_matches('"').to_string()),
-                None => (l, String::new()),
-            };
-            let mut fields: Vec<String> = head.split(',').map(String::from).collect();
-            if !error.is_empty() {
-                fields.push(error);
-            }
-            fields
-        })
-        .collect();
-    (header, rows)
+    let header = fields(lines.next().unwrap());
+    (header, lines.map(fields).collect())
 }
 
 fn column(header: &[String], rows: &[Vec<String>], name: &str) -> Vec<f64> {
@@ -85,7 +90,12 @@ fn the_statistics_are_those_of_the_csv() {
             "t_impact",
             "g_load_max",
             "q_max",
-            "error"
+            "error",
+            "east",
+            "north",
+            "v_impact",
+            "apogee_east",
+            "apogee_north"
         ]
     );
     assert_eq!(rows.len(), 400);
@@ -183,7 +193,7 @@ fn failing_samples_are_reported_and_the_campaign_goes_on() {
     assert_eq!(num(&j, "failed") as usize, expected_failures);
     let e = header.iter().position(|h| h == "error").unwrap();
     for (row, m) in rows.iter().zip(&fuel) {
-        let failed = row.len() > e && !row[e].is_empty();
+        let failed = !row[e].is_empty();
         assert_eq!(failed, *m >= 34.68, "m_fuel {m}: {row:?}");
         if failed {
             assert!(row[e].contains("m_fuel"), "the FMU's reason: {:?}", row[e]);
@@ -273,7 +283,7 @@ fn an_interrupted_campaign_resumes_to_the_rows_of_one_flown_at_once() {
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(text.ends_with('\n'), "no half-written line");
     let (header, rows) = read_csv(&csv);
-    assert_eq!(header.len(), 1 + 4 + 7);
+    assert_eq!(header.len(), 1 + 4 + 12);
     assert!(
         !rows.is_empty() && rows.len() < 60000,
         "{} rows",
@@ -282,7 +292,7 @@ fn an_interrupted_campaign_resumes_to_the_rows_of_one_flown_at_once() {
     for (k, row) in rows.iter().enumerate() {
         assert_eq!(row[0], (k + 1).to_string());
         assert_eq!(row.len(), header.len(), "row {}: {row:?}", k + 1);
-        let (results, error) = (&row[5..11], &row[11]);
+        let (error, results) = (&row[11], [&row[5..11], &row[12..]].concat());
         if error.is_empty() {
             assert!(results.iter().all(|x| x.parse::<f64>().is_ok()), "{row:?}");
         } else {

@@ -152,7 +152,7 @@ pub fn campaign(
         crate::output::create_dir(dir)?;
     }
     let header = csv_header(source.names());
-    let mut tally = Tally::default();
+    let mut tally = Tally::for_samples(source.len());
     let (resumed, mut writer) = if plan.resume && files.csv.exists() {
         let prefix = stream::read_prefix(&files.csv, &header, &source, seed, &mut tally)?;
         if let Some(last) = &prefix.last {

@@ -5,11 +5,13 @@ use std::path::Path;
 use crate::stats::{summarize, Summary};
 
 use super::flights::{Flown, Outcome};
+use super::landing::{zone, Zone};
 use super::samples::{Dispersed, Spread};
 
 /// The columns a campaign's CSV holds besides `sample` and the parameters: re-flying a
-/// campaign's own CSV ignores them.
-pub const RESULT_COLUMNS: [&str; 7] = [
+/// campaign's own CSV ignores them. The landing point, the impact speed and the apogee's
+/// point came after `error`, appended so that the earlier columns keep their places.
+pub const RESULT_COLUMNS: [&str; 12] = [
     "h_max",
     "t_apogee",
     "r_impact",
@@ -17,7 +19,51 @@ pub const RESULT_COLUMNS: [&str; 7] = [
     "g_load_max",
     "q_max",
     "error",
+    "east",
+    "north",
+    "v_impact",
+    "apogee_east",
+    "apogee_north",
 ];
+
+/// Where `error` is among [`RESULT_COLUMNS`].
+pub const ERROR_COLUMN: usize = 6;
+
+impl Outcome {
+    /// The numbers of [`RESULT_COLUMNS`] but `error`, in their order.
+    pub fn numbers(&self) -> [f64; 11] {
+        [
+            self.h_max,
+            self.t_apogee,
+            self.r_impact,
+            self.t_impact,
+            self.g_load_max,
+            self.q_max,
+            self.east,
+            self.north,
+            self.v_impact,
+            self.apogee_east,
+            self.apogee_north,
+        ]
+    }
+
+    /// The outcome of [`Outcome::numbers`].
+    pub fn from_numbers(x: [f64; 11]) -> Self {
+        Self {
+            h_max: x[0],
+            t_apogee: x[1],
+            r_impact: x[2],
+            t_impact: x[3],
+            g_load_max: x[4],
+            q_max: x[5],
+            east: x[6],
+            north: x[7],
+            v_impact: x[8],
+            apogee_east: x[9],
+            apogee_north: x[10],
+        }
+    }
+}
 
 /// The campaign's CSV: `sample`, the parameters by name, then [`RESULT_COLUMNS`]; a failed
 /// sample has empty results and the FMU's reason in `error`. Numbers are written in Rust's
@@ -62,42 +108,48 @@ pub fn csv_row(f: &Flown, out: &mut String) {
     csv_sample(f.sample, &f.values, out);
     match &f.result {
         Ok(o) => {
-            for v in [
-                o.h_max,
-                o.t_apogee,
-                o.r_impact,
-                o.t_impact,
-                o.g_load_max,
-                o.q_max,
-            ] {
+            let x = o.numbers();
+            for (k, v) in x.iter().enumerate() {
+                if k == ERROR_COLUMN {
+                    out.push(','); // no error
+                }
+                if k > 0 {
+                    out.push(',');
+                }
                 out.push_str(&v.to_string());
-                out.push(',');
             }
         }
         Err(e) => {
-            out.push_str(",,,,,,");
+            out.push_str(&",".repeat(ERROR_COLUMN));
             out.push_str(&crate::output::csv_field(&reason(e)));
+            out.push_str(&",".repeat(RESULT_COLUMNS.len() - 1 - ERROR_COLUMN));
         }
     }
     out.push('\n');
 }
 
 /// What the statistics, the JSON and the plots need of a campaign, gathered row by row as
-/// the rows are written: the counts, the first failures, and two f64 columns, `h_max` and
-/// `r_impact` of the samples that flew.
+/// the rows are written: the counts, the first failures, and seven f64 columns of the
+/// samples that flew: `h_max`, `r_impact`, `v_impact`, the landing point and the apogee's.
 ///
-/// The percentiles need every value, and these two columns are all they need: 16 bytes a
-/// sample (32 MB for two million), against the hundreds of bytes of a row. Keeping them
-/// rather than reading them back from the CSV at the end costs no second pass over a file
-/// of hundreds of MB, and the values are the very f64 written (Rust's shortest form reads
-/// back to the same f64, which is also why a resumed campaign, whose first rows are read
-/// from its CSV, has the same statistics as one flown at once).
+/// The percentiles, the radii and the shares inside the ellipses need every value, and
+/// these columns are all they need: 56 bytes a sample (112 MB for two million, reserved
+/// once: [`Tally::for_samples`]), against the 250 bytes of a row. Keeping them rather than
+/// reading them back from the CSV at the end costs no second pass over a file of hundreds
+/// of MB, and the values are the very f64 written (Rust's shortest form reads back to the
+/// same f64, which is also why a resumed campaign, whose first rows are read from its CSV,
+/// has the same statistics as one flown at once).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Tally {
     pub samples: usize,
     pub failed: usize,
     pub h_max: Vec<f64>,
     pub r_impact: Vec<f64>,
+    pub v_impact: Vec<f64>,
+    /// Landing points (east, north), m.
+    pub landing: Vec<(f64, f64)>,
+    /// The apogees' points (east, north), m.
+    pub apogee: Vec<(f64, f64)>,
     /// The first [`FAILURES_KEPT`] failures: sample and reason.
     pub failures: Vec<(u64, String)>,
 }
@@ -106,17 +158,33 @@ pub struct Tally {
 pub const FAILURES_KEPT: usize = 20;
 
 impl Tally {
+    /// An empty tally with room for `n` flights: the columns never grow by doubling (which
+    /// would hold up to twice their size, and both copies while one grows).
+    pub fn for_samples(n: usize) -> Self {
+        Self {
+            h_max: Vec::with_capacity(n),
+            r_impact: Vec::with_capacity(n),
+            v_impact: Vec::with_capacity(n),
+            landing: Vec::with_capacity(n),
+            apogee: Vec::with_capacity(n),
+            ..Self::default()
+        }
+    }
+
     pub fn add(&mut self, f: &Flown) {
         match &f.result {
-            Ok(o) => self.add_flight(o.h_max, o.r_impact),
+            Ok(o) => self.add_flight(o),
             Err(e) => self.add_failure(f.sample, &reason(e)),
         }
     }
 
-    pub fn add_flight(&mut self, h_max: f64, r_impact: f64) {
+    pub fn add_flight(&mut self, o: &Outcome) {
         self.samples += 1;
-        self.h_max.push(h_max);
-        self.r_impact.push(r_impact);
+        self.h_max.push(o.h_max);
+        self.r_impact.push(o.r_impact);
+        self.v_impact.push(o.v_impact);
+        self.landing.push((o.east, o.north));
+        self.apogee.push((o.apogee_east, o.apogee_north));
     }
 
     pub fn add_failure(&mut self, sample: u64, reason: &str) {
@@ -134,6 +202,10 @@ pub struct Report {
     pub failed: usize,
     pub h_max: Option<Summary>,
     pub r_impact: Option<Summary>,
+    pub v_impact: Option<Summary>,
+    /// Where the samples land, and where their apogees are.
+    pub landing: Option<Zone>,
+    pub apogee_point: Option<Zone>,
 }
 
 pub fn report(tally: &Tally) -> Report {
@@ -142,6 +214,9 @@ pub fn report(tally: &Tally) -> Report {
         failed: tally.failed,
         h_max: summarize(tally.h_max.iter().copied()),
         r_impact: summarize(tally.r_impact.iter().copied()),
+        v_impact: summarize(tally.v_impact.iter().copied()),
+        landing: zone(&tally.landing),
+        apogee_point: zone(&tally.apogee),
     }
 }
 
@@ -165,9 +240,10 @@ impl Run {
 }
 
 /// The JSON of a campaign: `samples`, `seed`, `wall_s`, `flights_per_s`, `failed`, the
-/// statistics of `h_max` and `r_impact`, the nominal flight, the first failures' reasons,
-/// and `resumed`, the samples read back from an interrupted run's CSV (`wall_s` and
-/// `flights_per_s` are this run's).
+/// statistics of `h_max`, `r_impact` and `v_impact`, the `landing` zone and the
+/// `apogee_point` zone, the nominal flight, the first failures' reasons, and `resumed`, the
+/// samples read back from an interrupted run's CSV (`wall_s` and `flights_per_s` are this
+/// run's).
 pub fn json(
     r: &Report,
     seed: Option<u64>,
@@ -177,6 +253,7 @@ pub fn json(
     tally: &Tally,
 ) -> serde_json::Value {
     let summary = |s: &Option<Summary>| s.map_or(serde_json::Value::Null, |s| s.json());
+    let zone = |z: &Option<Zone>| z.as_ref().map_or(serde_json::Value::Null, Zone::json);
     let failures: Vec<serde_json::Value> = tally
         .failures
         .iter()
@@ -198,9 +275,14 @@ pub fn json(
         "failed": r.failed,
         "h_max": summary(&r.h_max),
         "r_impact": summary(&r.r_impact),
+        "v_impact": summary(&r.v_impact),
+        "landing": zone(&r.landing),
+        "apogee_point": zone(&r.apogee_point),
         "nominal": {
             "h_max": nominal.h_max, "r_impact": nominal.r_impact, "t_impact": nominal.t_impact,
             "g_load_max": nominal.g_load_max, "q_max": nominal.q_max,
+            "east": nominal.east, "north": nominal.north, "v_impact": nominal.v_impact,
+            "apogee_east": nominal.apogee_east, "apogee_north": nominal.apogee_north,
         },
         "parameters": parameters,
         "failures": failures,
@@ -250,6 +332,11 @@ mod tests {
                     t_impact: 4.0,
                     g_load_max: 5.0,
                     q_max: 6.0,
+                    east: -7.5,
+                    north: 8.0,
+                    v_impact: 9.0,
+                    apogee_east: -1.0,
+                    apogee_north: 2.5,
                 }),
             },
             Flown {
@@ -262,12 +349,13 @@ mod tests {
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(
             lines[0],
-            "sample,CD,h_max,t_apogee,r_impact,t_impact,g_load_max,q_max,error"
+            "sample,CD,h_max,t_apogee,r_impact,t_impact,g_load_max,q_max,error,east,north,\
+             v_impact,apogee_east,apogee_north"
         );
-        assert_eq!(lines[1], "1,0.25,1,2,3,4,5,6,");
+        assert_eq!(lines[1], "1,0.25,1,2,3,4,5,6,,-7.5,8,9,-1,2.5");
         assert_eq!(
             lines[2],
-            "2,0.1,,,,,,,\"m_fuel = 40 kg must be less than m0, really\""
+            "2,0.1,,,,,,,\"m_fuel = 40 kg must be less than m0, really\",,,,,"
         );
         let mut tally = Tally::default();
         flown.iter().for_each(|f| tally.add(f));

@@ -7,8 +7,8 @@ use std::io::{BufRead, BufReader, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use super::flights::Flown;
-use super::results::{csv_row, csv_sample, Tally, RESULT_COLUMNS};
+use super::flights::{Flown, Outcome};
+use super::results::{csv_row, csv_sample, Tally, ERROR_COLUMN, RESULT_COLUMNS};
 use super::samples::Source;
 
 /// The rows held before they go to the file: at most this many bytes...
@@ -185,13 +185,17 @@ pub fn read_prefix(
                 ),
             );
         };
-        let fields: Vec<&str> = results.splitn(RESULT_COLUMNS.len(), ',').collect();
         let bad = || format!("{text:?} is not a row of results");
-        if fields.len() != RESULT_COLUMNS.len() {
+        let Some(fields) = split_fields(results).filter(|f| f.len() == RESULT_COLUMNS.len()) else {
             return refuse(at, bad());
-        }
-        let numbers = &fields[..fields.len() - 1];
-        let error = fields[fields.len() - 1];
+        };
+        let error = &fields[ERROR_COLUMN];
+        let numbers: Vec<&str> = fields
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| *k != ERROR_COLUMN)
+            .map(|(_, f)| f.as_str())
+            .collect();
         if error.is_empty() {
             let parsed: Vec<f64> = numbers
                 .iter()
@@ -204,10 +208,10 @@ pub fn read_prefix(
                         bad()
                     )
                 })?;
-            // h_max, then t_apogee, r_impact: RESULT_COLUMNS' order.
-            tally.add_flight(parsed[0], parsed[2]);
+            let x: [f64; 11] = parsed.try_into().expect("11 numbers");
+            tally.add_flight(&Outcome::from_numbers(x));
         } else if numbers.iter().all(|f| f.is_empty()) {
-            tally.add_failure(sample, &unquote(error));
+            tally.add_failure(sample, error);
         } else {
             return refuse(at, bad());
         }
@@ -217,18 +221,51 @@ pub fn read_prefix(
     }
 }
 
-/// A CSV field as `output::csv_field` wrote it.
-fn unquote(field: &str) -> String {
-    match field.strip_prefix('"').and_then(|f| f.strip_suffix('"')) {
-        Some(inner) => inner.replace("\"\"", "\""),
-        None => field.to_string(),
+/// The fields of a CSV line (without its newline), each as `output::csv_field` wrote it:
+/// plain, or in quotes with a quote doubled. None if a quoted field is not closed, or is
+/// followed by anything but a comma.
+fn split_fields(line: &str) -> Option<Vec<String>> {
+    let mut fields = Vec::new();
+    let mut rest = line;
+    loop {
+        if let Some(quoted) = rest.strip_prefix('"') {
+            let mut field = String::new();
+            let mut chars = quoted.char_indices();
+            let after = loop {
+                let (i, c) = chars.next()?;
+                if c != '"' {
+                    field.push(c);
+                } else if quoted[i + 1..].starts_with('"') {
+                    field.push('"');
+                    chars.next();
+                } else {
+                    break &quoted[i + 1..];
+                }
+            };
+            fields.push(field);
+            match after.strip_prefix(',') {
+                Some(r) => rest = r,
+                None if after.is_empty() => return Some(fields),
+                None => return None,
+            }
+        } else {
+            match rest.split_once(',') {
+                Some((field, r)) => {
+                    fields.push(field.to_string());
+                    rest = r;
+                }
+                None => {
+                    fields.push(rest.to_string());
+                    return Some(fields);
+                }
+            }
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dispersion::flights::Outcome;
     use crate::dispersion::results::csv_header;
     use crate::dispersion::samples::{parse_sigma, Draws};
 
@@ -253,12 +290,31 @@ mod tests {
                 t_impact: 4.0,
                 g_load_max: 5.0,
                 q_max: 6.0,
+                east: -0.1 * i as f64,
+                north: 29.0 + i as f64 / 7.0,
+                v_impact: 150.0,
+                apogee_east: 0.0,
+                apogee_north: 20.0 + i as f64,
             })
         };
         Flown {
             sample,
             values,
             result,
+        }
+    }
+
+    #[test]
+    fn fields_are_split_as_csv_field_quotes_them() {
+        let f = |s: &str| split_fields(s).map(|v| v.join("|"));
+        assert_eq!(f("1,,2").as_deref(), Some("1||2"));
+        assert_eq!(f(",\"a, \"\"b\"\"\",3").as_deref(), Some("|a, \"b\"|3"));
+        assert_eq!(f("\"x\"").as_deref(), Some("x"));
+        assert_eq!(f("\"open,1"), None);
+        assert_eq!(f("\"x\"y,1"), None);
+        for reason in ["plain", "a, b", "say \"no\", twice", ""] {
+            let line = format!("1,{},2", crate::output::csv_field(reason));
+            assert_eq!(split_fields(&line).unwrap(), ["1", reason, "2"]);
         }
     }
 
