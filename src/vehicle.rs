@@ -63,6 +63,18 @@ struct SiteSection {
     elevation: Option<f64>,
     rail_length: Option<f64>,
     launch_angle_deg: Option<f64>,
+    /// The launch azimuth, degrees clockwise from north (the FMU's `azimuth`, rad).
+    azimuth_deg: Option<f64>,
+    /// The pad's geodetic (WGS84) latitude and longitude, degrees: the landing zone's maps.
+    latitude: Option<f64>,
+    longitude: Option<f64>,
+}
+
+/// Where the pad is on the Earth: geodetic (WGS84) latitude and longitude, degrees.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GeoSite {
+    pub latitude: f64,
+    pub longitude: f64,
 }
 
 /// The optimizer's limits: path constraints and the peak thrust bound.
@@ -100,6 +112,9 @@ pub struct VehicleFile {
     pub elevation: Option<f64>,
     pub rail_length: Option<f64>,
     pub launch_angle_deg: Option<f64>,
+    pub azimuth_deg: Option<f64>,
+    /// `[site] latitude`, `longitude`.
+    pub site: Option<GeoSite>,
     pub limits: Limits,
 }
 
@@ -140,6 +155,14 @@ pub fn load(path: &Path, variables: &Variables) -> Result<VehicleFile, String> {
         _ => Ok(()),
     };
     positive("dry_mass", file.dry_mass)?;
+    let geo = geo_site(&site).map_err(|e| err(&format!("[site] {e}")))?;
+    if let Some(az) = site.azimuth_deg {
+        if !(az.is_finite() && (0.0..360.0).contains(&az)) {
+            return Err(err(&format!(
+                "[site] azimuth_deg = {az} must be in [0, 360) (degrees clockwise from north)"
+            )));
+        }
+    }
     let limits = file.limits.unwrap_or_default();
     positive("[limits] max_g_load", limits.max_g_load)?;
     positive("[limits] max_q", limits.max_q)?;
@@ -155,8 +178,37 @@ pub fn load(path: &Path, variables: &Variables) -> Result<VehicleFile, String> {
         elevation: site.elevation,
         rail_length: site.rail_length,
         launch_angle_deg: site.launch_angle_deg,
+        azimuth_deg: site.azimuth_deg,
+        site: geo,
         limits,
     })
+}
+
+/// `[site] latitude` and `longitude`: both or neither, the latitude strictly between the
+/// poles (the local tangent plane of the maps has no east at a pole), the longitude in
+/// [-180, 180].
+fn geo_site(site: &SiteSection) -> Result<Option<GeoSite>, String> {
+    match (site.latitude, site.longitude) {
+        (None, None) => Ok(None),
+        (Some(_), None) => Err("latitude is given without longitude: give both".into()),
+        (None, Some(_)) => Err("longitude is given without latitude: give both".into()),
+        (Some(lat), Some(lon)) => {
+            if !(lat.is_finite() && lat > -90.0 && lat < 90.0) {
+                return Err(format!(
+                    "latitude = {lat} must be within -90 < latitude < 90 degrees"
+                ));
+            }
+            if !(lon.is_finite() && (-180.0..=180.0).contains(&lon)) {
+                return Err(format!(
+                    "longitude = {lon} must be within -180 <= longitude <= 180 degrees"
+                ));
+            }
+            Ok(Some(GeoSite {
+                latitude: lat,
+                longitude: lon,
+            }))
+        }
+    }
 }
 
 /// A TOML value as the declared type of the FMU variable `name`.
@@ -308,6 +360,8 @@ pub struct Resolved {
     pub after: Vec<(String, Value)>,
     pub motor: Option<Motor>,
     pub limits: Limits,
+    /// The pad's latitude and longitude (the vehicle file's `[site]`).
+    pub site: Option<GeoSite>,
     /// Whether a rail length was given (vehicle file, --rail-length or --set).
     pub rail_given: bool,
     pub notes: Vec<String>,
@@ -407,6 +461,10 @@ fn sections(file: &VehicleFile, variables: &Variables) -> Result<Vec<(String, Va
     if let Some(deg) = file.launch_angle_deg {
         s.push(("gamma0".into(), deg.to_radians().into()));
     }
+    if let Some(deg) = file.azimuth_deg {
+        need("[site] azimuth_deg", &["azimuth"])?;
+        s.push(("azimuth".into(), deg.to_radians().into()));
+    }
     Ok(s)
 }
 
@@ -489,6 +547,7 @@ pub fn resolve(
         after,
         motor,
         limits: file.map(|f| f.limits).unwrap_or_default(),
+        site: file.and_then(|f| f.site),
         rail_given,
         notes,
     })
@@ -602,6 +661,22 @@ mod tests {
                 "[limits] max_q = -5 must be positive",
             ),
             ("dry_mass = 0\n", "dry_mass = 0 must be positive"),
+            (
+                "[site]\nlatitude = 95\nlongitude = 0\n",
+                "[site] latitude = 95 must be within -90 < latitude < 90",
+            ),
+            (
+                "[site]\nlatitude = 45\nlongitude = 200\n",
+                "[site] longitude = 200 must be within -180 <= longitude <= 180",
+            ),
+            (
+                "[site]\nlatitude = 45\n",
+                "[site] latitude is given without longitude",
+            ),
+            (
+                "[site]\nazimuth_deg = 360\n",
+                "[site] azimuth_deg = 360 must be in [0, 360)",
+            ),
         ];
         for (k, (text, want)) in cases.iter().enumerate() {
             let dir = scratch(&format!("err{k}"), &[("v.toml", text)]);
@@ -662,6 +737,32 @@ mod tests {
         );
         let e = parse_sets(&["m0".into()], &v).unwrap_err();
         assert_eq!(e, "--set m0: expected NAME=VALUE");
+    }
+
+    #[test]
+    fn the_site_gives_the_azimuth_in_radians_and_the_pad_on_the_earth() {
+        let text = "[site]\nazimuth_deg = 30\nlatitude = 39.5\nlongitude = -8.25\n";
+        let dir = scratch("site", &[("v.toml", text)]);
+        let path = dir.join("v.toml");
+        let f = load(&path, &vars()).unwrap();
+        let geo = GeoSite {
+            latitude: 39.5,
+            longitude: -8.25,
+        };
+        assert_eq!(f.site, Some(geo));
+        // An FMU without `azimuth` (a planar one) cannot fly it: the file says so.
+        let e = sections(&f, &vars()).unwrap_err();
+        assert!(
+            e.contains("[site] azimuth_deg needs the FMU variable azimuth"),
+            "{e}"
+        );
+        let with = XML.replace(
+            "</ModelVariables>",
+            r#"<ScalarVariable name="azimuth" valueReference="9"><Real start="0"/></ScalarVariable></ModelVariables>"#,
+        );
+        let s = sections(&f, &Variables::from_xml(&with).unwrap()).unwrap();
+        let az = s.iter().find(|(n, _)| n == "azimuth").unwrap();
+        assert_eq!(az.1, Value::Real(std::f64::consts::PI / 6.0));
     }
 
     #[test]
