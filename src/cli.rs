@@ -59,21 +59,26 @@ pub struct DispersionArgs {
     /// Worker threads, each with its own FMU instance (default: all cores).
     #[arg(long)]
     pub workers: Option<usize>,
-    /// The statistics as JSON (default: OUT/dispersion.json).
+    /// The statistics as JSON (default: OUT/dispersion.json; with --no-out, only if given).
     #[arg(long)]
     pub json: Option<PathBuf>,
     /// One row per sample (default: OUT/dispersion.csv).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "no_out")]
     pub csv: Option<PathBuf>,
-    /// Plots (apogee_histogram.svg, impact_points.svg), and the CSV and JSON by default.
-    #[arg(long, default_value = "target/dispersion")]
+    /// Plots (apogee_histogram.svg, impact_points.svg), the maps of the landing zone
+    /// (landing.kml, landing.geojson) for a site with a latitude and longitude, and the
+    /// CSV and JSON by default.
+    #[arg(long, default_value = "target/dispersion", conflicts_with = "no_out")]
     pub out: PathBuf,
+    /// Write no CSV, plots or maps (and no JSON unless --json is given): the summary only.
+    #[arg(long)]
+    pub no_out: bool,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
     /// Go on with an interrupted campaign: keep the complete rows of its CSV (checked to be
     /// this campaign's first samples) and fly only the samples missing.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "no_out")]
     pub resume: bool,
 }
 

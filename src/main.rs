@@ -211,13 +211,23 @@ fn dispersion(fmu: &Arc<Fmu>, args: DispersionArgs) -> Result<(), String> {
         seed: args.seed,
         from_csv: args.from_csv,
         resume: args.resume,
+        site: resolved.site,
     };
-    let out = dispersion::Files {
-        csv: args.csv.unwrap_or_else(|| args.out.join("dispersion.csv")),
-        json: args
-            .json
-            .unwrap_or_else(|| args.out.join("dispersion.json")),
-        plots: args.out,
+    let out = if args.no_out {
+        dispersion::Files {
+            csv: None,
+            json: args.json,
+            plots: None,
+        }
+    } else {
+        dispersion::Files {
+            csv: Some(args.csv.unwrap_or_else(|| args.out.join("dispersion.csv"))),
+            json: Some(
+                args.json
+                    .unwrap_or_else(|| args.out.join("dispersion.json")),
+            ),
+            plots: Some(args.out),
+        }
     };
     let quiet = args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr());
     dispersion::stop_on_ctrl_c()?;
@@ -229,14 +239,20 @@ fn dispersion(fmu: &Arc<Fmu>, args: DispersionArgs) -> Result<(), String> {
             total,
             csv,
         } => {
-            eprintln!(
-                "interrupted: {written} of {total} samples written to {} (the header and \
-                 complete rows; no JSON or plots yet). To fly the other {}, run the same \
-                 command with --resume:\n  {}",
-                csv.display(),
-                total - written,
-                resume_command()
-            );
+            match csv {
+                Some(csv) => eprintln!(
+                    "interrupted: {written} of {total} samples written to {} (the header and \
+                     complete rows; no JSON or plots yet). To fly the other {}, run the same \
+                     command with --resume:\n  {}",
+                    csv.display(),
+                    total - written,
+                    resume_command()
+                ),
+                None => eprintln!(
+                    "interrupted: {written} of {total} samples flown, nothing written \
+                     (--no-out)"
+                ),
+            }
             std::process::exit(130);
         }
     }

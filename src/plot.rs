@@ -174,29 +174,71 @@ pub fn histogram(
     })
 }
 
-/// Points (a campaign's impact points against their apogees), the nominal one marked.
-pub fn scatter(
+/// A campaign's landing zone on the ground, metres east and north of the pad at the same
+/// scale on both axes: the landing points (an even subset of at most 20,000), closed rings
+/// (the confidence ellipses, labelled), the pad at (0, 0), the mean landing point and the
+/// nominal flight's landing point.
+pub fn landing_map(
     path: &Path,
     title: &str,
-    (x_label, y_label): (&str, &str),
     points: &[(f64, f64)],
+    rings: &[(String, Vec<(f64, f64)>)],
+    mean: Option<(f64, f64)>,
     nominal: (f64, f64),
 ) -> Result<(), String> {
-    let all = || points.iter().chain([&nominal]);
-    let (x0, x1) = padded(all().map(|p| p.0), 0.03);
-    let (y0, y1) = padded(all().map(|p| p.1), 0.05);
-    // An SVG of a million circles is useless: draw an even subset of at most 20,000.
-    let stride = points.len().div_ceil(20_000).max(1);
-    let axes = Axes {
-        title,
-        x: x_label,
-        y: y_label,
+    const SIZE: (u32, u32) = (800, 720);
+    const TITLE: u32 = 36;
+    const MARGIN: u32 = 12;
+    const X_LABELS: u32 = 40;
+    const Y_LABELS: u32 = 80;
+    let all = || {
+        points
+            .iter()
+            .chain(rings.iter().flat_map(|r| r.1.iter()))
+            .chain(mean.iter())
+            .chain([&(0.0, 0.0), &nominal])
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
     };
-    campaign_panel(path, &axes, (x0, x1), (y0, y1), 70, true, |chart| {
+    let (e0, e1) = all().fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
+    let (n0, n1) = all().fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+    // One metre is as many pixels east as north: the wider extent sets the scale.
+    let (w, h) = (
+        f64::from(SIZE.0 - 2 * MARGIN - Y_LABELS),
+        f64::from(SIZE.1 - TITLE - 2 * MARGIN - X_LABELS),
+    );
+    let per_px = ((e1 - e0) / w).max((n1 - n0) / h).max(1e-3) * 1.1;
+    let (ce, cn) = (0.5 * (e0 + e1), 0.5 * (n0 + n1));
+    let (x0, x1) = (ce - 0.5 * w * per_px, ce + 0.5 * w * per_px);
+    let (y0, y1) = (cn - 0.5 * h * per_px, cn + 0.5 * h * per_px);
+    let stride = points.len().div_ceil(20_000).max(1);
+    let root = SVGBackend::new(path, SIZE).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| error(path, e))?;
+    let plot = || -> DrawResult {
+        let (top, body) = root.split_vertically(TITLE);
+        top.titled(title, ("sans-serif", 20))?;
+        let mut chart = ChartBuilder::on(&body)
+            .margin(MARGIN)
+            .x_label_area_size(X_LABELS)
+            .y_label_area_size(Y_LABELS)
+            .build_cartesian_2d(x0..x1, y0..y1)?;
+        let (fx, fy) = (tick_format(x1 - x0), tick_format(y1 - y0));
+        chart
+            .configure_mesh()
+            .x_desc("east of the pad, m")
+            .y_desc("north of the pad, m")
+            .x_label_formatter(&fx)
+            .y_label_formatter(&fy)
+            .light_line_style(WHITE.mix(0.0))
+            .draw()?;
         let dot = ShapeStyle {
-            color: PALETTE[1].mix(0.5),
+            color: PALETTE[1].mix(0.4),
             filled: true,
             stroke_width: 0,
+        };
+        let label = if stride > 1 {
+            format!("landing points (every {stride})")
+        } else {
+            "landing points".into()
         };
         chart
             .draw_series(
@@ -205,19 +247,53 @@ pub fn scatter(
                     .step_by(stride)
                     .map(|&p| Circle::new(p, 2, dot)),
             )?
-            .label(format!("flights (every {stride})"))
+            .label(label)
             .legend(move |(x, y)| Circle::new((x + 12, y), 2, dot));
-        let mark = ShapeStyle {
-            color: PALETTE[2].to_rgba(),
+        for (k, (name, ring)) in rings.iter().enumerate() {
+            let style = line_style([3, 5, 4][k % 3]);
+            chart
+                .draw_series(LineSeries::new(ring.iter().copied(), style))?
+                .label(name.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
+        }
+        let pad = ShapeStyle {
+            color: BLACK.to_rgba(),
             filled: true,
             stroke_width: 1,
         };
         chart
+            .draw_series([TriangleMarker::new((0.0, 0.0), 7, pad)])?
+            .label("pad")
+            .legend(move |(x, y)| TriangleMarker::new((x + 12, y), 5, pad));
+        if let Some(m) = mean {
+            let style = ShapeStyle {
+                color: PALETTE[3].to_rgba(),
+                filled: true,
+                stroke_width: 1,
+            };
+            chart
+                .draw_series([Circle::new(m, 4, style)])?
+                .label("mean landing point")
+                .legend(move |(x, y)| Circle::new((x + 12, y), 4, style));
+        }
+        let mark = ShapeStyle {
+            color: PALETTE[2].to_rgba(),
+            filled: true,
+            stroke_width: 2,
+        };
+        chart
             .draw_series([Cross::new(nominal, 8, mark)])?
-            .label("nominal flight")
+            .label("nominal landing")
             .legend(move |(x, y)| Cross::new((x + 12, y), 6, mark));
-        Ok(())
-    })
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.4))
+            .draw()?;
+        root.present()
+    };
+    plot().map_err(|e| error(path, e))
 }
 
 type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;

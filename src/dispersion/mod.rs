@@ -21,6 +21,7 @@
 
 mod flights;
 pub mod landing;
+pub mod maps;
 mod results;
 mod samples;
 mod stream;
@@ -53,25 +54,28 @@ pub struct Plan {
     /// Go on with the campaign whose (interrupted) CSV is at `Files::csv`: check it is this
     /// campaign's, keep its complete rows and fly only the samples missing.
     pub resume: bool,
+    /// The pad on the Earth (the vehicle file's `[site]`): the maps of the landing zone.
+    pub site: Option<crate::vehicle::GeoSite>,
 }
 
-/// Where a campaign writes.
+/// Where a campaign writes; None writes nothing of that kind (`--no-out`).
 pub struct Files {
-    pub csv: std::path::PathBuf,
-    pub json: std::path::PathBuf,
-    pub plots: std::path::PathBuf,
+    pub csv: Option<PathBuf>,
+    pub json: Option<PathBuf>,
+    /// The folder of the plots and, with a site, the maps.
+    pub plots: Option<PathBuf>,
 }
 
 /// How a campaign ended.
 pub enum Ended {
     /// Every sample flown: the summary for standard output.
     Done(String),
-    /// Stopped (Ctrl-C) with the first `written` of `total` samples in the CSV, which holds
-    /// the header and complete rows only.
+    /// Stopped (Ctrl-C) with the first `written` of `total` samples in the CSV (None with
+    /// `--no-out`), which holds the header and complete rows only.
     Interrupted {
         written: usize,
         total: usize,
-        csv: PathBuf,
+        csv: Option<PathBuf>,
     },
 }
 
@@ -141,9 +145,9 @@ pub fn campaign(
         .fly(&[])
         .map_err(|e| format!("the nominal vehicle does not fly: {e}"))?;
     for dir in [
-        files.csv.parent(),
-        files.json.parent(),
-        Some(files.plots.as_path()),
+        files.csv.as_deref().and_then(|p| p.parent()),
+        files.json.as_deref().and_then(|p| p.parent()),
+        files.plots.as_deref(),
     ]
     .into_iter()
     .flatten()
@@ -153,30 +157,33 @@ pub fn campaign(
     }
     let header = csv_header(source.names());
     let mut tally = Tally::for_samples(source.len());
-    let (resumed, mut writer) = if plan.resume && files.csv.exists() {
-        let prefix = stream::read_prefix(&files.csv, &header, &source, seed, &mut tally)?;
-        if let Some(last) = &prefix.last {
-            same_flight(fmu, &plan.base, &source, prefix.rows - 1, last, &files.csv)?;
+    let (resumed, mut writer) = match &files.csv {
+        None if plan.resume => return Err("--resume needs the CSV: not with --no-out".into()),
+        None => (0, None),
+        Some(csv) if plan.resume && csv.exists() => {
+            let prefix = stream::read_prefix(csv, &header, &source, seed, &mut tally)?;
+            if let Some(last) = &prefix.last {
+                same_flight(fmu, &plan.base, &source, prefix.rows - 1, last, csv)?;
+            }
+            if !quiet && prefix.dropped > 0 {
+                eprintln!(
+                    "{}: dropped an incomplete last line ({} bytes)",
+                    csv.display(),
+                    prefix.dropped
+                );
+            }
+            let writer = stream::RowWriter::append(csv, prefix.len)?;
+            (prefix.rows, Some(writer))
         }
-        if !quiet && prefix.dropped > 0 {
-            eprintln!(
-                "{}: dropped an incomplete last line ({} bytes)",
-                files.csv.display(),
-                prefix.dropped
-            );
+        Some(csv) => {
+            if plan.resume {
+                eprintln!(
+                    "nothing to resume at {}: the campaign starts at sample 1",
+                    csv.display()
+                );
+            }
+            (0, Some(stream::RowWriter::create(csv, &header)?))
         }
-        (
-            prefix.rows,
-            stream::RowWriter::append(&files.csv, prefix.len)?,
-        )
-    } else {
-        if plan.resume {
-            eprintln!(
-                "nothing to resume at {}: the campaign starts at sample 1",
-                files.csv.display()
-            );
-        }
-        (0, stream::RowWriter::create(&files.csv, &header)?)
     };
     let total = source.len();
     let bar = progress(total as u64, quiet);
@@ -192,11 +199,11 @@ pub fn campaign(
         &bar,
         |f| {
             tally.add(&f);
-            writer.push(&f)
+            writer.as_mut().map_or(Ok(()), |w| w.push(&f))
         },
     );
     // Whatever happened, the rows handed on go to the file.
-    let flushed = writer.flush();
+    let flushed = writer.as_mut().map_or(Ok(()), |w| w.flush());
     let wall_s = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
     let flown = flown?;
@@ -214,15 +221,35 @@ pub fn campaign(
         resumed,
     };
     let r = report(&tally);
-    let json = json(&r, seed, &run, &nominal_flight, &dispersed, &tally);
-    crate::output::write_json(&files.json, &json)?;
-    plots(&files.plots, &tally, &nominal_flight)?;
+    if let Some(path) = &files.json {
+        let json = json(&r, seed, &run, &nominal_flight, &dispersed, &tally);
+        crate::output::write_json(path, &json)?;
+    }
+    let mut wrote = Vec::new();
+    if let Some(dir) = &files.plots {
+        plots(dir, &tally, &r, &nominal_flight)?;
+        wrote.push("apogee_histogram.svg, impact_points.svg".to_string());
+        if let Some(site) = plan.site {
+            let map = maps::Map {
+                site,
+                zone: r.landing.as_ref(),
+                points: &tally.landing,
+                nominal: (nominal_flight.east, nominal_flight.north),
+            };
+            let title = format!("landing zone, {} flights", tally.landing.len());
+            crate::output::write(&dir.join("landing.kml"), &map.kml(&title))?;
+            let geojson = serde_json::to_string(&map.geojson()).expect("JSON serializes");
+            crate::output::write(&dir.join("landing.geojson"), &geojson)?;
+            wrote.push("landing.kml, landing.geojson".into());
+        }
+    }
     Ok(Ended::Done(summary_text(
         &r,
         &run,
         workers,
         &nominal_flight,
         files,
+        &wrote,
     )))
 }
 
@@ -299,7 +326,14 @@ fn progress(total: u64, quiet: bool) -> indicatif::ProgressBar {
     bar
 }
 
-fn summary_text(r: &Report, run: &Run, workers: usize, nominal: &Outcome, files: &Files) -> String {
+fn summary_text(
+    r: &Report,
+    run: &Run,
+    workers: usize,
+    nominal: &Outcome,
+    files: &Files,
+    plots: &[String],
+) -> String {
     use std::fmt::Write as _;
     let mut s = String::new();
     let _ = write!(s, "{} flights ({} failed)", r.samples, r.failed);
@@ -314,8 +348,9 @@ fn summary_text(r: &Report, run: &Run, workers: usize, nominal: &Outcome, files:
     );
     let _ = writeln!(
         s,
-        "nominal: apogee {:.3} m, impact at {:.3} m downrange",
-        nominal.h_max, nominal.r_impact
+        "nominal: apogee {:.3} m, impact at {:.3} m downrange, landing {:.1} m east {:.1} m \
+         north at {:.1} m/s",
+        nominal.h_max, nominal.r_impact, nominal.east, nominal.north, nominal.v_impact
     );
     for (what, stats) in [
         ("apogee h_max, m", &r.h_max),
@@ -329,12 +364,35 @@ fn summary_text(r: &Report, run: &Run, workers: usize, nominal: &Outcome, files:
             );
         }
     }
-    let _ = writeln!(
-        s,
-        "wrote {}, {} and the plots in {}",
-        files.csv.display(),
-        files.json.display(),
-        files.plots.display()
-    );
+    for (what, zone) in [("landing", &r.landing), ("apogee point", &r.apogee_point)] {
+        if let Some(z) = zone {
+            let _ = write!(
+                s,
+                "{what:<20} mean {:.1} m east {:.1} m north; R50 {:.1} m  R90 {:.1} m  R95 {:.1} m;",
+                z.mean_east, z.mean_north, z.r50_m, z.r90_m, z.r95_m
+            );
+            for e in &z.ellipses {
+                let _ = write!(
+                    s,
+                    " {} sigma {:.1} x {:.1} m at {:.1} deg",
+                    e.sigma, e.semi_major_m, e.semi_minor_m, e.bearing_deg
+                );
+            }
+            s.push('\n');
+        }
+    }
+    let mut wrote: Vec<String> = [&files.csv, &files.json]
+        .into_iter()
+        .flatten()
+        .map(|p| p.display().to_string())
+        .collect();
+    if let Some(dir) = &files.plots {
+        wrote.push(format!("{} in {}", plots.join(", "), dir.display()));
+    }
+    if wrote.is_empty() {
+        s.push_str("wrote no files (--no-out)\n");
+    } else {
+        let _ = writeln!(s, "wrote {}", wrote.join("; "));
+    }
     s
 }

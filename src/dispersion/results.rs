@@ -289,9 +289,12 @@ pub fn json(
     })
 }
 
-/// The apogee histogram and the impact points (downrange against apogee), the nominal
-/// flight marked, as SVG in `dir`.
-pub fn plots(dir: &Path, tally: &Tally, nominal: &Outcome) -> Result<(), String> {
+/// Points of an ellipse's ring in the plots and maps.
+pub const RING_POINTS: usize = 144;
+
+/// The apogee histogram and the landing zone (`impact_points.svg`: the landing points, the
+/// 1, 2, 3 sigma ellipses, the pad, the nominal flight's landing point), as SVG in `dir`.
+pub fn plots(dir: &Path, tally: &Tally, r: &Report, nominal: &Outcome) -> Result<(), String> {
     let flew = tally.h_max.len();
     crate::plot::histogram(
         &dir.join("apogee_histogram.svg"),
@@ -300,18 +303,30 @@ pub fn plots(dir: &Path, tally: &Tally, nominal: &Outcome) -> Result<(), String>
         &tally.h_max,
         nominal.h_max,
     )?;
-    let points: Vec<(f64, f64)> = tally
-        .r_impact
-        .iter()
-        .copied()
-        .zip(tally.h_max.iter().copied())
-        .collect();
-    crate::plot::scatter(
+    let (rings, mean) = match &r.landing {
+        Some(z) => (
+            z.ellipses
+                .iter()
+                .map(|e| {
+                    let name = format!(
+                        "{} sigma ellipse ({:.1} % inside)",
+                        e.sigma,
+                        100.0 * e.inside
+                    );
+                    (name, e.ring(z.mean_east, z.mean_north, RING_POINTS))
+                })
+                .collect(),
+            Some((z.mean_east, z.mean_north)),
+        ),
+        None => (Vec::new(), None),
+    };
+    crate::plot::landing_map(
         &dir.join("impact_points.svg"),
-        &format!("impact points, {flew} flights"),
-        ("downrange at impact r_impact, m", "apogee h_max, m"),
-        &points,
-        (nominal.r_impact, nominal.h_max),
+        &format!("landing points, {flew} flights"),
+        &tally.landing,
+        &rings,
+        mean,
+        (nominal.east, nominal.north),
     )
 }
 
