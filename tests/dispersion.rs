@@ -139,9 +139,108 @@ fn the_statistics_are_those_of_the_csv() {
     let (mc, mh) = (mean_std(&cd).0, mean_std(&h).0);
     let cov: f64 = cd.iter().zip(&h).map(|(a, b)| (a - mc) * (b - mh)).sum();
     assert!(cov < 0.0);
-    for plot in ["apogee_histogram.svg", "impact_points.svg"] {
-        let svg = std::fs::read_to_string(dir.join(plot)).unwrap();
-        assert!(svg.contains("nominal flight"), "{plot}");
+    let svg = std::fs::read_to_string(dir.join("apogee_histogram.svg")).unwrap();
+    assert!(svg.contains("nominal flight"));
+    let svg = std::fs::read_to_string(dir.join("impact_points.svg")).unwrap();
+    for label in [
+        "nominal landing",
+        "pad",
+        "1 sigma ellipse",
+        "2 sigma ellipse",
+        "3 sigma ellipse",
+        "east of the pad, m",
+        "north of the pad, m",
+    ] {
+        assert!(svg.contains(label), "impact_points.svg: {label}");
+    }
+    assert!(!dir.join("landing.kml").exists(), "no site, no maps");
+    // The impact speed's statistics, as h_max's.
+    let v = column(&header, &rows, "v_impact");
+    assert!((num(&j["v_impact"], "mean") - mean_std(&v).0).abs() < 1e-9);
+    assert_eq!(num(&j["v_impact"], "p50"), percentile(&v, 50.0));
+    // This FMU flies in one vertical plane and has no east and north outputs: the landing
+    // point is r_impact along north, and the apogee's point is between the pad and it.
+    let (east, north) = (
+        column(&header, &rows, "east"),
+        column(&header, &rows, "north"),
+    );
+    assert!(east.iter().all(|e| *e == 0.0));
+    assert_eq!(north, column(&header, &rows, "r_impact"));
+    for (key, (ce, cn)) in [
+        ("landing", ("east", "north")),
+        ("apogee_point", ("apogee_east", "apogee_north")),
+    ] {
+        let points: Vec<(f64, f64)> = column(&header, &rows, ce)
+            .into_iter()
+            .zip(column(&header, &rows, cn))
+            .collect();
+        zone_is_that_of(&j[key], &points, key);
+    }
+}
+
+/// The landing zone of `points` computed here from the definitions, against the JSON's:
+/// the mean, the sample covariance's eigenvalues from its trace and determinant, the
+/// major axis from an eigenvector, the Mahalanobis distances with the inverse matrix (or,
+/// for points on a line, along it), the radii as percentiles of the distances.
+fn zone_is_that_of(z: &serde_json::Value, points: &[(f64, f64)], what: &str) {
+    let n = points.len() as f64;
+    let me = points.iter().map(|p| p.0).sum::<f64>() / n;
+    let mn = points.iter().map(|p| p.1).sum::<f64>() / n;
+    let (mut a, mut b, mut c) = (0.0, 0.0, 0.0);
+    for (e, nn) in points {
+        a += (e - me) * (e - me);
+        b += (e - me) * (nn - mn);
+        c += (nn - mn) * (nn - mn);
+    }
+    let (a, b, c) = (a / (n - 1.0), b / (n - 1.0), c / (n - 1.0));
+    let (t, d) = (a + c, a * c - b * b);
+    let root = (t * t / 4.0 - d).max(0.0).sqrt();
+    let (l1, l2) = (t / 2.0 + root, (t / 2.0 - root).max(0.0));
+    // An eigenvector of l1: (b, l1 - a), or an axis when b = 0.
+    let (ve, vn) = if b != 0.0 {
+        (b, l1 - a)
+    } else if a >= c {
+        (1.0, 0.0)
+    } else {
+        (0.0, 1.0)
+    };
+    let bearing = ve.atan2(vn).to_degrees().rem_euclid(180.0);
+    let close = |x: f64, y: f64, tol: f64| (x - y).abs() <= tol * y.abs().max(1.0);
+    assert!(close(num(z, "mean_east"), me, 1e-9), "{what} mean_east");
+    assert!(close(num(z, "mean_north"), mn, 1e-9), "{what} mean_north");
+    let mahalanobis2 = |(e, nn): (f64, f64)| {
+        let (de, dn) = (e - me, nn - mn);
+        if d > 1e-9 * t * t {
+            (c * de * de - 2.0 * b * de * dn + a * dn * dn) / d
+        } else {
+            let along = (de * ve + dn * vn) / ve.hypot(vn);
+            along * along / l1
+        }
+    };
+    let ellipses = z["ellipses"].as_array().unwrap();
+    assert_eq!(ellipses.len(), 3);
+    for (k, e) in ellipses.iter().enumerate() {
+        let s = (k + 1) as f64;
+        assert_eq!(num(e, "sigma"), s);
+        assert!(
+            close(num(e, "semi_major_m"), s * l1.sqrt(), 1e-6),
+            "{what} {e}"
+        );
+        assert!((num(e, "semi_minor_m") - s * l2.sqrt()).abs() < 1e-6 * s * l1.sqrt());
+        let db = (num(e, "bearing_deg") - bearing).abs();
+        assert!(db.min(180.0 - db) < 1e-6, "{what} {e}: bearing {bearing}");
+        let inside = points.iter().filter(|p| mahalanobis2(**p) <= s * s).count() as f64;
+        assert!(
+            (num(e, "inside") * n - inside).abs() <= 1.0,
+            "{what} {e}: {inside}"
+        );
+    }
+    let r: Vec<f64> = points
+        .iter()
+        .map(|(e, nn)| (e - me).hypot(nn - mn))
+        .collect();
+    for (key, p) in [("r50_m", 50.0), ("r90_m", 90.0), ("r95_m", 95.0)] {
+        assert!(close(num(z, key), percentile(&r, p), 1e-9), "{what} {key}");
     }
 }
 
@@ -320,6 +419,10 @@ fn an_interrupted_campaign_resumes_to_the_rows_of_one_flown_at_once() {
         json(&cut.join("dispersion.json")),
     );
     assert_eq!(statistics(&jw), statistics(&jc));
+    for zone in ["landing", "apogee_point"] {
+        assert!(jc[zone]["ellipses"].is_array(), "{zone}");
+        assert_eq!(jc[zone], jw[zone], "the resumed {zone} is the whole run's");
+    }
     assert_eq!(num(&jc, "resumed") as usize, rows.len());
     assert!(num(&jw, "failed") > 0.0, "failures are resumed too");
 }
@@ -380,4 +483,180 @@ fn resume_refuses_the_csv_of_another_campaign() {
     more(&at_once, "");
     let read = |d: &Path| std::fs::read_to_string(d.join("dispersion.csv")).unwrap();
     assert_eq!(read(&dir), read(&at_once));
+}
+
+/// A vehicle file with a site: `[site]` as given.
+fn vehicle_with_site(dir: &Path, site: &str) -> std::path::PathBuf {
+    let path = dir.join("site.toml");
+    std::fs::write(&path, format!("name = \"paper at a site\"\n[site]\n{site}")).unwrap();
+    path
+}
+
+#[test]
+fn a_site_with_coordinates_gets_the_landing_zone_as_geojson_and_kml() {
+    let dir = scratch("dispersion-maps");
+    let vehicle = vehicle_with_site(&dir, "latitude = 39.39\nlongitude = -8.29\n");
+    ok(&common::words(&format!(
+        "dispersion --quiet --vehicle {} --samples 300 --seed 4 --sigma CD=0.012 \
+         --sigma gamma0=0.01 --out {}",
+        vehicle.display(),
+        dir.display()
+    )));
+    let (header, rows) = read_csv(&dir.join("dispersion.csv"));
+    let points: Vec<(f64, f64)> = column(&header, &rows, "east")
+        .into_iter()
+        .zip(column(&header, &rows, "north"))
+        .collect();
+    assert_eq!(points.len(), 300);
+    // GeoJSON: a FeatureCollection of a Point per landing point (300), a Polygon per
+    // ellipse (3) and the pad, nominal and mean landing points (3).
+    let text = std::fs::read_to_string(dir.join("landing.geojson")).unwrap();
+    let g: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(g["type"], "FeatureCollection");
+    let features = g["features"].as_array().unwrap();
+    assert_eq!(features.len(), 300 + 3 + 3);
+    let of_kind = |kind: &str| -> Vec<&serde_json::Value> {
+        features
+            .iter()
+            .filter(|f| f["properties"]["kind"] == kind)
+            .collect()
+    };
+    let landing = of_kind("landing");
+    assert_eq!(landing.len(), 300);
+    for (f, (e, n)) in landing.iter().zip(&points) {
+        assert_eq!(f["type"], "Feature");
+        assert_eq!(f["geometry"]["type"], "Point");
+        let c = f["geometry"]["coordinates"].as_array().unwrap();
+        let (lon, lat) = (c[0].as_f64().unwrap(), c[1].as_f64().unwrap());
+        // A degree of latitude is 111.0 km there (within 0.3 %), and east is 0 (a planar
+        // FMU): the longitude is the pad's.
+        assert!((((lat - 39.39) * 111_000.0) - n).abs() <= 0.003 * n.abs() + 1e-6);
+        assert!((lon - -8.29).abs() < 1e-12 && *e == 0.0);
+        assert_eq!(num(&f["properties"], "north_m"), *n);
+    }
+    let pad = of_kind("pad");
+    assert_eq!(pad.len(), 1);
+    assert_eq!(
+        pad[0]["geometry"]["coordinates"],
+        serde_json::json!([-8.29, 39.39])
+    );
+    assert_eq!(of_kind("nominal landing").len(), 1);
+    let ellipses = of_kind("ellipse");
+    assert_eq!(ellipses.len(), 3);
+    for (k, f) in ellipses.iter().enumerate() {
+        assert_eq!(f["geometry"]["type"], "Polygon");
+        assert_eq!(num(&f["properties"], "sigma"), (k + 1) as f64);
+        let rings = f["geometry"]["coordinates"].as_array().unwrap();
+        assert_eq!(rings.len(), 1, "one exterior ring");
+        let ring = rings[0].as_array().unwrap();
+        assert!(ring.len() >= 4);
+        assert_eq!(ring.first(), ring.last(), "a closed ring");
+        for p in ring {
+            let p = p.as_array().unwrap();
+            assert_eq!(p.len(), 2);
+            let (lon, lat) = (p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
+            assert!((-180.0..=180.0).contains(&lon) && (-90.0..=90.0).contains(&lat));
+        }
+    }
+    // KML: well-formed XML (quick-xml checks that every end tag closes its start tag),
+    // a Placemark for each of the 306 features, three Polygons with closed rings.
+    let kml = std::fs::read_to_string(dir.join("landing.kml")).unwrap();
+    let mut reader = quick_xml::Reader::from_str(&kml);
+    let (mut stack, mut placemarks, mut polygons, mut rings) = (Vec::new(), 0, 0, Vec::new());
+    loop {
+        use quick_xml::events::Event;
+        match reader.read_event().expect("well-formed KML") {
+            Event::Start(e) => {
+                let name = e.name().0.to_string();
+                placemarks += usize::from(name == "Placemark");
+                polygons += usize::from(name == "Polygon");
+                stack.push(name);
+            }
+            Event::End(_) => {
+                stack.pop();
+            }
+            Event::Text(t) if stack.last().map(String::as_str) == Some("coordinates") => {
+                if stack.iter().any(|s| s == "LinearRing") {
+                    rings.push(t.into_inner().into_owned());
+                }
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    assert!(stack.is_empty(), "every element closed");
+    assert!(kml.contains("<kml xmlns=\"http://www.opengis.net/kml/2.2\">"));
+    assert_eq!((placemarks, polygons, rings.len()), (306, 3, 3));
+    for ring in rings {
+        let p: Vec<&str> = ring.split_whitespace().collect();
+        assert!(p.len() >= 4 && p.first() == p.last(), "a closed ring");
+    }
+}
+
+#[test]
+fn no_out_writes_nothing() {
+    let dir = scratch("dispersion-no-out");
+    let run = |args: &str| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_apogee"))
+            .args(common::words(args))
+            .current_dir(&dir)
+            .output()
+            .unwrap()
+    };
+    let out = run("dispersion --quiet --no-out --samples 50 --sigma CD=0.012");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("50 flights") && stdout.contains("wrote no files"));
+    assert_eq!(
+        std::fs::read_dir(&dir).unwrap().count(),
+        0,
+        "nothing written"
+    );
+    // With --json, that file only.
+    let out = run("dispersion --quiet --no-out --json s.json --samples 50 --sigma CD=0.012");
+    assert!(out.status.success());
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names, ["s.json"]);
+    assert_eq!(num(&json(&dir.join("s.json")), "samples"), 50.0);
+    for other in ["--csv x.csv", "--out o", "--resume"] {
+        let out = run(&format!("dispersion --no-out {other} --sigma CD=0.01"));
+        assert!(!out.status.success());
+        assert!(String::from_utf8_lossy(&out.stderr).contains("cannot be used with"));
+    }
+}
+
+#[test]
+fn a_site_is_checked_field_by_field() {
+    let dir = scratch("dispersion-bad-site");
+    for (site, needle) in [
+        (
+            "latitude = 91\nlongitude = 0\n",
+            "[site] latitude = 91 must be within",
+        ),
+        (
+            "longitude = 10\n",
+            "[site] longitude is given without latitude",
+        ),
+        // This FMU flies in a plane: it has no azimuth to set.
+        (
+            "azimuth_deg = 45\n",
+            "[site] azimuth_deg needs the FMU variable azimuth",
+        ),
+    ] {
+        let vehicle = vehicle_with_site(&dir, site);
+        let r = apogee(&common::words(&format!(
+            "dispersion --quiet --vehicle {} --samples 5 --sigma CD=0.01 --out {}",
+            vehicle.display(),
+            dir.display()
+        )));
+        assert_ne!(r.status, 0, "{site}");
+        assert!(r.stderr.contains(needle), "{site}: {}", r.stderr);
+    }
 }

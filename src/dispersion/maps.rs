@@ -40,8 +40,14 @@ pub fn geodetic(site: GeoSite, east: f64, north: f64) -> (f64, f64) {
     let n = WGS84_A / w.sqrt();
     let lat = site.latitude + (north / m).to_degrees();
     let lon = site.longitude + (east / (n * phi0.cos())).to_degrees();
-    // Back into [-180, 180) across the antimeridian.
-    let lon = (lon + 180.0).rem_euclid(360.0) - 180.0;
+    // Back into [-180, 180] across the antimeridian (only then: the pad keeps its digits).
+    let lon = if lon > 180.0 {
+        lon - 360.0
+    } else if lon < -180.0 {
+        lon + 360.0
+    } else {
+        lon
+    };
     (lat, lon)
 }
 
@@ -299,7 +305,7 @@ mod tests {
         };
         let (lat, _) = geodetic(site, 0.0, 111_132.0);
         assert!((lat - 46.0).abs() < 2e-3, "{lat}");
-        // Across the antimeridian the longitude comes back into [-180, 180).
+        // Across the antimeridian the longitude comes back into [-180, 180].
         let site = GeoSite {
             latitude: 0.0,
             longitude: 179.9999,
