@@ -13,10 +13,13 @@ parameter keeps the FMU's default (the paper's rocket). Each sample is flown to 
 The rows are split into batches of `--batch` rows, one Dask task per batch (a flight takes
 tens of microseconds: one task per flight would be all overhead). Each worker extracts the
 FMU once, keeps one fmpy instance, and flies its batches with fmi2Reset, the sample's values,
-initialization and one fmi2DoStep to the impact. OUT_CSV has the columns of the Rust CLI's
-CSV: `sample`, the parameters, then `h_max`, `t_apogee`, `r_impact`, `t_impact`,
-`g_load_max`, `q_max`, `error` (a sample the FMU refuses has empty results and the FMU's
-reason), in SAMPLES_CSV's order. The rows are written as the batches complete (each batch
+initialization and one fmi2DoStep to the impact, then once more to the apogee
+(`end_at_apogee`) for the apogee's point. OUT_CSV has the columns of the Rust CLI's CSV:
+`sample`, the parameters, then `h_max`, `t_apogee`, `r_impact`, `t_impact`, `g_load_max`,
+`q_max`, `error` (a sample the FMU refuses has empty results and the FMU's reason), `east`,
+`north` (the landing point, m from the pad), `v_impact`, `apogee_east`, `apogee_north`, in
+SAMPLES_CSV's order. An FMU without the outputs `east` and `north` (one that flies in a
+vertical plane) flies along north: east is 0 and north its downrange `r`, as in the CLI. The rows are written as the batches complete (each batch
 once every batch before it is done), so an interrupted run keeps its completed batches. The
 FMU is the same library the CLI drives, so for the same samples `h_max` agrees to rounding.
 
@@ -44,7 +47,8 @@ from typing import Dict, List, Sequence
 
 REPO = Path(__file__).resolve().parents[1]
 DEFAULT_FMU = REPO / "target" / "fmu" / "Rocket3DOF.fmu"
-RESULTS = ["h_max", "t_apogee", "r_impact", "t_impact", "g_load_max", "q_max", "error"]
+RESULTS = ["h_max", "t_apogee", "r_impact", "t_impact", "g_load_max", "q_max", "error",
+           "east", "north", "v_impact", "apogee_east", "apogee_north"]
 FLIGHT_LIMIT_S = 1e5  # one doStep this long: the FMU ends it at ground impact long before
 
 
@@ -84,7 +88,12 @@ class Worker:
                                instanceName="dask")
         self.slave.instantiate(loggingOn=False, callbacks=self._callbacks())
         self.inputs = [self.vars[n].valueReference for n in names]
-        self.outputs = [self.vars[n].valueReference for n in ("h_max", "t_apogee", "r", "g_load_max", "q_max")]
+        self.outputs = [self.vars[n].valueReference
+                        for n in ("h_max", "t_apogee", "r", "g_load_max", "q_max", "v_impact")]
+        # Planar fallback (delete once every FMU has east and north): along north, east 0.
+        self.planar = "east" not in self.vars and "north" not in self.vars
+        where = ("r", "r") if self.planar else ("east", "north")
+        self.position = [self.vars[n].valueReference for n in where]
         self.end_at_apogee = self.vars["end_at_apogee"].valueReference
 
     def _callbacks(self):
@@ -113,23 +122,38 @@ class Worker:
 
         s = self.slave
         self.messages.clear()
-        try:
+
+        def to_the_end(end_at_apogee: bool) -> bool:
+            """One flight until the FMU ends it (impact, or apogee): False if it does not."""
             s.reset()
-            s.setBoolean([self.end_at_apogee], [False])
+            s.setBoolean([self.end_at_apogee], [end_at_apogee])
             s.setReal(self.inputs, list(values))
             s.setupExperiment(startTime=0.0)
             s.enterInitializationMode()
             s.exitInitializationMode()
             try:
                 s.doStep(currentCommunicationPoint=0.0, communicationStepSize=FLIGHT_LIMIT_S)
-                return {"error": f"no ground impact within {FLIGHT_LIMIT_S} s of flight"}
+                return False
             except FMICallException as e:
                 if e.status != fmi2Discard:
                     raise
+            return True
+
+        def east_north():
+            e, n = s.getReal(self.position)
+            return (0.0 if self.planar else e), n
+
+        try:
+            if not to_the_end(False):
+                return {"error": f"no ground impact within {FLIGHT_LIMIT_S} s of flight"}
             t_impact = s.getRealStatus(fmi2LastSuccessfulTime)
-            h_max, t_apogee, r, g, q = s.getReal(self.outputs)
+            h_max, t_apogee, r, g, q, v = s.getReal(self.outputs)
+            east, north = east_north()
+            to_the_end(True)
+            apogee_east, apogee_north = east_north()
             return {"h_max": h_max, "t_apogee": t_apogee, "r_impact": r, "t_impact": t_impact,
-                    "g_load_max": g, "q_max": q, "error": ""}
+                    "g_load_max": g, "q_max": q, "error": "", "east": east, "north": north,
+                    "v_impact": v, "apogee_east": apogee_east, "apogee_north": apogee_north}
         except FMICallException as e:
             reason = "; ".join(m for m in self.messages if m) or str(e)
             return {"error": reason}
@@ -175,8 +199,9 @@ class RowWriter:
         self.pending[index] = rows
         while self.next in self.pending:
             for k, values, result in self.pending.pop(self.next):
-                res = [number(result[c]) if c in result else "" for c in RESULTS[:-1]]
-                self.csv.writerow([k, *[number(v) for v in values], *res, result.get("error", "")])
+                res = [result.get("error", "") if c == "error" else
+                       number(result[c]) if c in result else "" for c in RESULTS]
+                self.csv.writerow([k, *[number(v) for v in values], *res])
                 self.rows += 1
                 self.failed += bool(result.get("error"))
             self.next += 1

@@ -575,10 +575,11 @@ fn a_site_with_coordinates_gets_the_landing_zone_as_geojson_and_kml() {
             Event::End(_) => {
                 stack.pop();
             }
-            Event::Text(t) if stack.last().map(String::as_str) == Some("coordinates") => {
-                if stack.iter().any(|s| s == "LinearRing") {
-                    rings.push(t.into_inner().into_owned());
-                }
+            Event::Text(t)
+                if stack.last().map(String::as_str) == Some("coordinates")
+                    && stack.iter().any(|s| s == "LinearRing") =>
+            {
+                rings.push(t.into_inner().into_owned());
             }
             Event::Eof => break,
             _ => {}

@@ -119,7 +119,7 @@ impl<'a> ImpactFlyer<'a> {
     }
 
     /// Fly until the FMU ends the flight (ground impact or apogee): its time.
-    fn to_the_end(&mut self) -> fmu::Result<f64> {
+    fn fly_to_the_end(&mut self) -> fmu::Result<f64> {
         let (id, inst) = (self.id.as_str(), &mut self.instance);
         match inst.do_step(0.0, FLIGHT_LIMIT_S, true) {
             Err(Fmi2Error::Discard) => fmu::call(
@@ -150,7 +150,7 @@ impl<'a> ImpactFlyer<'a> {
 
     fn try_fly(&mut self, values: &[f64]) -> fmu::Result<Outcome> {
         self.start(values, false)?;
-        let t_impact = self.to_the_end()?;
+        let t_impact = self.fly_to_the_end()?;
         let mut out = [0.0; 8];
         let (id, inst) = (self.id.as_str(), &mut self.instance);
         fmu::call(
@@ -161,7 +161,7 @@ impl<'a> ImpactFlyer<'a> {
         let (east, north) = self.east_north([out[6], out[7]]);
         // The apogee's point: the same flight again, ended at apogee.
         self.start(values, true)?;
-        self.to_the_end()?;
+        self.fly_to_the_end()?;
         let mut at = [0.0; 2];
         let (id, inst) = (self.id.as_str(), &mut self.instance);
         fmu::call(

@@ -51,6 +51,9 @@ pub fn geodetic(site: GeoSite, east: f64, north: f64) -> (f64, f64) {
     (lat, lon)
 }
 
+/// An ellipse drawn: its name, its description and its closed ring of (east, north).
+type Drawn = (String, String, Vec<(f64, f64)>);
+
 /// What the maps show: the site, the landing zone, the landing points and the nominal one.
 pub struct Map<'a> {
     pub site: GeoSite,
@@ -77,7 +80,7 @@ impl Map<'_> {
 
     /// The ellipses' names, descriptions and closed rings of (east, north), counterclockwise
     /// on the map (as RFC 7946 wants exterior rings; `Ellipse::ring` goes clockwise).
-    fn ellipses(&self) -> Vec<(String, String, Vec<(f64, f64)>)> {
+    fn ellipses(&self) -> Vec<Drawn> {
         let Some(z) = self.zone else {
             return Vec::new();
         };

@@ -366,19 +366,26 @@ fn summary_text(
     }
     for (what, zone) in [("landing", &r.landing), ("apogee point", &r.apogee_point)] {
         if let Some(z) = zone {
-            let _ = write!(
+            let _ = writeln!(
                 s,
-                "{what:<20} mean {:.1} m east {:.1} m north; R50 {:.1} m  R90 {:.1} m  R95 {:.1} m;",
+                "{what:<20} mean {:.1} m east, {:.1} m north; R50 {:.1} m, R90 {:.1} m, R95 {:.1} m",
                 z.mean_east, z.mean_north, z.r50_m, z.r90_m, z.r95_m
             );
-            for e in &z.ellipses {
-                let _ = write!(
-                    s,
-                    " {} sigma {:.1} x {:.1} m at {:.1} deg",
-                    e.sigma, e.semi_major_m, e.semi_minor_m, e.bearing_deg
-                );
-            }
-            s.push('\n');
+            let ellipses: Vec<String> = z
+                .ellipses
+                .iter()
+                .map(|e| {
+                    format!(
+                        "{} sigma {:.1} x {:.1} m at {:.1} deg ({:.1} % inside)",
+                        e.sigma,
+                        e.semi_major_m,
+                        e.semi_minor_m,
+                        e.bearing_deg,
+                        100.0 * e.inside
+                    )
+                })
+                .collect();
+            let _ = writeln!(s, "{:<20} {}", "", ellipses.join("; "));
         }
     }
     let mut wrote: Vec<String> = [&files.csv, &files.json]
