@@ -378,4 +378,43 @@ mod tests {
         assert_eq!((r.samples, r.failed), (2, 1));
         assert_eq!(tally.failures[0].0, 2);
     }
+
+    #[test]
+    fn the_landing_map_has_its_layers() {
+        // A cloud along bearing 60 (north-east), 2 km east and 1 km north of the pad.
+        let mut tally = Tally::default();
+        for k in 0..2000 {
+            let t = k as f64 * 0.7;
+            let (x, y) = (300.0 * t.sin(), 80.0 * (1.3 * t).cos());
+            let b = 60f64.to_radians();
+            tally.add_flight(&Outcome {
+                east: 2000.0 + x * b.sin() + y * b.cos(),
+                north: 1000.0 + x * b.cos() - y * b.sin(),
+                ..Outcome::from_numbers([1.0; 11])
+            });
+        }
+        let r = report(&tally);
+        let bearing = r.landing.as_ref().unwrap().ellipses[0].bearing_deg;
+        assert!((bearing - 60.0).abs() < 1.0, "{bearing}");
+        let dir = std::env::temp_dir().join(format!("apogee-map-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let nominal = Outcome {
+            east: 1900.0,
+            north: 1100.0,
+            ..Outcome::from_numbers([1.0; 11])
+        };
+        plots(&dir, &tally, &r, &nominal).unwrap();
+        let svg = std::fs::read_to_string(dir.join("impact_points.svg")).unwrap();
+        for label in [
+            "landing points",
+            "1 sigma ellipse",
+            "3 sigma ellipse",
+            "pad",
+            "mean landing point",
+            "nominal landing",
+        ] {
+            assert!(svg.contains(label), "{label}");
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }
