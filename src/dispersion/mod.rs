@@ -10,12 +10,18 @@
 //! - A sample the FMU refuses (a dispersed `m_fuel` at or above `m0`, a value out of its
 //!   range) is recorded with the reason and the campaign goes on.
 //! - Rows go to the CSV as they are flown, in the samples' order, and memory stays flat
-//!   (two f64 a sample for the statistics): Ctrl-C leaves the header and complete rows, and
-//!   `--resume` flies only the samples missing, to the same rows as a campaign flown at once.
+//!   (seven f64 a sample for the statistics, not the rows): Ctrl-C leaves the header and
+//!   complete rows, and `--resume` flies only the samples missing, to the same rows as a
+//!   campaign flown at once.
+//! - Every sample gives its landing point and its apogee's point east and north of the pad
+//!   (a second flight, to apogee: the FMU has no output of that position), and the campaign
+//!   their zones: mean point, 1/2/3 sigma ellipses, R50/R90/R95.
 
 //!
 //! - `samples`: the dispersed parameters and the draws, or the rows of a CSV;
 //! - `flights`: the flights, on every core;
+//! - `landing`: the zone of a cloud of (east, north) points;
+//! - `maps`: the landing zone as KML and GeoJSON, for a site with coordinates;
 //! - `results`: the CSV's rows, the statistics, the JSON, the plots;
 //! - `stream`: the CSV written as it is flown, and read back to resume.
 
