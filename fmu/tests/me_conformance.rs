@@ -54,7 +54,7 @@ fn bit(st: MeSt) -> u8 {
 ///   variables that have one before fmi2EnterInitializationMode).
 ///
 /// Condition 8 (fmi2SetTime in event mode) is for pure discrete-time FMUs only, which this
-/// one, with six continuous states, is not: not allowed.
+/// one, with continuous states, is not: not allowed.
 fn allowed(function: &str) -> u8 {
     match function {
         "fmi2SetDebugLogging" | "fmi2Reset" => ALL,
@@ -141,7 +141,7 @@ struct Ctx {
 
 struct Case {
     function: &'static str,
-    variant: &'static str,
+    variant: String,
     want: Want,
     next: Next,
     run: fn(&mut Ctx) -> Status,
@@ -192,9 +192,9 @@ fn states_now(c: &Ctx) -> [f64; NX] {
 fn cases() -> Vec<Case> {
     use Next::*;
     use Want::*;
-    let case = |function, variant, want, next, run| Case {
+    let case = |function, variant: &str, want, next, run| Case {
         function,
-        variant,
+        variant: variant.to_string(),
         want,
         next,
         run,
@@ -303,8 +303,8 @@ fn cases() -> Vec<Case> {
             Ok,
             Same,
             |c| {
-                let names = ["r", "h", "vx", "vz", "m", "negative_impulse"];
-                let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+                let vrs: Vec<u32> = state_names().iter().map(|n| vr(n)).collect();
+                assert_eq!(vrs.len(), NX);
                 let mut out = [f64::NAN; NX];
                 let s = unsafe { fmi2GetReal(c.fmu.c, vrs.as_ptr(), NX, out.as_mut_ptr()) };
                 if s == OK {
@@ -760,18 +760,30 @@ fn cases() -> Vec<Case> {
             }
             s
         }),
-        case("fmi2SetContinuousStates", "nx = 5", Error, Same, |c| {
-            let x = states_now(c);
-            c.fmu.set_states(&x[..5])
-        }),
-        case("fmi2SetContinuousStates", "nx = 7", Error, Same, |c| {
-            let mut x = states_now(c).to_vec();
-            x.push(0.0);
-            c.fmu.set_states(&x)
-        }),
         case(
             "fmi2SetContinuousStates",
-            "x NULL, nx = 6",
+            &format!("nx = {} (one too few)", NX - 1),
+            Error,
+            Same,
+            |c| {
+                let x = states_now(c);
+                c.fmu.set_states(&x[..NX - 1])
+            },
+        ),
+        case(
+            "fmi2SetContinuousStates",
+            &format!("nx = {} (one too many)", NX + 1),
+            Error,
+            Same,
+            |c| {
+                let mut x = states_now(c).to_vec();
+                x.push(0.0);
+                c.fmu.set_states(&x)
+            },
+        ),
+        case(
+            "fmi2SetContinuousStates",
+            &format!("x NULL, nx = {NX}"),
             Error,
             Same,
             |c| unsafe { fmi2SetContinuousStates(c.fmu.c, null(), NX) },
@@ -807,20 +819,32 @@ fn cases() -> Vec<Case> {
             x[3] = f64::NEG_INFINITY;
             c.fmu.set_states(&x)
         }),
-        case("fmi2GetContinuousStates", "nx = 6", Ok, Same, |c| {
-            let (s, x) = c.fmu.states();
-            if s == OK {
-                assert!(x.iter().all(|v| v.is_finite()), "{x:?}");
-                assert_eq!(x[4], c.fmu.real("m"));
-            }
-            s
-        }),
-        case("fmi2GetContinuousStates", "nx = 5", Error, Same, |c| {
-            let mut x = [f64::NAN; 5];
-            let s = unsafe { fmi2GetContinuousStates(c.fmu.c, x.as_mut_ptr(), 5) };
-            assert!(x.iter().all(|v| v.is_nan()), "a refused call wrote {x:?}");
-            s
-        }),
+        case(
+            "fmi2GetContinuousStates",
+            &format!("nx = {NX}"),
+            Ok,
+            Same,
+            |c| {
+                let (s, x) = c.fmu.states();
+                if s == OK {
+                    assert!(x.iter().all(|v| v.is_finite()), "{x:?}");
+                    assert_eq!(x[4], c.fmu.real("m"));
+                }
+                s
+            },
+        ),
+        case(
+            "fmi2GetContinuousStates",
+            &format!("nx = {} (one too few)", NX - 1),
+            Error,
+            Same,
+            |c| {
+                let mut x = [f64::NAN; NX - 1];
+                let s = unsafe { fmi2GetContinuousStates(c.fmu.c, x.as_mut_ptr(), NX - 1) };
+                assert!(x.iter().all(|v| v.is_nan()), "a refused call wrote {x:?}");
+                s
+            },
+        ),
         case(
             "fmi2GetContinuousStates",
             "x NULL",
@@ -830,7 +854,7 @@ fn cases() -> Vec<Case> {
         ),
         case(
             "fmi2GetDerivatives",
-            "nx = 6 (not finite in Error: vx = 1e200)",
+            &format!("nx = {NX} (not finite in Error: vx = 1e200)"),
             OkIn(N | V | C | T),
             Same,
             |c| {
@@ -844,24 +868,42 @@ fn cases() -> Vec<Case> {
                 s
             },
         ),
-        case("fmi2GetDerivatives", "nx = 7", Error, Same, |c| {
-            let mut dx = [0.0; 7];
-            unsafe { fmi2GetDerivatives(c.fmu.c, dx.as_mut_ptr(), 7) }
-        }),
+        case(
+            "fmi2GetDerivatives",
+            &format!("nx = {} (one too many)", NX + 1),
+            Error,
+            Same,
+            |c| {
+                let mut dx = [0.0; NX + 1];
+                unsafe { fmi2GetDerivatives(c.fmu.c, dx.as_mut_ptr(), NX + 1) }
+            },
+        ),
         case("fmi2GetDerivatives", "dx NULL", Error, Same, |c| unsafe {
             fmi2GetDerivatives(c.fmu.c, null_mut(), NX)
         }),
-        case("fmi2GetEventIndicators", "ni = 12", Ok, Same, |c| {
-            let (s, z) = c.fmu.indicators();
-            if s == OK {
-                assert!(z.iter().all(|v| v.is_finite()), "{z:?}");
-            }
-            s
-        }),
-        case("fmi2GetEventIndicators", "ni = 11", Error, Same, |c| {
-            let mut z = [0.0; 11];
-            unsafe { fmi2GetEventIndicators(c.fmu.c, z.as_mut_ptr(), 11) }
-        }),
+        case(
+            "fmi2GetEventIndicators",
+            &format!("ni = {NI}"),
+            Ok,
+            Same,
+            |c| {
+                let (s, z) = c.fmu.indicators();
+                if s == OK {
+                    assert!(z.iter().all(|v| v.is_finite()), "{z:?}");
+                }
+                s
+            },
+        ),
+        case(
+            "fmi2GetEventIndicators",
+            &format!("ni = {} (one too few)", NI - 1),
+            Error,
+            Same,
+            |c| {
+                let mut z = [0.0; NI - 1];
+                unsafe { fmi2GetEventIndicators(c.fmu.c, z.as_mut_ptr(), NI - 1) }
+            },
+        ),
         case(
             "fmi2GetEventIndicators",
             "ni = 0, NULL",
@@ -871,7 +913,7 @@ fn cases() -> Vec<Case> {
         ),
         case(
             "fmi2GetNominalsOfContinuousStates",
-            "nx = 6",
+            &format!("nx = {NX}"),
             Ok,
             Same,
             |c| {
@@ -975,6 +1017,8 @@ fn prepare(st: MeSt) -> Ctx {
 fn the_model_description_declares_these_sizes() {
     assert_eq!(unknowns_in("Derivatives"), NX);
     assert_eq!(event_indicators_declared(), NI);
+    // The states it declares, in the order of the state vector, are the model's.
+    assert_eq!(state_names(), rocket3dof_model::hybrid::STATE_NAMES);
 }
 
 #[test]

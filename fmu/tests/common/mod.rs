@@ -423,6 +423,9 @@ pub struct ModelVariable {
     pub start: Option<f64>,
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// The `derivative` attribute of a Real: the 1-based index of the variable it is the
+    /// time derivative of.
+    pub derivative: Option<usize>,
 }
 
 /// The ScalarVariables of modelDescription.xml (as written by the FMU crate for build.rs).
@@ -489,6 +492,7 @@ fn parse(xml: &str) -> Vec<ModelVariable> {
             },
             min: num("min"),
             max: num("max"),
+            derivative: get(&child, "derivative").map(|s| s.parse().unwrap()),
         });
     }
     assert!(out.len() > 50, "parsed only {} variables", out.len());
@@ -579,6 +583,38 @@ pub fn unknowns_in(section: &str) -> usize {
     })
 }
 
+/// The 1-based indices of the `<Unknown>`s in section `section` of the model description,
+/// in their order.
+pub fn unknown_indices(section: &str) -> Vec<usize> {
+    let xml = std::fs::read_to_string(rocket3dof::MODEL_DESCRIPTION_PATH).unwrap();
+    xml.split(&format!("<{section}>"))
+        .nth(1)
+        .map_or(Vec::new(), |rest| {
+            rest[..rest.find(&format!("</{section}>")).unwrap()]
+                .split("<Unknown index=\"")
+                .skip(1)
+                .map(|u| u[..u.find('"').unwrap()].parse().unwrap())
+                .collect()
+        })
+}
+
+/// The names of the continuous states, in the order of the state vector: the variables
+/// whose time derivatives the `<Derivatives>` of the model description list, in their order
+/// (FMI 2.0.4, 2.2.8).
+pub fn state_names() -> Vec<&'static str> {
+    let vars = model_variables();
+    unknown_indices("Derivatives")
+        .into_iter()
+        .map(|i| {
+            let der = &vars[i - 1];
+            let state = der
+                .derivative
+                .unwrap_or_else(|| panic!("{} lists no derivative attribute", der.name));
+            vars[state - 1].name.as_str()
+        })
+        .collect()
+}
+
 /// numberOfEventIndicators of the model description.
 pub fn event_indicators_declared() -> usize {
     let xml = std::fs::read_to_string(rocket3dof::MODEL_DESCRIPTION_PATH).unwrap();
@@ -587,10 +623,10 @@ pub fn event_indicators_declared() -> usize {
     xml[at..at + xml[at..].find('"').unwrap()].parse().unwrap()
 }
 
-/// The numbers of continuous states and event indicators (checked against the model
-/// description by me_conformance.rs).
-pub const NX: usize = 6;
-pub const NI: usize = 12;
+/// The numbers of continuous states and event indicators, the model's (checked against the
+/// model description by me_conformance.rs).
+pub const NX: usize = rocket3dof_model::hybrid::STATES;
+pub const NI: usize = rocket3dof_model::hybrid::INDICATORS;
 
 impl Fmu {
     pub fn enter_event_mode(&self) -> Status {
@@ -702,7 +738,7 @@ pub fn me_into_error(fmu: &Fmu) {
     assert_eq!(fmu.enter_continuous_time_mode(), OK);
     let (s, mut x) = fmu.states();
     assert_eq!(s, OK);
-    x[2] = 1e200;
+    x[rocket3dof_model::dynamics::VX] = 1e200;
     assert_eq!(fmu.set_time(0.5), OK);
     assert_eq!(fmu.set_states(&x), OK);
     let (s, why) = fmu.checked("fmi2GetDerivatives into Error", || fmu.derivatives().0);
