@@ -9,8 +9,9 @@
 //!   `common::probe_me`, by calls that change nothing);
 //! - every fmi2Error is logged; no panic reaches the FMU's catch_unwind ("internal error");
 //!   statuses are only OK or Error;
-//! - valid calls succeed: fmi2SetTime of a finite time, fmi2SetContinuousStates of six
-//!   finite values, the Get* of nx = 6 / ni = 12 with arrays;
+//! - valid calls succeed: fmi2SetTime of a finite time, fmi2SetContinuousStates of nx
+//!   finite values, the Get* of nx / ni values (the model's numbers of continuous states and
+//!   event indicators) with arrays;
 //! - nothing the FMU hands out is NaN while the instance is not in the Error state: the
 //!   derivatives, event indicators, states and every Real variable read (a computation
 //!   that overflows must be fmi2Error and the Error state, never a NaN).
@@ -27,6 +28,8 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence};
 
 use common::*;
+use rocket3dof_model::dynamics::{M, VX};
+use rocket3dof_model::hybrid::STATE_NAMES;
 
 static CALLS: [AtomicUsize; 2] = [AtomicUsize::new(0), AtomicUsize::new(0)];
 static IN_STATE: [AtomicUsize; 6] = [const { AtomicUsize::new(0) }; 6];
@@ -70,22 +73,29 @@ fn time() -> impl Strategy<Value = f64> {
     prop_oneof![6 => 0.0..200.0f64, 1 => real()]
 }
 
-/// A state vector: mostly near a flight's (r, h, vx, vz, m, negative impulse), sometimes
-/// wild, sometimes of the wrong length.
+/// Where a flight's state `name` mostly is.
+fn near_range(name: &str) -> std::ops::Range<f64> {
+    match name {
+        "downrange" => 0.0..5e3,
+        "h" => -10.0..2e4,
+        "vx" => -50.0..50.0,
+        "vz" => -400.0..400.0,
+        "m" => 1.0..40.0,
+        "negative_impulse" => 0.0..100.0,
+        "crossrange" => -2e3..2e3,
+        "vy" => -50.0..50.0,
+        other => panic!("no range for the state {other}: add one"),
+    }
+}
+
+/// A state vector: mostly near a flight's (each state in its `near_range`, in the order of
+/// the model's state vector), sometimes wild, sometimes of the wrong length.
 fn state_vector() -> impl Strategy<Value = Vec<f64>> {
-    let near = (
-        0.0..5e3f64,
-        -10.0..2e4f64,
-        -50.0..50.0f64,
-        -400.0..400.0f64,
-        1.0..40.0f64,
-        0.0..100.0f64,
-    )
-        .prop_map(|(a, b, c, d, e, f)| vec![a, b, c, d, e, f]);
+    let near: Vec<_> = STATE_NAMES.iter().map(|n| near_range(n)).collect();
     prop_oneof![
         6 => near,
-        3 => proptest::collection::vec(real(), 6),
-        1 => proptest::collection::vec(real(), 0..9),
+        3 => proptest::collection::vec(real(), NX),
+        1 => proptest::collection::vec(real(), 0..NX + 3),
     ]
 }
 
@@ -194,7 +204,7 @@ fn op() -> impl Strategy<Value = Op> {
         1 => Just(Op::Reset),
         6 => time().prop_map(Op::SetTime),
         6 => (state_vector(), rare()).prop_map(|(x, null)| Op::SetStates { x, null }),
-        8 => (0..4u8, prop_oneof![8 => Just(6usize), 8 => Just(12usize), 2 => 0..14usize], rare())
+        8 => (0..4u8, prop_oneof![8 => Just(NX), 8 => Just(NI), 2 => 0..NI + 2], rare())
             .prop_map(|(which, n, null)| Op::GetArray { which, n, null }),
         4 => Just(Op::EnterEventMode),
         4 => rare().prop_map(|null| Op::NewDiscreteStates { null }),
@@ -657,7 +667,11 @@ fn prefix(k: usize) -> Vec<Op> {
             vec![
                 Op::EnterContinuousTimeMode,
                 Op::SetStates {
-                    x: vec![0.0, 0.0, 1e200, 0.0, 30.0, 0.0],
+                    x: {
+                        let mut x = vec![0.0; NX];
+                        (x[VX], x[M]) = (1e200, 30.0);
+                        x
+                    },
                     null: false,
                 },
                 Op::GetArray {
