@@ -26,6 +26,8 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence};
 
 use common::*;
+use rocket3dof_model::tangent::{LANES, ROWS};
+use rocket3dof_model::Flight;
 
 /// Calls made and how they ended, over all cases (printed with --nocapture).
 static CALLS: [AtomicUsize; 3] = [
@@ -797,13 +799,23 @@ fn fix_checksum(bytes: &mut [u8]) {
     bytes[n..].copy_from_slice(&h.to_le_bytes());
 }
 
-/// The header of a serialized state (fmu/src/fmi2/snapshot.rs, version 8; this said 6 while
-/// the FMU wrote 7, so every "valid header" here was refused for its version).
-const HEADER: &[u8; 12] = b"R3DOFSTA\x08\x00\x00\x00";
+/// The header of a serialized state (fmu/src/fmi2/snapshot.rs): the magic number and the
+/// layout's version, the FMU's (this said 6 while the FMU wrote 7, and later 8 while it
+/// wrote 9, so every "valid header" here was refused for its version;
+/// `the_header_is_the_one_the_fmu_writes` checks it now).
+const HEADER: [u8; 12] = {
+    let (m, v) = (
+        *b"R3DOFSTA",
+        rocket3dof::fmi2::snapshot::VERSION.to_le_bytes(),
+    );
+    [
+        m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], v[0], v[1], v[2], v[3],
+    ]
+};
 
-/// Words of the flight's sensitivities at the end of a state (5 rows of S and dh_max/dp,
-/// 68 lanes each: fmu/model/src/tangent.rs).
-const TANGENT_WORDS: usize = 6 * 68;
+/// Recovery devices of the model (the flight's words hold each one's trigger and deployment
+/// times, after the state vector's `NX` words and the flight's scalars).
+const CHUTES: usize = rocket3dof_model::params::CHUTES;
 
 /// Byte offset of word `k` of a serialized state: after the 12-byte header, every field is
 /// a little-endian f64.
@@ -819,30 +831,57 @@ fn parameter_count() -> usize {
         .count()
 }
 
-/// Offsets of the fields of a serialized state (snapshot.rs, version 8): real-valued words
-/// and words that hold a flag, a count or an enumeration.
+/// Offsets of the fields of a serialized state (snapshot.rs, `Flight::to_words`): real-valued
+/// words and words that hold a flag, a count or an enumeration.
 fn layout(n: usize) -> (Vec<usize>, Vec<usize>) {
     let params = parameter_count();
     let flight = 8 + params; // state, 5 times, ended, interface; the parameters
+    let rest = flight + 1 + NX; // after t and the state vector
+    let chutes = rest + 24; // after the flight's scalars
+    let tangent = chutes + 2 * CHUTES;
     assert_eq!(
-        word(flight + 29 + TANGENT_WORDS) + 8,
+        word(flight + Flight::WORDS) + 8,
         n,
         "the serialized layout changed"
     );
+    // The flight's words end with the sensitivities: rows of `LANES` lanes, the rows of S
+    // (fmu/model/src/tangent.rs) and at least dh_max/dp. A field added before them, or a
+    // state, and they are not.
+    let tangent_words = flight + Flight::WORDS - tangent;
+    assert!(
+        tangent_words % LANES == 0 && tangent_words / LANES > ROWS,
+        "the serialized layout changed: {tangent_words} words of sensitivities, not rows of \
+         {LANES} (at least {} of them)",
+        ROWS + 1
+    );
     let mut reals: Vec<usize> = (1..6).map(word).collect();
     reals.extend((8..flight).map(word));
-    reals.extend((flight..flight + 7).map(word)); // t, y[6]
-    reals.extend((flight + 11..flight + 14).map(word)); // h_next, h_max, t_h_max
+    reals.extend((flight..rest).map(word)); // t, y
+    reals.extend((rest + 4..rest + 7).map(word)); // h_next, h_max, t_h_max
     let mut flags = vec![word(0), word(6), word(7)]; // state, ended, interface
-    flags.extend((flight + 7..flight + 11).map(word)); // phase, flamed_out, layer, apogee
-    flags.extend((flight + 14..flight + 17).map(word)); // the work counters
-    reals.extend((flight + 17..flight + 21).map(word)); // q_max, mach_max, g_load_max, v_rail
-    flags.extend((flight + 21..flight + 24).map(word)); // landed, wind and CD segments
-                                                        // The step-size controller's last step and error (both 0, or both positive).
-    reals.extend((flight + 24..flight + 26).map(word));
-    reals.extend((flight + 26..flight + 29).map(word)); // t_event, t_impact, v_impact
-    reals.extend((flight + 29..flight + 29 + TANGENT_WORDS).map(word)); // sensitivities
+    flags.extend((rest..rest + 4).map(word)); // phase, flamed_out, layer, apogee
+    flags.extend((rest + 7..rest + 10).map(word)); // the work counters
+    reals.extend((rest + 10..rest + 14).map(word)); // q_max, mach_max, g_load_max, v_rail
+    flags.extend((rest + 14..rest + 17).map(word)); // landed, wind and CD segments
+
+    // The step-size controller's last step and error (both 0, or both positive).
+    reals.extend((rest + 17..rest + 19).map(word));
+    reals.extend((rest + 19..rest + 22).map(word)); // t_event, t_impact, v_impact
+    reals.extend((rest + 22..chutes).map(word)); // the apogee's downrange and crossrange
+    reals.extend((chutes..tangent).map(word)); // the devices' trigger and deployment times
+    reals.extend((tangent..flight + Flight::WORDS).map(word)); // sensitivities
     (reals, flags)
+}
+
+/// The header written here is the one the FMU writes, and the layout has its size, in
+/// every seed state.
+#[test]
+fn the_header_is_the_one_the_fmu_writes() {
+    let fmu = Fmu::new();
+    for seed in seed_states(&fmu) {
+        assert_eq!(seed[..12], HEADER, "the header changed");
+        layout(seed.len());
+    }
 }
 
 /// States worth mutating: mid-burn, coasting, landed, on the pad, from a table and from an
