@@ -1265,9 +1265,95 @@ const VZ_: u32 = 282;
 const DER_H: u32 = 395;
 const SENSITIVITIES: u32 = 275;
 const INDICATOR_0: u32 = 100_001;
-/// The FMI 3.0 model description's ContinuousStateDerivative and EventIndicator counts.
-const NX: usize = 6;
-const NZ: usize = 12;
+const DOWNRANGE: u32 = 445;
+const CROSSRANGE: u32 = 446;
+/// The model's numbers of continuous states and event indicators (the FMI 3.0 model
+/// description's ContinuousStateDerivative and EventIndicator counts:
+/// `model_exchange_sizes_are_the_models_everywhere`).
+const NX: usize = rocket3dof_model::hybrid::STATES;
+const NZ: usize = rocket3dof_model::hybrid::INDICATORS;
+
+/// A state vector with the given states (`rocket3dof_model::dynamics::X` ..) and zeros
+/// elsewhere.
+fn state_vector(states: &[(usize, f64)]) -> [f64; NX] {
+    let mut x = [0.0; NX];
+    for &(i, v) in states {
+        x[i] = v;
+    }
+    x
+}
+
+/// The `valueReference`s of the elements `<tag .../>` of the FMI 3.0 model description, in
+/// their order, with the value of their attribute `attribute` when they have one.
+fn fmi3_elements(tag: &str, attribute: &str) -> Vec<(u32, Option<String>)> {
+    let xml = std::fs::read_to_string(rocket3dof::MODEL_DESCRIPTION_FMI3_PATH).unwrap();
+    let value = |element: &str, key: &str| {
+        let key = format!(" {key}=\"");
+        element.find(&key).map(|at| {
+            let rest = &element[at + key.len()..];
+            rest[..rest.find('"').unwrap()].to_string()
+        })
+    };
+    xml.split(&format!("<{tag} "))
+        .skip(1)
+        .map(|e| {
+            let e = format!(" {}", &e[..e.find('>').unwrap()]);
+            let vr = value(&e, "valueReference").expect("a valueReference");
+            (vr.parse().unwrap(), value(&e, attribute))
+        })
+        .collect()
+}
+
+/// The instance, the FMI 3.0 model description and the model agree on the numbers of
+/// continuous states and event indicators; the states the description declares, in the
+/// order of its ContinuousStateDerivatives, are the model's; the indicators are the variables
+/// from INDICATOR_0 on.
+#[test]
+fn model_exchange_sizes_are_the_models_everywhere() {
+    let f = Fmu::new_me();
+    let (mut nx, mut nz) = (0, 0);
+    unsafe {
+        assert_eq!(fmi3GetNumberOfContinuousStates(f.c, &mut nx), OK);
+        assert_eq!(fmi3GetNumberOfEventIndicators(f.c, &mut nz), OK);
+    }
+    assert_eq!((nx, nz), (NX, NZ));
+    let derivatives = fmi3_elements("ContinuousStateDerivative", "");
+    assert_eq!(derivatives.len(), NX);
+    assert_eq!(derivatives[1].0, DER_H);
+    let floats = fmi3_elements("Float64", "name");
+    let name = |vr: u32| {
+        floats
+            .iter()
+            .find(|(v, _)| *v == vr)
+            .and_then(|(_, n)| n.clone())
+            .unwrap_or_else(|| panic!("no Float64 with valueReference {vr}"))
+    };
+    let derivative_of: Vec<(u32, Option<String>)> = fmi3_elements("Float64", "derivative");
+    let states: Vec<String> = derivatives
+        .iter()
+        .map(|(der, _)| {
+            let (_, of) = derivative_of.iter().find(|(v, _)| v == der).unwrap();
+            name(
+                of.as_ref()
+                    .expect("a derivative attribute")
+                    .parse()
+                    .unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(states, rocket3dof_model::hybrid::STATE_NAMES);
+    assert_eq!(name(DOWNRANGE), "downrange");
+    assert_eq!(name(CROSSRANGE), "crossrange");
+    assert_eq!(name(R), "r");
+    let indicators: Vec<u32> = fmi3_elements("EventIndicator", "")
+        .into_iter()
+        .map(|(vr, _)| vr)
+        .collect();
+    assert_eq!(
+        indicators,
+        (0..NZ as u32).map(|k| INDICATOR_0 + k).collect::<Vec<_>>()
+    );
+}
 
 /// The Model Exchange states, as the standard names them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -1605,7 +1691,7 @@ fn provided_me() -> Vec<(&'static str, Call)> {
         }),
         ("fmi3SetTime", |f| unsafe { fmi3SetTime(f.c, 0.25) }),
         ("fmi3SetContinuousStates", |f| unsafe {
-            let x = [0.0, 0.0, 0.0, 0.0, 30.0, 0.0];
+            let x = state_vector(&[(rocket3dof_model::dynamics::M, 30.0)]);
             fmi3SetContinuousStates(f.c, x.as_ptr(), NX)
         }),
         ("fmi3GetContinuousStateDerivatives", |f| unsafe {
@@ -1758,7 +1844,16 @@ fn model_exchange_end_at_apogee() {
 fn model_exchange_indicators_and_derivatives_as_variables() {
     let f = Fmu::new_me();
     f.drive_me(Me::ContinuousTimeMode);
-    let x = [10.0, 500.0, 20.0, 150.0, 25.0, 0.0];
+    use rocket3dof_model::dynamics::{M, VX, VY, VZ, X, Y, Z};
+    let x = state_vector(&[
+        (X, 10.0),
+        (Z, 500.0),
+        (VX, 20.0),
+        (VZ, 150.0),
+        (M, 25.0),
+        (Y, 24.0),
+        (VY, 3.0),
+    ]);
     f.put(2.0, &x);
     let z = f.indicators();
     let vrs: Vec<u32> = (0..NZ as u32).map(|k| INDICATOR_0 + k).collect();
@@ -1766,8 +1861,11 @@ fn model_exchange_indicators_and_derivatives_as_variables() {
     assert_eq!(s, OK, "{}", f.last_error());
     assert_eq!(by_vr, z);
     let dx = f.rhs(2.0, &x);
-    assert_eq!(f.f64(DER_H), dx[1]);
-    assert_eq!(f.f64(R), 10.0);
+    assert_eq!(f.f64(DER_H), dx[Z]);
+    // The states are the variables; r is the horizontal distance, sqrt(10^2 + 24^2).
+    assert_eq!(f.f64(DOWNRANGE), 10.0);
+    assert_eq!(f.f64(CROSSRANGE), 24.0);
+    assert_eq!(f.f64(R), 26.0);
     assert_eq!(f.set_f64(&[INDICATOR_0], &[0.0]), ERROR);
     assert!(
         f.last_error().contains("event_indicator.liftoff"),
