@@ -184,9 +184,15 @@ mod tests {
         let mut bad = buf.clone();
         bad[40] ^= 1;
         assert!(decode(&bad).unwrap_err().contains("checksum"));
+        // The layout before this one (the version is written little-endian after the magic).
         let mut old = buf.clone();
-        old[8] = 8;
-        assert!(decode(&old).unwrap_err().contains("version 8"));
+        old[MAGIC_LEN..HEADER].copy_from_slice(&(VERSION - 1).to_le_bytes());
+        let why = decode(&old).unwrap_err();
+        assert!(
+            why.contains(&format!("version {}", VERSION - 1))
+                && why.contains(&format!("reads version {VERSION}")),
+            "{why}"
+        );
         assert!(decode(b"hello").unwrap_err().contains("magic"));
     }
 }
