@@ -89,11 +89,8 @@ class Worker:
         self.slave.instantiate(loggingOn=False, callbacks=self._callbacks())
         self.inputs = [self.vars[n].valueReference for n in names]
         self.outputs = [self.vars[n].valueReference
-                        for n in ("h_max", "t_apogee", "r", "g_load_max", "q_max", "v_impact")]
-        # Planar fallback (delete once every FMU has east and north): along north, east 0.
-        self.planar = "east" not in self.vars and "north" not in self.vars
-        where = ("r", "r") if self.planar else ("east", "north")
-        self.position = [self.vars[n].valueReference for n in where]
+                        for n in ("h_max", "t_apogee", "r", "g_load_max", "q_max", "v_impact",
+                                  "east", "north", "apogee_east", "apogee_north")]
         self.end_at_apogee = self.vars["end_at_apogee"].valueReference
 
     def _callbacks(self):
@@ -123,10 +120,10 @@ class Worker:
         s = self.slave
         self.messages.clear()
 
-        def to_the_end(end_at_apogee: bool) -> bool:
-            """One flight until the FMU ends it (impact, or apogee): False if it does not."""
+        def to_the_end() -> bool:
+            """One flight until the FMU ends it at ground impact: False if it does not."""
             s.reset()
-            s.setBoolean([self.end_at_apogee], [end_at_apogee])
+            s.setBoolean([self.end_at_apogee], [False])
             s.setReal(self.inputs, list(values))
             s.setupExperiment(startTime=0.0)
             s.enterInitializationMode()
@@ -139,18 +136,12 @@ class Worker:
                     raise
             return True
 
-        def east_north():
-            e, n = s.getReal(self.position)
-            return (0.0 if self.planar else e), n
-
         try:
-            if not to_the_end(False):
+            if not to_the_end():
                 return {"error": f"no ground impact within {FLIGHT_LIMIT_S} s of flight"}
             t_impact = s.getRealStatus(fmi2LastSuccessfulTime)
-            h_max, t_apogee, r, g, q, v = s.getReal(self.outputs)
-            east, north = east_north()
-            to_the_end(True)
-            apogee_east, apogee_north = east_north()
+            h_max, t_apogee, r, g, q, v, east, north, apogee_east, apogee_north = \
+                s.getReal(self.outputs)
             return {"h_max": h_max, "t_apogee": t_apogee, "r_impact": r, "t_impact": t_impact,
                     "g_load_max": g, "q_max": q, "error": "", "east": east, "north": north,
                     "v_impact": v, "apogee_east": apogee_east, "apogee_north": apogee_north}

@@ -528,8 +528,8 @@ fn a_site_with_coordinates_gets_the_landing_zone_as_geojson_and_kml() {
         assert_eq!(f["geometry"]["type"], "Point");
         let c = f["geometry"]["coordinates"].as_array().unwrap();
         let (lon, lat) = (c[0].as_f64().unwrap(), c[1].as_f64().unwrap());
-        // A degree of latitude is 111.0 km there (within 0.3 %), and east is 0 (a planar
-        // FMU): the longitude is the pad's.
+        // A degree of latitude is 111.0 km there (within 0.3 %), and east is 0 (no wind, at
+        // azimuth 0 the flight stays in the north-south plane): the longitude is the pad's.
         assert!((((lat - 39.39) * 111_000.0) - n).abs() <= 0.003 * n.abs() + 1e-6);
         assert!((lon - -8.29).abs() < 1e-12 && *e == 0.0);
         assert_eq!(num(&f["properties"], "north_m"), *n);
@@ -645,10 +645,9 @@ fn a_site_is_checked_field_by_field() {
             "longitude = 10\n",
             "[site] longitude is given without latitude",
         ),
-        // This FMU flies in a plane: it has no azimuth to set.
         (
-            "azimuth_deg = 45\n",
-            "[site] azimuth_deg needs the FMU variable azimuth",
+            "azimuth_deg = 360\n",
+            "[site] azimuth_deg = 360 must be in [0, 360)",
         ),
     ] {
         let vehicle = vehicle_with_site(&dir, site);
@@ -659,5 +658,40 @@ fn a_site_is_checked_field_by_field() {
         )));
         assert_ne!(r.status, 0, "{site}");
         assert!(r.stderr.contains(needle), "{site}: {}", r.stderr);
+    }
+}
+
+/// `[site] azimuth_deg` turns the launch plane: launched towards the east in calm air, every
+/// sample lands on the east axis, its distance from the pad the `r_impact` it has at azimuth
+/// 0 on the north axis.
+#[test]
+fn the_launch_azimuth_turns_the_landing_zone() {
+    let run = |name: &str, site: &str| {
+        let dir = scratch(name);
+        let vehicle = vehicle_with_site(&dir, site);
+        let r = apogee(&common::words(&format!(
+            "dispersion --quiet --vehicle {} --samples 20 --seed 4 --sigma CD=0.01 \
+             --sigma gamma0=0.01 --out {}",
+            vehicle.display(),
+            dir.display()
+        )));
+        assert_eq!(r.status, 0, "{}", r.stderr);
+        let (header, rows) = read_csv(&dir.join("dispersion.csv"));
+        let col = |n: &str| header.iter().position(|h| h == n).unwrap();
+        let num = |row: &Vec<String>, n: &str| row[col(n)].parse::<f64>().unwrap();
+        rows.iter()
+            .map(|row| (num(row, "east"), num(row, "north"), num(row, "r_impact")))
+            .collect::<Vec<_>>()
+    };
+    let north = run("dispersion-azimuth-0", "azimuth_deg = 0\n");
+    let east = run("dispersion-azimuth-90", "azimuth_deg = 90\n");
+    for ((e0, n0, r0), (e1, n1, r1)) in north.iter().zip(&east) {
+        assert!(r0 > &1.0, "the samples fly off the vertical: r_impact {r0}");
+        assert_eq!((*e0, *n0), (0.0, *n0));
+        assert!((n0.abs() - r0).abs() <= 1e-9 * r0);
+        assert!(n1.abs() <= 1e-9 * r1, "east launch lands on the east axis: north {n1}");
+        assert!((e1.abs() - r1).abs() <= 1e-9 * r1);
+        // The same flight, turned: the same distance from the pad.
+        assert!((r1 - r0).abs() <= 1e-9 * r0, "{r0} {r1}");
     }
 }

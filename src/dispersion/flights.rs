@@ -29,28 +29,24 @@ pub struct Outcome {
     pub north: f64,
     /// Speed at ground contact, m/s.
     pub v_impact: f64,
-    /// The apogee's point, m east and north of the pad (the position at the end of a
-    /// second flight, to apogee: the FMU has no output of it).
+    /// The apogee's point, m east and north of the pad.
     pub apogee_east: f64,
     pub apogee_north: f64,
 }
 
-/// The outputs read after the impact (t_impact is the flight's end), then the two of
-/// [`position_outputs`].
-const OUTPUTS: [&str; 6] = ["h_max", "t_apogee", "r", "g_load_max", "q_max", "v_impact"];
-
-/// The FMU outputs of the horizontal position, east and north of the pad: `east` and
-/// `north`, and false. Planar fallback: an FMU that flies in one vertical plane (before the
-/// FMU flew in three dimensions) has neither and flies along north: its downrange `r` is
-/// north and east is 0, which the `true` says. (Delete this, and the `planar` flag it sets,
-/// once every FMU has `east` and `north`.)
-fn position_outputs(fmu: &Fmu) -> Result<([&'static str; 2], bool), String> {
-    match (fmu.has(&["east"]), fmu.has(&["north"])) {
-        (true, true) => Ok((["east", "north"], false)),
-        (false, false) => Ok((["r", "r"], true)),
-        _ => Err("the FMU has only one of the outputs east and north: it needs both".into()),
-    }
-}
+/// The outputs read after the impact (t_impact is the flight's end).
+const OUTPUTS: [&str; 10] = [
+    "h_max",
+    "t_apogee",
+    "r",
+    "g_load_max",
+    "q_max",
+    "v_impact",
+    "east",
+    "north",
+    "apogee_east",
+    "apogee_north",
+];
 /// The longest flight a campaign asks for, s: the FMU ends it at ground impact long before.
 const FLIGHT_LIMIT_S: f64 = 1.0e5;
 
@@ -63,11 +59,8 @@ pub struct ImpactFlyer<'a> {
     base: Vec<(String, Value)>,
     names: Vec<String>,
     vrs: Vec<u32>,
-    /// [`OUTPUTS`] and the position's two.
-    outputs: [u32; 8],
-    /// The position's two outputs, and whether the FMU is planar ([`position_outputs`]).
-    position: [u32; 2],
-    planar: bool,
+    /// [`OUTPUTS`].
+    outputs: [u32; OUTPUTS.len()],
 }
 
 impl<'a> ImpactFlyer<'a> {
@@ -80,13 +73,11 @@ impl<'a> ImpactFlyer<'a> {
         if fmu.variables().get("after_impact").is_ok() {
             base.push(("after_impact".into(), Value::item("end")));
         }
-        let (position, planar) = position_outputs(fmu)?;
-        let names_read: Vec<&str> = OUTPUTS.iter().chain(&position).copied().collect();
-        let outputs: [u32; 8] = fmu
-            .vrs(&names_read)
+        let outputs = fmu
+            .vrs(&OUTPUTS)
             .map_err(|e| format!("dispersion needs the FMU output: {e}"))?
             .try_into()
-            .expect("8 names");
+            .expect("the names of OUTPUTS");
         Ok(Self {
             fmu,
             id,
@@ -95,21 +86,15 @@ impl<'a> ImpactFlyer<'a> {
             names: names.to_vec(),
             vrs: fmu.vrs(names).map_err(|e| e.to_string())?,
             outputs,
-            position: [outputs[6], outputs[7]],
-            planar,
         })
     }
 
-    /// Reset and set up a flight of `values`, ending at apogee or not, and initialize.
-    fn start(&mut self, values: &[f64], end_at_apogee: bool) -> fmu::Result<()> {
+    /// Reset and set up a flight of `values`, and initialize.
+    fn start(&mut self, values: &[f64]) -> fmu::Result<()> {
         let (id, inst) = (self.id.as_str(), &mut self.instance);
         fmu::call(id, || "fmi2Reset".into(), Common::reset(inst))?;
         for (name, value) in &self.base {
             fmu::set(self.fmu, inst, id, name, value)?;
-        }
-        if end_at_apogee {
-            let end = Value::Boolean(true);
-            fmu::set(self.fmu, inst, id, "end_at_apogee", &end)?;
         }
         for ((vr, x), name) in self.vrs.iter().zip(values).zip(&self.names) {
             let what = || format!("setting {name} = {x}");
@@ -118,7 +103,7 @@ impl<'a> ImpactFlyer<'a> {
         fmu::initialize(inst, id)
     }
 
-    /// Fly until the FMU ends the flight (ground impact or apogee): its time.
+    /// Fly until the FMU ends the flight at ground impact: its time.
     fn fly_to_the_end(&mut self) -> fmu::Result<f64> {
         let (id, inst) = (self.id.as_str(), &mut self.instance);
         match inst.do_step(0.0, FLIGHT_LIMIT_S, true) {
@@ -134,42 +119,21 @@ impl<'a> ImpactFlyer<'a> {
         }
     }
 
-    /// East and north from the position's outputs read as `[east, north]`.
-    fn east_north(&self, read: [f64; 2]) -> (f64, f64) {
-        if self.planar {
-            (0.0, read[1])
-        } else {
-            (read[0], read[1])
-        }
-    }
-
     /// Fly one sample to ground impact. A refusal carries the FMU's own message.
     pub fn fly(&mut self, values: &[f64]) -> Result<Outcome, String> {
         self.try_fly(values).map_err(|e| e.to_string())
     }
 
     fn try_fly(&mut self, values: &[f64]) -> fmu::Result<Outcome> {
-        self.start(values, false)?;
+        self.start(values)?;
         let t_impact = self.fly_to_the_end()?;
-        let mut out = [0.0; 8];
+        let mut out = [0.0; OUTPUTS.len()];
         let (id, inst) = (self.id.as_str(), &mut self.instance);
         fmu::call(
             id,
             || "fmi2GetReal".into(),
             inst.get_real(&self.outputs, &mut out),
         )?;
-        let (east, north) = self.east_north([out[6], out[7]]);
-        // The apogee's point: the same flight again, ended at apogee.
-        self.start(values, true)?;
-        self.fly_to_the_end()?;
-        let mut at = [0.0; 2];
-        let (id, inst) = (self.id.as_str(), &mut self.instance);
-        fmu::call(
-            id,
-            || "fmi2GetReal".into(),
-            inst.get_real(&self.position, &mut at),
-        )?;
-        let (apogee_east, apogee_north) = self.east_north(at);
         Ok(Outcome {
             h_max: out[0],
             t_apogee: out[1],
@@ -177,11 +141,11 @@ impl<'a> ImpactFlyer<'a> {
             t_impact,
             g_load_max: out[3],
             q_max: out[4],
-            east,
-            north,
             v_impact: out[5],
-            apogee_east,
-            apogee_north,
+            east: out[6],
+            north: out[7],
+            apogee_east: out[8],
+            apogee_north: out[9],
         })
     }
 }

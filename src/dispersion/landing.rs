@@ -11,7 +11,7 @@
 //! - `r50_m`, `r90_m`, `r95_m`: the percentiles 50, 90 and 95 of the distances from the mean
 //!   point, interpolated linearly between order statistics (numpy's default), as the other
 //!   percentiles of a campaign.
-//! - A cloud on a line (a planar FMU flies along north only) has a zero minor axis: the
+//! - A cloud on a line (flights in calm air at azimuth 0 stay on the north axis) has a zero minor axis: the
 //!   minor eigenvalue is floored at [`DEGENERATE`] times the major one for the Mahalanobis
 //!   distance, so that rounding across the line does not count a point out.
 
@@ -306,7 +306,7 @@ mod tests {
 
     #[test]
     fn a_cloud_on_a_line_has_no_minor_axis_and_counts_its_points() {
-        // East 0 and north spread, as a planar FMU gives: the major axis along north.
+        // East 0 and north spread, as calm air at azimuth 0 gives: the major axis along north.
         let pts: Vec<(f64, f64)> = (0..101).map(|k| (0.0, 1000.0 + k as f64)).collect();
         let z = zone(&pts).unwrap();
         let sd = z.covariance[2].sqrt();

@@ -14,7 +14,7 @@
 //!   complete rows, and `--resume` flies only the samples missing, to the same rows as a
 //!   campaign flown at once.
 //! - Every sample gives its landing point and its apogee's point east and north of the pad
-//!   (a second flight, to apogee: the FMU has no output of that position), and the campaign
+//!   (the FMU outputs east, north, apogee_east, apogee_north), and the campaign
 //!   their zones: mean point, 1/2/3 sigma ellipses, R50/R90/R95.
 
 //!

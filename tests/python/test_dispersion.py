@@ -67,12 +67,16 @@ def test_samples_flown_again_by_the_reference(campaign):
                             gamma0=float(row["gamma0"]), m_fuel=float(row["m_fuel"]),
                             a0=ref.Rocket().a0_value)
         traj = ref.simulate(rocket, t_end=2000.0)
-        r_impact = traj.state(traj.t_impact)[0]
+        # The reference's downrange (signed: gamma0 above 90 deg flies back over the pad);
+        # r_impact is the distance from the pad.
+        downrange = traj.state(traj.t_impact)[0]
         assert abs(float(row["h_max"]) - traj.h_max) < APOGEE_TOL_M, (row, traj.h_max)
-        assert abs(float(row["r_impact"]) - r_impact) < IMPACT_RANGE_TOL_M, (row, r_impact)
+        assert abs(float(row["r_impact"]) - abs(downrange)) < IMPACT_RANGE_TOL_M, (row, downrange)
         assert abs(float(row["t_impact"]) - traj.t_impact) < 1e-3
-        # The planar FMU flies along north: the landing and the apogee's point are r there.
-        assert float(row["east"]) == 0.0 and float(row["north"]) == float(row["r_impact"])
+        # Calm air at azimuth 0: the flight stays in the north-up plane, so the landing and
+        # the apogee's point are on the north axis.
+        assert float(row["east"]) == 0.0
+        assert abs(float(row["north"]) - downrange) < IMPACT_RANGE_TOL_M, (row, downrange)
         r_apogee = traj.state(traj.t_apogee)[0]
         assert float(row["apogee_east"]) == 0.0
         assert abs(float(row["apogee_north"]) - r_apogee) < IMPACT_RANGE_TOL_M, (row, r_apogee)
