@@ -420,7 +420,6 @@ ME_INST, ME_INIT, ME_EVENT, ME_CONT, ME_TERM, ME_ERR = ("Instantiated", "InitMod
                                                         "ContinuousTimeMode", "Terminated", "Error")
 ME_STATES = (ME_INST, ME_INIT, ME_EVENT, ME_CONT, ME_TERM, ME_ERR)
 ME_ALL = set(ME_STATES)
-NX, NI = 6, 12
 GETS = {ME_INIT, ME_EVENT, ME_CONT, ME_TERM, ME_ERR}
 
 # FMI 2.0.4, section 3.2.3, "FMI 2.0 for Model Exchange": where each function may be called
@@ -454,13 +453,21 @@ class MeHost(Host):
 
     def __init__(self, lib, md, name: str = "me", logging_on: bool = False):
         super().__init__(lib, md, name, logging_on, fmu_type=MODEL_EXCHANGE)
+        # The state vector as the model description declares it: the variables whose
+        # derivatives ModelStructure/Derivatives lists, in its order (FMI 2.0.4, 2.2.8).
+        self.state_names = [d.variable.derivative.name for d in md.derivatives]
+        self.nx, self.ni = len(self.state_names), md.numberOfEventIndicators
+
+    def index(self, state: str) -> int:
+        """Where the state `state` is in the state vector."""
+        return self.state_names.index(state)
 
     def array(self, function: str, n: int) -> Tuple[int, List[float]]:
         out = doubles([math.nan] * n)
         return getattr(self.lib, function)(self.c, out, n), list(out)
 
     def states(self) -> List[float]:
-        s, x = self.array("fmi2GetContinuousStates", NX)
+        s, x = self.array("fmi2GetContinuousStates", self.nx)
         assert s == OK, self.log[-1:]
         return x
 
@@ -495,10 +502,10 @@ class MeHost(Host):
         assert lib.fmi2EnterContinuousTimeMode(c) == OK
         x = self.states()
         if state == ME_ERR:
-            x[2] = 1e200
-            assert lib.fmi2SetContinuousStates(c, doubles(x), NX) == OK
+            x[self.index("vx")] = 1e200
+            assert lib.fmi2SetContinuousStates(c, doubles(x), self.nx) == OK
             n = len(self.log)
-            assert self.array("fmi2GetDerivatives", NX)[0] == ERROR
+            assert self.array("fmi2GetDerivatives", self.nx)[0] == ERROR
             assert any("is not finite" in m for m in self.errors_since(n)), self.log[n:]
             return
         assert lib.fmi2SetTime(c, 0.1) == OK
@@ -549,7 +556,7 @@ def vr_array(x: MeCtx, names) -> ctypes.Array:
 
 
 def set_states_then_check(x: MeCtx, values) -> int:
-    before = x.h.array("fmi2GetContinuousStates", NX)[1]
+    before = x.h.array("fmi2GetContinuousStates", x.h.nx)[1]
     s = x.h.lib.fmi2SetContinuousStates(x.h.c, doubles(values), len(values))
     if s != OK and x.state == ME_CONT:
         assert x.h.states() == before, "a refused fmi2SetContinuousStates changed the states"
@@ -557,8 +564,15 @@ def set_states_then_check(x: MeCtx, values) -> int:
 
 
 def moved(x: MeCtx) -> List[float]:
-    v = x.h.array("fmi2GetContinuousStates", NX)[1]
+    v = x.h.array("fmi2GetContinuousStates", x.h.nx)[1]
     return [0.0 if math.isnan(a) else a for a in v]
+
+
+def moved_with(x: MeCtx, state: str, value: float) -> List[float]:
+    """`moved(x)` with the state `state` set to `value`."""
+    v = moved(x)
+    v[x.h.index(state)] = value
+    return v
 
 
 # (function, arguments, result where allowed: "ok" | "error" | set of states with OK, state after
@@ -570,7 +584,7 @@ ME_CASES: List[Tuple[str, str, object, Optional[str], Callable[[MeCtx], int]]] =
     ("fmi2ExitInitializationMode", "", "ok", ME_EVENT, lambda x: x.h.lib.fmi2ExitInitializationMode(x.h.c)),
     ("fmi2Terminate", "", "ok", ME_TERM, lambda x: x.h.lib.fmi2Terminate(x.h.c)),
     ("fmi2Reset", "", "ok", ME_INST, lambda x: x.h.lib.fmi2Reset(x.h.c)),
-    ("fmi2GetReal", "the states", "ok", None, lambda x: x.h.lib.fmi2GetReal(x.h.c, vr_array(x, ["r", "h", "vx", "vz", "m", "negative_impulse"]), 6, doubles([0.0] * 6))),
+    ("fmi2GetReal", "the states", "ok", None, lambda x: x.h.lib.fmi2GetReal(x.h.c, vr_array(x, x.h.state_names), x.h.nx, doubles([0.0] * x.h.nx))),
     ("fmi2GetReal", "vr 9999", "error", None, lambda x: x.h.lib.fmi2GetReal(x.h.c, uints([9999]), 1, doubles([0.0]))),
     ("fmi2GetInteger", "table_n", "ok", None, lambda x: x.h.lib.fmi2GetInteger(x.h.c, vr_array(x, ["table_n"]), 1, ints([0]))),
     ("fmi2GetBoolean", "landed", "ok", None, lambda x: x.h.lib.fmi2GetBoolean(x.h.c, vr_array(x, ["landed"]), 1, ints([0]))),
@@ -600,15 +614,15 @@ ME_CASES: List[Tuple[str, str, object, Optional[str], Callable[[MeCtx], int]]] =
     ("fmi2SetTime", "0.2", "ok", None, lambda x: x.h.lib.fmi2SetTime(x.h.c, 0.2)),
     ("fmi2SetTime", "NaN", "error", None, lambda x: x.h.lib.fmi2SetTime(x.h.c, math.nan)),
     ("fmi2SetContinuousStates", "as they are", "ok", None, lambda x: set_states_then_check(x, moved(x))),
-    ("fmi2SetContinuousStates", "nx = 5", "error", None, lambda x: set_states_then_check(x, moved(x)[:5])),
-    ("fmi2SetContinuousStates", "m = inf", "error", None, lambda x: set_states_then_check(x, moved(x)[:4] + [math.inf, 0.0])),
-    ("fmi2GetEventIndicators", "ni = 12", "ok", None, lambda x: x.h.array("fmi2GetEventIndicators", NI)[0]),
-    ("fmi2GetEventIndicators", "ni = 11", "error", None, lambda x: x.h.array("fmi2GetEventIndicators", 11)[0]),
-    ("fmi2GetContinuousStates", "nx = 6", "ok", None, lambda x: x.h.array("fmi2GetContinuousStates", NX)[0]),
-    ("fmi2GetContinuousStates", "NULL", "error", None, lambda x: x.h.lib.fmi2GetContinuousStates(x.h.c, None, NX)),
-    ("fmi2GetDerivatives", "nx = 6 (overflow in Error)", {ME_INIT, ME_EVENT, ME_CONT, ME_TERM}, None, lambda x: x.h.array("fmi2GetDerivatives", NX)[0]),
-    ("fmi2GetDerivatives", "nx = 7", "error", None, lambda x: x.h.array("fmi2GetDerivatives", 7)[0]),
-    ("fmi2GetNominalsOfContinuousStates", "nx = 6", "ok", None, lambda x: x.h.array("fmi2GetNominalsOfContinuousStates", NX)[0]),
+    ("fmi2SetContinuousStates", "nx - 1", "error", None, lambda x: set_states_then_check(x, moved(x)[:-1])),
+    ("fmi2SetContinuousStates", "m = inf", "error", None, lambda x: set_states_then_check(x, moved_with(x, "m", math.inf))),
+    ("fmi2GetEventIndicators", "ni", "ok", None, lambda x: x.h.array("fmi2GetEventIndicators", x.h.ni)[0]),
+    ("fmi2GetEventIndicators", "ni - 1", "error", None, lambda x: x.h.array("fmi2GetEventIndicators", x.h.ni - 1)[0]),
+    ("fmi2GetContinuousStates", "nx", "ok", None, lambda x: x.h.array("fmi2GetContinuousStates", x.h.nx)[0]),
+    ("fmi2GetContinuousStates", "NULL", "error", None, lambda x: x.h.lib.fmi2GetContinuousStates(x.h.c, None, x.h.nx)),
+    ("fmi2GetDerivatives", "nx (overflow in Error)", {ME_INIT, ME_EVENT, ME_CONT, ME_TERM}, None, lambda x: x.h.array("fmi2GetDerivatives", x.h.nx)[0]),
+    ("fmi2GetDerivatives", "nx + 1", "error", None, lambda x: x.h.array("fmi2GetDerivatives", x.h.nx + 1)[0]),
+    ("fmi2GetNominalsOfContinuousStates", "nx", "ok", None, lambda x: x.h.array("fmi2GetNominalsOfContinuousStates", x.h.nx)[0]),
     ("fmi2GetNominalsOfContinuousStates", "nx = 0", "error", None, lambda x: x.h.lib.fmi2GetNominalsOfContinuousStates(x.h.c, None, 0)),
     ("fmi2SetRealInputDerivatives", "", "error", None, lambda x: x.h.lib.fmi2SetRealInputDerivatives(x.h.c, uints([0]), 1, ints([1]), doubles([1.0]))),
     ("fmi2GetRealOutputDerivatives", "", "error", None, lambda x: x.h.lib.fmi2GetRealOutputDerivatives(x.h.c, uints([0]), 1, ints([1]), doubles([0.0]))),
@@ -689,16 +703,16 @@ def test_a_model_exchange_flight_through_ctypes(lib, md):
                 assert lib.fmi2EnterContinuousTimeMode(h.c) == OK
             while t < 1000.0:
                 x = h.states()
-                s, dx = h.array("fmi2GetDerivatives", NX)
+                s, dx = h.array("fmi2GetDerivatives", h.nx)
                 assert s == OK, h.log[-1:]
-                z0 = h.array("fmi2GetEventIndicators", NI)[1]
+                z0 = h.array("fmi2GetEventIndicators", h.ni)[1]
                 time_event = next_time is not None and next_time - t <= dt
                 t_end = next_time if time_event else t + dt
                 x = [a + (t_end - t) * d for a, d in zip(x, dx)]
                 t = t_end
                 assert lib.fmi2SetTime(h.c, t) == OK
-                assert lib.fmi2SetContinuousStates(h.c, doubles(x), NX) == OK
-                z = h.array("fmi2GetEventIndicators", NI)[1]
+                assert lib.fmi2SetContinuousStates(h.c, doubles(x), h.nx) == OK
+                z = h.array("fmi2GetEventIndicators", h.ni)[1]
                 s, enter, _ = h.completed()
                 assert s == OK
                 trace.append((t, tuple(x)))
