@@ -12,13 +12,13 @@ through two hosts.
 * fmi-sim (a second, independent host, the rust-fmi project's simulator) flies the FMI 3.0
   archive to the same apogee. fmi-sim 0.7 reads every output with one fmi3GetFloat64 of one
   value, which an array output refuses (nValues must count its elements), so it flies a copy
-  of the archive whose model description leaves out the three array outputs (dh_max_da,
-  dh_max_db, dh_max_dtable_F): the same library and instantiation token;
+  of the archive whose model description leaves out the array outputs (dh_max_da,
+  dh_max_db, dh_max_dtable_F, t_deploy, ...): the same library and instantiation token;
 * the packaged library through ctypes alone: arrays with a wrong count and NaN refused with
   the variable named, a flight to terminateSimulation; and through fmpy's FMU3Slave by hand:
   arrays, an enumeration through Int64, FMU states serialized and restored;
 * Model Exchange: the model description declares the FMI 2.0 states with their der(x)
-  variables and the twelve event indicators as variables; fmpy's CVode (rel_tol 1e-10)
+  variables and the event indicators as variables; fmpy's CVode (rel_tol 1e-10)
   integrates five vehicles -- the three above, a wind profile set through the arrays wind_h
   and wind_speed off a rail, a table thrust with a headwind off a rail -- to the FMI 2.0
   co-simulation apogee at rel_tol 1e-13 within 1 mm, stopping at terminateSimulation;
@@ -89,7 +89,7 @@ def test_fmpy_validates_the_fmi3_archive(fmu3):
     assert validate_fmu(fmu3) == []
 
 
-SWITCHES = ("thrust_model", "drag_model", "after_impact")
+SWITCHES = ("thrust_model", "drag_model", "after_impact", "chute_trigger")
 
 
 def test_the_fmi3_variables_are_the_fmi2_ones(fmu2, fmu3):
@@ -209,7 +209,11 @@ def without_array_outputs(fmu3: str, path: Path) -> str:
         xml = z.read("modelDescription.xml").decode()
         arrays = re.findall(r'<Float64 name="(\w+)" valueReference="(\d+)"[^>]*causality="output"'
                             r'[^>]*>\s*<Dimension start="\d+"/>\s*</Float64>', xml)
-        assert [a[0] for a in arrays] == ["dh_max_da", "dh_max_db", "dh_max_dtable_F"]
+        # Every array output, as fmpy reads the model description (and no other variable).
+        md = read_model_description(fmu3)
+        assert [a[0] for a in arrays] == [v.name for v in md.modelVariables
+                                          if v.causality == "output" and v.dimensions]
+        assert {"dh_max_da", "dh_max_db", "dh_max_dtable_F", "t_deploy"} <= {a[0] for a in arrays}
         for name, vr in arrays:
             xml = re.sub(rf'\s*<Float64 name="{name}" valueReference="{vr}"[^>]*>\s*'
                          r'<Dimension start="\d+"/>\s*</Float64>', "", xml)
@@ -393,18 +397,23 @@ ME_VEHICLES = {
 H_MAX_TOL_ME = 1e-3  # issue 17: 1 mm
 
 
-def test_the_fmi3_archive_declares_model_exchange(fmu3):
-    md = read_model_description(fmu3)
+def test_the_fmi3_archive_declares_model_exchange(fmu2, fmu3):
+    md, md2 = read_model_description(fmu3), read_model_description(fmu2)
     assert md.modelExchange is not None and md.coSimulation is not None
     assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier
     assert md.modelExchange.needsCompletedIntegratorStep
     # The FMI 2.0 states, in the same order, each with its der(x) variable.
     states = [d.variable.derivative.name for d in md.derivatives]
-    assert states == ["r", "h", "vx", "vz", "m", "negative_impulse"]
+    assert states == ["downrange", "h", "vx", "vz", "m", "negative_impulse", "crossrange", "vy"]
+    assert states == [d.variable.derivative.name for d in md2.derivatives]
     assert [d.variable.name for d in md.derivatives] == [f"der({x})" for x in states]
-    # The event indicators are variables of FMI 3.0, with value references of their own.
+    # The event indicators are variables of FMI 3.0, with value references of their own,
+    # consecutive from 100001 (after `time`), as many as FMI 2.0's numberOfEventIndicators.
     names = [e.variable.name for e in md.eventIndicators]
-    assert len(names) == 12 and all(n.startswith("event_indicator.") for n in names)
+    assert len(names) == md2.numberOfEventIndicators
+    assert all(n.startswith("event_indicator.") for n in names)
+    assert [e.variable.valueReference for e in md.eventIndicators] == \
+        list(range(100001, 100001 + len(names)))
     vrs = [v.valueReference for v in md.modelVariables]
     assert len(vrs) == len(set(vrs))
 

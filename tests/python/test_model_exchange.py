@@ -113,7 +113,9 @@ def test_the_fmu_declares_model_exchange(model_description):
     assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier
     assert md.numberOfEventIndicators >= 10
     states = [d.variable.derivative.name for d in md.derivatives]
-    assert states == ["r", "h", "vx", "vz", "m", "negative_impulse"]
+    # The planar states keep their places; the crossrange ones are appended (r is now the
+    # horizontal distance, an output).
+    assert states == ["downrange", "h", "vx", "vz", "m", "negative_impulse", "crossrange", "vy"]
 
 
 @pytest.mark.parametrize("name", list(CASES))
