@@ -119,7 +119,7 @@ def stop_after_apogee(traj: ref.Trajectory) -> float:
     return round(traj.t_apogee + 0.25 * (traj.t_impact - traj.t_apogee), 1)
 
 
-TRAJ_OUTPUTS = ("h", "r", "V", "m", "vx", "vz")
+TRAJ_OUTPUTS = ("h", "r", "downrange", "crossrange", "V", "m", "vx", "vz")
 FINAL_OUTPUTS = ("h", "h_max", "t_apogee", "apogee_reached")
 
 
@@ -331,14 +331,24 @@ def test_fmu2slave_manual_loop(model_description, unzipdir):
 
 SWITCHES = {"thrust_model": ["fourier", "table", "input"], "drag_model": ["constant", "mach_table"],
             "after_impact": ["end", "rest"]}
+# An array of switches, one for each recovery device the FMU can have (chute_n's max): each
+# element an Integer of its own.
+CHUTE_TRIGGER = ["apogee", "altitude", "burnout"]
+
+
+def switches(rocket_fmu) -> dict:
+    """SWITCHES and the elements chute_trigger[k], k = 1 .. chute_n's max."""
+    devices = int(rocket_fmu.variable("chute_n").max)
+    assert devices >= 1
+    return {**SWITCHES, **{f"chute_trigger[{k}]": CHUTE_TRIGGER for k in range(1, devices + 1)}}
 
 
 def test_switches_are_integers_with_their_items_annotated_and_described(rocket_fmu):
     """The switches are FMI 2.0 Integers (libcosim ignores Enumerations): min and max are their
     items' values, the description lists the items ("...: 1 = end, 2 = rest"), and the
     VendorAnnotations give the same items by name, 1, 2, ... in the model's order."""
-    assert set(rocket_fmu.items) == set(SWITCHES)
-    for name, items in SWITCHES.items():
+    assert set(rocket_fmu.items) == set(switches(rocket_fmu))
+    for name, items in switches(rocket_fmu).items():
         v = rocket_fmu.variable(name)
         assert v.type == "Integer" and v.declaredType is None, name
         assert (int(v.min), int(v.max), int(v.start)) == (1, len(items), 1), name
@@ -380,14 +390,16 @@ def test_apogee_matches_reference(name, rocket_fmu):
 
 @pytest.mark.parametrize("name", list(CASES))
 def test_trajectory_matches_reference(name, rocket_fmu):
-    """h, r (0.05 m), V (5e-3 m/s), m (1e-6 kg) at the sample times before the apogee.
+    """h, downrange and r (0.05 m), V (5e-3 m/s), m (1e-6 kg) at the sample times before the
+    apogee; the flight stays in the launch plane (crossrange 0, r = |downrange|).
 
-    r is the sensitive one (see R_TOL_M): a failure in r alone with h and V
+    downrange is the sensitive one (see R_TOL_M): a failure in it alone with h and V
     fine points at the integrator's absolute tolerance on vx at launch.
     """
     traj = reference_flight(name)
     flight = fly_case(name, rocket_fmu)
-    tol = {"h": H_TOL_M, "r": R_TOL_M, "V": V_TOL, "m": M_TOL_KG}
+    tol = {"h": H_TOL_M, "downrange": R_TOL_M, "r": R_TOL_M, "crossrange": 1e-12, "V": V_TOL,
+           "m": M_TOL_KG}
     problems = []
     for t, got in flight.samples.items():
         expect = traj.outputs(t)

@@ -64,8 +64,8 @@ def fmu_flight(name: str, fmu_path: str) -> Dict[str, object]:
         with model.instance() as inst:
             inst.initialize(CASES[name].start_values(include_defaults=False))
             assert not inst.step_to(2000.0), f"{name}: no ground impact by 2000 s\n{inst.log_text()}"
-            out = inst.get_many(["h_max", "t_apogee", "r", "h", "q_max", "mach_max",
-                                 "g_load_max", "v_rail", "altitude"])
+            out = inst.get_many(["h_max", "t_apogee", "r", "downrange", "crossrange", "h",
+                                 "q_max", "mach_max", "g_load_max", "v_rail", "altitude"])
             out["t_impact"] = inst.time
     return out
 
@@ -82,12 +82,18 @@ def test_the_fmu_declares_the_vehicle_variables(variables):
 def test_apogee_and_impact_match_the_reference(name, fmu_path):
     traj = reference_flight(name)
     got = fmu_flight(name, fmu_path)
-    r_impact = traj.state(traj.t_impact)[0]
+    x_impact = traj.state(traj.t_impact)[0]  # the planar reference's signed downrange
     problems = []
     if abs(got["h_max"] - traj.h_max) > APOGEE_TOL_M:
         problems.append(f"h_max {got['h_max']:.4f} vs {traj.h_max:.4f}")
-    if abs(got["r"] - r_impact) > IMPACT_RANGE_TOL_M:
-        problems.append(f"impact range {got['r']:.3f} vs {r_impact:.3f}")
+    if abs(got["downrange"] - x_impact) > IMPACT_RANGE_TOL_M:
+        problems.append(f"impact downrange {got['downrange']:.3f} vs {x_impact:.3f}")
+    # In the launch plane (the wind blows along it): no crossrange at all, and r, the
+    # horizontal distance, is the downrange's magnitude.
+    if got["crossrange"] != 0.0:
+        problems.append(f"impact crossrange {got['crossrange']!r}, not 0")
+    if abs(got["r"] - abs(x_impact)) > IMPACT_RANGE_TOL_M:
+        problems.append(f"impact range {got['r']:.3f} vs {abs(x_impact):.3f}")
     if abs(got["t_impact"] - traj.t_impact) > 1e-3:
         problems.append(f"impact time {got['t_impact']:.5f} vs {traj.t_impact:.5f}")
     assert not problems, f"{name}: " + "; ".join(problems)
@@ -111,11 +117,11 @@ def test_maxima_and_rail_exit_speed_match_the_reference(name, fmu_path):
 
 def test_wind_drifts_the_impact_upwind_and_a_table_of_constant_cd_changes_nothing(fmu_path):
     """Independent of the reference: a rocket weathercocks into the wind, so a wind blowing
-    towards +r moves the impact point to -r; a CD table that is constant at CD flies the
+    downrange moves the impact point uprange; a CD table that is constant at CD flies the
     constant-CD flight."""
     calm = fmu_flight_of(fmu_path, Rocket(rail_length=3.0, gamma0=math.radians(85.0)))
     windy = fmu_flight_of(fmu_path, CASES["uniform_wind_rail"])
-    assert windy["r"] < calm["r"] - 100.0, (calm["r"], windy["r"])
+    assert windy["downrange"] < calm["downrange"] - 100.0, (calm["downrange"], windy["downrange"])
     flat = Rocket(drag_model="mach_table", cd_table_mach=[0.0, 5.0], cd_table_cd=[0.24059] * 2)
     assert fmu_flight_of(fmu_path, flat)["h_max"] == pytest.approx(
         fmu_flight_of(fmu_path, Rocket())["h_max"], abs=1e-6)

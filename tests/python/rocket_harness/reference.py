@@ -507,15 +507,18 @@ class Trajectory:
         return np.asarray(seg.sol(min(max(t, seg.t0), seg.t1)), dtype=float)
 
     def outputs(self, t: float) -> Dict[str, float]:
-        """FMU-named outputs at time t: h, altitude, r, V, gamma, vx, vz, m, F, D, q, rho, mach,
-        fuel_used, fuel_remaining (D, q and mach from the air-relative speed)."""
+        """FMU-named outputs at time t: h, altitude, downrange, crossrange, r, V, gamma, vx, vz,
+        m, F, D, q, rho, mach, fuel_used, fuel_remaining (D, q and mach from the air-relative
+        speed). The flight is planar: downrange is x (signed), crossrange 0, and r, the
+        horizontal distance from the pad, |x|."""
         seg = self._segment(t)
         x, z, vx, vz, m = self.state(t)
         V = math.hypot(vx, vz)
         ae = aero(self.rocket, z, math.hypot(vx - self.rocket.wind(z), vz))
         F = self.rocket.thrust(t, m, seg.burned_out)
         return {
-            "h": z, "altitude": self.rocket.h0 + z, "r": x, "V": V,
+            "h": z, "altitude": self.rocket.h0 + z, "downrange": x, "crossrange": 0.0,
+            "r": abs(x), "V": V,
             "gamma": math.atan2(vz, vx), "vx": vx, "vz": vz,
             "m": m, "F": F, "D": ae["D"], "q": ae["q"], "rho": ae["rho"],
             "mach": ae["mach"], "fuel_used": self.rocket.m0 - m,
