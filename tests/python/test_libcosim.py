@@ -30,9 +30,12 @@ from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
+from rocket_harness.fmu import annotated_items
+
 NS = 1_000_000_000  # libcosim's time unit: 1 ns
 STEP_NS = 100_000_000  # 0.1 s communication step
 AFTER_IMPACT_REST, THRUST_MODEL_TABLE, DRAG_MODEL_MACH_TABLE = 2, 2, 2  # today's item numbers
+CHUTE_TRIGGER_ALTITUDE = 2
 H_TOL_M = 1e-6  # libcosim's apogee against fmpy's
 
 log_output_level(CosimLogLevel.WARNING)  # its default, INFO, logs every call
@@ -113,11 +116,19 @@ def settable(variables) -> List:
 
 def every_value_changed(variables) -> Dict[str, object]:
     """A valid set-up in which every parameter and input differs from its start value: the
-    switches at today's item 2 (table thrust, CD(Mach) table, rest after impact), the tables'
-    abscissae increasing, every other number nudged within its declared range."""
+    switches at today's item 2 (table thrust, CD(Mach) table, rest after impact, each recovery
+    device triggered by its altitude), two recovery devices, the tables' abscissae increasing,
+    every other number nudged within its declared range; the wind along the launch azimuth
+    (wind_from + wind_turn = azimuth: sensitivities, switched on, refuse a crosswind with the
+    nudged CL and alpha_T)."""
     values: Dict[str, object] = {"thrust_model": THRUST_MODEL_TABLE, "drag_model": DRAG_MODEL_MACH_TABLE,
                                  "after_impact": AFTER_IMPACT_REST, "table_n": 3, "cd_table_n": 3, "wind_n": 2,
-                                 "rail_length": 2.0}
+                                 "rail_length": 2.0, "chute_n": 2, "azimuth": 0.5, "wind_turn": 0.25}
+    for v in settable(variables):
+        if v.name.startswith("chute_trigger["):
+            values[v.name] = CHUTE_TRIGGER_ALTITUDE
+        elif v.name.startswith("wind_from["):
+            values[v.name] = values["azimuth"] - values["wind_turn"]
     tables = {"table_t": lambda k: 0.5 * k - 0.4, "table_F": lambda k: 3000.0 + 10.0 * k,
               "cd_table_mach": lambda k: 0.1 * k, "cd_table_cd": lambda k: 0.3 + 0.001 * k,
               "wind_h": lambda k: 1000.0 * (k - 1) + 1.0, "wind_speed": lambda k: 0.01 * k}
@@ -152,8 +163,10 @@ def test_libcosim_sees_and_sets_every_parameter_by_name(fmu_path, variables, roc
         assert seen is not None, f"libcosim does not list {v.name} ({v.type})"
         assert seen.reference == v.valueReference, v.name
         assert cosim.type_of(v.name) == v.type, v.name
-    for name in ("thrust_model", "drag_model", "after_impact"):
-        assert cosim.type_of(name) == "Integer"
+    # The switches: every variable whose items the annotations list.
+    assert {"thrust_model", "drag_model", "after_impact", "chute_trigger[1]"} <= set(rocket_fmu.items)
+    for name in rocket_fmu.items:
+        assert cosim.type_of(name) == "Integer", name
     values = every_value_changed(variables)
     assert set(values) == {v.name for v in wanted}
     for v in wanted:
@@ -239,16 +252,19 @@ def with_enumeration_types(xml: str) -> str:
     TypeDefinitions made from the annotations (as the builds before issue 17 declared them)."""
     block = re.search(r"  <VendorAnnotations>.*?</VendorAnnotations>\n", xml, re.S)
     out = xml[:block.start()] + xml[block.end():]
-    types = []
-    for variable, type_name, items in re.findall(
-            r'<Enumeration variable="([^"]+)" name="([^"]+)">(.*?)</Enumeration>', block.group(0), re.S):
-        types.append(f'    <SimpleType name="{type_name}">\n      <Enumeration>{items}</Enumeration>\n    </SimpleType>\n')
+    types: Dict[str, str] = {}  # one type for the elements of an array (chute_trigger[k])
+    annotated = re.findall(r'<Enumeration variable="([^"]+)" name="([^"]+)">(.*?)</Enumeration>',
+                           block.group(0), re.S)
+    for variable, type_name, items in annotated:
+        simple = f'    <SimpleType name="{type_name}">\n      <Enumeration>{items}</Enumeration>\n    </SimpleType>\n'
+        assert types.setdefault(type_name, simple) == simple, type_name
         out, n = re.subn(rf'(<ScalarVariable name="{re.escape(variable)}"[^>]*>\s*)<Integer [^>]*/>',
                          rf'\1<Enumeration declaredType="{type_name}" start="1"/>', out)
         assert n == 1, variable
-    assert len(types) == 3
+    # Every switch of the FMU (those of rocket_harness.fmu.annotated_items) was converted.
+    assert [a[0] for a in annotated] == list(annotated_items(xml.encode()))
     at = out.index("  <LogCategories>")
-    return out[:at] + "  <TypeDefinitions>\n" + "".join(types) + "  </TypeDefinitions>\n" + out[at:]
+    return out[:at] + "  <TypeDefinitions>\n" + "".join(types.values()) + "  </TypeDefinitions>\n" + out[at:]
 
 
 def test_libcosim_ignores_fmi2_enumerations(fmu_path, tmp_path):
@@ -264,6 +280,8 @@ def test_libcosim_ignores_fmi2_enumerations(fmu_path, tmp_path):
             out.writestr(info, data)
     assert validate_fmu(str(enumerations)) == []
     today, before = Cosim(fmu_path).variables, Cosim(str(enumerations)).variables
-    switches = {"thrust_model", "drag_model", "after_impact"}
+    with zipfile.ZipFile(fmu_path) as z:
+        switches = set(annotated_items(z.read("modelDescription.xml")))
+    assert {"thrust_model", "drag_model", "after_impact", "chute_trigger[1]"} <= switches
     assert switches <= set(today)
     assert set(today) - set(before) == switches
