@@ -347,6 +347,35 @@ impl Flyer {
         Ok(())
     }
 
+    /// Have the FMU log its flight events (the category `logEvents`: lift-off, apogee, a
+    /// recovery device's deployment, impact, ..) and keep them for [`Flyer::events`].
+    pub fn log_events(&mut self) -> Result<()> {
+        fmu_log::keep_events(&self.name);
+        call(
+            &self.name,
+            || "fmi2SetDebugLogging(logEvents)".into(),
+            Common::set_debug_logging(&mut self.instance, true, &["logEvents"]),
+        )?;
+        Ok(())
+    }
+
+    /// The event messages the FMU logged since the last call, in order (none without
+    /// [`Flyer::log_events`]).
+    pub fn events(&mut self) -> Vec<String> {
+        fmu_log::take_events(&self.name)
+    }
+
+    /// Integer variables now, by value reference.
+    pub fn integers(&mut self, vrs: &[u32]) -> Result<Vec<i32>> {
+        let mut out = vec![0; vrs.len()];
+        call(
+            &self.name,
+            || "fmi2GetInteger".into(),
+            self.instance.get_integer(vrs, &mut out),
+        )?;
+        Ok(out)
+    }
+
     /// Fly one candidate: the Real parameters `vrs` set to `values`.
     pub fn fly(&mut self, vrs: &[u32], values: &[f64]) -> Result<FlightSummary> {
         self.fly_reading(vrs, values, &[])

@@ -162,13 +162,26 @@ fn simulate(fmu: &Fmu, args: &SimulateArgs) -> Result<(), String> {
     let vehicle = resolved.vehicle;
     let (flight, setup) = simulate::flight_of(fmu, &resolved, &series, args.t_burn)?;
     flight.notes.iter().for_each(|note| println!("{note}"));
-    let summary = fmu::fly(fmu, &setup).map_err(|e| e.to_string())?;
+    let names: Vec<String> = resolved.recovery.iter().map(|r| r.name.clone()).collect();
+    let (summary, landing) = simulate::fly(fmu, &setup, &names)?;
     print!("{}", simulate::report(&flight, &vehicle, &summary));
+    if let Some(l) = &landing {
+        print!("{}", simulate::landing_report(l));
+    }
     if let Some(p) = &args.json {
-        write_json(p, &simulate::json(&flight, &vehicle, &summary))?;
+        let mut j = simulate::json(&flight, &vehicle, &summary);
+        if let Some(map) = j.as_object_mut() {
+            map.extend(simulate::landing_json(landing.as_ref()));
+        }
+        write_json(p, &j)?;
     }
     if let Some(dir) = &args.out {
-        let samples = fmu::trajectory(fmu, &setup, &[], &[], args.dt).map_err(|e| e.to_string())?;
+        // With recovery devices the trajectory goes on to the landing.
+        let to_ground = simulate::has_recovery(&setup);
+        let mut flyer = fmu::Flyer::new(fmu, &setup).map_err(|e| e.to_string())?;
+        let samples = flyer
+            .trajectory(&[], &[], args.dt, to_ground)
+            .map_err(|e| e.to_string())?;
         simulate::write_outputs(&flight, &samples, dir)?;
     }
     Ok(())

@@ -265,6 +265,226 @@ pub fn json(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> serde_json
     })
 }
 
+/// A recovery device's deployment.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Deployment {
+    /// The device's number k (the FMU's `chute_*[k]`, the vehicle file's k-th
+    /// `[[recovery]]`).
+    pub device: usize,
+    pub name: String,
+    /// The FMU's `t_deploy[k]`, s.
+    pub t_s: f64,
+    /// Height above the pad and speed at that moment, from the FMU's own log line of the
+    /// event (the values of the flight itself at the event, not a second flight sampled
+    /// there); None if the FMU did not log it.
+    pub altitude_m: Option<f64>,
+    pub speed_ms: Option<f64>,
+}
+
+/// Where the flight came down: the outputs of an FMU that flies in three dimensions.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Landing {
+    /// Ground contact, east and north of the pad, m (`east`, `north`).
+    pub east_m: f64,
+    pub north_m: f64,
+    /// Speed at ground contact, m/s (`v_impact`), and its time, s (`t_impact`).
+    pub v_impact_ms: f64,
+    pub t_impact_s: f64,
+    /// The highest point's position, m (`apogee_east`, `apogee_north`).
+    pub apogee_east_m: f64,
+    pub apogee_north_m: f64,
+    /// The devices deployed, in order of time.
+    pub deployments: Vec<Deployment>,
+}
+
+impl Landing {
+    /// Horizontal distance from the pad, m.
+    pub fn range_m(&self) -> f64 {
+        self.east_m.hypot(self.north_m)
+    }
+
+    /// Horizontal distance from the apogee's point to the landing point, m.
+    pub fn drift_m(&self) -> f64 {
+        (self.east_m - self.apogee_east_m).hypot(self.north_m - self.apogee_north_m)
+    }
+}
+
+/// The outputs the landing is read from.
+const LANDING: [&str; 6] = [
+    "east",
+    "north",
+    "v_impact",
+    "t_impact",
+    "apogee_east",
+    "apogee_north",
+];
+
+/// The device, time, height and speed of the FMU's log line "recovery device k deploys at
+/// t = .. s at h = .. m, .. m/s" (Rust's shortest round-trip formatting of the flight's
+/// own numbers: parsed back exactly).
+pub fn parse_deployment(line: &str) -> Option<(usize, f64, f64, f64)> {
+    let rest = &line[line.find("recovery device ")? + "recovery device ".len()..];
+    let (k, rest) = rest.split_once(" deploys at t = ")?;
+    let (t, rest) = rest.split_once(" s at h = ")?;
+    let (h, rest) = rest.split_once(" m, ")?;
+    let speed = rest.strip_suffix(" m/s")?;
+    Some((
+        k.parse().ok()?,
+        t.parse().ok()?,
+        h.parse().ok()?,
+        speed.trim().parse().ok()?,
+    ))
+}
+
+/// The last Integer value `setup` gives `name`.
+fn integer(setup: &[(String, Value)], name: &str) -> Option<i32> {
+    setup.iter().rev().find_map(|(n, v)| match v {
+        Value::Integer(x) if n == name => Some(*x),
+        _ => None,
+    })
+}
+
+/// Whether `setup` flies recovery devices (`chute_n` > 0).
+pub fn has_recovery(setup: &[(String, Value)]) -> bool {
+    integer(setup, "chute_n").is_some_and(|n| n > 0)
+}
+
+/// Fly `setup` once to its end, with the FMU's events logged: the summary, and on an FMU
+/// with the landing outputs the landing (None if the flight never touched the ground).
+/// `names[k - 1]` names device k (`device k` beyond them).
+pub fn fly(
+    fmu: &crate::fmu::Fmu,
+    setup: &[(String, Value)],
+    names: &[String],
+) -> Result<(FlightSummary, Option<Landing>), String> {
+    let fail = |e: crate::fmu::Error| e.to_string();
+    let mut flyer = crate::fmu::Flyer::new(fmu, setup).map_err(fail)?;
+    if !fmu.has(&LANDING) {
+        return Ok((flyer.fly(&[], &[]).map_err(fail)?, None));
+    }
+    flyer.log_events().map_err(fail)?;
+    let devices = match fmu.has(&["chute_n", "t_deploy[1]", "chutes_deployed"]) {
+        true => usize::try_from(integer(setup, "chute_n").unwrap_or(0)).unwrap_or(0),
+        false => 0,
+    };
+    let mut outputs: Vec<String> = LANDING.iter().map(|s| s.to_string()).collect();
+    outputs.extend((1..=devices).map(|k| format!("t_deploy[{k}]")));
+    let vrs = fmu.vrs(&outputs).map_err(fail)?;
+    let (summary, out) = flyer.fly_reading(&[], &[], &vrs).map_err(fail)?;
+    let events: Vec<(usize, f64, f64, f64)> = flyer
+        .events()
+        .iter()
+        .filter_map(|m| parse_deployment(m))
+        .collect();
+    if out[3] <= 0.0 {
+        return Ok((summary, None)); // t_impact: 0 before ground contact
+    }
+    let mut deployments = Vec::new();
+    for k in 1..=devices {
+        let t = out[LANDING.len() + k - 1];
+        if t <= 0.0 {
+            continue; // t_deploy: 0 before
+        }
+        let logged = events.iter().find(|e| e.0 == k);
+        if let Some(&(_, t_logged, ..)) = logged {
+            if t_logged != t {
+                return Err(format!(
+                    "the FMU's t_deploy[{k}] = {t} s and its log line of the deployment \
+                     (t = {t_logged} s) disagree"
+                ));
+            }
+        }
+        deployments.push(Deployment {
+            device: k,
+            name: names
+                .get(k - 1)
+                .cloned()
+                .unwrap_or_else(|| format!("device {k}")),
+            t_s: t,
+            altitude_m: logged.map(|e| e.2),
+            speed_ms: logged.map(|e| e.3),
+        });
+    }
+    deployments.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+    let vr = fmu.vr("chutes_deployed").ok();
+    if let Some(vr) = vr.filter(|_| devices > 0) {
+        let said = flyer.integers(&[vr]).map_err(fail)?[0];
+        if usize::try_from(said) != Ok(deployments.len()) {
+            return Err(format!(
+                "the FMU says chutes_deployed = {said}, but {} of its t_deploy are set",
+                deployments.len()
+            ));
+        }
+    }
+    let landing = Landing {
+        east_m: out[0],
+        north_m: out[1],
+        v_impact_ms: out[2],
+        t_impact_s: out[3],
+        apogee_east_m: out[4],
+        apogee_north_m: out[5],
+        deployments,
+    };
+    Ok((summary, Some(landing)))
+}
+
+/// The landing's lines of the report.
+pub fn landing_report(landing: &Landing) -> String {
+    let l = landing;
+    let mut out = format!(
+        "landing    {:.1} m east, {:.1} m north: {:.1} m from the pad at {:.2} m/s, t = {:.3} s\n\
+         drift      {:.1} m from the apogee's point ({:.1} m east, {:.1} m north)\n",
+        l.east_m,
+        l.north_m,
+        l.range_m(),
+        l.v_impact_ms,
+        l.t_impact_s,
+        l.drift_m(),
+        l.apogee_east_m,
+        l.apogee_north_m
+    );
+    for d in &l.deployments {
+        let _ = write!(out, "deploys    {} at t = {:.3} s", d.name, d.t_s);
+        if let (Some(h), Some(v)) = (d.altitude_m, d.speed_ms) {
+            let _ = write!(out, ", h = {h:.1} m, {v:.2} m/s");
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The landing's fields of `--json` (all null without a landing).
+pub fn landing_json(landing: Option<&Landing>) -> serde_json::Map<String, serde_json::Value> {
+    let field = |f: fn(&Landing) -> f64| landing.map(f);
+    let deployments: Vec<serde_json::Value> = landing
+        .iter()
+        .flat_map(|l| &l.deployments)
+        .map(|d| {
+            serde_json::json!({
+                "name": d.name,
+                "device": d.device,
+                "t_s": d.t_s,
+                "altitude_m": d.altitude_m,
+                "speed_ms": d.speed_ms,
+            })
+        })
+        .collect();
+    let j = serde_json::json!({
+        "landing_east_m": field(|l| l.east_m),
+        "landing_north_m": field(|l| l.north_m),
+        "landing_range_m": field(Landing::range_m),
+        "v_impact_ms": field(|l| l.v_impact_ms),
+        "drift_m": field(Landing::drift_m),
+        "apogee_east_m": field(|l| l.apogee_east_m),
+        "apogee_north_m": field(|l| l.apogee_north_m),
+        "deployments": deployments,
+    });
+    match j {
+        serde_json::Value::Object(map) => map,
+        _ => unreachable!("an object"),
+    }
+}
+
 /// The same files as optimize --out, for one curve: thrust_curves.{csv,svg} (a resampled
 /// table's file curve, then the flown one) and trajectories.{csv,svg}.
 pub fn write_outputs(flight: &Flight, samples: &[Sample], dir: &Path) -> Result<(), String> {
