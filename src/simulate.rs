@@ -774,4 +774,77 @@ mod tests {
         );
         assert_eq!(j["curve"], "Fourier series (1 harmonics)");
     }
+
+    #[test]
+    fn the_fmus_deployment_line_is_read_back_exactly() {
+        use rocket3dof_model::hybrid::Milestone;
+        // The FMU's own formatting of the event (fmu/model), its numbers awkward on purpose.
+        let (t, h, speed) = (51.332_807_961_205_28, 300.000_000_302_250_04, 1.0 / 3.0);
+        let line = Milestone::Deploy {
+            device: 3,
+            t,
+            h,
+            speed,
+        }
+        .to_string();
+        assert_eq!(parse_deployment(&line), Some((3, t, h, speed)), "{line}");
+        // As a host may prefix it.
+        assert_eq!(
+            parse_deployment(&format!("[0] rocket1: {line}")),
+            Some((3, t, h, speed))
+        );
+        let apogee = Milestone::Apogee { t, h }.to_string();
+        assert_eq!(parse_deployment(&apogee), None, "{apogee}");
+        assert_eq!(
+            parse_deployment("recovery device x deploys at t = 1 s"),
+            None
+        );
+    }
+
+    #[test]
+    fn the_landing_json_holds_the_range_the_drift_and_each_deployment() {
+        let none = landing_json(None);
+        assert_eq!(none["landing_east_m"], serde_json::Value::Null);
+        assert_eq!(none["deployments"], serde_json::json!([]));
+        let landing = Landing {
+            east_m: 30.0,
+            north_m: -40.0,
+            v_impact_ms: 6.5,
+            t_impact_s: 120.0,
+            apogee_east_m: 30.0 - 5.0,
+            apogee_north_m: -40.0 + 12.0,
+            deployments: vec![Deployment {
+                device: 2,
+                name: "main".into(),
+                t_s: 99.5,
+                altitude_m: Some(300.0),
+                speed_ms: None,
+            }],
+        };
+        let j = landing_json(Some(&landing));
+        assert_eq!(j["landing_range_m"], 50.0);
+        assert_eq!(j["drift_m"], 13.0);
+        assert_eq!(j["v_impact_ms"], 6.5);
+        assert_eq!(
+            j["deployments"],
+            serde_json::json!([{"name": "main", "device": 2, "t_s": 99.5,
+                                "altitude_m": 300.0, "speed_ms": null}])
+        );
+        let text = landing_report(&landing);
+        assert!(text.contains("50.0 m from the pad at 6.50 m/s"), "{text}");
+        assert!(text.contains("deploys    main at t = 99.500 s\n"), "{text}");
+    }
+
+    #[test]
+    fn recovery_is_what_the_last_chute_n_says() {
+        let s = |n: i32| {
+            vec![
+                ("chute_n".to_string(), Value::Integer(2)),
+                ("chute_n".to_string(), Value::Integer(n)),
+            ]
+        };
+        assert!(has_recovery(&s(1)));
+        assert!(!has_recovery(&s(0)));
+        assert!(!has_recovery(&[]));
+    }
 }
