@@ -357,3 +357,216 @@ fn errors_exit_non_zero_with_a_message() {
         "cannot load the FMU: /nonexistent.fmu",
     );
 }
+
+/// The trajectory CSV of `--out`: (t, h, r, V) rows.
+fn trajectory_rows(dir: &std::path::Path) -> Vec<[f64; 4]> {
+    let text = std::fs::read_to_string(dir.join("trajectories.csv")).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("stage,t_s,h_m,r_m,V_mps,m_kg,F_N"));
+    lines
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').skip(1).map(|x| x.parse().unwrap()).collect();
+            [v[0], v[1], v[2], v[3]]
+        })
+        .collect()
+}
+
+/// Column `c` of sampled rows at time `t`, linear between samples.
+fn at_time(rows: &[[f64; 4]], t: f64, c: usize) -> f64 {
+    let k = rows.windows(2).position(|w| w[1][0] >= t).unwrap();
+    let (a, b) = (rows[k], rows[k + 1]);
+    a[c] + (t - a[0]) / (b[0] - a[0]) * (b[c] - a[c])
+}
+
+/// Main listed before the drogue (the FMU's device 1 is the main): the deployments come in
+/// the order of their times, each with its own number.
+const TWO_CHUTES: &str = "\
+[wind]
+h = [0.0, 1000.0, 4000.0]
+speed = [4.0, 9.0, 15.0]
+from_deg = [270.0, 300.0, 330.0]
+
+[site]
+rail_length = 3.0
+azimuth_deg = 30.0
+
+[[recovery]]
+name = \"main\"
+cds = 5.5
+trigger = \"altitude\"
+altitude = 300.0
+fill_time = 3.0
+
+[[recovery]]
+name = \"drogue\"
+cds = 0.6
+trigger = \"apogee\"
+delay = 2.0
+fill_time = 0.8
+";
+
+#[test]
+fn the_landing_and_the_deployments_are_the_fmus_own() {
+    use apogee::fmu::Flyer;
+    use apogee::variables::Value;
+    let dir = scratch("landing");
+    let toml = dir.join("v.toml");
+    std::fs::write(&toml, TWO_CHUTES).unwrap();
+    let j = dir.join("landing.json");
+    let out = ok(&words(&format!(
+        "simulate --vehicle {} --json {} --out {} --dt 0.01",
+        toml.display(),
+        j.display(),
+        dir.join("out").display()
+    )));
+    let j = json(&j);
+    // The same flight set up here by name from the file's numbers (the FMU's defaults are
+    // the paper's vehicle and its neutral curve, which simulate flies without a motor).
+    let r = f64::to_radians;
+    let mut setup: Vec<(String, Value)> = vec![
+        ("end_at_apogee".into(), false.into()),
+        ("rail_length".into(), 3.0.into()),
+        ("azimuth".into(), r(30.0).into()),
+        ("wind_n".into(), 3.into()),
+        ("chute_n".into(), 2.into()),
+        ("chute_cds[1]".into(), 5.5.into()),
+        ("chute_trigger[1]".into(), Value::item("altitude")),
+        ("chute_altitude[1]".into(), 300.0.into()),
+        ("chute_fill[1]".into(), 3.0.into()),
+        ("chute_cds[2]".into(), 0.6.into()),
+        ("chute_trigger[2]".into(), Value::item("apogee")),
+        ("chute_delay[2]".into(), 2.0.into()),
+        ("chute_fill[2]".into(), 0.8.into()),
+    ];
+    for (k, (h, s, d)) in [
+        (0.0, 4.0, 270.0),
+        (1000.0, 9.0, 300.0),
+        (4000.0, 15.0, 330.0),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        setup.push((format!("wind_h[{}]", k + 1), h.into()));
+        setup.push((format!("wind_speed[{}]", k + 1), s.into()));
+        setup.push((format!("wind_from[{}]", k + 1), r(d).into()));
+    }
+    let fmu = Fmu::load(&default_path()).unwrap();
+    let names = [
+        "east",
+        "north",
+        "v_impact",
+        "t_impact",
+        "apogee_east",
+        "apogee_north",
+        "t_deploy[1]",
+        "t_deploy[2]",
+        "t_apogee",
+    ];
+    let mut flyer = Flyer::new(&fmu, &setup).unwrap();
+    let (_, o) = flyer
+        .fly_reading(&[], &[], &fmu.vrs(&names).unwrap())
+        .unwrap();
+    // simulate's neutral constant term is m_fuel g0 Isp / t_burn computed on the host, the
+    // FMU's default a0 the same to rounding: the flights agree to far below a millimetre.
+    let close = |key: &str, want: f64| {
+        let got = num(&j, key);
+        assert!(
+            (got - want).abs() < 1e-6,
+            "{key}: {got} vs the FMU's {want}"
+        );
+    };
+    close("landing_east_m", o[0]);
+    close("landing_north_m", o[1]);
+    close("landing_range_m", o[0].hypot(o[1]));
+    close("v_impact_ms", o[2]);
+    close("t_impact_s", o[3]);
+    close("drift_m", (o[0] - o[4]).hypot(o[1] - o[5]));
+    // A crosswind from the west to north-west on a launch towards 30 deg: the rocket lands
+    // off the launch plane, down the wind from its apogee.
+    assert!(o[0].abs() > 100.0 && num(&j, "drift_m") > 500.0, "{j}");
+    let d = j["deployments"].as_array().unwrap();
+    assert_eq!(d.len(), 2, "{j}");
+    assert_eq!(
+        (&d[0]["name"], &d[0]["device"]),
+        (&"drogue".into(), &2.into())
+    );
+    assert_eq!(
+        (&d[1]["name"], &d[1]["device"]),
+        (&"main".into(), &1.into())
+    );
+    let (t_drogue, t_main) = (num(&d[0], "t_s"), num(&d[1], "t_s"));
+    assert!((t_drogue - o[7]).abs() < 1e-9 && (t_main - o[6]).abs() < 1e-9);
+    assert!(
+        (t_drogue - (o[8] + 2.0)).abs() < 1e-9,
+        "2 s after the apogee"
+    );
+    // The main opens where the descent crosses 300 m above the pad.
+    assert!((num(&d[1], "altitude_m") - 300.0).abs() < 1e-6, "{j}");
+    // Height and speed at each deployment against the descent sampled every 0.01 s (a
+    // separate flight, --out): linear between samples.
+    let rows = trajectory_rows(&dir.join("out"));
+    for dep in d {
+        let t = num(dep, "t_s");
+        let (h, v) = (at_time(&rows, t, 1), at_time(&rows, t, 3));
+        assert!((num(dep, "altitude_m") - h).abs() < 0.01, "{dep} vs h {h}");
+        assert!((num(dep, "speed_ms") - v).abs() < 0.01, "{dep} vs V {v}");
+    }
+    // The trajectory goes on to the landing: h 0 at the impact, r the landing range.
+    let last = rows[rows.len() - 1];
+    assert_eq!(last[1], 0.0);
+    assert!((last[0] - o[3]).abs() < 1e-3, "{last:?}");
+    assert!(
+        (last[2] - num(&j, "landing_range_m")).abs() < 1e-2,
+        "{last:?}"
+    );
+    // The report says it too.
+    assert!(out.contains("deploys    drogue at t = "), "{out}");
+    assert!(out.contains("deploys    main at t = "), "{out}");
+    let range = number_after(&out, "north: ");
+    assert!((range - num(&j, "landing_range_m")).abs() < 0.05, "{out}");
+}
+
+#[test]
+fn the_recovery_example_flies_to_its_landing_under_both_canopies() {
+    let example = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples/vehicles/kestrel-recovery.toml");
+    let dir = scratch("recovery-example");
+    let j = dir.join("r.json");
+    ok(&words(&format!(
+        "simulate --vehicle {} --json {} --out {} --dt 0.01",
+        example.display(),
+        j.display(),
+        dir.join("out").display()
+    )));
+    let j = json(&j);
+    let d = j["deployments"].as_array().unwrap();
+    let names: Vec<&str> = d.iter().map(|x| x["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["drogue", "main"], "{j}");
+    assert!((num(&d[0], "t_s") - num(&j, "t_apogee_s") - 1.0).abs() < 1e-9);
+    assert!((num(&d[1], "altitude_m") - 300.0).abs() < 1e-6);
+    // Under both canopies the descent rate at the pad is sqrt(2 m g / (rho CD S)), CD S
+    // the drag areas of the canopies and the body (CD 0.45 at low Mach, kestrel-cd.csv), rho
+    // the ISA density at the 1400 m site, m the dry mass and the burnt-out motor. The
+    // descent rate is the sampled trajectory's over its last 0.01 s.
+    let (t0, p0, lapse, r_air): (f64, f64, f64, f64) = (288.15, 101_325.0, 0.0065, 287.052_87);
+    let g0: f64 = 9.806_65;
+    let temp = t0 - lapse * 1400.0;
+    let rho = p0 * (temp / t0).powf(g0 / (lapse * r_air)) / (r_air * temp);
+    let mass = 12.0 + 3.650 - 2.037;
+    let cds = 0.45 + 6.5 + 0.45 * 0.007_543_0;
+    let descent = (2.0 * mass * g0 / (rho * cds)).sqrt();
+    let rows = trajectory_rows(&dir.join("out"));
+    let n = rows.len();
+    let (a, b) = (rows[n - 3], rows[n - 2]);
+    let vz = (a[1] - b[1]) / (b[0] - a[0]);
+    assert!(
+        (vz - descent).abs() < 1e-3 * descent,
+        "descent rate {vz} m/s vs {descent} m/s"
+    );
+    // The rest of the landing speed is the ground wind (3 m/s, kestrel-wind.csv) the
+    // rocket drifts with.
+    let v = num(&j, "v_impact_ms");
+    let across = (v * v - vz * vz).sqrt();
+    assert!((across - 3.0).abs() < 0.1, "{v} m/s: {across} m/s across");
+    assert!(num(&j, "drift_m") > 100.0, "{j}");
+}

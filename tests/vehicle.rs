@@ -378,3 +378,194 @@ fn a_table_with_a_step_flies_the_steps_impulse() {
     let c = num(&j, "fuel_impulse_ns") / num(&j, "m_fuel_kg");
     assert!((num(&j, "fuel_kg") - 12_000.0 / c).abs() < 1e-6, "{j}");
 }
+
+/// The landing fields of a `simulate --json` of `toml` (with `extra` arguments).
+fn landing_of(dir: &Path, toml: &str, extra: &[&str]) -> serde_json::Value {
+    let j = dir.join(format!(
+        "{}.json",
+        Path::new(toml).file_stem().unwrap().to_str().unwrap()
+    ));
+    let mut args = vec!["simulate", "--vehicle", toml, "--json", j.to_str().unwrap()];
+    args.extend(extra);
+    ok(&args);
+    json(&j)
+}
+
+const LANDING_KEYS: [&str; 6] = [
+    "landing_east_m",
+    "landing_north_m",
+    "v_impact_ms",
+    "drift_m",
+    "t_impact_s",
+    "apogee_m",
+];
+
+/// A drogue at the apogee on the default vehicle from a 3 m rail at 1200 m: what the wind
+/// files below fly.
+const DROGUE_AT_1200_M: &str = "[site]\nelevation = 1200.0\nrail_length = 3.0\n\n\
+    [[recovery]]\nname = \"drogue\"\ncds = 0.8\ntrigger = \"apogee\"\ndelay = 1.0\n";
+
+#[test]
+fn a_wind_csv_above_sea_level_flies_as_the_same_profile_above_the_pad() {
+    let dir = scratch("wind-forms");
+    // (h above the pad, speed, from_deg): a wind veering from the south-west to the north.
+    let rows = [
+        (0.0, 3.0, 225.0),
+        (800.0, 8.0, 260.0),
+        (3000.0, 14.0, 300.0),
+        (9000.0, 25.0, 350.0),
+    ];
+    let csv = |head: &str, dh: f64| {
+        let mut t = format!("{head}\n");
+        for (h, s, d) in rows {
+            t += &format!("{},{s},{d}\n", h + dh);
+        }
+        t
+    };
+    write(&dir, "h.csv", &csv("h,speed,from_deg", 0.0));
+    write(&dir, "asl.csv", &csv("altitude,speed,from_deg", 1200.0));
+    let file = |wind: &str| format!("{DROGUE_AT_1200_M}\n[wind]\n{wind}\n");
+    let by_h = write(&dir, "by-h.toml", &file("csv = \"h.csv\""));
+    let asl = write(&dir, "asl.toml", &file("csv = \"asl.csv\""));
+    let inline = write(
+        &dir,
+        "inline.toml",
+        &file(&format!(
+            "h = {:?}\nspeed = {:?}\nfrom_deg = {:?}",
+            rows.map(|r| r.0),
+            rows.map(|r| r.1),
+            rows.map(|r| r.2)
+        )),
+    );
+    let calm = write(&dir, "calm.toml", DROGUE_AT_1200_M);
+    let (a, b, c) = (
+        landing_of(&dir, &by_h, &[]),
+        landing_of(&dir, &asl, &[]),
+        landing_of(&dir, &inline, &[]),
+    );
+    let calm = landing_of(&dir, &calm, &[]);
+    for key in LANDING_KEYS {
+        assert_eq!(a[key], b[key], "{key}: h and altitude forms");
+        assert_eq!(a[key], c[key], "{key}: the csv and inline");
+    }
+    assert_eq!(a["deployments"], b["deployments"]);
+    // The wind carries the descent the way it blows: from the apogee's point towards a
+    // bearing between 45 deg (where the ground wind blows) and 170 deg (the top's).
+    let (e, n) = (num(&a, "landing_east_m"), num(&a, "landing_north_m"));
+    let (de, dn) = (e - num(&a, "apogee_east_m"), n - num(&a, "apogee_north_m"));
+    let bearing = de.atan2(dn).to_degrees();
+    assert!(
+        (45.0..170.0).contains(&bearing) && de.hypot(dn) > 1000.0,
+        "{a}"
+    );
+    assert!((de.hypot(dn) - num(&a, "drift_m")).abs() < 1e-9);
+    // Calm, on a northward launch: nothing east, a short drift.
+    assert_eq!(num(&calm, "landing_east_m"), 0.0, "{calm}");
+    assert!(num(&calm, "drift_m") < 10.0, "{calm}");
+
+    // The pad 500 m higher (--set h0, which the altitudes follow): the first point is
+    // below the pad. Above it the profile is the file's, the wind at the pad interpolated
+    // between the points around it by east and north components, as the FMU does: written
+    // out here as a profile above the new pad.
+    let uv = |s: f64, d: f64| {
+        let d = d.to_radians();
+        (-s * d.sin(), -s * d.cos())
+    };
+    let ((u0, v0), (u1, v1)) = (uv(rows[0].1, rows[0].2), uv(rows[1].1, rows[1].2));
+    let f = 500.0 / 800.0;
+    let (u, v) = (u0 + f * (u1 - u0), v0 + f * (v1 - v0));
+    let mut shifted = format!(
+        "h,speed,from_deg\n0,{},{}\n",
+        u.hypot(v),
+        (-u).atan2(-v).to_degrees().rem_euclid(360.0)
+    );
+    for (h, s, d) in &rows[1..] {
+        shifted += &format!("{},{s},{d}\n", h - 500.0);
+    }
+    write(&dir, "shifted.csv", &shifted);
+    let high = write(&dir, "high.toml", &file("csv = \"shifted.csv\""));
+    let r = apogee(&["simulate", "--vehicle", &asl, "--set", "h0=1700"]);
+    assert_eq!(r.status, 0, "{}", r.stderr);
+    let note = "asl.csv: 1 of 4 points lie below the pad (elevation 1700 m) and are left out";
+    assert!(r.stdout.contains(note), "{}", r.stdout);
+    let clipped = landing_of(&dir, &asl, &["--set", "h0=1700"]);
+    let written = landing_of(&dir, &high, &["--set", "h0=1700"]);
+    for key in LANDING_KEYS {
+        let (x, y) = (num(&clipped, key), num(&written, key));
+        assert!((x - y).abs() < 1e-6, "{key}: {x} vs {y}");
+    }
+    assert!(
+        (num(&clipped, "landing_east_m") - e).abs() > 1.0,
+        "the pad moved"
+    );
+}
+
+#[test]
+fn a_vehicle_without_recovery_lands_ballistic_and_its_trajectory_stops_at_apogee() {
+    let dir = scratch("no-recovery");
+    let j = dir.join("k.json");
+    let out = dir.join("out");
+    ok(&[
+        "simulate",
+        "--vehicle",
+        &example("kestrel.toml"),
+        "--json",
+        j.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let j = json(&j);
+    assert_eq!(j["deployments"], serde_json::json!([]));
+    // Ballistic: far faster than under a canopy; the landing the impact's range.
+    assert!(num(&j, "v_impact_ms") > 100.0, "{j}");
+    assert_eq!(num(&j, "landing_range_m"), num(&j, "impact_range_m"));
+    let csv = std::fs::read_to_string(out.join("trajectories.csv")).unwrap();
+    let last: Vec<f64> = csv
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .skip(1)
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert!((last[1] - num(&j, "apogee_m")).abs() < 0.01, "{last:?}");
+}
+
+#[test]
+fn bad_recovery_and_wind_sections_name_the_table_the_key_and_the_rule() {
+    let dir = scratch("bad-recovery");
+    let five: String = (1..=5)
+        .map(|k| format!("[[recovery]]\nname = \"d{k}\"\ncds = 1\ntrigger = \"apogee\"\n"))
+        .collect();
+    let cases = [
+        (
+            "five.toml",
+            five.as_str(),
+            "5 [[recovery]] tables; the FMU holds at most 4 recovery devices (chute_n <= 4)",
+        ),
+        (
+            "trigger.toml",
+            "[[recovery]]\nname = \"main\"\ncds = 5\ntrigger = \"altitud\"\naltitude = 300\n",
+            "[[recovery]] 1 (\"main\"): trigger = \"altitud\" must be \"apogee\", \"altitude\" or \"burnout\"",
+        ),
+        (
+            "no-altitude.toml",
+            "[[recovery]]\nname = \"main\"\ncds = 5\ntrigger = \"altitude\"\n",
+            "[[recovery]] 1 (\"main\"): trigger = \"altitude\" needs altitude",
+        ),
+        (
+            "header.toml",
+            "[wind]\ncsv = \"wind.csv\"\n",
+            "wind.csv: line 1: the header must be h,speed,from_deg",
+        ),
+    ];
+    write(&dir, "wind.csv", "alt,speed,dir\n0,1,2\n");
+    for (name, text, message) in cases {
+        let path = write(&dir, name, text);
+        fails(
+            &["simulate", "--vehicle", &path],
+            &format!("vehicle file {path}: "),
+        );
+        fails(&["simulate", "--vehicle", &path], message);
+    }
+}
