@@ -388,7 +388,7 @@ fn wind(w: &WindSection, dir: &Path) -> Result<Wind, String> {
     if points.windows(2).any(|p| p[1].h <= p[0].h) {
         return Err(format!("h = {h:?} must increase"));
     }
-    if let Some(p) = points.iter().find(|p| !(p.h >= 0.0)) {
+    if let Some(p) = points.iter().find(|p| p.h < 0.0 || p.h.is_nan()) {
         return Err(format!(
             "h = {} is below the pad: h is the height above it (an altitude above sea level \
              goes in a csv with the header altitude,speed,from_deg)",
@@ -463,7 +463,7 @@ fn wind_csv(text: &str) -> Result<(Vec<WindPoint>, WindDatum), String> {
             ));
         };
         if let Some(last) = points.last().map(|p: &WindPoint| p.h) {
-            if !(h > last) {
+            if h <= last || h.is_nan() {
                 return Err(format!(
                     "line {}: {height} = {h} after {last}: the heights must increase",
                     k + 1
@@ -863,6 +863,9 @@ fn above_pad(points: &[WindPoint]) -> (Vec<WindPoint>, usize) {
     (kept, below)
 }
 
+/// FMU set-up and the notes that go with it.
+type WithNotes = (Vec<(String, Value)>, Vec<String>);
+
 /// Set-up of the file's `[wind]` (`wind_n`, `wind_h[k]`, `wind_speed[k]`, `wind_from[k]` in
 /// radians where directions are given): a profile above sea level is taken to heights above
 /// the pad at `elevation`, the points below it left out (`above_pad`, with a note).
@@ -870,7 +873,7 @@ fn wind_setup(
     file: &VehicleFile,
     variables: &Variables,
     elevation: f64,
-) -> Result<(Vec<(String, Value)>, Vec<String>), String> {
+) -> Result<WithNotes, String> {
     let Some(wind) = &file.wind else {
         return Ok((Vec::new(), Vec::new()));
     };
