@@ -64,22 +64,31 @@ fn every_subcommand_loads_the_fmu_that_fmu_names() {
 
 /// The packaged FMU's modelDescription.xml with the switches declared as FMI 2.0
 /// Enumerations of TypeDefinitions built from the annotations (the form of the builds before
-/// issue 17), the annotations gone. The GUID attribute stays: the library checks that one.
-fn with_enumeration_types(xml: &str) -> String {
+/// issue 17), the annotations gone, and the switches' names. The GUID attribute stays: the
+/// library checks that one.
+fn with_enumeration_types(xml: &str) -> (String, Vec<String>) {
     let open = xml.find("  <VendorAnnotations>").expect("the annotations");
     let close = "</VendorAnnotations>\n";
     let end = xml.find(close).unwrap() + close.len();
     let mut out = format!("{}{}", &xml[..open], &xml[end..]);
     let mut types = String::from("  <TypeDefinitions>\n");
-    let mut switches = 0;
+    let mut switches = Vec::new();
+    // One type for all the elements of an array of switches (chute_trigger[k]).
+    let mut declared: Vec<(String, String)> = Vec::new();
     for part in xml[open..end].split("<Enumeration variable=\"").skip(1) {
         let variable = &part[..part.find('"').unwrap()];
         let at = part.find(" name=\"").unwrap() + " name=\"".len();
         let type_name = &part[at..at + part[at..].find('"').unwrap()];
         let items = &part[part.find('>').unwrap() + 1..part.find("</Enumeration>").unwrap()];
-        types.push_str(&format!(
-            "    <SimpleType name=\"{type_name}\">\n      <Enumeration>{items}</Enumeration>\n    </SimpleType>\n"
-        ));
+        match declared.iter().find(|(name, _)| name == type_name) {
+            Some((_, same)) => assert_eq!(same, items, "{type_name}: items differ"),
+            None => {
+                declared.push((type_name.to_string(), items.to_string()));
+                types.push_str(&format!(
+                    "    <SimpleType name=\"{type_name}\">\n      <Enumeration>{items}</Enumeration>\n    </SimpleType>\n"
+                ));
+            }
+        }
         let at = out
             .find(&format!("<ScalarVariable name=\"{variable}\""))
             .unwrap();
@@ -89,13 +98,12 @@ fn with_enumeration_types(xml: &str) -> String {
             element..element_end,
             &format!("<Enumeration declaredType=\"{type_name}\" start=\"1\"/>"),
         );
-        switches += 1;
+        switches.push(variable.to_string());
     }
-    assert_eq!(switches, 3, "thrust_model, drag_model, after_impact");
     types.push_str("  </TypeDefinitions>\n");
     let at = out.find("  <LogCategories>").unwrap();
     out.insert_str(at, &types);
-    out
+    (out, switches)
 }
 
 /// A copy of the packaged .fmu at `path` with `xml` as its modelDescription.xml.
@@ -126,13 +134,22 @@ fn repackage(path: &Path, xml: &str) {
 fn fmu_flies_a_build_that_declares_the_switches_as_enumerations() {
     let dir = scratch("fmu-enumerations");
     let old = dir.join("Rocket3DOF-enumerations.fmu");
-    let xml = with_enumeration_types(&packaged_xml());
+    let (xml, switches) = with_enumeration_types(&packaged_xml());
     assert!(xml.contains("<Enumeration declaredType=\"AfterImpact\" start=\"1\"/>"));
     repackage(&old, &xml);
     // The host reads the items from the TypeDefinitions there, the same as from the
-    // annotations of today's FMU.
+    // annotations of today's FMU. The switches: the three scalar ones and chute_trigger[k]
+    // for each recovery device.
     let (old_fmu, today) = (Fmu::load(&old).unwrap(), Fmu::embedded().unwrap());
-    for name in ["thrust_model", "drag_model", "after_impact"] {
+    let devices = today.variables().array_len("chute_trigger");
+    assert!(devices >= 1);
+    let mut want: Vec<String> = ["thrust_model", "drag_model", "after_impact"]
+        .map(String::from)
+        .to_vec();
+    want.extend((1..=devices).map(|k| format!("chute_trigger[{k}]")));
+    assert_eq!(switches, want);
+    for name in &switches {
+        let name = name.as_str();
         let kind = &old_fmu.variables().get(name).unwrap().kind;
         assert!(matches!(kind, Kind::Enumeration { .. }), "{name}: {kind:?}");
         assert_eq!(kind, &today.variables().get(name).unwrap().kind, "{name}");
