@@ -689,7 +689,10 @@ fn the_launch_azimuth_turns_the_landing_zone() {
         assert!(r0 > &1.0, "the samples fly off the vertical: r_impact {r0}");
         assert_eq!((*e0, *n0), (0.0, *n0));
         assert!((n0.abs() - r0).abs() <= 1e-9 * r0);
-        assert!(n1.abs() <= 1e-9 * r1, "east launch lands on the east axis: north {n1}");
+        assert!(
+            n1.abs() <= 1e-9 * r1,
+            "east launch lands on the east axis: north {n1}"
+        );
         assert!((e1.abs() - r1).abs() <= 1e-9 * r1);
         // The same flight, turned: the same distance from the pad.
         assert!((r1 - r0).abs() <= 1e-9 * r0, "{r0} {r1}");

@@ -829,12 +829,13 @@ impl Flight {
                 0.0
             };
             let (q_rate, g_rate) = maxima::Point::new(p, &mode, &self.y, &f).rates(before, df);
-            for l in 0..LANES {
+            let t = &mut self.tangent;
+            for (l, d) in dtau.iter().enumerate() {
                 if at_q {
-                    self.tangent.q_max[l] += q_rate * dtau[l];
+                    t.q_max[l] += q_rate * d;
                 }
                 if at_g {
-                    self.tangent.g_load_max[l] += g_rate * dtau[l];
+                    t.g_load_max[l] += g_rate * d;
                 }
             }
         }
