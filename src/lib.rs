@@ -13,6 +13,7 @@ pub mod optimize;
 pub mod output;
 pub mod plot;
 pub mod pool;
+pub mod qp;
 pub mod report;
 pub mod simulate;
 pub mod sqp;
