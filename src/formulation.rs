@@ -85,6 +85,16 @@ pub trait Formulation {
     fn thrust(&self, z: &[f64], t: f64) -> f64;
     /// The time span over which the thrust may be nonzero, s.
     fn window(&self, z: &[f64]) -> f64;
+    /// (t, F) at `points` (>= 2) times evenly spaced over the window, both ends included.
+    fn sampled(&self, z: &[f64], points: usize) -> Vec<(f64, f64)> {
+        let w = self.window(z);
+        (0..points)
+            .map(|k| {
+                let t = w * k as f64 / (points - 1) as f64;
+                (t, self.thrust(z, t))
+            })
+            .collect()
+    }
     /// Starting points for the global stage (before projection onto the constraints).
     fn starts(&self, count: usize, seed: u64) -> Vec<Vec<f64>>;
     /// The neutral curve in this formulation's variables, if it can express it.
@@ -199,36 +209,133 @@ impl Fourier {
         row
     }
 
-    /// Times of the local extremes of F(z) on [0, t_burn], refined by golden section.
-    fn extremes(&self, z: &[f64]) -> Vec<f64> {
-        let tb = self.vehicle.t_burn;
-        let k = 20 * self.grid;
-        let f: Vec<f64> = (0..=k)
-            .map(|j| self.thrust(z, tb * j as f64 / k as f64))
-            .collect();
-        let mut out = vec![];
-        for j in 1..k {
-            let is_min = f[j] <= f[j - 1] && f[j] <= f[j + 1];
-            let is_max = f[j] >= f[j - 1] && f[j] >= f[j + 1];
-            if is_min || is_max {
-                let sign = if is_min { 1.0 } else { -1.0 };
-                let (mut a, mut b) = (
-                    tb * (j - 1) as f64 / k as f64,
-                    tb * (j + 1) as f64 / k as f64,
-                );
-                let r = 0.5 * (5f64.sqrt() - 1.0);
-                for _ in 0..40 {
-                    let (c, d) = (b - r * (b - a), a + r * (b - a));
-                    if sign * self.thrust(z, c) < sign * self.thrust(z, d) {
-                        b = d;
-                    } else {
-                        a = c;
-                    }
+    /// F(z) at the times t_burn j / k, j = 0..=k: the series as the complex polynomial
+    /// sum (a_i - i b_i) w^i in w = e^(i omega t), by Horner's rule (stable on the unit
+    /// circle) for four times at once (a chain of n dependent products each, which would
+    /// otherwise wait on one another), each w four rotations on from the one before and
+    /// afresh from `sin_cos` every 32 times, so that the rotations' rounding cannot build
+    /// up. A scan of a few thousand times then costs n complex products per time, where
+    /// `thrust` costs a libm call and the harmonics' recurrence.
+    fn on_grid(&self, z: &[f64], k: usize) -> Vec<f64> {
+        const LANES: usize = 4;
+        let (n, s) = (self.harmonics, self.scale());
+        if n == 0 {
+            return vec![s * z[0]; k + 1];
+        }
+        let step = self.omega * self.vehicle.t_burn / k as f64;
+        let times = |(a, b): (f64, f64), (c, d): (f64, f64)| (a * c - b * d, a * d + b * c);
+        // e^(i l step), l = 0..=LANES.
+        let powers: [(f64, f64); LANES + 1] = std::array::from_fn(|l| {
+            let (sn, c) = (step * l as f64).sin_cos();
+            (c, sn)
+        });
+        let mut w = [(1.0, 0.0); LANES];
+        let mut out = Vec::with_capacity(k + 1);
+        for j0 in (0..=k).step_by(LANES) {
+            if j0 % 32 == 0 {
+                let (sn, c) = (step * j0 as f64).sin_cos();
+                for (w, p) in w.iter_mut().zip(&powers) {
+                    *w = times((c, sn), *p);
                 }
-                out.push(0.5 * (a + b));
+            } else {
+                for w in w.iter_mut() {
+                    *w = times(*w, powers[LANES]);
+                }
+            }
+            let mut re = [z[n]; LANES];
+            let mut im = [-z[2 * n]; LANES];
+            for i in (1..n).rev() {
+                for l in 0..LANES {
+                    let (c, sn) = w[l];
+                    (re[l], im[l]) = (
+                        re[l] * c - im[l] * sn + z[i],
+                        re[l] * sn + im[l] * c - z[n + i],
+                    );
+                }
+            }
+            for l in 0..LANES.min(k + 1 - j0) {
+                let (c, sn) = w[l];
+                out.push(s * (z[0] + re[l] * c - im[l] * sn));
             }
         }
         out
+    }
+
+    /// dF/dt and d2F/dt2 at t.
+    fn slope_and_curvature(&self, z: &[f64], t: f64) -> (f64, f64) {
+        let (n, w) = (self.harmonics, self.omega);
+        let (mut d1, mut d2) = (0.0, 0.0);
+        for (i, (c, sn)) in harmonics(w * t, n).enumerate() {
+            let kw = (i + 1) as f64 * w;
+            let (a, b) = (z[1 + i], z[n + 1 + i]);
+            d1 += kw * (b * c - a * sn);
+            d2 -= kw * kw * (a * c + b * sn);
+        }
+        let s = self.scale();
+        (s * d1, s * d2)
+    }
+
+    /// Times of the local extremes of F(z) on [0, t_burn]: located on a scan of 20 points
+    /// per constraint grid point, then the root of dF/dt between the scan's neighbours by
+    /// Newton's method kept inside that bracket (bisection where a step would leave it). A
+    /// plateau (equal values on the scan) is no extreme.
+    fn extremes(&self, z: &[f64]) -> Vec<f64> {
+        let tb = self.vehicle.t_burn;
+        let k = 20 * self.grid;
+        let f = self.on_grid(z, k);
+        let time = |j: usize| tb * j as f64 / k as f64;
+        let mut out = vec![];
+        for j in 1..k {
+            let (l, m, r) = (f[j - 1], f[j], f[j + 1]);
+            let is_min = m <= l && m <= r && (m < l || m < r);
+            let is_max = m >= l && m >= r && (m > l || m > r);
+            if !(is_min || is_max) {
+                continue;
+            }
+            out.push(self.stationary_point(z, time(j - 1), time(j + 1), time(j)));
+        }
+        out
+    }
+
+    /// The root of dF/dt in [a, b] (dF/dt of opposite signs at the ends), from `guess`; the
+    /// guess itself if dF/dt does not change sign there.
+    fn stationary_point(&self, z: &[f64], mut a: f64, mut b: f64, guess: f64) -> f64 {
+        let slope = |t: f64| self.slope_and_curvature(z, t).0;
+        let (da, db) = (slope(a), slope(b));
+        if da == 0.0 {
+            return a;
+        }
+        if db == 0.0 {
+            return b;
+        }
+        if (da < 0.0) == (db < 0.0) {
+            return guess;
+        }
+        let mut t = guess;
+        for _ in 0..50 {
+            let (d1, d2) = self.slope_and_curvature(z, t);
+            if d1 == 0.0 {
+                return t;
+            }
+            // Keep the sign change inside [a, b].
+            if (d1 < 0.0) == (da < 0.0) {
+                a = t;
+            } else {
+                b = t;
+            }
+            let newton = t - d1 / d2;
+            let next = if d2 != 0.0 && newton > a && newton < b {
+                newton
+            } else {
+                0.5 * (a + b)
+            };
+            let moved = (next - t).abs();
+            t = next;
+            if moved <= 1e-15 * (1.0 + t.abs()) || b - a <= 1e-15 * (1.0 + t.abs()) {
+                break;
+            }
+        }
+        t
     }
 }
 
@@ -272,13 +379,10 @@ impl Formulation for Fourier {
             fuel[i] = s * (iw * tb).sin() / iw;
             fuel[n + i] = s * (1.0 - (iw * tb).cos()) / iw;
         }
-        let mut times: Vec<f64> = (0..self.grid)
-            .map(|k| tb * k as f64 / (self.grid - 1) as f64)
-            .collect();
-        times.extend(self.extremes(z));
-        let mut ineq = Vec::new();
-        for t in times {
-            let row = self.basis(t);
+        let times = (0..self.grid).map(|k| tb * k as f64 / (self.grid - 1) as f64);
+        let rows = times.chain(self.extremes(z)).map(|t| self.basis(t));
+        let mut ineq = Vec::with_capacity(2 * (self.grid + 24));
+        for row in rows {
             if let Some(peak) = self.peak {
                 ineq.push((row.iter().map(|x| -x).collect(), -(peak - THRUST_MARGIN)));
             }
@@ -303,6 +407,17 @@ impl Formulation for Fourier {
 
     fn window(&self, _z: &[f64]) -> f64 {
         self.vehicle.t_burn
+    }
+
+    /// By Horner's rule on the grid (`on_grid`), not a libm call per time.
+    fn sampled(&self, z: &[f64], points: usize) -> Vec<(f64, f64)> {
+        let tb = self.vehicle.t_burn;
+        let k = points - 1;
+        self.on_grid(z, k)
+            .into_iter()
+            .enumerate()
+            .map(|(j, f)| (tb * j as f64 / k as f64, f))
+            .collect()
     }
 
     fn starts(&self, count: usize, seed: u64) -> Vec<Vec<f64>> {
@@ -588,6 +703,66 @@ mod tests {
             }
         }
         assert!(worst < 1e-13, "{worst:e}");
+    }
+
+    /// The Fourier series sampled by Horner's rule on the grid is the series at those times
+    /// (`thrust`: the harmonics' recurrence), for 12 harmonics over two periods.
+    #[test]
+    fn fourier_samples_are_the_series() {
+        let f = Fourier::new(Vehicle::PAPER, 12, true, None);
+        let z: Vec<f64> = (0..25).map(|i| 1.0 / (1.0 + i as f64)).collect();
+        let samples = f.sampled(&z, 20_001);
+        assert_eq!(samples.len(), 20_001);
+        assert_eq!((samples[0].0, samples[20_000].0), (0.0, f.vehicle.t_burn));
+        for &(t, x) in &samples {
+            assert!(
+                (x - f.thrust(&z, t)).abs() < 1e-9,
+                "{t}: {x} vs {}",
+                f.thrust(&z, t)
+            );
+        }
+    }
+
+    /// The extremes of a six-harmonic curve against those of a scan 50 times finer, refined
+    /// by golden section on F itself: the same times, and dF/dt zero at each. (Neither looks
+    /// within one step of its scan from the ends of the burn, which are grid points.)
+    #[test]
+    fn fourier_extremes_match_a_finer_scan() {
+        let f = Fourier::new(Vehicle::PAPER, 6, false, Some(7000.0));
+        let mut rng = Rng::new(9);
+        for _ in 0..20 {
+            let z: Vec<f64> = (0..13)
+                .map(|i| if i == 0 { 1.0 } else { rng.uniform(-0.4, 0.4) })
+                .collect();
+            let found = f.extremes(&z);
+            let tb = f.vehicle.t_burn;
+            let k = 50 * 20 * f.grid;
+            let value = |t: f64| f.thrust(&z, t);
+            let mut reference = vec![];
+            for j in 50..k - 49 {
+                let t = |j: usize| tb * j as f64 / k as f64;
+                let (l, m, r) = (value(t(j - 1)), value(t(j)), value(t(j + 1)));
+                if (m < l && m <= r) || (m > l && m >= r) {
+                    let sign = if m < l { 1.0 } else { -1.0 };
+                    let (mut a, mut b) = (t(j - 1), t(j + 1));
+                    for _ in 0..60 {
+                        let (c, d) = (b - 0.618 * (b - a), a + 0.618 * (b - a));
+                        if sign * value(c) < sign * value(d) {
+                            b = d;
+                        } else {
+                            a = c;
+                        }
+                    }
+                    reference.push(0.5 * (a + b));
+                }
+            }
+            assert_eq!(found.len(), reference.len(), "{found:?} vs {reference:?}");
+            for (a, b) in found.iter().zip(&reference) {
+                assert!((a - b).abs() < 1e-6, "{found:?} vs {reference:?}");
+                let (slope, _) = f.slope_and_curvature(&z, *a);
+                assert!(slope.abs() < 1e-6, "dF/dt {slope} at {a}");
+            }
+        }
     }
 
     fn integral(f: &dyn Formulation, z: &[f64]) -> f64 {

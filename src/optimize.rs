@@ -299,13 +299,7 @@ fn describe(
     wall_s: f64,
 ) -> Result<Stage, String> {
     let flight = pool.fly(&[form.parameters(&z)]).remove(0)?;
-    let w = form.window(&z);
-    let curve: Vec<(f64, f64)> = (0..FINE_GRID)
-        .map(|k| {
-            let t = w * k as f64 / (FINE_GRID - 1) as f64;
-            (t, form.thrust(&z, t))
-        })
-        .collect();
+    let curve = form.sampled(&z, FINE_GRID);
     let peak = curve.iter().map(|c| c.1).fold(f64::MIN, f64::max);
     let min = curve.iter().map(|c| c.1).fold(f64::MAX, f64::min);
     let burnout = curve
@@ -437,7 +431,8 @@ pub fn run(
     // Stage 1: local SQP from the original curve (the neutral one unless given).
     let original = opts.original.clone().unwrap_or_else(|| form.neutral());
     let cons = form.constraints(&original);
-    let z0 = sqp::project(&original, &cons).ok_or("the original curve cannot be made feasible")?;
+    let z0 = sqp::project(&original, &cons)
+        .map_err(|e| format!("the original curve cannot be made feasible: {e}"))?;
     if opts.original.is_some() {
         stages.push(describe(
             form,
@@ -470,7 +465,7 @@ pub fn run(
     let mut best = local;
     for start in form.starts(opts.starts, opts.seed) {
         let cons = form.constraints(&start);
-        if let Some(z0) = sqp::project(&start, &cons) {
+        if let Ok(z0) = sqp::project(&start, &cons) {
             let out = sqp::minimize(&mut objective, z0, &quick);
             if out.f < best.f {
                 best = out;

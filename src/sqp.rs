@@ -3,8 +3,8 @@
 //! coefficient bounds are all linear in the design variables.
 //!
 //! Each iteration solves the QP  min 1/2 d'Bd + g'd  s.t. the constraints at z + d and a
-//! trust box |d_i| <= delta, with clarabel (a pure-Rust interior-point solver); B is a damped
-//! BFGS approximation (Powell). Iterates stay feasible, so the line search needs only the
+//! trust box |d_i| <= delta, by the dense dual active-set method of `qp.rs` warm-started from
+//! the previous iteration's active set; B is a damped BFGS approximation (Powell). Iterates stay feasible, so the line search needs only the
 //! objective and the fuel equality holds at every iterate to the QP's precision.
 //!
 //! The gradient g is the problem's own where it has one (`Problem::gradients`: the FMU's
@@ -16,12 +16,9 @@
 //! first accepted: the same step is accepted, and the gradient the next iteration needs comes
 //! with it, so an iteration that takes the full step costs one evaluation.
 
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
-    SupportedConeT, ZeroConeT,
-};
 use nalgebra::{DMatrix, DVector};
+
+use crate::qp;
 
 /// Linear constraints in the (scaled) design variables z.
 #[derive(Clone, Debug, Default)]
@@ -115,23 +112,6 @@ pub struct Outcome {
     pub iterations: usize,
 }
 
-fn csc(rows: &[Vec<f64>], n: usize) -> CscMatrix<f64> {
-    let m = rows.len();
-    let mut colptr = vec![0];
-    let mut rowval = vec![];
-    let mut nzval = vec![];
-    for j in 0..n {
-        for (i, row) in rows.iter().enumerate() {
-            if row[j] != 0.0 {
-                rowval.push(i);
-                nzval.push(row[j]);
-            }
-        }
-        colptr.push(rowval.len());
-    }
-    CscMatrix::new(m, n, colptr, rowval, nzval)
-}
-
 thread_local! {
     /// Time this thread has spent in the QP solver, s.
     static QP_SECONDS: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
@@ -142,93 +122,67 @@ pub fn qp_seconds() -> f64 {
     QP_SECONDS.with(|c| c.get())
 }
 
-/// [`solve_qp_timed`], its time added to [`qp_seconds`].
+/// The step d of min 1/2 d'Pd + q'd subject to the constraints at z + d and |d_i| <= trust,
+/// by the dual active-set method of `qp.rs` warm-started from `warm` (the last iteration's
+/// active set); its time is added to [`qp_seconds`]. With `keep_zero` the box on d always
+/// contains 0 (a variable outside its bounds is not pulled back: the SQP's iterates are
+/// feasible, and a bound that moved is the formulation's concern); without it the box is
+/// the bounds' own (for [`project`]).
 fn solve_qp(
     p: &DMatrix<f64>,
     q: &[f64],
     cons: &Constraints,
     z: &[f64],
     trust: f64,
-) -> Option<Vec<f64>> {
+    keep_zero: bool,
+    warm: &[qp::Constraint],
+) -> Result<qp::Solution, qp::QpError> {
     let started = std::time::Instant::now();
-    let d = solve_qp_timed(p, q, cons, z, trust);
-    QP_SECONDS.with(|c| c.set(c.get() + started.elapsed().as_secs_f64()));
-    d
-}
-
-/// Solve min 1/2 d'Pd + q'd subject to the constraints at z + d and |d_i| <= trust.
-fn solve_qp_timed(
-    p: &DMatrix<f64>,
-    q: &[f64],
-    cons: &Constraints,
-    z: &[f64],
-    trust: f64,
-) -> Option<Vec<f64>> {
-    let n = q.len();
     let dot = |a: &[f64]| a.iter().zip(z).map(|(a, z)| a * z).sum::<f64>();
-    // clarabel: A d + s = b with s in the cones.
-    let mut rows: Vec<Vec<f64>> = Vec::new();
-    let mut rhs = Vec::new();
-    for (c, d) in &cons.eq {
-        rows.push(c.clone());
-        rhs.push(d - dot(c));
-    }
-    let n_eq = rows.len();
-    for (a, b) in &cons.ineq {
-        rows.push(a.iter().map(|x| -x).collect());
-        rhs.push(dot(a) - b);
-    }
-    for i in 0..n {
-        let mut e = vec![0.0; n];
-        e[i] = 1.0;
-        let up = (cons.upper[i] - z[i]).min(trust);
-        let down = (z[i] - cons.lower[i]).min(trust);
-        rows.push(e.clone());
-        rhs.push(up.max(0.0));
-        e[i] = -1.0;
-        rows.push(e);
-        rhs.push(down.max(0.0));
-    }
-    let upper_p: Vec<Vec<f64>> = (0..n)
-        .map(|i| {
-            (0..n)
-                .map(|j| if j >= i { p[(i, j)] } else { 0.0 })
-                .collect()
+    let eq: Vec<qp::Row> = cons
+        .eq
+        .iter()
+        .map(|(c, d)| qp::Row {
+            a: c,
+            b: d - dot(c),
         })
         .collect();
-    let p_csc = csc(&upper_p, n);
-    let a_csc = csc(&rows, n);
-    let mut cones: Vec<SupportedConeT<f64>> = Vec::new();
-    if n_eq > 0 {
-        cones.push(ZeroConeT(n_eq));
-    }
-    cones.push(NonnegativeConeT(rows.len() - n_eq));
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .tol_gap_abs(1e-10)
-        .tol_gap_rel(1e-10)
-        .tol_feas(1e-10)
-        .max_iter(200)
-        .build()
-        .ok()?;
-    let mut solver = DefaultSolver::new(&p_csc, q, &a_csc, &rhs, &cones, settings).ok()?;
-    solver.solve();
-    let d = solver.solution.x.clone();
-    let usable = match solver.solution.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => true,
-        // Interior-point solvers can stall just short of their tolerances; the point is
-        // still good when it is feasible.
-        SolverStatus::InsufficientProgress | SolverStatus::MaxIterations => {
-            let z_new: Vec<f64> = z.iter().zip(&d).map(|(z, d)| z + d).collect();
-            cons.violation(&z_new) < 1e-6
+    let ineq: Vec<qp::Row> = cons
+        .ineq
+        .iter()
+        .map(|(a, b)| qp::Row { a, b: b - dot(a) })
+        .collect();
+    let (mut lower, mut upper) = (Vec::with_capacity(z.len()), Vec::with_capacity(z.len()));
+    for (i, z) in z.iter().enumerate() {
+        let (up, down) = (
+            (cons.upper[i] - z).min(trust),
+            (z - cons.lower[i]).min(trust),
+        );
+        if keep_zero {
+            upper.push(up.max(0.0));
+            lower.push(-down.max(0.0));
+        } else {
+            upper.push(up);
+            lower.push(-down);
         }
-        _ => false,
-    };
-    usable.then_some(d)
+    }
+    let solution = qp::solve(
+        &qp::Qp {
+            hessian: p,
+            linear: q,
+            eq: &eq,
+            ineq: &ineq,
+            lower: &lower,
+            upper: &upper,
+        },
+        warm,
+    );
+    QP_SECONDS.with(|c| c.set(c.get() + started.elapsed().as_secs_f64()));
+    solution
 }
 
 /// The feasible point nearest to z (used to start from an arbitrary guess).
-pub fn project(z: &[f64], cons: &Constraints) -> Option<Vec<f64>> {
+pub fn project(z: &[f64], cons: &Constraints) -> Result<Vec<f64>, qp::QpError> {
     let n = z.len();
     let d = solve_qp(
         &DMatrix::identity(n, n),
@@ -236,8 +190,11 @@ pub fn project(z: &[f64], cons: &Constraints) -> Option<Vec<f64>> {
         cons,
         z,
         f64::INFINITY,
-    )?;
-    Some(z.iter().zip(&d).map(|(z, d)| z + d).collect())
+        false,
+        &[],
+    )?
+    .x;
+    Ok(z.iter().zip(&d).map(|(z, d)| z + d).collect())
 }
 
 /// Central differences of `values` at z: 2n points in one batch.
@@ -276,13 +233,16 @@ pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcom
     let mut b = DMatrix::<f64>::identity(n, n);
     let mut trust = s.trust_initial;
     let mut iterations = 0;
+    let mut active: Vec<qp::Constraint> = Vec::new();
     // A failed evaluation at the start has no gradient: nothing to descend along.
     while iterations < s.max_iterations && g.len() == n {
         iterations += 1;
         let cons = problem.constraints(&z);
-        let Some(d) = solve_qp(&b, &g, &cons, &z, trust) else {
+        let Ok(step) = solve_qp(&b, &g, &cons, &z, trust, true, &active) else {
             break;
         };
+        active = step.active;
+        let d = step.x;
         let d_norm = d.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         if d_norm < s.step_tol {
             break;
@@ -348,11 +308,11 @@ pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcom
             break;
         }
         match project(&z, &cons) {
-            Some(p) => {
+            Ok(p) => {
                 z = p;
                 f = problem.values(std::slice::from_ref(&z))[0];
             }
-            None => break,
+            Err(_) => break,
         }
     }
     Outcome { z, f, iterations }
