@@ -8,48 +8,64 @@ use std::time::Instant;
 use crate::fmu::{self, FlightSummary, Fmu};
 use crate::formulation::{Formulation, Fourier, Vehicle};
 use crate::pool::Pool;
-use crate::sqp::{self, Evaluation, Problem, Settings};
+use crate::sqp::{self, Evaluation, Point, Problem, Settings};
 use crate::variables::Value;
 
-/// The objective the SQP minimizes: -apogee in units of 10 km, plus the path limits'
-/// penalty.
+/// The problem the SQP solves: minimize -apogee in units of 10 km subject to the path
+/// limits as nonlinear constraints c = value / limit - 1 <= 0.
 struct Objective<'a> {
     form: &'a dyn Formulation,
     pool: &'a mut Pool,
     limits: PathLimits,
     /// d parameters / d z (`Formulation::jacobian`) when the SQP takes the FMU's gradients.
     jacobian: Option<Vec<Vec<f64>>>,
+    /// Whether the flights with gradients also read the limits' sensitivities (else the SQP
+    /// takes central differences of the limits at the points it accepts).
+    limit_outputs: bool,
 }
 
-/// Where the SQP's gradient comes from.
+/// Where the SQP's gradients come from.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Gradients {
-    /// The FMU's sensitivities of h_max (`dh_max_d<parameter>`, one flight with
-    /// `sensitivities` on per gradient) through the formulation's Jacobian.
+    /// The FMU's sensitivities (`d<output>_d<parameter>`, one flight with `sensitivities` on
+    /// per gradient) through the formulation's Jacobian.
     Fmu,
     /// Central differences, 2n flights per gradient, and why.
     CentralDifferences(String),
 }
 
+/// The FMU's output d `output` / d `parameter`: `dh_max_da0`, `dg_load_max_da[k]`,
+/// `dq_max_dtable_F[k]`, ... (`fmu::sensitivity_of` for h_max).
+pub fn sensitivity(output: &str, parameter: &str) -> String {
+    format!("d{output}_d{parameter}")
+}
+
+/// The variables of `needed` that `has` lacks, said in a few words; None if none.
+fn missing(has: &impl Fn(&str) -> bool, needed: &[String]) -> Option<String> {
+    let missing: Vec<&str> = needed
+        .iter()
+        .map(String::as_str)
+        .filter(|n| !has(n))
+        .collect();
+    match missing.as_slice() {
+        [] => None,
+        [one] => Some(format!("the FMU has no variable {one}")),
+        [first, .., last] => Some(format!(
+            "the FMU has no variables {first} .. {last} ({} of {})",
+            missing.len(),
+            needed.len()
+        )),
+    }
+}
+
 impl Gradients {
-    /// How a run of `form` under `limits` with this FMU gets its gradients.
-    pub fn choose(fmu: &Fmu, form: &dyn Formulation, limits: &PathLimits) -> Self {
-        Self::choose_by(|name| fmu.has(&[name]), form, limits)
+    /// How a run of `form` with this FMU gets the apogee's gradients.
+    pub fn choose(fmu: &Fmu, form: &dyn Formulation) -> Self {
+        Self::choose_by(|name| fmu.has(&[name]), form)
     }
 
     /// `choose` with `has` saying whether the FMU declares a variable.
-    fn choose_by(has: impl Fn(&str) -> bool, form: &dyn Formulation, limits: &PathLimits) -> Self {
-        // The penalty of the path limits is a function of g_load_max and q_max, for which
-        // the FMU publishes no sensitivities: the whole objective's gradient is then taken
-        // by central differences (mixing an exact apogee term with a differenced penalty
-        // would cost the same 2n flights as differencing both).
-        if limits.any() {
-            return Self::CentralDifferences(
-                "the path limits' penalty (--max-g-load, --max-q) depends on g_load_max and \
-                 q_max, which have no gradient outputs"
-                    .into(),
-            );
-        }
+    fn choose_by(has: impl Fn(&str) -> bool, form: &dyn Formulation) -> Self {
         if let Err(why) = form.jacobian() {
             return Self::CentralDifferences(why);
         }
@@ -59,20 +75,50 @@ impl Gradients {
                 .iter()
                 .map(|n| fmu::sensitivity_of(n)),
         );
-        let missing: Vec<&str> = needed
-            .iter()
-            .map(String::as_str)
-            .filter(|n| !has(n))
-            .collect();
-        match missing.as_slice() {
-            [] => Self::Fmu,
-            [one] => Self::CentralDifferences(format!("the FMU has no variable {one}")),
-            [first, .., last] => Self::CentralDifferences(format!(
-                "the FMU has no variables {first} .. {last} ({} of {})",
-                missing.len(),
-                needed.len()
-            )),
+        match missing(&has, &needed) {
+            None => Self::Fmu,
+            Some(why) => Self::CentralDifferences(why),
         }
+    }
+
+    /// How the path limits' gradients are had, given the apogee's (`objective`); None
+    /// without limits. With the apogee's from the FMU, the limits' are the FMU's too where it
+    /// has every output `d<output>_d<parameter>` of the limits set, else central
+    /// differences of the limits at the points the SQP accepts; with the apogee's by central
+    /// differences, the limits' come from the same flights.
+    pub fn choose_limits(
+        fmu: &Fmu,
+        form: &dyn Formulation,
+        limits: &PathLimits,
+        objective: &Gradients,
+    ) -> Option<Self> {
+        Self::choose_limits_by(|name| fmu.has(&[name]), form, limits, objective)
+    }
+
+    fn choose_limits_by(
+        has: impl Fn(&str) -> bool,
+        form: &dyn Formulation,
+        limits: &PathLimits,
+        objective: &Gradients,
+    ) -> Option<Self> {
+        if !limits.any() {
+            return None;
+        }
+        if let Self::CentralDifferences(_) = objective {
+            return Some(Self::CentralDifferences(
+                "from the same flights as the apogee's".into(),
+            ));
+        }
+        let names = form.parameter_names();
+        let needed: Vec<String> = limits
+            .outputs()
+            .iter()
+            .flat_map(|(output, _)| names.iter().map(|p| sensitivity(output, p)))
+            .collect();
+        Some(match missing(&has, &needed) {
+            None => Self::Fmu,
+            Some(why) => Self::CentralDifferences(why),
+        })
     }
 
     /// The JSON's name of the method.
@@ -93,52 +139,61 @@ impl Gradients {
 }
 
 /// Path constraints on the flight: the largest g-load and dynamic pressure (the FMU's
-/// outputs `g_load_max` and `q_max`). The SQP's constraints are linear, so these enter the
-/// objective as a quadratic penalty on the relative violation, steep enough that the
-/// optimum exceeds a limit by a few 1e-4 of it (tests/optimize.rs measures it).
+/// outputs `g_load_max` and `q_max`). The SQP takes each as the nonlinear constraint
+/// value / limit - 1 <= 0, linearized at every iteration.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PathLimits {
     pub max_g_load: Option<f64>,
     pub max_q_pa: Option<f64>,
 }
 
-/// Weight of the squared relative violation, in objective units (10 km of apogee).
-const PENALTY: f64 = 100.0;
-/// Relative excess over a limit that the report still counts as meeting it.
-pub const LIMIT_TOLERANCE: f64 = 5e-3;
+/// Relative excess over a limit that the report still counts as meeting it (0.1 %).
+pub const LIMIT_TOLERANCE: f64 = 1e-3;
 
 impl PathLimits {
     pub fn any(&self) -> bool {
         self.max_g_load.is_some() || self.max_q_pa.is_some()
     }
 
-    /// (limit, the flight's value) pairs of the limits set; a value the FMU does not
-    /// report is infinite.
-    fn pairs(&self, s: &FlightSummary) -> Vec<(f64, f64)> {
-        let inf = f64::INFINITY;
+    /// (FMU output, limit) of the limits set, in the order of the SQP's constraints.
+    pub fn outputs(&self) -> Vec<(&'static str, f64)> {
         let mut v = Vec::new();
         if let Some(g) = self.max_g_load {
-            v.push((g, s.g_load_max.unwrap_or(inf)));
+            v.push(("g_load_max", g));
         }
         if let Some(q) = self.max_q_pa {
-            v.push((q, s.q_max_pa.unwrap_or(inf)));
+            v.push(("q_max", q));
         }
         v
     }
 
-    /// The penalty of a flight, objective units.
-    pub fn penalty(&self, s: &FlightSummary) -> f64 {
-        self.pairs(s)
+    /// The constraints value / limit - 1 of a flight, in `outputs`' order; None if the FMU
+    /// does not report one of the values.
+    pub fn constraints(&self, s: &FlightSummary) -> Option<Vec<f64>> {
+        self.outputs()
             .into_iter()
-            .map(|(limit, x)| PENALTY * (x / limit - 1.0).max(0.0).powi(2))
-            .sum()
+            .map(|(output, limit)| {
+                let value = match output {
+                    "g_load_max" => s.g_load_max,
+                    _ => s.q_max_pa,
+                };
+                value.map(|x| x / limit - 1.0)
+            })
+            .collect()
+    }
+
+    /// The largest relative excess of the flight over a limit (0 within them all; infinite
+    /// when a value is not reported).
+    pub fn excess(&self, s: &FlightSummary) -> f64 {
+        match self.constraints(s) {
+            Some(c) => c.into_iter().fold(0.0, f64::max),
+            None => f64::INFINITY,
+        }
     }
 
     /// Whether the flight stays within every limit (to LIMIT_TOLERANCE).
     pub fn met(&self, s: &FlightSummary) -> bool {
-        self.pairs(s)
-            .into_iter()
-            .all(|(limit, x)| x <= limit * (1.0 + LIMIT_TOLERANCE))
+        self.excess(s) <= LIMIT_TOLERANCE
     }
 }
 
@@ -149,35 +204,76 @@ const APOGEE_UNIT: f64 = 1e4;
 /// below what the finite-difference steps resolve, at 2/3 of the default's cost.
 pub const FLIGHT_RTOL: f64 = 1e-9;
 
+/// A flight whose apogee is below this did not leave the pad, m: a curve whose thrust at
+/// ignition is below the weight ends at once (the FMU's apogee of its first instants, a
+/// micrometre). Such a curve is no candidate: it has no gradient to climb out along, and
+/// under path limits it would count as meeting them all.
+pub const LIFT_OFF_M: f64 = 1.0;
+
+impl Objective<'_> {
+    fn point(&self, s: &FlightSummary) -> Point {
+        match self.limits.constraints(s) {
+            Some(c) if s.apogee_m >= LIFT_OFF_M => Point {
+                f: -s.apogee_m / APOGEE_UNIT,
+                c,
+            },
+            _ => Point::failed(),
+        }
+    }
+}
+
 impl Problem for Objective<'_> {
-    fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
+    fn nonlinear(&self) -> usize {
+        self.limits.outputs().len()
+    }
+
+    fn values(&mut self, zs: &[Vec<f64>]) -> Vec<Point> {
         let batch: Vec<Vec<f64>> = zs.iter().map(|z| self.form.parameters(z)).collect();
-        self.pool
-            .fly(&batch)
+        let flown = self.pool.fly(&batch);
+        flown
             .into_iter()
-            .map(|r| {
-                r.map_or(f64::INFINITY, |s| {
-                    -s.apogee_m / APOGEE_UNIT + self.limits.penalty(&s)
-                })
-            })
+            .map(|r| r.map_or_else(|_| Point::failed(), |s| self.point(&s)))
             .collect()
     }
 
     /// One flight with sensitivities per point: the objective's gradient is -(d h_max / d
-    /// parameters) J / APOGEE_UNIT, J the formulation's Jacobian (the path limits' penalty
-    /// is not part of it: with limits set there are no FMU gradients, `Gradients::choose`).
+    /// parameters) J / APOGEE_UNIT, J the formulation's Jacobian, and each limit's (d value
+    /// / d parameters) J / limit where the flight reads the limits' sensitivities (else
+    /// `dc` is left to the SQP's central differences).
     fn gradients(&mut self, zs: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
         let jacobian = self.jacobian.as_ref()?;
         let batch: Vec<Vec<f64>> = zs.iter().map(|z| self.form.parameters(z)).collect();
         let flown = self.pool.fly_with_gradients(&batch);
+        let p = self.form.parameter_names().len();
+        let limits = self.limits.outputs();
         let evaluations = flown
             .into_iter()
             .zip(zs)
             .map(|(r, z)| match r {
-                Ok((s, dh_dp)) => Evaluation {
-                    f: -s.apogee_m / APOGEE_UNIT + self.limits.penalty(&s),
-                    g: objective_gradient(&dh_dp, jacobian, z.len()),
-                },
+                Ok((s, read)) => {
+                    let point = self.point(&s);
+                    if point.c.len() != limits.len() {
+                        return Evaluation::failed();
+                    }
+                    let dc = if self.limit_outputs {
+                        limits
+                            .iter()
+                            .enumerate()
+                            .map(|(i, (_, limit))| {
+                                let d = &read[p * (1 + i)..p * (2 + i)];
+                                chain_rule(d, jacobian, z.len(), 1.0 / limit)
+                            })
+                            .collect()
+                    } else {
+                        Vec::new()
+                    };
+                    Evaluation {
+                        f: point.f,
+                        g: chain_rule(&read[..p], jacobian, z.len(), -1.0 / APOGEE_UNIT),
+                        c: point.c,
+                        dc,
+                    }
+                }
                 Err(_) => Evaluation::failed(),
             })
             .collect();
@@ -189,14 +285,14 @@ impl Problem for Objective<'_> {
     }
 }
 
-/// The chain rule: d(-h_max / APOGEE_UNIT) / d z_j = -sum_i (d h_max / d p_i) J_ij /
-/// APOGEE_UNIT, with J = d p / d z (`Formulation::jacobian`, one row per parameter) and
-/// `dh_dp` in the parameters' order.
-fn objective_gradient(dh_dp: &[f64], jacobian: &[Vec<f64>], n: usize) -> Vec<f64> {
+/// The chain rule: d(scale y) / d z_j = scale sum_i (d y / d p_i) J_ij, with J = d p / d z
+/// (`Formulation::jacobian`, one row per parameter) and `dy_dp` in the parameters' order
+/// (the objective: y = h_max, scale -1 / APOGEE_UNIT; a limit: scale 1 / limit).
+fn chain_rule(dy_dp: &[f64], jacobian: &[Vec<f64>], n: usize, scale: f64) -> Vec<f64> {
     (0..n)
         .map(|j| {
-            let dh_dz: f64 = dh_dp.iter().zip(jacobian).map(|(d, row)| d * row[j]).sum();
-            -dh_dz / APOGEE_UNIT
+            let dy_dz: f64 = dy_dp.iter().zip(jacobian).map(|(d, row)| d * row[j]).sum();
+            scale * dy_dz
         })
         .collect()
 }
@@ -255,8 +351,10 @@ pub struct Report {
     pub total_flights: usize,
     /// Of `total_flights`, those flown with the FMU's sensitivities.
     pub gradient_flights: usize,
-    /// Where the SQP's gradients came from.
+    /// Where the SQP's gradients of the apogee came from...
     pub gradients: Gradients,
+    /// ...and those of the path limits (None without limits).
+    pub limit_gradients: Option<Gradients>,
     pub wall_s: f64,
     /// Of `wall_s`, the time in FMU flights (every pool's) and in the QP solver.
     pub flight_s: f64,
@@ -268,12 +366,20 @@ pub struct Report {
 }
 
 impl Report {
-    /// The best stage: highest apogee less the path limits' penalty.
+    /// The best stage: of those that meet the path limits the highest apogee; if none
+    /// does, the one that exceeds them least.
     pub fn best(&self) -> &Stage {
-        let score = |s: &Stage| s.flight.apogee_m - APOGEE_UNIT * self.limits.penalty(&s.flight);
+        let key = |s: &Stage| {
+            let excess = self.limits.excess(&s.flight);
+            let met = excess <= LIMIT_TOLERANCE;
+            (met, if met { s.flight.apogee_m } else { -excess })
+        };
         self.stages
             .iter()
-            .max_by(|a, b| score(a).total_cmp(&score(b)))
+            .max_by(|a, b| {
+                let (a, b) = (key(a), key(b));
+                a.0.cmp(&b.0).then(a.1.total_cmp(&b.1))
+            })
             .expect("at least the neutral stage")
     }
 
@@ -385,11 +491,19 @@ pub fn run(
     let mut setup = form.setup();
     setup.push(("rel_tol".into(), FLIGHT_RTOL.into()));
     let setup = opts.setup(setup);
-    let gradients = Gradients::choose(&fmu, form, &opts.limits);
+    let gradients = Gradients::choose(&fmu, form);
+    let limit_gradients = Gradients::choose_limits(&fmu, form, &opts.limits, &gradients);
+    let limit_outputs = limit_gradients == Some(Gradients::Fmu);
     let (names, jacobian) = (form.parameter_names(), form.jacobian().ok());
     let (mut pool, jacobian) = match gradients {
         Gradients::Fmu => {
-            let outputs = names.iter().map(|n| fmu::sensitivity_of(n)).collect();
+            // d h_max / d p for every parameter p, then the limits' d value / d p.
+            let mut outputs: Vec<String> = names.iter().map(|n| fmu::sensitivity_of(n)).collect();
+            if limit_outputs {
+                for (output, _) in opts.limits.outputs() {
+                    outputs.extend(names.iter().map(|p| sensitivity(output, p)));
+                }
+            }
             let pool = Pool::with_gradients(fmu.clone(), setup, names, outputs, opts.workers)?;
             (pool, jacobian)
         }
@@ -426,6 +540,7 @@ pub fn run(
         pool: &mut pool,
         limits: opts.limits,
         jacobian,
+        limit_outputs,
     };
 
     // Stage 1: local SQP from the original curve (the neutral one unless given).
@@ -467,7 +582,7 @@ pub fn run(
         let cons = form.constraints(&start);
         if let Ok(z0) = sqp::project(&start, &cons) {
             let out = sqp::minimize(&mut objective, z0, &quick);
-            if out.f < best.f {
+            if out.better_than(&best, settings.c_tol) {
                 best = out;
             }
         }
@@ -475,7 +590,11 @@ pub fn run(
     }
     bar.finish_and_clear();
     let polished = sqp::minimize(&mut objective, best.z.clone(), &settings);
-    let best = if polished.f <= best.f { polished } else { best };
+    let best = if best.better_than(&polished, settings.c_tol) {
+        best
+    } else {
+        polished
+    };
     let flights = Spent::since(objective.pool, f0);
     stages.push(describe(
         form,
@@ -493,6 +612,7 @@ pub fn run(
         total_flights: pool.flights() + neutral_pool.flights(),
         gradient_flights: pool.gradient_flights() + neutral_pool.gradient_flights(),
         gradients,
+        limit_gradients,
         stages,
         wall_s: started.elapsed().as_secs_f64(),
         flight_s: pool.flight_seconds() + neutral_pool.flight_seconds(),
@@ -516,21 +636,34 @@ mod tests {
     }
 
     #[test]
-    fn the_penalty_is_zero_within_the_limits_and_grows_with_the_violation() {
+    fn the_limits_are_constraints_value_over_limit_less_one() {
         let l = PathLimits {
             max_g_load: Some(10.0),
             max_q_pa: Some(1e5),
         };
-        assert_eq!(l.penalty(&flight(10.0, 1e5)), 0.0);
-        assert!(l.met(&flight(10.04, 1e5)));
-        assert!(!l.met(&flight(10.1, 1e5)));
-        let small = l.penalty(&flight(10.1, 1e5));
-        assert!((small - PENALTY * 1e-4).abs() < 1e-12, "{small}");
-        assert!(l.penalty(&flight(10.0, 1.2e5)) > small);
+        assert_eq!(l.outputs(), vec![("g_load_max", 10.0), ("q_max", 1e5)]);
+        let c = l.constraints(&flight(12.0, 0.5e5)).unwrap();
+        assert!(
+            (c[0] - 0.2).abs() < 1e-15 && (c[1] + 0.5).abs() < 1e-15,
+            "{c:?}"
+        );
+        // Met within 0.1 %: 10.009 g is, 10.011 g is not.
+        assert!(l.met(&flight(10.009, 1e5)));
+        assert!(!l.met(&flight(10.011, 1e5)));
+        assert!(!l.met(&flight(10.0, 1.002e5)));
+        assert!((l.excess(&flight(10.0, 1.25e5)) - 0.25).abs() < 1e-15);
+        assert_eq!(l.excess(&flight(5.0, 0.5e5)), 0.0);
         // An FMU that does not report the output cannot meet the limit.
         let unknown = FlightSummary::default();
-        assert!(!l.met(&unknown) && l.penalty(&unknown).is_infinite());
-        assert_eq!(PathLimits::default().penalty(&unknown), 0.0);
+        assert!(l.constraints(&unknown).is_none() && !l.met(&unknown));
+        assert!(l.excess(&unknown).is_infinite());
+        assert!(PathLimits::default().met(&unknown));
+        // Only the limits set are constraints.
+        let g_only = PathLimits {
+            max_g_load: Some(20.0),
+            max_q_pa: None,
+        };
+        assert_eq!(g_only.constraints(&flight(30.0, 1e9)), Some(vec![0.5]));
     }
 
     /// The gradient in z of -h_max / 1e4 from the FMU's d h_max / d parameters, against
@@ -565,7 +698,7 @@ mod tests {
         ];
         for (form, z) in cases {
             let jac = form.jacobian().unwrap();
-            let g = objective_gradient(&dh(&form.parameters(&z)), &jac, z.len());
+            let g = chain_rule(&dh(&form.parameters(&z)), &jac, z.len(), -1.0 / APOGEE_UNIT);
             let f = |z: &[f64]| -h(&form.parameters(z)) / APOGEE_UNIT;
             for j in 0..z.len() {
                 let (mut up, mut down) = (z.clone(), z.clone());
@@ -590,46 +723,122 @@ mod tests {
         let v = Vehicle::PAPER;
         let fourier = Fourier::new(v, 2, false, None);
         let all = |_: &str| true;
-        let none = PathLimits::default();
-        assert_eq!(Gradients::choose_by(all, &fourier, &none), Gradients::Fmu);
-        let limited = PathLimits {
-            max_g_load: Some(10.0),
-            max_q_pa: None,
-        };
-        let why = Gradients::choose_by(all, &fourier, &limited);
-        assert!(why.reason().unwrap().contains("--max-g-load"), "{why:?}");
+        assert_eq!(Gradients::choose_by(all, &fourier), Gradients::Fmu);
         let dual = DualThrust {
             vehicle: v,
             peak: 7000.0,
         };
-        let why = Gradients::choose_by(all, &dual, &none);
+        let why = Gradients::choose_by(all, &dual);
         assert!(why.reason().unwrap().contains("table_t"), "{why:?}");
         // An FMU without the outputs (or without the parameter that turns them on).
         let old = |n: &str| !n.starts_with("dh_max_d");
-        let why = Gradients::choose_by(old, &fourier, &none);
+        let why = Gradients::choose_by(old, &fourier);
         assert_eq!(
             why.reason(),
             Some("the FMU has no variables dh_max_da0 .. dh_max_db[2] (5 of 6)")
         );
-        let why = Gradients::choose_by(|n| n != "sensitivities", &fourier, &none);
+        let why = Gradients::choose_by(|n| n != "sensitivities", &fourier);
         assert_eq!(why.reason(), Some("the FMU has no variable sensitivities"));
         assert_eq!(why.method(), "central differences");
     }
 
-    /// The penalty under the SQP on a model problem shaped like the optimizer's: the
-    /// objective wants x large, the "g-load" x^2 is limited to 4. The optimum lands within
-    /// LIMIT_TOLERANCE of the limit.
+    /// The limits' gradients: none without limits; the FMU's where it has every
+    /// d<output>_d<parameter> of the limits set (`dg_load_max_da0`, `dq_max_db[2]`, ...),
+    /// else central differences saying which it lacks; with the apogee's by central
+    /// differences, from the same flights.
     #[test]
-    fn the_sqp_with_the_penalty_stops_at_the_limit() {
-        struct Model(PathLimits);
+    fn the_limits_gradients_come_from_the_fmu_where_it_has_them() {
+        let fourier = Fourier::new(Vehicle::PAPER, 2, false, None);
+        let (g, q, both) = (
+            PathLimits {
+                max_g_load: Some(20.0),
+                max_q_pa: None,
+            },
+            PathLimits {
+                max_g_load: None,
+                max_q_pa: Some(1.5e5),
+            },
+            PathLimits {
+                max_g_load: Some(20.0),
+                max_q_pa: Some(1.5e5),
+            },
+        );
+        let fmu = Gradients::Fmu;
+        let all = |_: &str| true;
+        let choose = |has: &dyn Fn(&str) -> bool, l: &PathLimits| {
+            Gradients::choose_limits_by(has, &fourier, l, &fmu)
+        };
+        assert_eq!(choose(&all, &PathLimits::default()), None);
+        assert_eq!(choose(&all, &both), Some(Gradients::Fmu));
+        // An FMU with the apogee's sensitivities only (the names the FMU will have).
+        let apogee_only = |n: &str| !n.starts_with("dg_load_max_d") && !n.starts_with("dq_max_d");
+        let why = choose(&apogee_only, &g).unwrap();
+        assert_eq!(
+            why.reason(),
+            Some("the FMU has no variables dg_load_max_da0 .. dg_load_max_db[2] (5 of 5)")
+        );
+        // With g-load sensitivities but not q's: a g limit takes the FMU's, a q limit not.
+        let no_q = |n: &str| !n.starts_with("dq_max_d");
+        assert_eq!(choose(&no_q, &g), Some(Gradients::Fmu));
+        let why = choose(&no_q, &both).unwrap();
+        assert_eq!(
+            why.reason(),
+            Some("the FMU has no variables dq_max_da0 .. dq_max_db[2] (5 of 10)")
+        );
+        assert_eq!(
+            choose(&no_q, &q).unwrap().reason(),
+            Some("the FMU has no variables dq_max_da0 .. dq_max_db[2] (5 of 5)")
+        );
+        let cd = Gradients::CentralDifferences("no".into());
+        let same = Gradients::choose_limits_by(all, &fourier, &g, &cd).unwrap();
+        assert_eq!(same.reason(), Some("from the same flights as the apogee's"));
+        assert_eq!(sensitivity("q_max", "table_F[3]"), "dq_max_dtable_F[3]");
+        assert_eq!(sensitivity("h_max", "a0"), fmu::sensitivity_of("a0"));
+    }
+
+    /// The limit as the SQP's constraint on a model problem shaped like the optimizer's:
+    /// the objective wants x large, the "g-load" 5 x^2 is limited to 20: the optimum is
+    /// x = 2 exactly, whether the "FMU" gives the limit's gradient or the SQP differences it.
+    #[test]
+    fn the_sqp_with_the_limit_as_a_constraint_stops_on_it() {
+        struct Model {
+            limits: PathLimits,
+            exact: bool,
+        }
+        fn point(l: &PathLimits, x: f64) -> Point {
+            Point {
+                f: -0.05 * x,
+                c: l.constraints(&flight(5.0 * x * x, 0.0)).unwrap(),
+            }
+        }
         impl Problem for Model {
-            fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
-                zs.iter()
-                    .map(|z| {
-                        let s = flight(z[0] * z[0], 0.0);
-                        -0.05 * z[0] + self.0.penalty(&s)
-                    })
-                    .collect()
+            fn nonlinear(&self) -> usize {
+                self.limits.outputs().len()
+            }
+            fn values(&mut self, zs: &[Vec<f64>]) -> Vec<Point> {
+                zs.iter().map(|z| point(&self.limits, z[0])).collect()
+            }
+            fn gradients(&mut self, zs: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
+                let (l, exact) = (self.limits, self.exact);
+                Some(
+                    zs.iter()
+                        .map(|z| {
+                            let p = point(&l, z[0]);
+                            // d(5 x^2 / 20 - 1) / dx
+                            let dc = if exact {
+                                vec![vec![0.5 * z[0]]]
+                            } else {
+                                vec![]
+                            };
+                            Evaluation {
+                                f: p.f,
+                                g: vec![-0.05],
+                                c: p.c,
+                                dc,
+                            }
+                        })
+                        .collect(),
+                )
             }
             fn constraints(&self, _z: &[f64]) -> sqp::Constraints {
                 sqp::Constraints {
@@ -640,12 +849,16 @@ mod tests {
             }
         }
         let limits = PathLimits {
-            max_g_load: Some(4.0),
+            max_g_load: Some(20.0),
             max_q_pa: None,
         };
-        let out = sqp::minimize(&mut Model(limits), vec![0.5], &Settings::default());
-        let g = out.z[0] * out.z[0];
-        assert!(g > 4.0 * (1.0 - LIMIT_TOLERANCE), "{g}");
-        assert!(limits.met(&flight(g, 0.0)), "{g}");
+        for exact in [true, false] {
+            for start in [0.5, 9.0] {
+                let mut model = Model { limits, exact };
+                let out = sqp::minimize(&mut model, vec![start], &Settings::default());
+                assert!((out.z[0] - 2.0).abs() < 1e-7, "exact {exact}: {out:?}");
+                assert!(limits.met(&flight(5.0 * out.z[0].powi(2), 0.0)));
+            }
+        }
     }
 }

@@ -18,14 +18,21 @@ pub fn table(r: &Report) -> String {
         "formulation {} | neutral apogee {:.3} m | {} FMU flights | {:.2} s",
         r.formulation, r.neutral_apogee_m, r.total_flights, r.wall_s
     );
+    let limits = match &r.limit_gradients {
+        None => String::new(),
+        Some(Gradients::Fmu) => "; path limits: the FMU's sensitivities".into(),
+        Some(Gradients::CentralDifferences(why)) => {
+            format!("; path limits: central differences ({why})")
+        }
+    };
     let _ = match &r.gradients {
         Gradients::Fmu => writeln!(
             s,
-            "gradients: the FMU's sensitivities ({} of the flights)",
+            "gradients: the FMU's sensitivities ({} of the flights){limits}",
             r.gradient_flights
         ),
         Gradients::CentralDifferences(why) => {
-            writeln!(s, "gradients: central differences ({why})")
+            writeln!(s, "gradients: central differences ({why}){limits}")
         }
     };
     let _ = writeln!(
@@ -129,6 +136,10 @@ pub fn json(r: &Report) -> serde_json::Value {
         "gradients": {
             "method": r.gradients.method(),
             "reason": r.gradients.reason(),
+            "limits": r.limit_gradients.as_ref().map(|g| serde_json::json!({
+                "method": g.method(),
+                "reason": g.reason(),
+            })),
         },
         "wall_s": r.wall_s,
         "flight_s": r.flight_s,
@@ -263,6 +274,7 @@ mod tests {
             total_flights: 7,
             gradient_flights: 5,
             gradients: Gradients::Fmu,
+            limit_gradients: None,
             wall_s: 1.0,
             flight_s: 0.5,
             qp_s: 0.25,

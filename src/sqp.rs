@@ -1,20 +1,32 @@
-//! Sequential quadratic programming for a smooth objective under linear constraints, the
-//! shape of every formulation here: the fuel equality, thrust bounds on a time grid and
-//! coefficient bounds are all linear in the design variables.
+//! Sequential quadratic programming for a smooth objective under linear constraints and a
+//! few nonlinear inequalities, the shape of every formulation here: the fuel equality,
+//! thrust bounds on a time grid and coefficient bounds are linear in the design variables;
+//! the payload limits on the flight's largest g-load and dynamic pressure are not.
 //!
-//! Each iteration solves the QP  min 1/2 d'Bd + g'd  s.t. the constraints at z + d and a
-//! trust box |d_i| <= delta, by the dense dual active-set method of `qp.rs` warm-started from
-//! the previous iteration's active set; B is a damped BFGS approximation (Powell). Iterates stay feasible, so the line search needs only the
-//! objective and the fuel equality holds at every iterate to the QP's precision.
+//! Each iteration solves the QP  min 1/2 d'Bd + g'd  s.t. the linear constraints at z + d,
+//! the nonlinear ones linearized at z (c_i(z) + dc_i(z) d <= 0) and a trust box
+//! |d_i| <= delta, by the dense dual active-set method of `qp.rs` warm-started from the
+//! previous iteration's active set; B is a damped BFGS approximation (Powell) of the
+//! Hessian of the Lagrangian f + sum lambda_i c_i, lambda the QP's multipliers of the
+//! linearized rows. Iterates stay feasible for the linear constraints, so the fuel equality
+//! holds at every iterate to the QP's precision; the nonlinear ones are met in the limit.
+//! Where their linearization cannot be met inside the trust box, the QP is solved in its
+//! elastic form: each linearized row may be exceeded by t_i >= 0 at the price mu t_i.
 //!
-//! The gradient g is the problem's own where it has one (`Problem::gradients`: the FMU's
-//! sensitivities, one evaluation giving value and gradient), else central finite differences
-//! evaluated as one parallel batch of 2n points. The line search is the same either way: the
-//! first of the steps 1, 1/2, 1/4 that passes the Armijo test. Without gradients the three
+//! The line search is on the exact l1 merit function f + mu sum max(0, c_i) (just f without
+//! nonlinear constraints), mu kept at least twice the largest multiplier so that the QP's
+//! step descends it: the first of the steps 1, 1/2, 1/4 that passes the Armijo test.
+//!
+//! The gradients are the problem's own where it has them (`Problem::gradients`: the FMU's
+//! sensitivities, one evaluation giving values and gradients), else central finite
+//! differences evaluated as one parallel batch of 2n points. Without gradients the three
 //! trials go out as one parallel batch (their cost is small beside the 2n of the gradient);
 //! with them each trial is evaluated with its gradient, one after the other, stopping at the
 //! first accepted: the same step is accepted, and the gradient the next iteration needs comes
-//! with it, so an iteration that takes the full step costs one evaluation.
+//! with it, so an iteration that takes the full step costs one evaluation. A problem with
+//! the objective's gradient but not the constraints' (an FMU without the limits'
+//! sensitivities) leaves `Evaluation::dc` empty; the solver then differences the constraints
+//! at the accepted point only.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -45,13 +57,38 @@ impl Constraints {
     }
 }
 
-/// The objective and its gradient at one point.
+/// The objective and the nonlinear constraints c_i (met where c_i <= 0) at one point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Point {
+    /// `f64::INFINITY` when the evaluation failed.
+    pub f: f64,
+    /// One value per nonlinear constraint (`Problem::nonlinear`); empty when failed.
+    pub c: Vec<f64>,
+}
+
+impl Point {
+    /// A point of a problem without nonlinear constraints.
+    pub fn objective(f: f64) -> Self {
+        Self { f, c: Vec::new() }
+    }
+
+    pub fn failed() -> Self {
+        Self::objective(f64::INFINITY)
+    }
+}
+
+/// The objective, the nonlinear constraints and their gradients at one point.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Evaluation {
     /// `f64::INFINITY` when the evaluation failed.
     pub f: f64,
     /// d f / d z; empty when the evaluation failed.
     pub g: Vec<f64>,
+    /// The nonlinear constraints' values, as `Point::c`.
+    pub c: Vec<f64>,
+    /// Their gradients d c_i / d z, one row per constraint; empty when the problem leaves
+    /// them to the solver's central differences.
+    pub dc: Vec<Vec<f64>>,
 }
 
 impl Evaluation {
@@ -59,15 +96,21 @@ impl Evaluation {
         Self {
             f: f64::INFINITY,
             g: Vec::new(),
+            c: Vec::new(),
+            dc: Vec::new(),
         }
     }
 }
 
 /// What the solver needs from a formulation.
 pub trait Problem {
-    /// Objective values (to minimize) of a batch of points, evaluated in parallel; a failed
-    /// evaluation is `f64::INFINITY`.
-    fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64>;
+    /// How many nonlinear inequality constraints c_i(z) <= 0 the problem has.
+    fn nonlinear(&self) -> usize {
+        0
+    }
+    /// Objective values (to minimize) and nonlinear constraints of a batch of points,
+    /// evaluated in parallel; a failed evaluation is `Point::failed`.
+    fn values(&mut self, zs: &[Vec<f64>]) -> Vec<Point>;
     /// Values and exact gradients of a batch of points, or None when the problem has no
     /// gradients of its own (the solver then takes central differences of `values`). A
     /// problem answers None for every call or for none: the solver asks once, at the start.
@@ -84,12 +127,29 @@ pub struct Settings {
     pub max_iterations: usize,
     /// Central-difference step in the scaled variables.
     pub fd_step: f64,
-    /// Stop when the objective improves by less than this over an iteration...
+    /// The same for the nonlinear constraints where the problem gives only the objective's
+    /// gradient (`Evaluation::dc` empty). Small: a constraint that is a maximum over time
+    /// (the g-load's) has a kink where two of its peaks are equal, which a constrained
+    /// optimum seeks out; a difference across the kink sees the average of the peaks'
+    /// slopes, and steps shorter than the difference step cannot then tell which peak they
+    /// raise (the iteration stalls on that scale). The FMU's g_load_max at the optimizer's
+    /// tolerance is smooth enough for it: its differences over steps of 1e-7 in z are
+    /// linear to four digits (the paper's case under `--max-g-load 20`).
+    pub constraint_fd_step: f64,
+    /// A nonlinear constraint at least this far below its bound (c_i < -inactive) is not
+    /// differenced (see `constraint_gradients`).
+    pub inactive: f64,
+    /// Stop when the merit function improves by less than this over an iteration...
     pub f_tol: f64,
     /// ...and the step is shorter than this (infinity norm, scaled variables).
     pub step_tol: f64,
     pub trust_initial: f64,
     pub trust_max: f64,
+    /// The merit function's weight of the nonlinear constraints' violation at the start (it
+    /// grows to twice the largest multiplier where that is more).
+    pub penalty: f64,
+    /// Largest c_i at which a point counts as meeting the nonlinear constraints.
+    pub c_tol: f64,
 }
 
 impl Default for Settings {
@@ -97,10 +157,14 @@ impl Default for Settings {
         Self {
             max_iterations: 200,
             fd_step: 1e-4,
+            constraint_fd_step: 1e-7,
+            inactive: 0.1,
             f_tol: 1e-9,
             step_tol: 1e-6,
             trust_initial: 0.1,
             trust_max: 1.0,
+            penalty: 0.1,
+            c_tol: 1e-6,
         }
     }
 }
@@ -109,7 +173,33 @@ impl Default for Settings {
 pub struct Outcome {
     pub z: Vec<f64>,
     pub f: f64,
+    /// The nonlinear constraints at z.
+    pub c: Vec<f64>,
     pub iterations: usize,
+}
+
+impl Outcome {
+    /// The largest violation of the nonlinear constraints (0 when met; infinite when the
+    /// point could not be evaluated).
+    pub fn violation(&self) -> f64 {
+        if !self.f.is_finite() {
+            return f64::INFINITY;
+        }
+        self.c.iter().fold(0.0, |m, c| m.max(*c))
+    }
+
+    /// Whether this is a better answer than `other`: meeting the nonlinear constraints (to
+    /// `c_tol`) first, then the lower objective, and between two that do not meet them the
+    /// smaller violation.
+    pub fn better_than(&self, other: &Outcome, c_tol: f64) -> bool {
+        let (a, b) = (self.violation(), other.violation());
+        match (a <= c_tol, b <= c_tol) {
+            (true, false) => true,
+            (false, true) => false,
+            (true, true) => self.f < other.f,
+            (false, false) => a < b || (a == b && self.f < other.f),
+        }
+    }
 }
 
 thread_local! {
@@ -122,12 +212,33 @@ pub fn qp_seconds() -> f64 {
     QP_SECONDS.with(|c| c.get())
 }
 
-/// The step d of min 1/2 d'Pd + q'd subject to the constraints at z + d and |d_i| <= trust,
-/// by the dual active-set method of `qp.rs` warm-started from `warm` (the last iteration's
-/// active set); its time is added to [`qp_seconds`]. With `keep_zero` the box on d always
-/// contains 0 (a variable outside its bounds is not pulled back: the SQP's iterates are
-/// feasible, and a bound that moved is the formulation's concern); without it the box is
-/// the bounds' own (for [`project`]).
+/// The box on the step d: the bounds at z, within the trust radius; with `keep_zero` it
+/// always contains 0 (a variable outside its bounds is not pulled back: the SQP's iterates
+/// are feasible, and a bound that moved is the formulation's concern); without it the box
+/// is the bounds' own (for [`project`]).
+fn step_box(cons: &Constraints, z: &[f64], trust: f64, keep_zero: bool) -> (Vec<f64>, Vec<f64>) {
+    let (mut lower, mut upper) = (Vec::with_capacity(z.len()), Vec::with_capacity(z.len()));
+    for (i, z) in z.iter().enumerate() {
+        let (up, down) = (
+            (cons.upper[i] - z).min(trust),
+            (z - cons.lower[i]).min(trust),
+        );
+        if keep_zero {
+            upper.push(up.max(0.0));
+            lower.push(-down.max(0.0));
+        } else {
+            upper.push(up);
+            lower.push(-down);
+        }
+    }
+    (lower, upper)
+}
+
+/// The step QP: min 1/2 d'Pd + q'd subject to the linear constraints at z + d, the rows
+/// `extra` (a . d >= b, the linearized nonlinear constraints) and the box of [`step_box`],
+/// warm-started from `warm`; its time is added to [`qp_seconds`]. The multipliers of
+/// `extra` are the solution's `ineq[cons.ineq.len()..]`.
+#[allow(clippy::too_many_arguments)]
 fn solve_qp(
     p: &DMatrix<f64>,
     q: &[f64],
@@ -135,6 +246,7 @@ fn solve_qp(
     z: &[f64],
     trust: f64,
     keep_zero: bool,
+    extra: &[(Vec<f64>, f64)],
     warm: &[qp::Constraint],
 ) -> Result<qp::Solution, qp::QpError> {
     let started = std::time::Instant::now();
@@ -151,21 +263,9 @@ fn solve_qp(
         .ineq
         .iter()
         .map(|(a, b)| qp::Row { a, b: b - dot(a) })
+        .chain(extra.iter().map(|(a, b)| qp::Row { a, b: *b }))
         .collect();
-    let (mut lower, mut upper) = (Vec::with_capacity(z.len()), Vec::with_capacity(z.len()));
-    for (i, z) in z.iter().enumerate() {
-        let (up, down) = (
-            (cons.upper[i] - z).min(trust),
-            (z - cons.lower[i]).min(trust),
-        );
-        if keep_zero {
-            upper.push(up.max(0.0));
-            lower.push(-down.max(0.0));
-        } else {
-            upper.push(up);
-            lower.push(-down);
-        }
-    }
+    let (lower, upper) = step_box(cons, z, trust, keep_zero);
     let solution = qp::solve(
         &qp::Qp {
             hessian: p,
@@ -181,6 +281,82 @@ fn solve_qp(
     solution
 }
 
+/// The step QP in its elastic form, for linearized rows that cannot all be met: variables
+/// (d, t), t_i >= 0 the excess allowed over the rows of nonlinear constraint i (a . d + t_i
+/// >= b for each row of `extra` whose `owner` is i), at the cost mu t_i (and a small
+/// 1/2 eps t_i^2, which keeps the Hessian positive definite). Returns d and the multipliers
+/// of `extra`.
+#[allow(clippy::too_many_arguments)]
+fn solve_elastic_qp(
+    p: &DMatrix<f64>,
+    q: &[f64],
+    cons: &Constraints,
+    z: &[f64],
+    trust: f64,
+    extra: &[(Vec<f64>, f64)],
+    owner: &[usize],
+    m: usize,
+    mu: f64,
+    warm: &[qp::Constraint],
+) -> Result<(Vec<f64>, Vec<f64>), qp::QpError> {
+    let started = std::time::Instant::now();
+    let n = z.len();
+    let dot = |a: &[f64]| a.iter().zip(z).map(|(a, z)| a * z).sum::<f64>();
+    let padded = |a: &[f64], tail: Option<usize>| -> Vec<f64> {
+        let mut row = a.to_vec();
+        row.extend((0..m).map(|i| if Some(i) == tail { 1.0 } else { 0.0 }));
+        row
+    };
+    let eq_rows: Vec<(Vec<f64>, f64)> = cons
+        .eq
+        .iter()
+        .map(|(c, d)| (padded(c, None), d - dot(c)))
+        .collect();
+    let ineq_rows: Vec<(Vec<f64>, f64)> = cons
+        .ineq
+        .iter()
+        .map(|(a, b)| (padded(a, None), b - dot(a)))
+        .chain(
+            extra
+                .iter()
+                .zip(owner)
+                .map(|((a, b), i)| (padded(a, Some(*i)), *b)),
+        )
+        .collect();
+    let mean_diagonal = (0..n).map(|i| p[(i, i)]).sum::<f64>() / n as f64;
+    let eps = 1e-6 * mean_diagonal;
+    let hessian = DMatrix::from_fn(n + m, n + m, |i, j| match (i < n, j < n) {
+        (true, true) => p[(i, j)],
+        _ if i == j => eps,
+        _ => 0.0,
+    });
+    let mut linear = q.to_vec();
+    linear.extend(std::iter::repeat_n(mu, m));
+    let (mut lower, mut upper) = step_box(cons, z, trust, true);
+    lower.extend(std::iter::repeat_n(0.0, m));
+    upper.extend(std::iter::repeat_n(f64::INFINITY, m));
+    let eq: Vec<qp::Row> = eq_rows.iter().map(|(a, b)| qp::Row { a, b: *b }).collect();
+    let ineq: Vec<qp::Row> = ineq_rows
+        .iter()
+        .map(|(a, b)| qp::Row { a, b: *b })
+        .collect();
+    let solution = qp::solve(
+        &qp::Qp {
+            hessian: &hessian,
+            linear: &linear,
+            eq: &eq,
+            ineq: &ineq,
+            lower: &lower,
+            upper: &upper,
+        },
+        warm,
+    );
+    QP_SECONDS.with(|c| c.set(c.get() + started.elapsed().as_secs_f64()));
+    let s = solution?;
+    let lambda = s.ineq[cons.ineq.len()..].to_vec();
+    Ok((s.x[..n].to_vec(), lambda))
+}
+
 /// The feasible point nearest to z (used to start from an arbitrary guess).
 pub fn project(z: &[f64], cons: &Constraints) -> Result<Vec<f64>, qp::QpError> {
     let n = z.len();
@@ -192,13 +368,20 @@ pub fn project(z: &[f64], cons: &Constraints) -> Result<Vec<f64>, qp::QpError> {
         f64::INFINITY,
         false,
         &[],
+        &[],
     )?
     .x;
     Ok(z.iter().zip(&d).map(|(z, d)| z + d).collect())
 }
 
-/// Central differences of `values` at z: 2n points in one batch.
-fn fd_gradient(problem: &mut dyn Problem, z: &[f64], h: f64) -> Vec<f64> {
+/// Central differences of `values` at z, 2n points in one batch: the objective's gradient
+/// and the nonlinear constraints' (m rows).
+fn fd_gradients(
+    problem: &mut dyn Problem,
+    z: &[f64],
+    h: f64,
+    m: usize,
+) -> (Vec<f64>, Vec<Vec<f64>>) {
     let n = z.len();
     let mut points = Vec::with_capacity(2 * n);
     for i in 0..n {
@@ -208,52 +391,287 @@ fn fd_gradient(problem: &mut dyn Problem, z: &[f64], h: f64) -> Vec<f64> {
             points.push(p);
         }
     }
-    let f = problem.values(&points);
-    (0..n)
-        .map(|i| (f[2 * i] - f[2 * i + 1]) / (2.0 * h))
-        .collect()
+    let v = problem.values(&points);
+    let g = (0..n)
+        .map(|i| (v[2 * i].f - v[2 * i + 1].f) / (2.0 * h))
+        .collect();
+    // A failed point has no constraint values: its quotients are not numbers, which the QP
+    // refuses (and the solver stops).
+    let c = |k: usize, j: usize| v[k].c.get(j).copied().unwrap_or(f64::NAN);
+    let dc = (0..m)
+        .map(|j| {
+            (0..n)
+                .map(|i| (c(2 * i, j) - c(2 * i + 1, j)) / (2.0 * h))
+                .collect()
+        })
+        .collect();
+    (g, dc)
 }
 
-/// Minimize from a feasible z0.
+/// A linearization of the nonlinear constraints at a point where their gradients are known.
+///
+/// The payload limits are maxima over the flight (`g_load_max`): at a constrained optimum
+/// several peaks of the g-load touch the limit, and the maximum has a kink there, its
+/// gradient that of whichever peak is the highest. One linearization then models only one
+/// peak, and the step it allows raises another: steps are rejected and shrink. So the QP
+/// also keeps the linearizations taken at the last few points near the iterate (a bundle,
+/// as in the bundle methods of nonsmooth optimization), each a model of the peak that was
+/// highest there; together they model the maximum of the peaks.
+#[derive(Clone, Debug)]
+struct Cut {
+    z: Vec<f64>,
+    c: Vec<f64>,
+    dc: Vec<Vec<f64>>,
+}
+
+/// Linearizations kept besides the iterate's own.
+const BUNDLE: usize = 6;
+/// Those within this many trust radii of the iterate enter its QP.
+const BUNDLE_RADIUS: f64 = 3.0;
+
+impl Cut {
+    /// The rows of the QP at z, where the constraints are `c_here`: c_i + dc_i (z - z_cut) +
+    /// dc_i d <= 0 as -dc_i d >= c_i + dc_i (z - z_cut), one per constraint. A cut above
+    /// c_here at z itself (a piece cannot exceed the maximum: its curvature since the cut
+    /// was taken) is lowered to it, so that the model at z is the constraints' value there
+    /// and the QP's step descends the merit function.
+    fn rows<'a>(
+        &'a self,
+        z: &'a [f64],
+        c_here: &'a [f64],
+    ) -> impl Iterator<Item = (Vec<f64>, f64)> + 'a {
+        let shift: Vec<f64> = z.iter().zip(&self.z).map(|(a, b)| a - b).collect();
+        self.c
+            .iter()
+            .zip(&self.dc)
+            .zip(c_here)
+            .map(move |((c, dc), here)| {
+                let moved: f64 = dc.iter().zip(&shift).map(|(a, b)| a * b).sum();
+                (dc.iter().map(|x| -x).collect(), (c + moved).min(*here))
+            })
+    }
+
+    fn distance(&self, z: &[f64]) -> f64 {
+        z.iter()
+            .zip(&self.z)
+            .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()))
+    }
+}
+
+/// The nonlinear constraints' gradients at z, where the problem leaves them to the solver:
+/// central differences with `Settings::constraint_fd_step`, or none (zero rows, which the
+/// QP passes over) while every constraint is at least `Settings::inactive` below its bound.
+/// A step that then breaks one is seen at its trial point, which is differenced then.
+fn constraint_gradients(
+    problem: &mut dyn Problem,
+    z: &[f64],
+    c: &[f64],
+    s: &Settings,
+) -> Vec<Vec<f64>> {
+    if c.iter().all(|c| *c < -s.inactive) {
+        return vec![vec![0.0; z.len()]; c.len()];
+    }
+    fd_gradients(problem, z, s.constraint_fd_step, c.len()).1
+}
+
+/// The l1 merit function: f + mu sum max(0, c_i).
+fn merit(f: f64, c: &[f64], mu: f64) -> f64 {
+    f + mu * c.iter().map(|c| c.max(0.0)).sum::<f64>()
+}
+
+/// The gradient of the Lagrangian f + sum lambda_i c_i.
+fn lagrangian_gradient(g: &[f64], dc: &[Vec<f64>], lambda: &[f64]) -> Vec<f64> {
+    let mut out = g.to_vec();
+    for (row, l) in dc.iter().zip(lambda) {
+        for (o, d) in out.iter_mut().zip(row) {
+            *o += l * d;
+        }
+    }
+    out
+}
+
+/// f, c and their gradients at z: the problem's own (`exact`; the constraints' differenced
+/// where it leaves them), else central differences.
+fn evaluate(
+    problem: &mut dyn Problem,
+    z: &[f64],
+    exact: bool,
+    s: &Settings,
+    m: usize,
+) -> Evaluation {
+    let point = [z.to_vec()];
+    if exact {
+        let mut e = match problem.gradients(&point) {
+            Some(mut e) => e.remove(0),
+            None => Evaluation::failed(),
+        };
+        if e.g.len() == z.len() && e.c.len() == m && e.dc.len() != m {
+            e.dc = constraint_gradients(problem, z, &e.c, s);
+        }
+        return e;
+    }
+    let p = problem.values(&point).remove(0);
+    if !p.f.is_finite() {
+        return Evaluation::failed();
+    }
+    let (g, dc) = fd_gradients(problem, z, s.fd_step, m);
+    Evaluation {
+        f: p.f,
+        g,
+        c: p.c,
+        dc,
+    }
+}
+
+/// The largest violation of the linear constraints that counts as meeting them.
+const LINEAR_TOL: f64 = 1e-9;
+/// The largest weight the elastic QP gives the nonlinear constraints' excess.
+const PENALTY_MAX: f64 = 1e4;
+
+/// Minimize from a z0 feasible for the linear constraints.
 pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcome {
     let n = z0.len();
+    let m = problem.nonlinear();
     let mut z = z0;
-    // Exact gradients if the problem has them (one evaluation gives f and g), else f and a
-    // central-difference g.
-    let (exact, mut f, mut g) = match problem.gradients(std::slice::from_ref(&z)) {
-        Some(mut e) => {
-            let e = e.remove(0);
-            (true, e.f, e.g)
-        }
-        None => {
-            let f = problem.values(std::slice::from_ref(&z))[0];
-            (false, f, fd_gradient(problem, &z, s.fd_step))
-        }
+    // Exact gradients if the problem has them (one evaluation gives f, c and their
+    // gradients), else f and c and central differences.
+    let (exact, mut at) = match problem.gradients(std::slice::from_ref(&z)) {
+        Some(mut e) => (true, e.remove(0)),
+        None => (false, Evaluation::failed()),
     };
+    if !exact {
+        at = evaluate(problem, &z, false, s, m);
+    } else if at.g.len() == n && at.c.len() == m && at.dc.len() != m {
+        at.dc = constraint_gradients(problem, &z, &at.c, s);
+    }
     let mut b = DMatrix::<f64>::identity(n, n);
     let mut trust = s.trust_initial;
+    let mut mu = s.penalty;
     let mut iterations = 0;
     let mut active: Vec<qp::Constraint> = Vec::new();
+    let mut restored = 0;
+    let mut bundle: std::collections::VecDeque<Cut> = std::collections::VecDeque::new();
+    let remember = |bundle: &mut std::collections::VecDeque<Cut>, cut: Cut| {
+        if m > 0 && cut.c.len() == m && cut.dc.len() == m {
+            if bundle.len() == BUNDLE {
+                bundle.pop_front();
+            }
+            bundle.push_back(cut);
+        }
+    };
     // A failed evaluation at the start has no gradient: nothing to descend along.
-    while iterations < s.max_iterations && g.len() == n {
+    while iterations < s.max_iterations && at.g.len() == n && at.c.len() == m {
         iterations += 1;
         let cons = problem.constraints(&z);
-        let Ok(step) = solve_qp(&b, &g, &cons, &z, trust, true, &active) else {
-            break;
+        // The linearized constraints, c_i + dc_i d <= 0 as rows -dc_i d >= c_i, at z and at
+        // the bundle's points near it; `owner` says whose constraint each row is.
+        let here = Cut {
+            z: z.clone(),
+            c: at.c.clone(),
+            dc: at.dc.clone(),
         };
-        active = step.active;
-        let d = step.x;
+        let near = bundle
+            .iter()
+            .filter(|cut| cut.distance(&z) <= BUNDLE_RADIUS * trust);
+        let mut rows: Vec<(Vec<f64>, f64)> = Vec::new();
+        for cut in std::iter::once(&here).chain(near) {
+            rows.extend(cut.rows(&z, &at.c));
+        }
+        let owner: Vec<usize> = (0..rows.len()).map(|r| r % m.max(1)).collect();
+        // The linearized constraints' value at a step: the largest row of each.
+        let model = |d: &[f64]| -> Vec<f64> {
+            let mut model = vec![f64::NEG_INFINITY; m];
+            for ((a, rhs), i) in rows.iter().zip(&owner) {
+                let a_d: f64 = a.iter().zip(d).map(|(a, b)| a * b).sum();
+                model[*i] = model[*i].max(rhs - a_d);
+            }
+            model
+        };
+        let excess = |c: &[f64]| c.iter().map(|c| c.max(0.0)).sum::<f64>();
+        let mut solved = solve_qp(&b, &at.g, &cons, &z, trust, true, &rows, &active);
+        if solved == Err(qp::QpError::NotConvex) {
+            // The quasi-Newton matrix has lost its conditioning: start it afresh.
+            b = DMatrix::identity(n, n);
+            solved = solve_qp(&b, &at.g, &cons, &z, trust, true, &rows, &active);
+        }
+        let step = match solved {
+            Ok(step) => {
+                active = step.active;
+                Ok((step.x, step.ineq[cons.ineq.len()..].to_vec(), false))
+            }
+            Err(qp::QpError::Infeasible(_)) if m > 0 => {
+                // Elastic, its weight raised tenfold until the step removes at least a
+                // tenth of the linearized excess (or there is none to remove).
+                let now = excess(&at.c);
+                let mut weight = mu;
+                loop {
+                    let e = solve_elastic_qp(
+                        &b, &at.g, &cons, &z, trust, &rows, &owner, m, weight, &active,
+                    );
+                    match e {
+                        Ok((d, _)) if excess(&model(&d)) > 0.9 * now && weight < PENALTY_MAX => {
+                            weight *= 10.0;
+                        }
+                        Ok((d, lambda)) => {
+                            mu = weight;
+                            break Ok((d, lambda, true));
+                        }
+                        Err(e) => break Err(e),
+                    }
+                }
+            }
+            Err(e) => Err(e),
+        };
+        let (d, lambda, elastic) = match step {
+            Ok(step) => step,
+            // The linear constraints may move with z (a formulation's points at the
+            // curve's extremes) and leave z outside them, by more than a short step can
+            // mend: back onto them, and on from there.
+            Err(qp::QpError::Infeasible(_)) if cons.violation(&z) > LINEAR_TOL && restored < 5 => {
+                restored += 1;
+                let Ok(p) = project(&z, &cons) else { break };
+                let e = evaluate(problem, &p, exact, s, m);
+                if e.g.len() != n || e.c.len() != m {
+                    break;
+                }
+                (z, at) = (p, e);
+                continue;
+            }
+            Err(_) => break,
+        };
+        restored = 0;
         let d_norm = d.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-        if d_norm < s.step_tol {
+        // A short step ends the iteration where the point meets the nonlinear constraints;
+        // where it does not, the short step is what closes the gap (to far below step_tol).
+        let met = at.c.iter().all(|c| *c <= s.c_tol);
+        if d_norm < s.step_tol && (met || d_norm < 1e-3 * s.step_tol) {
             break;
         }
-        let slope: f64 = g.iter().zip(&d).map(|(g, d)| g * d).sum();
-        // The full step and two shorter ones; the first that decreases f enough is taken.
+        // Each constraint's multiplier: the sum over its rows.
+        let mut lambda_of = vec![0.0; m];
+        for (l, i) in lambda.iter().zip(&owner) {
+            lambda_of[*i] += l;
+        }
+        // (The elastic QP's multipliers are at most its weight, which mu already is.)
+        if !elastic {
+            mu = lambda_of.iter().fold(mu, |mu, l| mu.max(2.0 * l));
+        }
+        // The merit function's derivative along d: the objective's, and the violation of
+        // the linearized constraints (their largest row each) at the step against that at z.
+        let linearized = excess(&model(&d)) - excess(&at.c);
+        let slope: f64 = at.g.iter().zip(&d).map(|(g, d)| g * d).sum::<f64>() + mu * linearized;
+        let phi = merit(at.f, &at.c, mu);
+        // The full step and two shorter ones; the first that decreases the merit enough is
+        // taken.
         let alphas = [1.0, 0.5, 0.25];
         let trial =
             |k: usize| -> Vec<f64> { z.iter().zip(&d).map(|(z, d)| z + alphas[k] * d).collect() };
-        let passes =
-            |k: usize, f_k: f64| f_k.is_finite() && f_k <= f + 1e-4 * alphas[k] * slope.min(0.0);
+        let passes = |k: usize, f: f64, c: &[f64]| {
+            f.is_finite()
+                && c.len() == m
+                && merit(f, c, mu) <= phi + 1e-4 * alphas[k] * slope.min(0.0)
+        };
+        let mut rejected = Vec::new();
         let accepted = if exact {
             // One at a time, each with its gradient: the first accepted is the batch's.
             let mut found = None;
@@ -263,22 +681,54 @@ pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcom
                     Some(mut e) => e.remove(0),
                     None => Evaluation::failed(),
                 };
-                if passes(k, e.f) && e.g.len() == n {
-                    found = Some((k, z_k, e.f, e.g));
+                if passes(k, e.f, &e.c) && e.g.len() == n {
+                    found = Some((k, z_k, e));
                     break;
                 }
+                // A rejected trial's linearization still models the constraints there: where
+                // a constraint rose above its value at z (another peak of a maximum took
+                // over), the bundle takes it, differenced if the problem left that to us.
+                let rose = (0..m).any(|i| e.c.get(i).is_some_and(|c| *c > at.c[i].max(0.0)));
+                if e.f.is_finite() && e.c.len() == m && rose {
+                    let dc = if e.dc.len() == m {
+                        e.dc
+                    } else {
+                        constraint_gradients(problem, &z_k, &e.c, s)
+                    };
+                    rejected.push(Cut { z: z_k, c: e.c, dc });
+                }
             }
-            found
+            found.map(|(k, z_k, mut e)| {
+                if e.dc.len() != m {
+                    e.dc = constraint_gradients(problem, &z_k, &e.c, s);
+                }
+                (k, z_k, e)
+            })
         } else {
-            // As one parallel batch; the gradient at the accepted point afterwards.
+            // As one parallel batch; the gradients at the accepted point afterwards.
             let trials: Vec<Vec<f64>> = (0..alphas.len()).map(trial).collect();
             let values = problem.values(&trials);
-            (0..alphas.len()).find(|&k| passes(k, values[k])).map(|k| {
-                let g_k = fd_gradient(problem, &trials[k], s.fd_step);
-                (k, trials[k].clone(), values[k], g_k)
-            })
+            (0..alphas.len())
+                .find(|&k| passes(k, values[k].f, &values[k].c))
+                .map(|k| {
+                    let (g, dc) = fd_gradients(problem, &trials[k], s.fd_step, m);
+                    let p = values[k].clone();
+                    (
+                        k,
+                        trials[k].clone(),
+                        Evaluation {
+                            f: p.f,
+                            g,
+                            c: p.c,
+                            dc,
+                        },
+                    )
+                })
         };
-        let Some((k, z_new, f_new, g_new)) = accepted else {
+        for cut in rejected {
+            remember(&mut bundle, cut);
+        }
+        let Some((k, z_new, new)) = accepted else {
             trust *= 0.25;
             if trust < s.step_tol {
                 break;
@@ -286,20 +736,28 @@ pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcom
             continue;
         };
         let alpha = alphas[k];
-        bfgs_update(&mut b, &z, &z_new, &g, &g_new);
+        bfgs_update(
+            &mut b,
+            &z,
+            &z_new,
+            &lagrangian_gradient(&at.g, &at.dc, &lambda_of),
+            &lagrangian_gradient(&new.g, &new.dc, &lambda_of),
+        );
         trust = if alpha == 1.0 && d_norm >= 0.99 * trust {
             (2.0 * trust).min(s.trust_max)
         } else {
             (alpha * d_norm).max(trust * 0.5).max(s.step_tol)
         };
-        let improvement = f - f_new;
+        let improvement = phi - merit(new.f, &new.c, mu);
+        remember(&mut bundle, here);
         z = z_new;
-        f = f_new;
-        g = g_new;
-        if improvement.abs() < s.f_tol && alpha * d_norm < 1e3 * s.step_tol {
+        at = new;
+        let met = at.c.iter().all(|c| *c <= s.c_tol);
+        if met && improvement.abs() < s.f_tol && alpha * d_norm < 1e3 * s.step_tol {
             break;
         }
     }
+    let (mut f, mut c) = (at.f, at.c);
     // The constraints of a formulation may move with z (points where the curve has its
     // extremes): make sure the final point satisfies those of its own.
     for _ in 0..5 {
@@ -310,12 +768,18 @@ pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcom
         match project(&z, &cons) {
             Ok(p) => {
                 z = p;
-                f = problem.values(std::slice::from_ref(&z))[0];
+                let v = problem.values(std::slice::from_ref(&z)).remove(0);
+                (f, c) = (v.f, v.c);
             }
             Err(_) => break,
         }
     }
-    Outcome { z, f, iterations }
+    Outcome {
+        z,
+        f,
+        c,
+        iterations,
+    }
 }
 
 /// Powell-damped BFGS update: B stays positive definite even where the curvature along the
@@ -370,9 +834,9 @@ mod tests {
     }
 
     impl Problem for Rosen {
-        fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
+        fn values(&mut self, zs: &[Vec<f64>]) -> Vec<Point> {
             self.evaluations += zs.len();
-            zs.iter().map(|z| rosenbrock(z)).collect()
+            zs.iter().map(|z| Point::objective(rosenbrock(z))).collect()
         }
         fn gradients(&mut self, zs: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
             if !self.exact {
@@ -388,6 +852,8 @@ mod tests {
                     .map(|z| Evaluation {
                         f: rosenbrock(z),
                         g: g(z),
+                        c: vec![],
+                        dc: vec![],
                     })
                     .collect(),
             )
@@ -460,8 +926,8 @@ mod tests {
             s + z[0] * z[1]
         }
         impl Problem for Quadratic {
-            fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
-                zs.iter().map(|z| f(z)).collect()
+            fn values(&mut self, zs: &[Vec<f64>]) -> Vec<Point> {
+                zs.iter().map(|z| Point::objective(f(z))).collect()
             }
             fn gradients(&mut self, zs: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
                 self.exact.then(|| {
@@ -474,7 +940,12 @@ mod tests {
                                 .collect();
                             g[0] += z[1];
                             g[1] += z[0];
-                            Evaluation { f: f(z), g }
+                            Evaluation {
+                                f: f(z),
+                                g,
+                                c: vec![],
+                                dc: vec![],
+                            }
                         })
                         .collect()
                 })
@@ -507,8 +978,8 @@ mod tests {
     fn a_failed_start_with_exact_gradients_stops_at_once() {
         struct Failing;
         impl Problem for Failing {
-            fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
-                vec![f64::INFINITY; zs.len()]
+            fn values(&mut self, zs: &[Vec<f64>]) -> Vec<Point> {
+                vec![Point::failed(); zs.len()]
             }
             fn gradients(&mut self, zs: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
                 Some(vec![Evaluation::failed(); zs.len()])
@@ -531,9 +1002,9 @@ mod tests {
         // min (x-2)^2 + (y-2)^2 + (w-2)^2 with x + y + w = 3: the answer is (1, 1, 1).
         struct Sphere;
         impl Problem for Sphere {
-            fn values(&mut self, zs: &[Vec<f64>]) -> Vec<f64> {
+            fn values(&mut self, zs: &[Vec<f64>]) -> Vec<Point> {
                 zs.iter()
-                    .map(|z| z.iter().map(|x| (x - 2.0).powi(2)).sum())
+                    .map(|z| Point::objective(z.iter().map(|x| (x - 2.0).powi(2)).sum()))
                     .collect()
             }
             fn constraints(&self, _z: &[f64]) -> Constraints {
@@ -553,5 +1024,101 @@ mod tests {
             assert!((x - 1.0).abs() < 1e-6, "{:?}", out);
         }
         assert!(cons.violation(&out.z) < 1e-9);
+    }
+}
+
+#[cfg(test)]
+mod constrained {
+    use super::*;
+
+    /// min -x - 2y subject to c(x, y) = max(x^2 + y^2 - 1, 2y - 1) <= 0, -2 <= x, y <= 2: the
+    /// optimum (sqrt(3)/2, 1/2) sits on the kink of the maximum, where both pieces are
+    /// active (multipliers 1/sqrt(3) and (2 - 1/sqrt(3)) / 2, both positive). `exact`: the
+    /// problem gives the gradient of the piece that is the larger (as the FMU gives that of
+    /// the peak that is the maximum); else it leaves dc to the solver's differences.
+    struct Kinked {
+        exact: bool,
+        evaluations: usize,
+    }
+
+    fn pieces(z: &[f64]) -> [(f64, [f64; 2]); 2] {
+        [
+            (z[0] * z[0] + z[1] * z[1] - 1.0, [2.0 * z[0], 2.0 * z[1]]),
+            (2.0 * z[1] - 1.0, [0.0, 2.0]),
+        ]
+    }
+
+    fn max_piece(z: &[f64]) -> (f64, [f64; 2]) {
+        let [a, b] = pieces(z);
+        if a.0 >= b.0 {
+            a
+        } else {
+            b
+        }
+    }
+
+    impl Problem for Kinked {
+        fn nonlinear(&self) -> usize {
+            1
+        }
+        fn values(&mut self, zs: &[Vec<f64>]) -> Vec<Point> {
+            self.evaluations += zs.len();
+            zs.iter()
+                .map(|z| Point {
+                    f: -z[0] - 2.0 * z[1],
+                    c: vec![max_piece(z).0],
+                })
+                .collect()
+        }
+        fn gradients(&mut self, zs: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
+            self.evaluations += zs.len();
+            Some(
+                zs.iter()
+                    .map(|z| {
+                        let (c, dc) = max_piece(z);
+                        Evaluation {
+                            f: -z[0] - 2.0 * z[1],
+                            g: vec![-1.0, -2.0],
+                            c: vec![c],
+                            dc: if self.exact {
+                                vec![dc.to_vec()]
+                            } else {
+                                vec![]
+                            },
+                        }
+                    })
+                    .collect(),
+            )
+        }
+        fn constraints(&self, _z: &[f64]) -> Constraints {
+            Constraints {
+                lower: vec![-2.0; 2],
+                upper: vec![2.0; 2],
+                ..Default::default()
+            }
+        }
+    }
+
+    #[test]
+    fn a_nonlinear_constraint_on_its_kink_is_met_at_the_known_optimum() {
+        let (x, y) = (0.75_f64.sqrt(), 0.5);
+        for exact in [true, false] {
+            for start in [vec![0.0, 0.0], vec![1.5, -1.0], vec![-1.0, 1.8]] {
+                let mut p = Kinked {
+                    exact,
+                    evaluations: 0,
+                };
+                let out = minimize(&mut p, start.clone(), &Settings::default());
+                eprintln!(
+                    "exact {exact} from {start:?}: {out:?}, {} evaluations",
+                    p.evaluations
+                );
+                assert!(
+                    (out.z[0] - x).abs() < 1e-6 && (out.z[1] - y).abs() < 1e-6,
+                    "exact {exact} from {start:?}: {out:?}"
+                );
+                assert!(out.violation() <= Settings::default().c_tol, "{out:?}");
+            }
+        }
     }
 }

@@ -213,9 +213,11 @@ fn require_path_outputs(fmu: &Fmu) {
     );
 }
 
-/// `--max-g-load` below the
-/// unconstrained optimum's g-load gives an optimum whose re-flown g_load_max is within
-/// 0.5 % of the limit, at a lower apogee, for the Fourier and dual-thrust formulations.
+/// `--max-g-load` below the unconstrained optimum's g-load gives an optimum whose re-flown
+/// g_load_max (a fresh instance at the FMU's default tolerance) is on the limit, within
+/// 0.1 % above it and 0.5 % below, at a lower apogee, for the Fourier and dual-thrust
+/// formulations; the limit is the SQP's constraint, its gradient the FMU's where it has the
+/// outputs (else central differences, saying so).
 #[test]
 fn a_g_load_limit_below_the_optimums_is_met_at_a_lower_apogee() {
     let fmu = Arc::new(Fmu::load(&default_path()).unwrap());
@@ -226,6 +228,16 @@ fn a_g_load_limit_below_the_optimums_is_met_at_a_lower_apogee() {
         Box::new(Fourier::new(v, 6, false, Some(peak))),
         Box::new(DualThrust { vehicle: v, peak }),
     ];
+    let limit_outputs = (0..=2 * 6).all(|k| {
+        let p = if k == 0 {
+            "a0".to_string()
+        } else if k <= 6 {
+            format!("a[{k}]")
+        } else {
+            format!("b[{}]", k - 6)
+        };
+        fmu.has(&[&format!("dg_load_max_d{p}")])
+    });
     for form in &forms {
         let (_, free) = optimize(form.as_ref(), 2);
         let g_free = free.best().flight.g_load_max.unwrap();
@@ -248,7 +260,7 @@ fn a_g_load_limit_below_the_optimums_is_met_at_a_lower_apogee() {
         let again = flyer.fly(&vrs, &form.parameters(&best.z)).unwrap();
         let g = again.g_load_max.unwrap();
         assert!(
-            (g / limit - 1.0).abs() < 5e-3,
+            g <= limit * 1.001 && g >= limit * 0.995,
             "{}: g-load {g} vs limit {limit}",
             form.name()
         );
@@ -258,9 +270,25 @@ fn a_g_load_limit_below_the_optimums_is_met_at_a_lower_apogee() {
             form.name()
         );
         assert_eq!(apogee::report::json(&r)["limits"]["met"], true);
-        // The penalty has no FMU gradient: central differences throughout.
-        assert!(r.gradients.reason().unwrap().contains("--max-g-load"));
-        assert_eq!(r.gradient_flights, 0);
+        let limits = r.limit_gradients.clone().unwrap();
+        if form.name() == "fourier" {
+            // The apogee's gradient is the FMU's; the limit's too where it has the outputs.
+            assert_eq!(r.gradients, Gradients::Fmu);
+            assert!(r.gradient_flights > 0);
+            if limit_outputs {
+                assert_eq!(limits, Gradients::Fmu);
+            } else {
+                let why = limits.reason().unwrap();
+                assert!(why.contains("dg_load_max_da0"), "{why}");
+            }
+        } else {
+            assert_eq!(
+                limits.reason(),
+                Some("from the same flights as the apogee's"),
+                "{limits:?}"
+            );
+            assert_eq!(r.gradient_flights, 0);
+        }
     }
 }
 
@@ -465,4 +493,123 @@ fn with_skin_friction_the_papers_absolute_figures_come_back() {
     assert!((neutral - 9351.0).abs() < 2.0, "neutral apogee {neutral}");
     assert!(best >= 9588.0, "optimum {best}");
     assert!((j["fuel_kg"].as_f64().unwrap() - 10.84).abs() < 1e-6);
+}
+
+/// `apogee simulate` of the Fourier curve of `z` (the optimizer's scaled variables of n
+/// harmonics: coefficients z times the neutral thrust, which the neutral curve's own
+/// `simulate --json` gives as its propellant's impulse over its burn): its JSON. A flight
+/// by another subcommand, in a fresh process at the FMU's default tolerance.
+fn simulate_fourier(z: &[f64]) -> serde_json::Value {
+    let simulate = |args: &[String], name: &str| -> serde_json::Value {
+        let json =
+            std::env::temp_dir().join(format!("apogee-sim-{}-{name}.json", std::process::id()));
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_apogee"))
+            .arg("simulate")
+            .args(args)
+            .arg("--json")
+            .arg(&json)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let j = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        std::fs::remove_file(&json).ok();
+        j
+    };
+    let neutral = simulate(&[], "neutral");
+    let scale =
+        neutral["fuel_impulse_ns"].as_f64().unwrap() / neutral["t_burn_s"].as_f64().unwrap();
+    let n = (z.len() - 1) / 2;
+    let list = |c: &[f64]| {
+        c.iter()
+            .map(|x| (x * scale).to_string())
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let args = vec![
+        format!("--a0={}", z[0] * scale),
+        format!("--a={}", list(&z[1..=n])),
+        format!("--b={}", list(&z[n + 1..])),
+    ];
+    simulate(&args, "curve")
+}
+
+/// The best stage's z of an `apogee optimize` JSON (the stage whose apogee is the run's).
+fn best_z(j: &serde_json::Value) -> Vec<f64> {
+    let apogee = j["apogee_m"].as_f64().unwrap();
+    let best = j["stages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["apogee_m"].as_f64().unwrap() == apogee)
+        .unwrap();
+    best["z"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+/// Issue 19's g-load case: `apogee optimize --max-g-load 20` on the paper's case. The
+/// optimum's curve, flown again by `apogee simulate`, pulls at most 20 g (within 0.1 %) and
+/// climbs at least 12978.5 m (the penalty this constraint replaced reached 12978.4 m at
+/// 20.003 g); with the FMU's gradients of g_load_max the run takes at most 600 flights.
+#[test]
+fn max_g_load_20_is_met_on_the_re_flown_optimum() {
+    let j = optimize_cli(&["--max-g-load", "20"]);
+    where_the_time_goes(&j, "--max-g-load 20");
+    let again = simulate_fourier(&best_z(&j));
+    let (g, apogee) = (
+        again["g_load_max"].as_f64().unwrap(),
+        again["apogee_m"].as_f64().unwrap(),
+    );
+    println!(
+        "--max-g-load 20: re-flown {apogee:.3} m at {g:.5} g, {} flights",
+        j["flights"]
+    );
+    assert!(g <= 20.0 * 1.001, "g-load {g}");
+    assert!(apogee >= 12978.5, "apogee {apogee}");
+    assert!(
+        (apogee - j["apogee_m"].as_f64().unwrap()).abs() < 1e-2,
+        "{apogee} vs {}",
+        j["apogee_m"]
+    );
+    assert_eq!(j["limits"]["met"], true);
+    assert_eq!(j["gradients"]["method"], "fmu sensitivities");
+    let limits = &j["gradients"]["limits"];
+    if limits["method"] == "fmu sensitivities" {
+        assert!(
+            j["flights"].as_u64().unwrap() <= 600,
+            "{} flights",
+            j["flights"]
+        );
+    } else {
+        let why = limits["reason"].as_str().unwrap();
+        assert!(why.contains("dg_load_max_d"), "{why}");
+    }
+}
+
+/// A dynamic-pressure limit 5 % below the paper's optimum's (180.3 kPa: `--max-q 171300`)
+/// and a g-load limit together: the re-flown optimum meets both within 0.1 %, with the
+/// q limit on its bound (within 0.5 %), below the unlimited optimum's apogee.
+#[test]
+fn max_q_and_max_g_load_are_met_together_on_the_re_flown_optimum() {
+    let j = optimize_cli(&["--max-q", "171300", "--max-g-load", "24", "--starts", "2"]);
+    let again = simulate_fourier(&best_z(&j));
+    let (g, q) = (
+        again["g_load_max"].as_f64().unwrap(),
+        again["q_max_pa"].as_f64().unwrap(),
+    );
+    println!(
+        "--max-q 171300 --max-g-load 24: {} m at {q:.1} Pa, {g:.4} g",
+        again["apogee_m"]
+    );
+    assert!(q <= 171300.0 * 1.001 && q >= 171300.0 * 0.995, "q {q}");
+    assert!(g <= 24.0 * 1.001, "g-load {g}");
+    assert!(again["apogee_m"].as_f64().unwrap() < 13014.9);
+    assert_eq!(j["limits"]["met"], true);
 }
