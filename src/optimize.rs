@@ -575,13 +575,15 @@ pub fn run(
     let bar = progress(opts.starts as u64, opts.quiet, form.name());
     let quick = Settings {
         max_iterations: 40,
+        stall_tol: 1e-5,
         ..Settings::default()
     };
+    let local_hessian = local.hessian.clone();
     let mut best = local;
     for start in form.starts(opts.starts, opts.seed) {
         let cons = form.constraints(&start);
         if let Ok(z0) = sqp::project(&start, &cons) {
-            let out = sqp::minimize(&mut objective, z0, &quick);
+            let out = sqp::minimize_from(&mut objective, z0, &quick, Some(&local_hessian));
             if out.better_than(&best, settings.c_tol) {
                 best = out;
             }

@@ -332,7 +332,13 @@ impl Factors {
             if b == 0.0 {
                 continue;
             }
-            let h = a.hypot(b);
+            // (Not `hypot`: a libm call per rotation, 4 % of a free-table run; the entries
+            // here are far from overflow, and a pair so small its squares vanish is zero.)
+            let h = (a * a + b * b).sqrt();
+            if h == 0.0 {
+                d[k] = 0.0;
+                continue;
+            }
             let (c, s) = (a / h, b / h);
             d[k - 1] = h;
             d[k] = 0.0;
@@ -354,7 +360,7 @@ impl Factors {
         self.r.copy_within((l + 1) * n..q * n, l * n);
         for k in l..q - 1 {
             let (a, b) = (self.r[k * n + k], self.r[k * n + k + 1]);
-            let h = a.hypot(b);
+            let h = (a * a + b * b).sqrt();
             if h == 0.0 {
                 continue;
             }
@@ -382,11 +388,8 @@ impl Factors {
             }
         }
         for i in (0..q).rev() {
-            let mut s = d[i];
-            for k in i + 1..q {
-                s -= self.r[k * n + i] * r[k];
-            }
-            r[i] = s / self.r[i * n + i];
+            let later: f64 = (i + 1..q).map(|k| self.r[k * n + i] * r[k]).sum();
+            r[i] = (d[i] - later) / self.r[i * n + i];
         }
     }
 }
@@ -405,14 +408,25 @@ pub fn solve(qp: &Qp, warm: &[Constraint]) -> Result<Solution, QpError> {
     if lo <= 1e-150 || lo < 1e-8 * hi {
         return Err(QpError::NotConvex);
     }
-    // J = L^-T, column-major: column j of J is row j of L^-1.
-    let l_inv = l
-        .solve_lower_triangular(&DMatrix::identity(n, n))
-        .ok_or(QpError::NotConvex)?;
+    // J = L^-T, column-major: column j of J is row j of L^-1. Column c of L^-1 solves
+    // L x = e_c by forward substitution (x_i = 0 for i < c), column by column of L (which
+    // is stored by columns); x_i goes to J[c, i].
     let mut j = vec![0.0; n * n];
+    let mut x_col = vec![0.0; n];
+    let l_cols = l.as_slice();
     for c in 0..n {
-        for r in 0..n {
-            j[c * n + r] = l_inv[(c, r)];
+        x_col[c..].iter_mut().for_each(|x| *x = 0.0);
+        x_col[c] = 1.0;
+        for k in c..n {
+            x_col[k] /= diag[k];
+            let xk = x_col[k];
+            let below = &l_cols[k * n + k + 1..(k + 1) * n];
+            for (x, l) in x_col[k + 1..].iter_mut().zip(below) {
+                *x -= l * xk;
+            }
+        }
+        for i in c..n {
+            j[i * n + c] = x_col[i];
         }
     }
     let rows = scaled_rows(qp, n);
@@ -450,7 +464,7 @@ pub fn solve(qp: &Qp, warm: &[Constraint]) -> Result<Solution, QpError> {
     let mut iterations = 0;
 
     // The equalities, each added by a full step (its multiplier may take either sign).
-    for k in 0..rows.n_eq {
+    for (k, active_k) in is_active.iter_mut().enumerate().take(rows.n_eq) {
         if !rows.present(k) {
             continue;
         }
@@ -479,7 +493,7 @@ pub fn solve(qp: &Qp, warm: &[Constraint]) -> Result<Solution, QpError> {
         }
         active.push(k);
         u.push(t);
-        is_active[k] = true;
+        *active_k = true;
         iterations += 1;
     }
     let n_eq_active = active.len();
@@ -999,8 +1013,8 @@ mod tests {
                     *r -= v * a;
                 }
             }
-            for i in 0..n {
-                residual[i] -= ours.lower[i] - ours.upper[i];
+            for (r, (lo, hi)) in residual.iter_mut().zip(ours.lower.iter().zip(&ours.upper)) {
+                *r -= lo - hi;
             }
             let worst = residual.iter().fold(0.0_f64, |m, r| m.max(r.abs()));
             assert!(worst < 1e-8, "case {case}: stationarity residual {worst:e}");

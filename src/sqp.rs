@@ -141,8 +141,13 @@ pub struct Settings {
     pub inactive: f64,
     /// Stop when the merit function improves by less than this over an iteration...
     pub f_tol: f64,
-    /// ...and the step is shorter than this (infinity norm, scaled variables).
+    /// ...and the step is shorter than this (infinity norm, scaled variables); or when the
+    /// merit function improves by less than `stall_tol` over three iterations, whatever the
+    /// steps (a Fourier curve's points of extremes move with it, and near the optimum its
+    /// steps keep reshaping the low plateau for improvements far below the flights' own
+    /// accuracy).
     pub step_tol: f64,
+    pub stall_tol: f64,
     pub trust_initial: f64,
     pub trust_max: f64,
     /// The merit function's weight of the nonlinear constraints' violation at the start (it
@@ -161,6 +166,7 @@ impl Default for Settings {
             inactive: 0.1,
             f_tol: 1e-9,
             step_tol: 1e-6,
+            stall_tol: 1e-7,
             trust_initial: 0.1,
             trust_max: 1.0,
             penalty: 0.1,
@@ -176,6 +182,8 @@ pub struct Outcome {
     /// The nonlinear constraints at z.
     pub c: Vec<f64>,
     pub iterations: usize,
+    /// The quasi-Newton matrix at the end (of the Lagrangian's Hessian, scaled variables).
+    pub hessian: DMatrix<f64>,
 }
 
 impl Outcome {
@@ -282,10 +290,10 @@ fn solve_qp(
 }
 
 /// The step QP in its elastic form, for linearized rows that cannot all be met: variables
-/// (d, t), t_i >= 0 the excess allowed over the rows of nonlinear constraint i (a . d + t_i
-/// >= b for each row of `extra` whose `owner` is i), at the cost mu t_i (and a small
-/// 1/2 eps t_i^2, which keeps the Hessian positive definite). Returns d and the multipliers
-/// of `extra`.
+/// (d, t), t_i >= 0 the excess allowed over the rows of nonlinear constraint i (each row
+/// a . d >= b of `extra` whose `owner` is i becomes a . d + t_i >= b), at the cost mu t_i
+/// (and a small 1/2 eps t_i^2, which keeps the Hessian positive definite). Returns d and
+/// the multipliers of `extra`.
 #[allow(clippy::too_many_arguments)]
 fn solve_elastic_qp(
     p: &DMatrix<f64>,
@@ -408,53 +416,111 @@ fn fd_gradients(
     (g, dc)
 }
 
-/// A linearization of the nonlinear constraints at a point where their gradients are known.
+/// A linearization of one nonlinear constraint at a point where its gradient is known.
 ///
 /// The payload limits are maxima over the flight (`g_load_max`): at a constrained optimum
 /// several peaks of the g-load touch the limit, and the maximum has a kink there, its
 /// gradient that of whichever peak is the highest. One linearization then models only one
 /// peak, and the step it allows raises another: steps are rejected and shrink. So the QP
-/// also keeps the linearizations taken at the last few points near the iterate (a bundle,
-/// as in the bundle methods of nonsmooth optimization), each a model of the peak that was
-/// highest there; together they model the maximum of the peaks.
+/// also keeps, for each constraint, linearizations taken at earlier points near the
+/// iterate (a bundle, as in the bundle methods of nonsmooth optimization), one per peak
+/// seen: a linearization whose gradient is (nearly) parallel to a kept one's is of the same
+/// peak and replaces it. Together they model the maximum of the peaks.
 #[derive(Clone, Debug)]
-struct Cut {
+struct Piece {
     z: Vec<f64>,
-    c: Vec<f64>,
-    dc: Vec<Vec<f64>>,
+    c: f64,
+    dc: Vec<f64>,
 }
 
-/// Linearizations kept besides the iterate's own.
-const BUNDLE: usize = 6;
+/// Pieces kept per constraint besides the iterate's own.
+const BUNDLE: usize = 16;
 /// Those within this many trust radii of the iterate enter its QP.
-const BUNDLE_RADIUS: f64 = 3.0;
+const BUNDLE_RADIUS: f64 = 10.0;
+/// Two gradients whose cosine exceeds this are of the same peak.
+const SAME_PIECE: f64 = 0.999;
 
-impl Cut {
-    /// The rows of the QP at z, where the constraints are `c_here`: c_i + dc_i (z - z_cut) +
-    /// dc_i d <= 0 as -dc_i d >= c_i + dc_i (z - z_cut), one per constraint. A cut above
-    /// c_here at z itself (a piece cannot exceed the maximum: its curvature since the cut
-    /// was taken) is lowered to it, so that the model at z is the constraints' value there
-    /// and the QP's step descends the merit function.
-    fn rows<'a>(
-        &'a self,
-        z: &'a [f64],
-        c_here: &'a [f64],
-    ) -> impl Iterator<Item = (Vec<f64>, f64)> + 'a {
-        let shift: Vec<f64> = z.iter().zip(&self.z).map(|(a, b)| a - b).collect();
-        self.c
+impl Piece {
+    /// The row of the QP at z, where the constraint is `c_here`: c + dc (z - z_piece) +
+    /// dc d <= 0 as -dc d >= c + dc (z - z_piece). A piece above c_here at z itself (a
+    /// piece cannot exceed the maximum: its curvature since it was taken) is lowered to
+    /// it, so that the model at z is the constraint's value there and the QP's step
+    /// descends the merit function.
+    fn row(&self, z: &[f64], c_here: f64) -> (Vec<f64>, f64) {
+        let moved: f64 = self
+            .dc
             .iter()
-            .zip(&self.dc)
-            .zip(c_here)
-            .map(move |((c, dc), here)| {
-                let moved: f64 = dc.iter().zip(&shift).map(|(a, b)| a * b).sum();
-                (dc.iter().map(|x| -x).collect(), (c + moved).min(*here))
-            })
+            .zip(z.iter().zip(&self.z))
+            .map(|(d, (a, b))| d * (a - b))
+            .sum();
+        (
+            self.dc.iter().map(|x| -x).collect(),
+            (self.c + moved).min(c_here),
+        )
     }
 
     fn distance(&self, z: &[f64]) -> f64 {
         z.iter()
             .zip(&self.z)
             .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()))
+    }
+}
+
+/// The pieces of each nonlinear constraint.
+struct Bundle(Vec<std::collections::VecDeque<Piece>>);
+
+impl Bundle {
+    fn new(m: usize) -> Self {
+        Self(vec![std::collections::VecDeque::new(); m])
+    }
+
+    /// Keep the linearizations at z (c and dc of every constraint), each replacing a kept
+    /// piece of the same peak, else the oldest once BUNDLE are kept.
+    fn remember(&mut self, z: &[f64], c: &[f64], dc: &[Vec<f64>]) {
+        if c.len() != self.0.len() || dc.len() != self.0.len() {
+            return;
+        }
+        let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        for ((pieces, c), dc) in self.0.iter_mut().zip(c).zip(dc) {
+            if !c.is_finite() || dc.iter().any(|x| !x.is_finite()) || norm(dc) == 0.0 {
+                continue;
+            }
+            let same = pieces.iter().position(|p| {
+                let dot: f64 = p.dc.iter().zip(dc).map(|(a, b)| a * b).sum();
+                dot > SAME_PIECE * norm(&p.dc) * norm(dc)
+            });
+            if let Some(k) = same {
+                pieces.remove(k);
+            } else if pieces.len() == BUNDLE {
+                pieces.pop_front();
+            }
+            pieces.push_back(Piece {
+                z: z.to_vec(),
+                c: *c,
+                dc: dc.clone(),
+            });
+        }
+    }
+
+    /// The QP's rows at z (constraint values `c`, gradients `dc` there): each constraint's
+    /// own linearization, then its pieces within `radius`; with the constraint of each row.
+    fn rows(
+        &self,
+        z: &[f64],
+        c: &[f64],
+        dc: &[Vec<f64>],
+        radius: f64,
+    ) -> (Vec<(Vec<f64>, f64)>, Vec<usize>) {
+        let (mut rows, mut owner) = (Vec::new(), Vec::new());
+        for (i, pieces) in self.0.iter().enumerate() {
+            rows.push((dc[i].iter().map(|x| -x).collect(), c[i]));
+            owner.push(i);
+            for p in pieces.iter().filter(|p| p.distance(z) <= radius) {
+                rows.push(p.row(z, c[i]));
+                owner.push(i);
+            }
+        }
+        (rows, owner)
     }
 }
 
@@ -523,6 +589,9 @@ fn evaluate(
     }
 }
 
+/// Iterations over which `Settings::stall_tol` is judged.
+const STALL: usize = 3;
+
 /// The largest violation of the linear constraints that counts as meeting them.
 const LINEAR_TOL: f64 = 1e-9;
 /// The largest weight the elastic QP gives the nonlinear constraints' excess.
@@ -530,6 +599,18 @@ const PENALTY_MAX: f64 = 1e4;
 
 /// Minimize from a z0 feasible for the linear constraints.
 pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcome {
+    minimize_from(problem, z0, s, None)
+}
+
+/// `minimize` with the quasi-Newton matrix started from `hessian` (another run's final
+/// `Outcome::hessian` on the same problem: the multi-start stage's runs begin with what the
+/// first run learnt of the curvature) instead of the identity.
+pub fn minimize_from(
+    problem: &mut dyn Problem,
+    z0: Vec<f64>,
+    s: &Settings,
+    hessian: Option<&DMatrix<f64>>,
+) -> Outcome {
     let n = z0.len();
     let m = problem.nonlinear();
     let mut z = z0;
@@ -544,40 +625,25 @@ pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcom
     } else if at.g.len() == n && at.c.len() == m && at.dc.len() != m {
         at.dc = constraint_gradients(problem, &z, &at.c, s);
     }
-    let mut b = DMatrix::<f64>::identity(n, n);
+    let mut b = match hessian {
+        Some(h) if h.nrows() == n && h.ncols() == n => h.clone(),
+        _ => DMatrix::<f64>::identity(n, n),
+    };
     let mut trust = s.trust_initial;
     let mut mu = s.penalty;
     let mut iterations = 0;
     let mut active: Vec<qp::Constraint> = Vec::new();
     let mut restored = 0;
-    let mut bundle: std::collections::VecDeque<Cut> = std::collections::VecDeque::new();
-    let remember = |bundle: &mut std::collections::VecDeque<Cut>, cut: Cut| {
-        if m > 0 && cut.c.len() == m && cut.dc.len() == m {
-            if bundle.len() == BUNDLE {
-                bundle.pop_front();
-            }
-            bundle.push_back(cut);
-        }
-    };
+    // The merit's improvements over the last STALL iterations.
+    let mut recent = [f64::INFINITY; STALL];
+    let mut bundle = Bundle::new(m);
     // A failed evaluation at the start has no gradient: nothing to descend along.
     while iterations < s.max_iterations && at.g.len() == n && at.c.len() == m {
         iterations += 1;
         let cons = problem.constraints(&z);
         // The linearized constraints, c_i + dc_i d <= 0 as rows -dc_i d >= c_i, at z and at
-        // the bundle's points near it; `owner` says whose constraint each row is.
-        let here = Cut {
-            z: z.clone(),
-            c: at.c.clone(),
-            dc: at.dc.clone(),
-        };
-        let near = bundle
-            .iter()
-            .filter(|cut| cut.distance(&z) <= BUNDLE_RADIUS * trust);
-        let mut rows: Vec<(Vec<f64>, f64)> = Vec::new();
-        for cut in std::iter::once(&here).chain(near) {
-            rows.extend(cut.rows(&z, &at.c));
-        }
-        let owner: Vec<usize> = (0..rows.len()).map(|r| r % m.max(1)).collect();
+        // the bundle's pieces near it; `owner` says whose constraint each row is.
+        let (rows, owner) = bundle.rows(&z, &at.c, &at.dc, BUNDLE_RADIUS * trust);
         // The linearized constraints' value at a step: the largest row of each.
         let model = |d: &[f64]| -> Vec<f64> {
             let mut model = vec![f64::NEG_INFINITY; m];
@@ -666,10 +732,19 @@ pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcom
         let alphas = [1.0, 0.5, 0.25];
         let trial =
             |k: usize| -> Vec<f64> { z.iter().zip(&d).map(|(z, d)| z + alphas[k] * d).collect() };
+        // Where z is outside its own linear constraints (points of a formulation that move
+        // with z: the extremes of its curve), the step also brings it back onto them, which
+        // may cost merit: the cost the QP's model predicts (its slope) is then allowed, twice
+        // over for the curvature.
+        let restoring = if cons.violation(&z) > LINEAR_TOL {
+            2.0 * slope.max(0.0)
+        } else {
+            0.0
+        };
         let passes = |k: usize, f: f64, c: &[f64]| {
             f.is_finite()
                 && c.len() == m
-                && merit(f, c, mu) <= phi + 1e-4 * alphas[k] * slope.min(0.0)
+                && merit(f, c, mu) <= phi + restoring + 1e-4 * alphas[k] * slope.min(0.0)
         };
         let mut rejected = Vec::new();
         let accepted = if exact {
@@ -695,7 +770,7 @@ pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcom
                     } else {
                         constraint_gradients(problem, &z_k, &e.c, s)
                     };
-                    rejected.push(Cut { z: z_k, c: e.c, dc });
+                    rejected.push((z_k, e.c, dc));
                 }
             }
             found.map(|(k, z_k, mut e)| {
@@ -725,8 +800,8 @@ pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcom
                     )
                 })
         };
-        for cut in rejected {
-            remember(&mut bundle, cut);
+        for (z_k, c, dc) in rejected {
+            bundle.remember(&z_k, &c, &dc);
         }
         let Some((k, z_new, new)) = accepted else {
             trust *= 0.25;
@@ -736,24 +811,25 @@ pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcom
             continue;
         };
         let alpha = alphas[k];
-        bfgs_update(
-            &mut b,
-            &z,
-            &z_new,
-            &lagrangian_gradient(&at.g, &at.dc, &lambda_of),
-            &lagrangian_gradient(&new.g, &new.dc, &lambda_of),
+        let (gl, gl_new) = (
+            lagrangian_gradient(&at.g, &at.dc, &lambda_of),
+            lagrangian_gradient(&new.g, &new.dc, &lambda_of),
         );
+        bfgs_update(&mut b, &z, &z_new, &gl, &gl_new);
         trust = if alpha == 1.0 && d_norm >= 0.99 * trust {
             (2.0 * trust).min(s.trust_max)
         } else {
             (alpha * d_norm).max(trust * 0.5).max(s.step_tol)
         };
         let improvement = phi - merit(new.f, &new.c, mu);
-        remember(&mut bundle, here);
+        recent.rotate_left(1);
+        recent[STALL - 1] = improvement;
+        bundle.remember(&z, &at.c, &at.dc);
         z = z_new;
         at = new;
         let met = at.c.iter().all(|c| *c <= s.c_tol);
-        if met && improvement.abs() < s.f_tol && alpha * d_norm < 1e3 * s.step_tol {
+        let stalled = recent.iter().sum::<f64>() < s.stall_tol;
+        if met && (stalled || improvement.abs() < s.f_tol && alpha * d_norm < 1e3 * s.step_tol) {
             break;
         }
     }
@@ -779,6 +855,7 @@ pub fn minimize(problem: &mut dyn Problem, z0: Vec<f64>, s: &Settings) -> Outcom
         f,
         c,
         iterations,
+        hessian: b,
     }
 }
 
@@ -1109,10 +1186,6 @@ mod constrained {
                     evaluations: 0,
                 };
                 let out = minimize(&mut p, start.clone(), &Settings::default());
-                eprintln!(
-                    "exact {exact} from {start:?}: {out:?}, {} evaluations",
-                    p.evaluations
-                );
                 assert!(
                     (out.z[0] - x).abs() < 1e-6 && (out.z[1] - y).abs() < 1e-6,
                     "exact {exact} from {start:?}: {out:?}"
@@ -1120,5 +1193,37 @@ mod constrained {
                 assert!(out.violation() <= Settings::default().c_tol, "{out:?}");
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod outcomes {
+    use super::*;
+
+    fn outcome(f: f64, c: Vec<f64>) -> Outcome {
+        Outcome {
+            z: vec![0.0],
+            f,
+            c,
+            iterations: 1,
+            hessian: DMatrix::identity(1, 1),
+        }
+    }
+
+    /// Meeting the constraints comes first, then the objective; two that do not meet them
+    /// are ranked by their violation; a failed point is never better.
+    #[test]
+    fn feasibility_comes_before_the_objective() {
+        let tol = 1e-6;
+        let (met_low, met_high) = (outcome(-2.0, vec![-0.1]), outcome(-1.0, vec![0.0]));
+        let (near, far) = (outcome(-5.0, vec![0.01]), outcome(-9.0, vec![0.5]));
+        assert!(met_low.better_than(&met_high, tol) && !met_high.better_than(&met_low, tol));
+        assert!(met_high.better_than(&near, tol) && !near.better_than(&met_high, tol));
+        assert!(near.better_than(&far, tol) && !far.better_than(&near, tol));
+        let failed = outcome(f64::INFINITY, vec![]);
+        assert!(failed.violation().is_infinite());
+        assert!(far.better_than(&failed, tol) && !failed.better_than(&far, tol));
+        // Without nonlinear constraints, the objective alone.
+        assert!(outcome(-1.0, vec![]).better_than(&outcome(0.0, vec![]), tol));
     }
 }

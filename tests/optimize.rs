@@ -608,7 +608,7 @@ fn max_q_and_max_g_load_are_met_together_on_the_re_flown_optimum() {
         "--max-q 171300 --max-g-load 24: {} m at {q:.1} Pa, {g:.4} g",
         again["apogee_m"]
     );
-    assert!(q <= 171300.0 * 1.001 && q >= 171300.0 * 0.995, "q {q}");
+    assert!((171300.0 * 0.995..=171300.0 * 1.001).contains(&q), "q {q}");
     assert!(g <= 24.0 * 1.001, "g-load {g}");
     assert!(again["apogee_m"].as_f64().unwrap() < 13014.9);
     assert_eq!(j["limits"]["met"], true);
