@@ -149,6 +149,10 @@ pub struct PathLimits {
 
 /// Relative excess over a limit that the report still counts as meeting it (0.1 %).
 pub const LIMIT_TOLERANCE: f64 = 1e-3;
+/// Relative excess under which the global stage counts an SQP run's end as meeting the
+/// limits when it ranks the runs (a tenth of LIMIT_TOLERANCE: the runs end within a few
+/// 1e-6 of an active limit, not always within the SQP's own 1e-6).
+const RANK_TOLERANCE: f64 = 1e-4;
 
 impl PathLimits {
     pub fn any(&self) -> bool {
@@ -584,7 +588,7 @@ pub fn run(
         let cons = form.constraints(&start);
         if let Ok(z0) = sqp::project(&start, &cons) {
             let out = sqp::minimize_from(&mut objective, z0, &quick, Some(&local_hessian));
-            if out.better_than(&best, settings.c_tol) {
+            if out.better_than(&best, RANK_TOLERANCE) {
                 best = out;
             }
         }
@@ -592,7 +596,7 @@ pub fn run(
     }
     bar.finish_and_clear();
     let polished = sqp::minimize(&mut objective, best.z.clone(), &settings);
-    let best = if best.better_than(&polished, settings.c_tol) {
+    let best = if best.better_than(&polished, RANK_TOLERANCE) {
         best
     } else {
         polished
