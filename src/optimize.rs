@@ -587,7 +587,11 @@ pub fn run(
     for start in form.starts(opts.starts, opts.seed) {
         let cons = form.constraints(&start);
         if let Ok(z0) = sqp::project(&start, &cons) {
-            let out = sqp::minimize_from(&mut objective, z0, &quick, Some(&local_hessian));
+            let run = Settings {
+                beat: (best.violation() <= RANK_TOLERANCE).then_some(best.f),
+                ..quick.clone()
+            };
+            let out = sqp::minimize_from(&mut objective, z0, &run, Some(&local_hessian));
             if out.better_than(&best, RANK_TOLERANCE) {
                 best = out;
             }

@@ -155,6 +155,10 @@ pub struct Settings {
     pub penalty: f64,
     /// Largest c_i at which a point counts as meeting the nonlinear constraints.
     pub c_tol: f64,
+    /// An objective value to beat (the best of the multi-start's runs so far): a run that
+    /// meets the constraints and, at the pace of its last three iterations, could not reach
+    /// it within `max_iterations` stops there.
+    pub beat: Option<f64>,
 }
 
 impl Default for Settings {
@@ -171,6 +175,7 @@ impl Default for Settings {
             trust_max: 1.0,
             penalty: 0.1,
             c_tol: 1e-6,
+            beat: None,
         }
     }
 }
@@ -832,6 +837,15 @@ pub fn minimize_from(
         if met && (stalled || improvement.abs() < s.f_tol && alpha * d_norm < 1e3 * s.step_tol) {
             break;
         }
+        // A run that cannot reach `Settings::beat` in the iterations left, at the pace of its
+        // last few (which slows as it converges), would lose to it anyway.
+        if let (Some(beat), true, true) = (s.beat, met, iterations >= 2 * STALL) {
+            let pace = recent.iter().sum::<f64>() / STALL as f64;
+            let left = s.max_iterations.saturating_sub(iterations) as f64;
+            if at.f - beat > pace * left {
+                break;
+            }
+        }
     }
     let (mut f, mut c) = (at.f, at.c);
     // The constraints of a formulation may move with z (points where the curve has its
@@ -1048,6 +1062,29 @@ mod tests {
             assert!((a - b).abs() < 1e-7, "{fd:?} {ex:?}");
         }
         assert!((fd.f - ex.f).abs() < 1e-10, "{fd:?} {ex:?}");
+    }
+
+    /// A run told to beat a value it cannot reach at its pace stops early; one told to beat
+    /// a value it has already beaten runs as without it.
+    #[test]
+    fn a_run_that_cannot_beat_the_best_so_far_stops() {
+        let full = minimize(
+            &mut Rosen::new(10.0, true),
+            vec![-1.2, 1.0],
+            &Settings::default(),
+        );
+        let hopeless = Settings {
+            beat: Some(-1.0), // below the minimum, 0
+            ..Settings::default()
+        };
+        let cut = minimize(&mut Rosen::new(10.0, true), vec![-1.2, 1.0], &hopeless);
+        assert!(cut.iterations < full.iterations, "{cut:?} vs {full:?}");
+        let beaten = Settings {
+            beat: Some(10.0),
+            ..Settings::default()
+        };
+        let same = minimize(&mut Rosen::new(10.0, true), vec![-1.2, 1.0], &beaten);
+        assert_eq!((same.iterations, same.z), (full.iterations, full.z));
     }
 
     /// A problem whose start cannot be evaluated stops there.
