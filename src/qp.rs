@@ -327,26 +327,36 @@ impl Factors {
     /// column d[..=q]. False if the normal is (numerically) in the span of the active ones.
     fn add(&mut self, d: &mut [f64]) -> bool {
         let (n, q) = (self.n, self.q);
-        for k in (q + 1..n).rev() {
-            let (a, b) = (d[k - 1], d[k]);
-            if b == 0.0 {
-                continue;
-            }
-            // (Not `hypot`: a libm call per rotation, 4 % of a free-table run; the entries
-            // here are far from overflow, and a pair so small its squares vanish is zero.)
-            let h = (a * a + b * b).sqrt();
-            if h == 0.0 {
-                d[k] = 0.0;
-                continue;
-            }
-            let (c, s) = (a / h, b / h);
-            d[k - 1] = h;
-            d[k] = 0.0;
-            self.rotate_j(k - 1, k, c, s);
-        }
+        // One Householder reflection of J's columns q.. takes d's tail onto d[q]: P d_tail
+        // = alpha e_1 with P = I - 2 v v' / v'v, v = d_tail - alpha e_1, and J's columns
+        // q.. become J P (two passes over them, where rotations of pairs take three).
+        let tail = &d[q..];
+        let norm = tail.iter().map(|x| x * x).sum::<f64>().sqrt();
         let scale = d.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-        if d[q].abs() <= DEPENDENT * scale {
+        if norm <= DEPENDENT * scale {
             return false;
+        }
+        if tail[1..].iter().any(|x| *x != 0.0) {
+            let alpha = if tail[0] > 0.0 { -norm } else { norm };
+            let mut v = tail.to_vec();
+            v[0] -= alpha;
+            let vv: f64 = v.iter().map(|x| x * x).sum();
+            let tau = 2.0 / vv;
+            // w = J[:, q..] v, then J[:, q..] -= tau w v'.
+            let mut w = vec![0.0; n];
+            for (col, vk) in self.j[q * n..].chunks_exact(n).zip(&v) {
+                for (w, j) in w.iter_mut().zip(col) {
+                    *w += vk * j;
+                }
+            }
+            for (col, vk) in self.j[q * n..].chunks_exact_mut(n).zip(&v) {
+                let f = tau * vk;
+                for (j, w) in col.iter_mut().zip(&w) {
+                    *j -= f * w;
+                }
+            }
+            d[q] = alpha;
+            d[q + 1..].iter_mut().for_each(|x| *x = 0.0);
         }
         self.r[q * n..q * n + q + 1].copy_from_slice(&d[..=q]);
         self.q += 1;
