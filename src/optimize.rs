@@ -259,21 +259,19 @@ impl Problem for Objective<'_> {
                     if point.c.len() != limits.len() {
                         return Evaluation::failed();
                     }
+                    let (dh, dlimits) = split_gradients(&read, p, limits.len());
                     let dc = if self.limit_outputs {
                         limits
                             .iter()
-                            .enumerate()
-                            .map(|(i, (_, limit))| {
-                                let d = &read[p * (1 + i)..p * (2 + i)];
-                                chain_rule(d, jacobian, z.len(), 1.0 / limit)
-                            })
+                            .zip(dlimits)
+                            .map(|((_, limit), d)| chain_rule(d, jacobian, z.len(), 1.0 / limit))
                             .collect()
                     } else {
                         Vec::new()
                     };
                     Evaluation {
                         f: point.f,
-                        g: chain_rule(&read[..p], jacobian, z.len(), -1.0 / APOGEE_UNIT),
+                        g: chain_rule(dh, jacobian, z.len(), -1.0 / APOGEE_UNIT),
                         c: point.c,
                         dc,
                     }
@@ -287,6 +285,25 @@ impl Problem for Objective<'_> {
     fn constraints(&self, z: &[f64]) -> sqp::Constraints {
         self.form.constraints(z)
     }
+}
+
+/// The outputs a flight with sensitivities reads, in the order `split_gradients` takes them
+/// apart: d h_max / d p for every parameter p, then for each limit set (in
+/// `PathLimits::outputs`' order) d value / d p for every p.
+fn gradient_outputs(names: &[String], limits: &PathLimits) -> Vec<String> {
+    let mut outputs: Vec<String> = names.iter().map(|n| fmu::sensitivity_of(n)).collect();
+    for (output, _) in limits.outputs() {
+        outputs.extend(names.iter().map(|p| sensitivity(output, p)));
+    }
+    outputs
+}
+
+/// The values read for `gradient_outputs` of `p` parameters: the apogee's gradient and those
+/// of the first `limits` limits (none where the flight read only the apogee's).
+fn split_gradients(read: &[f64], p: usize, limits: usize) -> (&[f64], Vec<&[f64]>) {
+    let (dh, rest) = read.split_at(p.min(read.len()));
+    let dlimits = rest.chunks_exact(p.max(1)).take(limits).collect();
+    (dh, dlimits)
 }
 
 /// The chain rule: d(scale y) / d z_j = scale sum_i (d y / d p_i) J_ij, with J = d p / d z
@@ -501,13 +518,12 @@ pub fn run(
     let (names, jacobian) = (form.parameter_names(), form.jacobian().ok());
     let (mut pool, jacobian) = match gradients {
         Gradients::Fmu => {
-            // d h_max / d p for every parameter p, then the limits' d value / d p.
-            let mut outputs: Vec<String> = names.iter().map(|n| fmu::sensitivity_of(n)).collect();
-            if limit_outputs {
-                for (output, _) in opts.limits.outputs() {
-                    outputs.extend(names.iter().map(|p| sensitivity(output, p)));
-                }
-            }
+            let limits = if limit_outputs {
+                opts.limits
+            } else {
+                PathLimits::default()
+            };
+            let outputs = gradient_outputs(&names, &limits);
             let pool = Pool::with_gradients(fmu.clone(), setup, names, outputs, opts.workers)?;
             (pool, jacobian)
         }
@@ -804,6 +820,41 @@ mod tests {
         assert_eq!(same.reason(), Some("from the same flights as the apogee's"));
         assert_eq!(sensitivity("q_max", "table_F[3]"), "dq_max_dtable_F[3]");
         assert_eq!(sensitivity("h_max", "a0"), fmu::sensitivity_of("a0"));
+    }
+
+    /// What a flight with sensitivities reads and how it is taken apart: each output's value
+    /// lands with its own parameter and quantity, for the apogee and each limit set.
+    #[test]
+    fn the_gradient_outputs_are_read_back_by_name() {
+        let names: Vec<String> = ["a0", "a[1]", "b[1]"].map(String::from).to_vec();
+        let both = PathLimits {
+            max_g_load: Some(20.0),
+            max_q_pa: Some(1.5e5),
+        };
+        let outputs = gradient_outputs(&names, &both);
+        assert_eq!(outputs.len(), 9);
+        // A made-up flight whose every output reads its own position in the list.
+        let read: Vec<f64> = (0..outputs.len()).map(|k| k as f64).collect();
+        let (dh, dlimits) = split_gradients(&read, names.len(), 2);
+        let name_of = |x: f64| outputs[x as usize].as_str();
+        assert_eq!(
+            dh.iter().map(|x| name_of(*x)).collect::<Vec<_>>(),
+            ["dh_max_da0", "dh_max_da[1]", "dh_max_db[1]"]
+        );
+        assert_eq!(dlimits.len(), 2);
+        assert_eq!(name_of(dlimits[0][2]), "dg_load_max_db[1]");
+        assert_eq!(name_of(dlimits[1][0]), "dq_max_da0");
+        // Only q set: its family right after the apogee's.
+        let q_only = PathLimits {
+            max_g_load: None,
+            max_q_pa: Some(1.5e5),
+        };
+        assert_eq!(gradient_outputs(&names, &q_only)[3], "dq_max_da0");
+        // Without limits (or without their outputs) only the apogee's.
+        let plain = gradient_outputs(&names, &PathLimits::default());
+        assert_eq!(plain.len(), 3);
+        let (dh, dlimits) = split_gradients(&read[..3], 3, 2);
+        assert_eq!((dh.len(), dlimits.len()), (3, 0));
     }
 
     /// The limit as the SQP's constraint on a model problem shaped like the optimizer's:
