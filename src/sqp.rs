@@ -11,7 +11,9 @@
 //! linearized rows. Iterates stay feasible for the linear constraints, so the fuel equality
 //! holds at every iterate to the QP's precision; the nonlinear ones are met in the limit.
 //! Where their linearization cannot be met inside the trust box, the QP is solved in its
-//! elastic form: each linearized row may be exceeded by t_i >= 0 at the price mu t_i.
+//! elastic form: each linearized row may be exceeded by t_i >= 0 at the price mu t_i. A
+//! nonlinear constraint that is a maximum over the flight has kinks; each QP also carries
+//! the linearizations of the peaks met near the iterate (`Bundle`).
 //!
 //! The line search is on the exact l1 merit function f + mu sum max(0, c_i) (just f without
 //! nonlinear constraints), mu kept at least twice the largest multiplier so that the QP's
