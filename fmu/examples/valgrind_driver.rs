@@ -382,8 +382,8 @@ fn unfreed() {
 
 // Model exchange ---------------------------------------------------------------------------
 
-const NX: usize = 6;
-const NI: usize = 12;
+const NX: usize = rocket3dof_model::hybrid::STATES;
+const NI: usize = rocket3dof_model::hybrid::INDICATORS;
 
 fn event_iteration(c: Component) -> EventInfo {
     let mut info = EventInfo::default();
@@ -486,9 +486,9 @@ fn me_flight() {
         check(fmi2DoStep(c, 0.0, 1.0, 1), Status::Error, "doStep in ME");
         let mut x = [0.0; NX];
         check(
-            fmi2GetContinuousStates(c, x.as_mut_ptr(), 5),
+            fmi2GetContinuousStates(c, x.as_mut_ptr(), NX - 1),
             Status::Error,
-            "nx = 5",
+            "nx one too few",
         );
         check(fmi2SetTime(c, 1.0), Status::Error, "time in event mode");
         check(fmi2Terminate(c), Status::Ok, "terminate");
