@@ -151,7 +151,7 @@ impl Forces {
     /// Unit vector (x, z, y) of the air-relative velocity; `fallback` when the vehicle
     /// moves with the air.
     #[inline]
-    fn air_direction(&self, fallback: (f64, f64)) -> (f64, f64, f64) {
+    pub(crate) fn air_direction(&self, fallback: (f64, f64)) -> (f64, f64, f64) {
         if self.airspeed > 0.0 {
             let inv = 1.0 / self.airspeed;
             if self.air_vy == 0.0 {

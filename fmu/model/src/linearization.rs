@@ -252,11 +252,8 @@ fn linearize_across(
     let (cg0, sg0, ca) = (a.cos_gamma0, a.sin_gamma0, a.cos_alpha);
     let (m, v) = (y[M], f.airspeed);
     let inv_m = 1.0 / m;
-    let u = if v > 0.0 {
-        [f.air_vx / v, f.air_vz / v, f.air_vy / v]
-    } else {
-        [cg0, sg0, 0.0]
-    };
+    let (ux, uz, uy) = f.air_direction((cg0, sg0));
+    let u = [ux, uz, uy];
     let dot = |x: [f64; 3], y: [f64; 3]| x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
     // -(d accel / d v_a) dw/dz, the wind's share of d accel / dz (w has no z component).
     let wind = |dv: &[f64; 3]| -(dv[0] * slopes.wind + dv[2] * slopes.wind_y);

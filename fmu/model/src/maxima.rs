@@ -43,12 +43,8 @@ pub(crate) struct Change {
 impl<'a> Point<'a> {
     pub(crate) fn new(p: &'a Params, mode: &'a Mode, y: &'a State, f: &'a Forces) -> Self {
         let a = &mode.angles;
-        let v = f.airspeed;
-        let u = if v > 0.0 {
-            [f.air_vx / v, f.air_vz / v, f.air_vy / v]
-        } else {
-            [a.cos_gamma0, a.sin_gamma0, 0.0]
-        };
+        let (ux, uz, uy) = f.air_direction((a.cos_gamma0, a.sin_gamma0));
+        let u = [ux, uz, uy];
         Self {
             p,
             mode,

@@ -314,8 +314,7 @@ impl Params {
     /// `MAX_LIFTOFF_TURN_DEG` of gamma0. A rail (`rail_length`) holds the launch angle until
     /// the vehicle is fast, as real launchers do.
     pub fn check_launch(&self) -> Result<(), String> {
-        let wind = crate::wind::Frame::of(self);
-        let (wx, wy) = wind.segment(crate::wind::segment_of(self, 0.0)).at(0.0);
+        let (wx, wy) = crate::wind::at(self, 0.0);
         if self.rail_length > 0.0 || (wx == 0.0 && wy == 0.0) {
             return Ok(());
         }

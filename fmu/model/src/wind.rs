@@ -14,20 +14,11 @@ pub fn table(p: &Params) -> (&[f64], &[f64]) {
     (&p.wind_h[..n], &p.wind_speed[..n])
 }
 
-/// Wind speed at height `z` above the pad, m/s (before `wind_scale`).
-#[inline]
-pub fn speed_at(p: &Params, z: f64) -> f64 {
-    speed_in_segment(p, z, segment_of(p, z))
-}
-
-/// Wind speed at height `z` by the formula of segment `k` (`piecewise::in_segment`).
-#[inline]
-pub fn speed_in_segment(p: &Params, z: f64, k: usize) -> f64 {
-    if p.wind_n <= 0 {
-        return 0.0;
-    }
-    let (hs, ws) = table(p);
-    piecewise::in_segment(hs, ws, z, k)
+/// The wind at height `z` above the pad in the launch frame, (along the azimuth, to its
+/// right), m/s: the formula of the segment holding `z` ([`Frame`]). The flight holds its
+/// segment between events (`Mode::wind`); this is for a single point.
+pub fn at(p: &Params, z: f64) -> (f64, f64) {
+    Frame::of(p).segment(segment_of(p, z)).at(z)
 }
 
 /// Index of the profile segment that holds height `z` (`piecewise::segment_of`).
@@ -176,21 +167,22 @@ mod tests {
     fn calm_by_default() {
         let p = Params::default();
         for z in [-10.0, 0.0, 5e3, 1e5] {
-            assert_eq!(speed_at(&p, z), 0.0);
+            assert_eq!(at(&p, z), (0.0, 0.0));
         }
     }
 
     #[test]
     fn the_first_wind_n_points_make_the_profile() {
+        // From the south (the default wind_from) at azimuth 0: a tailwind, no crosswind.
         let mut p = profile(&[(100.0, 2.0), (1100.0, 12.0), (3100.0, -8.0)]);
         assert_eq!(
-            [0.0, 600.0, 5000.0].map(|z| speed_at(&p, z)),
-            [2.0, 7.0, -8.0]
+            [0.0, 600.0, 5000.0].map(|z| at(&p, z)),
+            [(2.0, 0.0), (7.0, 0.0), (-8.0, 0.0)]
         );
         p.wind_n = 2;
-        assert_eq!(speed_at(&p, 5000.0), 12.0);
+        assert_eq!(at(&p, 5000.0), (12.0, 0.0));
         // One point: a uniform wind.
         let p = profile(&[(500.0, 7.5)]);
-        assert_eq!([0.0, 500.0, 9e4].map(|z| speed_at(&p, z)), [7.5; 3]);
+        assert_eq!([0.0, 500.0, 9e4].map(|z| at(&p, z)), [(7.5, 0.0); 3]);
     }
 }

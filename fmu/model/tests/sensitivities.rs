@@ -61,17 +61,17 @@ fn parameters(p: &Params) -> Vec<Parameter> {
 /// The quantity whose derivatives are checked: the apogee, or a path maximum.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Quantity {
-    HMax,
-    QMax,
-    GLoadMax,
+    Apogee,
+    DynamicPressure,
+    GLoad,
 }
 
 impl Quantity {
     fn of(self, fl: &Flight) -> f64 {
         match self {
-            Quantity::HMax => fl.h_max,
-            Quantity::QMax => fl.peaks.q_max,
-            Quantity::GLoadMax => fl.peaks.g_load_max,
+            Quantity::Apogee => fl.h_max,
+            Quantity::DynamicPressure => fl.peaks.q_max,
+            Quantity::GLoad => fl.peaks.g_load_max,
         }
     }
 }
@@ -79,9 +79,9 @@ impl Quantity {
 fn output(fl: &Flight, p: &Params, name: &str, quantity: Quantity) -> f64 {
     let out = fl.outputs(p);
     let g = match quantity {
-        Quantity::HMax => out.dh_max,
-        Quantity::QMax => out.dq_max,
-        Quantity::GLoadMax => out.dg_load_max,
+        Quantity::Apogee => out.dh_max,
+        Quantity::DynamicPressure => out.dq_max,
+        Quantity::GLoad => out.dg_load_max,
     };
     let index = |s: &str| {
         s[s.find('[').unwrap() + 1..s.len() - 1]
@@ -106,7 +106,7 @@ fn check(what: &str, p: Params, rel: f64) {
 }
 
 fn check_with_step(what: &str, p: Params, rel: f64, fd_step: f64) {
-    check_quantity(what, p, rel, fd_step, Quantity::HMax)
+    check_quantity(what, p, rel, fd_step, Quantity::Apogee)
 }
 
 fn check_quantity(what: &str, p: Params, rel: f64, fd_step: f64, quantity: Quantity) {
@@ -126,7 +126,7 @@ fn check_quantity(what: &str, p: Params, rel: f64, fd_step: f64, quantity: Quant
         .fold(0.0, f64::max);
     for (name, field, k) in params {
         let mut step = if name == "CD" { 1e-4 } else { fd_step };
-        if quantity != Quantity::HMax && (name.starts_with("a[") || name.starts_with("b[")) {
+        if quantity != Quantity::Apogee && (name.starts_with("a[") || name.starts_with("b[")) {
             // A peak moves with harmonic k's coefficient at k times the rate: k times
             // shorter steps keep the difference quotient's curvature the same.
             let k: f64 = name[2..name.len() - 1].parse().unwrap();
@@ -389,7 +389,7 @@ fn path_maxima_derivatives_match_central_differences() {
     cross.wind_from[..2].copy_from_slice(&[4.4, 5.0]);
     cases.push(("turning crosswind", cross, MAXIMA_STEP));
     for (what, p, step) in cases {
-        for quantity in [Quantity::QMax, Quantity::GLoadMax] {
+        for quantity in [Quantity::DynamicPressure, Quantity::GLoad] {
             check_quantity(what, p, 1e-5, step, quantity);
         }
     }
