@@ -822,6 +822,9 @@ pub fn minimize_from(
             lagrangian_gradient(&at.g, &at.dc, &lambda_of),
             lagrangian_gradient(&new.g, &new.dc, &lambda_of),
         );
+        if iterations == 1 && hessian.is_none() {
+            scale_to_curvature(&mut b, &z, &z_new, &gl, &gl_new);
+        }
         bfgs_update(&mut b, &z, &z_new, &gl, &gl_new);
         trust = if alpha == 1.0 && d_norm >= 0.99 * trust {
             (2.0 * trust).min(s.trust_max)
@@ -872,6 +875,24 @@ pub fn minimize_from(
         c,
         iterations,
         hessian: b,
+    }
+}
+
+/// The identity the quasi-Newton matrix starts from, scaled before its first update to the
+/// curvature the first step met, y'y / s'y (Nocedal & Wright, "Numerical Optimization",
+/// eq. 6.20): the identity in the scaled variables is no measure of the apogee's curvature,
+/// and the first steps of an unscaled start are held by the trust radius instead. Measured
+/// on the paper's case: stage 1 in 28 flights instead of 47; `--max-g-load 20` in 256
+/// instead of 378 (docs/optimizer.md).
+fn scale_to_curvature(b: &mut DMatrix<f64>, z: &[f64], z_new: &[f64], g: &[f64], g_new: &[f64]) {
+    let (mut sy, mut yy) = (0.0, 0.0);
+    for ((z, z_new), (g, g_new)) in z.iter().zip(z_new).zip(g.iter().zip(g_new)) {
+        let (s, y) = (z_new - z, g_new - g);
+        sy += s * y;
+        yy += y * y;
+    }
+    if sy > 0.0 && yy > 0.0 {
+        *b = DMatrix::identity(z.len(), z.len()) * (yy / sy);
     }
 }
 
