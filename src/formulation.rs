@@ -67,7 +67,7 @@ pub const THRUST_MARGIN: f64 = 1e-3;
 /// The paper's coefficient bounds, N.
 pub const COEFFICIENT_BOUND: f64 = 1e5;
 
-pub trait Formulation {
+pub trait Formulation: Sync {
     fn name(&self) -> &'static str;
     /// Fixed FMU parameters of every flight (thrust model, table layout, ...).
     fn setup(&self) -> Vec<(String, Value)>;

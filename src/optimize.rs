@@ -472,6 +472,23 @@ impl Spent {
         }
     }
 
+    /// What the pool has flown (no QP time: that is counted by thread).
+    fn flown(pool: &Pool) -> Self {
+        Self {
+            qp_s: 0.0,
+            ..Self::now(pool)
+        }
+    }
+
+    fn plus(self, other: Spent) -> Self {
+        Self {
+            flights: self.flights + other.flights,
+            gradient_flights: self.gradient_flights + other.gradient_flights,
+            flight_s: self.flight_s + other.flight_s,
+            qp_s: self.qp_s + other.qp_s,
+        }
+    }
+
     /// What was spent since `before`.
     fn since(pool: &Pool, before: Spent) -> Self {
         let now = Self::now(pool);
@@ -516,21 +533,28 @@ pub fn run(
     let limit_gradients = Gradients::choose_limits(&fmu, form, &opts.limits, &gradients);
     let limit_outputs = limit_gradients == Some(Gradients::Fmu);
     let (names, jacobian) = (form.parameter_names(), form.jacobian().ok());
-    let (mut pool, jacobian) = match gradients {
-        Gradients::Fmu => {
-            let limits = if limit_outputs {
-                opts.limits
-            } else {
-                PathLimits::default()
-            };
-            let outputs = gradient_outputs(&names, &limits);
-            let pool = Pool::with_gradients(fmu.clone(), setup, names, outputs, opts.workers)?;
-            (pool, jacobian)
-        }
-        Gradients::CentralDifferences(_) => {
-            (Pool::new(fmu.clone(), setup, names, opts.workers)?, None)
-        }
+    let jacobian = jacobian.filter(|_| gradients == Gradients::Fmu);
+    let outputs = (gradients == Gradients::Fmu).then(|| {
+        let limits = if limit_outputs {
+            opts.limits
+        } else {
+            PathLimits::default()
+        };
+        gradient_outputs(&names, &limits)
+    });
+    // A pool of `workers` threads, each with an instance (and one with sensitivities when the
+    // SQP takes the FMU's gradients).
+    let new_pool = |workers: usize| match &outputs {
+        Some(outputs) => Pool::with_gradients(
+            fmu.clone(),
+            setup.clone(),
+            names.clone(),
+            outputs.clone(),
+            workers,
+        ),
+        None => Pool::new(fmu.clone(), setup.clone(), names.clone(), workers),
     };
+    let mut pool = new_pool(opts.workers)?;
     let mut stages = Vec::new();
 
     // The neutral curve, always flown as the one-term Fourier series.
@@ -538,7 +562,12 @@ pub fn run(
     let mut neutral_setup = neutral_form.setup();
     neutral_setup.push(("rel_tol".into(), FLIGHT_RTOL.into()));
     let neutral_setup = opts.setup(neutral_setup);
-    let mut neutral_pool = Pool::new(fmu, neutral_setup, neutral_form.parameter_names(), 1)?;
+    let mut neutral_pool = Pool::new(
+        fmu.clone(),
+        neutral_setup,
+        neutral_form.parameter_names(),
+        1,
+    )?;
     let t = Instant::now();
     let neutral = describe(
         &neutral_form,
@@ -598,21 +627,73 @@ pub fn run(
         stall_tol: 1e-5,
         ..Settings::default()
     };
+    let starts: Vec<Vec<f64>> = form
+        .starts(opts.starts, opts.seed)
+        .into_iter()
+        .filter_map(|start| sqp::project(&start, &form.constraints(&start)).ok())
+        .collect();
+    // The runs go in rounds of one per worker, each on a pool of its own; a round's runs
+    // all try to beat the best before the round, so the result does not depend on which
+    // thread finishes first.
+    let lanes = opts.workers.clamp(1, starts.len().max(1));
+    let mut lane_pools = if lanes > 1 {
+        (0..lanes)
+            .map(|_| new_pool(1))
+            .collect::<Result<Vec<_>, _>>()?
+    } else {
+        Vec::new()
+    };
     let local_hessian = local.hessian.clone();
     let mut best = local;
-    for start in form.starts(opts.starts, opts.seed) {
-        let cons = form.constraints(&start);
-        if let Ok(z0) = sqp::project(&start, &cons) {
-            let run = Settings {
-                beat: (best.violation() <= RANK_TOLERANCE).then_some(best.f),
-                ..quick.clone()
-            };
-            let out = sqp::minimize_from(&mut objective, z0, &run, Some(&local_hessian));
+    // What the lanes' runs spent (the main thread's own runs count in its pool and clock).
+    let mut spent_in_lanes = Spent::default();
+    for round in starts.chunks(lanes) {
+        let run = Settings {
+            beat: (best.violation() <= RANK_TOLERANCE).then_some(best.f),
+            ..quick.clone()
+        };
+        let hessian = &local_hessian;
+        let outcomes: Vec<(sqp::Outcome, f64)> = if lane_pools.is_empty() {
+            let out = sqp::minimize_from(&mut objective, round[0].clone(), &run, Some(hessian));
+            vec![(out, 0.0)]
+        } else {
+            let (limits, limit_outputs) = (opts.limits, objective.limit_outputs);
+            let jacobian = &objective.jacobian;
+            std::thread::scope(|scope| {
+                let runs: Vec<_> = round
+                    .iter()
+                    .zip(lane_pools.iter_mut())
+                    .map(|(z0, pool)| {
+                        let run = &run;
+                        scope.spawn(move || {
+                            let mut lane = Objective {
+                                form,
+                                pool,
+                                limits,
+                                jacobian: jacobian.clone(),
+                                limit_outputs,
+                            };
+                            let out = sqp::minimize_from(&mut lane, z0.clone(), run, Some(hessian));
+                            // The QP clock is the thread's: this one's is all this run's.
+                            (out, sqp::qp_seconds())
+                        })
+                    })
+                    .collect();
+                runs.into_iter()
+                    .map(|h| h.join().expect("an SQP run does not panic"))
+                    .collect()
+            })
+        };
+        for (out, qp_s) in outcomes {
+            spent_in_lanes.qp_s += qp_s;
             if out.better_than(&best, RANK_TOLERANCE) {
                 best = out;
             }
+            bar.inc(1);
         }
-        bar.inc(1);
+    }
+    for lane in &lane_pools {
+        spent_in_lanes = spent_in_lanes.plus(Spent::flown(lane));
     }
     bar.finish_and_clear();
     let polished = sqp::minimize(&mut objective, best.z.clone(), &settings);
@@ -621,7 +702,7 @@ pub fn run(
     } else {
         polished
     };
-    let flights = Spent::since(objective.pool, f0);
+    let flights = Spent::since(objective.pool, f0).plus(spent_in_lanes);
     stages.push(describe(
         form,
         objective.pool,
@@ -635,14 +716,16 @@ pub fn run(
         formulation: form.name(),
         vehicle,
         neutral_apogee_m: neutral_apogee,
-        total_flights: pool.flights() + neutral_pool.flights(),
-        gradient_flights: pool.gradient_flights() + neutral_pool.gradient_flights(),
+        total_flights: pool.flights() + neutral_pool.flights() + spent_in_lanes.flights,
+        gradient_flights: pool.gradient_flights()
+            + neutral_pool.gradient_flights()
+            + spent_in_lanes.gradient_flights,
         gradients,
         limit_gradients,
         stages,
         wall_s: started.elapsed().as_secs_f64(),
-        flight_s: pool.flight_seconds() + neutral_pool.flight_seconds(),
-        qp_s: sqp::qp_seconds() - qp_at_start,
+        flight_s: pool.flight_seconds() + neutral_pool.flight_seconds() + spent_in_lanes.flight_s,
+        qp_s: sqp::qp_seconds() - qp_at_start + spent_in_lanes.qp_s,
         limits: opts.limits,
         before: opts.before.clone(),
         after: opts.after.clone(),

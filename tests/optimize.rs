@@ -335,23 +335,25 @@ fn on_fmu_gradients(j: &serde_json::Value, what: &str) -> (f64, u64, u64) {
 }
 
 /// The JSON tells where the time went (issue 19): `flight_s` and `qp_s`, for the run and each
-/// stage, are parts of its `wall_s` (they are timed on the same clock inside it), and a stage
-/// that flew spent time flying.
+/// stage, are parts of its `wall_s` summed over the threads that ran SQP runs in parallel
+/// (stage 2's, one per worker: the CLI's default is one worker per core), so they add up to
+/// at most that many times `wall_s`, and a stage that flew spent time flying.
 fn where_the_time_goes(j: &serde_json::Value, what: &str) {
     let parts = |x: &serde_json::Value| {
         let get = |k: &str| x[k].as_f64().unwrap_or_else(|| panic!("{what}: no {k}"));
         (get("wall_s"), get("flight_s"), get("qp_s"))
     };
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()) as f64;
     let (wall, flight, qp) = parts(j);
     println!("{what}: wall {wall:.3} s, flights {flight:.3} s, QP {qp:.3} s");
     assert!(
-        flight > 0.0 && qp > 0.0 && flight + qp <= wall,
+        flight > 0.0 && qp > 0.0 && flight + qp <= wall * threads,
         "{what}: {wall} {flight} {qp}"
     );
     for st in j["stages"].as_array().unwrap() {
         let (wall, flight, qp) = parts(st);
         assert!(
-            flight >= 0.0 && qp >= 0.0 && flight + qp <= wall,
+            flight >= 0.0 && qp >= 0.0 && flight + qp <= wall * threads,
             "{what}: {st}"
         );
         if st["flights"].as_u64().unwrap() > 0 {
@@ -612,4 +614,18 @@ fn max_q_and_max_g_load_are_met_together_on_the_re_flown_optimum() {
     assert!(g <= 24.0 * 1.001, "g-load {g}");
     assert!(again["apogee_m"].as_f64().unwrap() < 13014.9);
     assert_eq!(j["limits"]["met"], true);
+}
+
+/// Stage 2's runs go in rounds of one per worker (docs/optimizer.md): the result must not
+/// depend on which thread finishes first, so two runs on two workers give the same curve,
+/// in the same flights.
+#[test]
+fn the_parallel_global_stage_gives_the_same_result_every_time() {
+    let runs: Vec<_> = (0..2)
+        .map(|_| optimize_cli(&["--workers", "2", "--starts", "4"]))
+        .collect();
+    for key in ["apogee_m", "flights", "gradient_flights"] {
+        assert_eq!(runs[0][key], runs[1][key], "{key}");
+    }
+    assert_eq!(runs[0]["thrust_curve"], runs[1]["thrust_curve"]);
 }
