@@ -115,24 +115,9 @@ fn diagonal(n: usize, scale: f64) -> Vec<Vec<f64>> {
 /// Points of the grid that represents a Fourier curve as breakpoints.
 pub const FOURIER_BREAKPOINTS: usize = 1001;
 
-/// A small deterministic generator for multi-start points (xorshift64*).
-pub struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Self(seed.wrapping_mul(0x9E3779B97F4A7C15) | 1)
-    }
-    /// Uniform in [0, 1).
-    pub fn unit(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545F4914F6CDD1D) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-}
+/// The multi-start points' generator (the crate's one, `random.rs`; named here too for the
+/// tests of `qp.rs`, which take it from this module).
+pub use crate::random::Rng;
 
 // The paper's Fourier series -------------------------------------------------------------------
 

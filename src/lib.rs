@@ -14,6 +14,7 @@ pub mod output;
 pub mod plot;
 pub mod pool;
 pub mod qp;
+pub mod random;
 pub mod report;
 pub mod simulate;
 pub mod sqp;

@@ -186,26 +186,6 @@ impl Zone {
 mod tests {
     use super::*;
 
-    /// A standard normal pair by Box-Muller from SplitMix64 (written here, apart from the
-    /// campaign's own generator).
-    struct Normal(u64);
-    impl Normal {
-        fn uniform(&mut self) -> f64 {
-            self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-            z ^= z >> 31;
-            ((z >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-        }
-        fn pair(&mut self) -> (f64, f64) {
-            let (u, v) = (self.uniform(), self.uniform());
-            let r = (-2.0 * u.ln()).sqrt();
-            let t = std::f64::consts::TAU * v;
-            (r * t.cos(), r * t.sin())
-        }
-    }
-
     /// `n` points of a normal cloud about (e0, n0) with standard deviations `major`, `minor`
     /// along axes whose major one is at `bearing` degrees clockwise from north.
     fn cloud(
@@ -215,12 +195,11 @@ mod tests {
         minor: f64,
         bearing: f64,
     ) -> Vec<(f64, f64)> {
-        let mut g = Normal(42);
+        let mut g = crate::random::Rng::new(42);
         let b = bearing.to_radians();
         (0..n)
             .map(|_| {
-                let (x, y) = g.pair();
-                let (x, y) = (major * x, minor * y);
+                let (x, y) = (major * g.normal(), minor * g.normal());
                 // Along the major axis (sin b, cos b), across it (cos b, -sin b).
                 (
                     e0 + x * b.sin() + y * b.cos(),

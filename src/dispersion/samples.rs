@@ -2,6 +2,7 @@
 //! stream per sample seeded by (seed, sample) alone, and samples given in a CSV.
 
 use crate::fmu::Fmu;
+use crate::random::Rng;
 use crate::variables::{Kind, Value};
 
 use super::results::RESULT_COLUMNS;
@@ -64,37 +65,6 @@ pub struct Samples {
     pub rows: Vec<(u64, Vec<f64>)>,
 }
 
-/// SplitMix64: the generator of one sample's stream (seeded by the campaign's seed and the
-/// sample's number, so no sample depends on another).
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn new(seed: u64, sample: u64) -> Self {
-        let mut g = Self(seed ^ 0x6a09_e667_f3bc_c908);
-        let s = g.next_u64() ^ sample.wrapping_mul(0x9e37_79b9_7f4a_7c15);
-        Self(s)
-    }
-
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in (0, 1): never 0, so that ln(u) is finite.
-    fn unit(&mut self) -> f64 {
-        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-
-    /// Standard normal (Box-Muller, one of the pair).
-    fn normal(&mut self) -> f64 {
-        let (u, v) = (self.unit(), self.unit());
-        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
-    }
-}
-
 /// The draws of a campaign, one sample at a time: sample k's values come from its own
 /// stream seeded by (seed, k), so any sample can be drawn alone, in any order, and a
 /// campaign of two million samples never holds them all.
@@ -118,7 +88,7 @@ impl Draws {
 
     /// Sample k's values (samples are numbered from 1).
     pub fn values(&self, k: u64) -> Vec<f64> {
-        let mut g = SplitMix::new(self.seed, k);
+        let mut g = Rng::for_sample(self.seed, k);
         self.dispersed
             .iter()
             .zip(&self.nominal)
