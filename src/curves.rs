@@ -287,6 +287,20 @@ pub fn interpolate(points: &[(f64, f64)], t: f64) -> f64 {
 
 // The Fourier fit (the paper's Fig. 5) ---------------------------------------------------------
 
+/// A Fourier series as the command line or a vehicle file's `[motor]` gives it: what is not
+/// given is the neutral curve (`simulate::series_flight` makes the series).
+#[derive(Clone, Debug, Default)]
+pub struct SeriesRequest {
+    /// Constant term, N (default: the neutral thrust m_fuel g Isp / t_burn).
+    pub a0: Option<f64>,
+    pub a: Vec<f64>,
+    pub b: Vec<f64>,
+    /// Fundamental, rad/s (default 2 pi / t_burn).
+    pub omega: Option<f64>,
+    /// Burn window, s (default: the vehicle's).
+    pub t_burn: Option<f64>,
+}
+
 /// F(t) = a0 + sum_i a_i cos(i omega t) + b_i sin(i omega t), as the FMU's Fourier model.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FourierSeries {

@@ -5,10 +5,11 @@ mod cli;
 
 use std::sync::Arc;
 
+use apogee::curves::SeriesRequest;
 use apogee::fmu::{self, Fmu};
 use apogee::formulation::{DualThrust, Formulation, Fourier, FreeTable, COEFFICIENT_BOUND};
 use apogee::optimize::{self, Options, PathLimits};
-use apogee::simulate::{self, SeriesRequest};
+use apogee::simulate;
 use apogee::vehicle::{self, Motor};
 use apogee::{checks, curves, dispersion, fit, output::write_json, report};
 use clap::Parser;

@@ -5,7 +5,7 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use crate::curves::{self, Curve, FourierSeries};
+use crate::curves::{self, Curve, FourierSeries, SeriesRequest};
 use crate::fmu::{FlightSummary, Sample, Sizes, FLIGHT_LIMIT_S};
 use crate::formulation::{table_model, Vehicle};
 use crate::impulse;
@@ -85,19 +85,6 @@ pub fn table_flight(
         t_burn,
         notes,
     })
-}
-
-/// A Fourier series as the command line gives it: what is not given is the neutral curve.
-#[derive(Clone, Debug, Default)]
-pub struct SeriesRequest {
-    /// Constant term, N (default: the neutral thrust m_fuel g Isp / t_burn).
-    pub a0: Option<f64>,
-    pub a: Vec<f64>,
-    pub b: Vec<f64>,
-    /// Fundamental, rad/s (default 2 pi / t_burn).
-    pub omega: Option<f64>,
-    /// Burn window, s (default: the vehicle's).
-    pub t_burn: Option<f64>,
 }
 
 /// The series of `request`, with the harmonics it does not give set to zero.

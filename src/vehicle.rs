@@ -8,10 +8,9 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
-use crate::curves::{self, Curve, EngHeader};
+use crate::curves::{self, Curve, EngHeader, SeriesRequest};
 use crate::fmu::Fmu;
 use crate::formulation::Vehicle;
-use crate::simulate::SeriesRequest;
 use crate::variables::{Kind, Value, Variables};
 
 /// What a vehicle file may hold. Unknown keys are errors.
