@@ -12,27 +12,8 @@ use fmi::fmi2::Fmi2Error;
 use crate::fmu::{self, Fmu};
 use crate::variables::Value;
 
+use super::outcome::{Flown, Outcome};
 use super::samples::Source;
-
-/// What one flight to ground impact gives.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Outcome {
-    pub h_max: f64,
-    pub t_apogee: f64,
-    /// Downrange distance at ground impact, m.
-    pub r_impact: f64,
-    pub t_impact: f64,
-    pub g_load_max: f64,
-    pub q_max: f64,
-    /// The landing point, m east and north of the pad.
-    pub east: f64,
-    pub north: f64,
-    /// Speed at ground contact, m/s.
-    pub v_impact: f64,
-    /// The apogee's point, m east and north of the pad.
-    pub apogee_east: f64,
-    pub apogee_north: f64,
-}
 
 /// The outputs read after the impact (t_impact is the flight's end).
 const OUTPUTS: [&str; 10] = [
@@ -154,14 +135,6 @@ impl Drop for ImpactFlyer<'_> {
     fn drop(&mut self) {
         crate::fmu_log::forget(&self.id);
     }
-}
-
-/// One flown sample.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Flown {
-    pub sample: u64,
-    pub values: Vec<f64>,
-    pub result: Result<Outcome, String>,
 }
 
 /// Samples per job a worker takes at a time.

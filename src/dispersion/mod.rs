@@ -18,6 +18,7 @@
 //!   their zones: mean point, 1/2/3 sigma ellipses, R50/R90/R95.
 
 //!
+//! - `outcome`: what a flown sample gives, and the CSV's columns of it;
 //! - `samples`: the dispersed parameters and the draws, or the rows of a CSV;
 //! - `flights`: the flights, on every core;
 //! - `landing`: the zone of a cloud of (east, north) points;
@@ -28,6 +29,7 @@
 mod flights;
 pub mod landing;
 pub mod maps;
+mod outcome;
 mod results;
 mod samples;
 mod stream;
@@ -39,10 +41,9 @@ use std::sync::Arc;
 use crate::fmu::Fmu;
 use crate::variables::Value;
 
-pub use flights::{fly_in_order, Flown, ImpactFlyer, Outcome};
-pub use results::{
-    csv, csv_header, csv_row, json, plots, report, Report, Run, Tally, RESULT_COLUMNS,
-};
+pub use flights::{fly_in_order, ImpactFlyer};
+pub use outcome::{Flown, Outcome, RESULT_COLUMNS};
+pub use results::{csv, csv_header, csv_row, json, plots, report, Report, Run, Tally};
 pub use samples::{
     draw, from_csv, nominal, parse_sigma, parse_uniform, Dispersed, Draws, Samples, Source, Spread,
 };

@@ -4,66 +4,9 @@ use std::path::Path;
 
 use crate::stats::{summarize, Summary};
 
-use super::flights::{Flown, Outcome};
 use super::landing::{zone, Zone};
+use super::outcome::{Flown, Outcome, ERROR_COLUMN, RESULT_COLUMNS};
 use super::samples::{Dispersed, Spread};
-
-/// The columns a campaign's CSV holds besides `sample` and the parameters: re-flying a
-/// campaign's own CSV ignores them. The landing point, the impact speed and the apogee's
-/// point came after `error`, appended so that the earlier columns keep their places.
-pub const RESULT_COLUMNS: [&str; 12] = [
-    "h_max",
-    "t_apogee",
-    "r_impact",
-    "t_impact",
-    "g_load_max",
-    "q_max",
-    "error",
-    "east",
-    "north",
-    "v_impact",
-    "apogee_east",
-    "apogee_north",
-];
-
-/// Where `error` is among [`RESULT_COLUMNS`].
-pub const ERROR_COLUMN: usize = 6;
-
-impl Outcome {
-    /// The numbers of [`RESULT_COLUMNS`] but `error`, in their order.
-    pub fn numbers(&self) -> [f64; 11] {
-        [
-            self.h_max,
-            self.t_apogee,
-            self.r_impact,
-            self.t_impact,
-            self.g_load_max,
-            self.q_max,
-            self.east,
-            self.north,
-            self.v_impact,
-            self.apogee_east,
-            self.apogee_north,
-        ]
-    }
-
-    /// The outcome of [`Outcome::numbers`].
-    pub fn from_numbers(x: [f64; 11]) -> Self {
-        Self {
-            h_max: x[0],
-            t_apogee: x[1],
-            r_impact: x[2],
-            t_impact: x[3],
-            g_load_max: x[4],
-            q_max: x[5],
-            east: x[6],
-            north: x[7],
-            v_impact: x[8],
-            apogee_east: x[9],
-            apogee_north: x[10],
-        }
-    }
-}
 
 /// The campaign's CSV: `sample`, the parameters by name, then [`RESULT_COLUMNS`]; a failed
 /// sample has empty results and the FMU's reason in `error`. Numbers are written in Rust's

@@ -5,7 +5,7 @@ use crate::fmu::Fmu;
 use crate::random::Rng;
 use crate::variables::{Kind, Value};
 
-use super::results::RESULT_COLUMNS;
+use super::outcome::RESULT_COLUMNS;
 
 /// How a parameter is dispersed around its nominal value.
 #[derive(Clone, Copy, Debug, PartialEq)]

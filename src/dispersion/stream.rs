@@ -7,8 +7,8 @@ use std::io::{BufRead, BufReader, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use super::flights::{Flown, Outcome};
-use super::results::{csv_row, csv_sample, Tally, ERROR_COLUMN, RESULT_COLUMNS};
+use super::outcome::{Flown, Outcome, ERROR_COLUMN, RESULT_COLUMNS};
+use super::results::{csv_row, csv_sample, Tally};
 use super::samples::Source;
 
 /// The rows held before they go to the file: at most this many bytes...
