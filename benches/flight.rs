@@ -1,7 +1,7 @@
 //! One flight of the default rocket to apogee, timed with criterion:
 //!
 //! - `single_flight/fmu_in_process/<rtol>`: the packaged FMU (target/fmu/Rocket3DOF.fmu) in
-//!   process through the `fmi` crate, as the optimizer drives it (`apogee::fmu::Flyer`:
+//!   process through the `fmi` crate, as the optimizer drives it (`apogee::flight::Flyer`:
 //!   fmi2SetFMUstate to the snapshot taken after initialization, fmi2SetReal of the 25
 //!   Fourier coefficients, one fmi2DoStep to apogee, fmi2GetReal of the summary), for the
 //!   FMU's `rel_tol` from 1e-4 to 1e-12;
@@ -26,7 +26,8 @@
 use std::hint::black_box;
 use std::time::Duration;
 
-use apogee::fmu::{default_path, sensitivity_of, Flyer, Fmu};
+use apogee::flight::Flyer;
+use apogee::fmu::{default_path, sensitivity_of, Fmu};
 use apogee::formulation::{Formulation, Fourier, Vehicle};
 use apogee::variables::Value;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};

@@ -6,7 +6,8 @@
 //! It prints the time per flight. The model's own counterpart without FMI is
 //! `fmu/model/examples/profile_flight.rs`: the two differ by what the FMU's build (one
 //! codegen unit, whole-program LTO) does to the code.
-use apogee::fmu::{default_path, sensitivity_of, Flyer, Fmu};
+use apogee::flight::Flyer;
+use apogee::fmu::{default_path, sensitivity_of, Fmu};
 use apogee::formulation::{Formulation, Fourier, Vehicle};
 use apogee::variables::Value;
 

@@ -1,5 +1,5 @@
 //! Flights per second through the packaged FMU with 1, 2 and all cores: one worker thread
-//! per core, each with its own FMU instance (`apogee::fmu::Flyer`: restore the snapshot,
+//! per core, each with its own FMU instance (`apogee::flight::Flyer`: restore the snapshot,
 //! set the 25 Fourier coefficients, one doStep to apogee, read the summary), all flying the
 //! same candidate for a fixed wall time.
 //!
@@ -17,7 +17,8 @@
 use std::sync::{Arc, Barrier};
 use std::time::{Duration, Instant};
 
-use apogee::fmu::{default_path, Flyer, Fmu};
+use apogee::flight::Flyer;
+use apogee::fmu::{default_path, Fmu};
 use apogee::formulation::{Formulation, Fourier, Vehicle};
 
 struct Case {

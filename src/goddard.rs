@@ -4,7 +4,7 @@
 //! the part of the burn where the thrust is strictly between its bounds measures how far the
 //! sustain arc is from singular.
 
-use crate::fmu::Sample;
+use crate::flight::Sample;
 
 /// Relative residual (D (1 + V/c) - m g) / (m g) at the samples of the sustain arc: thrust
 /// between `lo` and `hi` (N). Empty when the profile has no such arc.

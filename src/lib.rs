@@ -4,6 +4,7 @@ pub mod checks;
 pub mod curves;
 pub mod dispersion;
 pub mod fit;
+pub mod flight;
 pub mod fmu;
 pub mod fmu_log;
 pub mod formulation;

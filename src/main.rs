@@ -6,7 +6,7 @@ mod cli;
 use std::sync::Arc;
 
 use apogee::curves::SeriesRequest;
-use apogee::fmu::{self, Fmu};
+use apogee::fmu::Fmu;
 use apogee::formulation::{DualThrust, Formulation, Fourier, FreeTable, COEFFICIENT_BOUND};
 use apogee::optimize::{self, Options, PathLimits};
 use apogee::simulate;
@@ -179,7 +179,7 @@ fn simulate(fmu: &Fmu, args: &SimulateArgs) -> Result<(), String> {
     if let Some(dir) = &args.out {
         // With recovery devices the trajectory goes on to the landing.
         let to_ground = simulate::has_recovery(&setup);
-        let mut flyer = fmu::Flyer::new(fmu, &setup).map_err(|e| e.to_string())?;
+        let mut flyer = apogee::flight::Flyer::new(fmu, &setup).map_err(|e| e.to_string())?;
         let samples = flyer
             .trajectory(&[], &[], args.dt, to_ground)
             .map_err(|e| e.to_string())?;

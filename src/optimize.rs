@@ -5,7 +5,8 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use crate::fmu::{self, FlightSummary, Fmu};
+use crate::flight::FlightSummary;
+use crate::fmu::{self, Fmu};
 use crate::formulation::{Formulation, Fourier, Vehicle};
 use crate::pool::Pool;
 use crate::sqp::{self, Evaluation, Point, Problem, Settings};

@@ -77,7 +77,7 @@ pub fn with_cutoff(curve: &[(f64, f64)]) -> Vec<(f64, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmu::Sample;
+    use crate::flight::Sample;
 
     /// A minimal CSV reader for the tests: fields of each line, quotes undone.
     fn fields(line: &str) -> Vec<String> {

@@ -9,7 +9,7 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::fmu::Sample;
+use crate::flight::Sample;
 
 /// One named line of a chart.
 pub struct Series<'a> {

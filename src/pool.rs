@@ -11,7 +11,8 @@ use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::Arc;
 use std::thread::JoinHandle;
 
-use crate::fmu::{FlightSummary, Flyer, Fmu, FLIGHT_LIMIT_S, SENSITIVITIES};
+use crate::flight::{End, FlightSummary, Flyer, FLIGHT_LIMIT_S};
+use crate::fmu::{Fmu, SENSITIVITIES};
 use crate::variables::Value;
 
 /// A candidate's index in its batch, its parameters, and whether to fly it with gradients.
@@ -111,7 +112,7 @@ impl Pool {
                             .and_then(|(s, g)| {
                                 // The gradient is h_max's at the apogee: a flight that
                                 // ends without one has none.
-                                if s.t_end_s < FLIGHT_LIMIT_S {
+                                if s.end != End::Limit {
                                     Ok((s, g))
                                 } else {
                                     Err(format!(

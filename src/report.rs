@@ -4,7 +4,8 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use crate::fmu::{self, Fmu};
+use crate::flight;
+use crate::fmu::Fmu;
 use crate::formulation::{Formulation, Fourier};
 use crate::optimize::{Gradients, Report};
 use crate::output::{self, create_dir, curves_csv, trajectories_csv, with_cutoff};
@@ -194,7 +195,7 @@ pub fn write_outputs(
         } else {
             (form, st.z.clone())
         };
-        let samples = fmu::trajectory(
+        let samples = flight::trajectory(
             fmu,
             &r.setup(f.setup()),
             &f.parameter_names(),
@@ -237,7 +238,7 @@ pub fn write_outputs(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmu::FlightSummary;
+    use crate::flight::FlightSummary;
     use crate::formulation::Vehicle;
     use crate::optimize::Stage;
 

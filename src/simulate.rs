@@ -6,7 +6,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use crate::curves::{self, Curve, FourierSeries, SeriesRequest};
-use crate::fmu::{FlightSummary, Sample, Sizes, FLIGHT_LIMIT_S};
+use crate::flight::{End, FlightSummary, Flyer, Sample, Touchdown, TOUCHDOWN};
+use crate::fmu::{Fmu, Sizes};
 use crate::formulation::{table_model, Vehicle};
 use crate::impulse;
 use crate::output::{self, create_dir, curves_csv, trajectories_csv, with_cutoff};
@@ -229,8 +230,7 @@ pub fn report(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> String {
 /// The flight summary as `--json` writes it.
 pub fn json(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> serde_json::Value {
     let (impulse, negative) = flight.impulse;
-    // A flight the FMU ended before the host's limit ended at impact.
-    let impact = (s.t_end_s < FLIGHT_LIMIT_S).then_some(s.t_end_s);
+    let impact = (s.end == End::Impact).then_some(s.t_end_s);
     serde_json::json!({
         "curve": flight.label,
         "t_burn_s": flight.t_burn,
@@ -268,43 +268,13 @@ pub struct Deployment {
     pub speed_ms: Option<f64>,
 }
 
-/// Where the flight came down: the outputs of an FMU that flies in three dimensions.
+/// Where the flight came down (on an FMU that flies in three dimensions), and how.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Landing {
-    /// Ground contact, east and north of the pad, m (`east`, `north`).
-    pub east_m: f64,
-    pub north_m: f64,
-    /// Speed at ground contact, m/s (`v_impact`), and its time, s (`t_impact`).
-    pub v_impact_ms: f64,
-    pub t_impact_s: f64,
-    /// The highest point's position, m (`apogee_east`, `apogee_north`).
-    pub apogee_east_m: f64,
-    pub apogee_north_m: f64,
+    pub touchdown: Touchdown,
     /// The devices deployed, in order of time.
     pub deployments: Vec<Deployment>,
 }
-
-impl Landing {
-    /// Horizontal distance from the pad, m.
-    pub fn range_m(&self) -> f64 {
-        self.east_m.hypot(self.north_m)
-    }
-
-    /// Horizontal distance from the apogee's point to the landing point, m.
-    pub fn drift_m(&self) -> f64 {
-        (self.east_m - self.apogee_east_m).hypot(self.north_m - self.apogee_north_m)
-    }
-}
-
-/// The outputs the landing is read from.
-const LANDING: [&str; 6] = [
-    "east",
-    "north",
-    "v_impact",
-    "t_impact",
-    "apogee_east",
-    "apogee_north",
-];
 
 /// The device, time, height and speed of the FMU's log line "recovery device k deploys at
 /// t = .. s at h = .. m, .. m/s" (Rust's shortest round-trip formatting of the flight's
@@ -340,13 +310,13 @@ pub fn has_recovery(setup: &[(String, Value)]) -> bool {
 /// with the landing outputs the landing (None if the flight never touched the ground).
 /// `names[k - 1]` names device k (`device k` beyond them).
 pub fn fly(
-    fmu: &crate::fmu::Fmu,
+    fmu: &Fmu,
     setup: &[(String, Value)],
     names: &[String],
 ) -> Result<(FlightSummary, Option<Landing>), String> {
     let fail = |e: crate::fmu::Error| e.to_string();
-    let mut flyer = crate::fmu::Flyer::new(fmu, setup).map_err(fail)?;
-    if !fmu.has(&LANDING) {
+    let mut flyer = Flyer::new(fmu, setup).map_err(fail)?;
+    if !fmu.has(&TOUCHDOWN) {
         return Ok((flyer.fly(&[], &[]).map_err(fail)?, None));
     }
     flyer.log_events().map_err(fail)?;
@@ -354,21 +324,19 @@ pub fn fly(
         true => usize::try_from(integer(setup, "chute_n").unwrap_or(0)).unwrap_or(0),
         false => 0,
     };
-    let mut outputs: Vec<String> = LANDING.iter().map(|s| s.to_string()).collect();
-    outputs.extend((1..=devices).map(|k| format!("t_deploy[{k}]")));
+    let outputs: Vec<String> = (1..=devices).map(|k| format!("t_deploy[{k}]")).collect();
     let vrs = fmu.vrs(&outputs).map_err(fail)?;
-    let (summary, out) = flyer.fly_reading(&[], &[], &vrs).map_err(fail)?;
+    let (summary, t_deploy) = flyer.fly_reading(&[], &[], &vrs).map_err(fail)?;
     let events: Vec<(usize, f64, f64, f64)> = flyer
         .events()
         .iter()
         .filter_map(|m| parse_deployment(m))
         .collect();
-    if out[3] <= 0.0 {
-        return Ok((summary, None)); // t_impact: 0 before ground contact
-    }
+    let Some(touchdown) = summary.touchdown else {
+        return Ok((summary, None)); // it never touched the ground
+    };
     let mut deployments = Vec::new();
-    for k in 1..=devices {
-        let t = out[LANDING.len() + k - 1];
+    for (k, &t) in (1..=devices).zip(&t_deploy) {
         if t <= 0.0 {
             continue; // t_deploy: 0 before
         }
@@ -404,12 +372,7 @@ pub fn fly(
         }
     }
     let landing = Landing {
-        east_m: out[0],
-        north_m: out[1],
-        v_impact_ms: out[2],
-        t_impact_s: out[3],
-        apogee_east_m: out[4],
-        apogee_north_m: out[5],
+        touchdown,
         deployments,
     };
     Ok((summary, Some(landing)))
@@ -417,7 +380,7 @@ pub fn fly(
 
 /// The landing's lines of the report.
 pub fn landing_report(landing: &Landing) -> String {
-    let l = landing;
+    let l = &landing.touchdown;
     let mut out = format!(
         "landing    {:.1} m east, {:.1} m north: {:.1} m from the pad at {:.2} m/s, t = {:.3} s\n\
          drift      {:.1} m from the apogee's point ({:.1} m east, {:.1} m north)\n",
@@ -430,7 +393,7 @@ pub fn landing_report(landing: &Landing) -> String {
         l.apogee_east_m,
         l.apogee_north_m
     );
-    for d in &l.deployments {
+    for d in &landing.deployments {
         let _ = write!(out, "deploys    {} at t = {:.3} s", d.name, d.t_s);
         if let (Some(h), Some(v)) = (d.altitude_m, d.speed_ms) {
             let _ = write!(out, ", h = {h:.1} m, {v:.2} m/s");
@@ -442,7 +405,7 @@ pub fn landing_report(landing: &Landing) -> String {
 
 /// The landing's fields of `--json` (all null without a landing).
 pub fn landing_json(landing: Option<&Landing>) -> serde_json::Map<String, serde_json::Value> {
-    let field = |f: fn(&Landing) -> f64| landing.map(f);
+    let field = |f: fn(&Touchdown) -> f64| landing.map(|l| f(&l.touchdown));
     let deployments: Vec<serde_json::Value> = landing
         .iter()
         .flat_map(|l| &l.deployments)
@@ -459,9 +422,9 @@ pub fn landing_json(landing: Option<&Landing>) -> serde_json::Map<String, serde_
     let j = serde_json::json!({
         "landing_east_m": field(|l| l.east_m),
         "landing_north_m": field(|l| l.north_m),
-        "landing_range_m": field(Landing::range_m),
+        "landing_range_m": field(Touchdown::range_m),
         "v_impact_ms": field(|l| l.v_impact_ms),
-        "drift_m": field(Landing::drift_m),
+        "drift_m": field(Touchdown::drift_m),
         "apogee_east_m": field(|l| l.apogee_east_m),
         "apogee_north_m": field(|l| l.apogee_north_m),
         "deployments": deployments,
@@ -513,7 +476,7 @@ pub fn write_outputs(flight: &Flight, samples: &[Sample], dir: &Path) -> Result<
 /// weight unless a rail length was given (its note joins the flight's notes); and the whole
 /// FMU set-up.
 pub fn flight_of(
-    fmu: &crate::fmu::Fmu,
+    fmu: &Fmu,
     resolved: &crate::vehicle::Resolved,
     series: &SeriesRequest,
     t_burn: Option<f64>,
@@ -794,12 +757,14 @@ mod tests {
         assert_eq!(none["landing_east_m"], serde_json::Value::Null);
         assert_eq!(none["deployments"], serde_json::json!([]));
         let landing = Landing {
-            east_m: 30.0,
-            north_m: -40.0,
-            v_impact_ms: 6.5,
-            t_impact_s: 120.0,
-            apogee_east_m: 30.0 - 5.0,
-            apogee_north_m: -40.0 + 12.0,
+            touchdown: Touchdown {
+                east_m: 30.0,
+                north_m: -40.0,
+                v_impact_ms: 6.5,
+                t_impact_s: 120.0,
+                apogee_east_m: 30.0 - 5.0,
+                apogee_north_m: -40.0 + 12.0,
+            },
             deployments: vec![Deployment {
                 device: 2,
                 name: "main".into(),

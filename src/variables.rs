@@ -212,6 +212,15 @@ impl Variables {
         })
     }
 
+    /// The name of the Real variable with value reference `vr` (FMI 2.0 numbers each type's
+    /// variables apart), for messages: a linear search.
+    pub fn real_name(&self, vr: u32) -> Option<&str> {
+        self.by_name
+            .iter()
+            .find(|(_, v)| v.vr == vr && v.kind == Kind::Real)
+            .map(|(name, _)| name.as_str())
+    }
+
     /// The `count` names nearest to `name` by edit distance (case-insensitive), nearest
     /// first, ties in name order.
     pub fn closest(&self, name: &str, count: usize) -> Vec<&str> {

@@ -6,7 +6,8 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::Fmi2Error;
 use fmi::traits::{FmiImport, FmiStatus};
 
-use apogee::fmu::{default_path, Flyer, Fmu};
+use apogee::flight::Flyer;
+use apogee::fmu::{default_path, Fmu};
 
 fn import() -> Fmi2Import {
     fmi::import::from_path(default_path()).expect("the FMU build.rs packaged")

@@ -4,7 +4,8 @@
 
 use std::sync::Arc;
 
-use apogee::fmu::{default_path, sensitivity_of, Flyer, Fmu};
+use apogee::flight::Flyer;
+use apogee::fmu::{default_path, sensitivity_of, Fmu};
 use apogee::formulation::{DualThrust, Formulation, Fourier, FreeTable, Vehicle};
 use apogee::optimize::{run, Gradients, Options, Report, FLIGHT_RTOL};
 use apogee::pool::Pool;
@@ -145,7 +146,7 @@ fn boost_sustain_optimum_sits_near_goddards_singular_arc() {
 
 /// Fly a thrust table given by its exact breakpoints (steps as two points at one time)
 /// through the FMU's table model, in a fresh instance at the FMU's default tolerance.
-fn fly_breakpoints(fmu: &Fmu, points: &[(f64, f64)]) -> apogee::fmu::FlightSummary {
+fn fly_breakpoints(fmu: &Fmu, points: &[(f64, f64)]) -> apogee::flight::FlightSummary {
     let table = apogee::curves::flyable(points);
     let mut setup = apogee::formulation::table_model(table.len());
     let t_end = table[table.len() - 1].0;
@@ -154,7 +155,7 @@ fn fly_breakpoints(fmu: &Fmu, points: &[(f64, f64)]) -> apogee::fmu::FlightSumma
         setup.push((format!("table_t[{}]", k + 1), (*t).into()));
         setup.push((format!("table_F[{}]", k + 1), (*f).into()));
     }
-    apogee::fmu::fly(fmu, &setup).unwrap()
+    apogee::flight::fly(fmu, &setup).unwrap()
 }
 
 /// The JSON's thrust_curve of the dual-thrust optimum is its exact breakpoints, boost to

@@ -407,7 +407,7 @@ fill_time = 0.8
 
 #[test]
 fn the_landing_and_the_deployments_are_the_fmus_own() {
-    use apogee::fmu::Flyer;
+    use apogee::flight::Flyer;
     use apogee::variables::Value;
     let dir = scratch("landing");
     let toml = dir.join("v.toml");

@@ -6,135 +6,33 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc::channel;
 use std::sync::{Arc, Condvar, Mutex};
 
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::fmi2::Fmi2Error;
-
-use crate::fmu::{self, Fmu};
+use crate::flight::{Flyer, TOUCHDOWN};
+use crate::fmu::Fmu;
 use crate::variables::Value;
 
 use super::outcome::{Flown, Outcome};
 use super::samples::Source;
 
-/// The outputs read after the impact (t_impact is the flight's end).
-const OUTPUTS: [&str; 10] = [
-    "h_max",
-    "t_apogee",
-    "r",
-    "g_load_max",
-    "q_max",
-    "v_impact",
-    "east",
-    "north",
-    "apogee_east",
-    "apogee_north",
-];
-/// The longest flight a campaign asks for, s: the FMU ends it at ground impact long before.
-const FLIGHT_LIMIT_S: f64 = 1.0e5;
-
-/// One worker's instance: every sample is a fresh flight from fmi2Reset.
-pub struct ImpactFlyer<'a> {
-    fmu: &'a Fmu,
-    /// The instance's name, under which `fmu_log` keeps what the FMU says.
-    id: String,
-    instance: InstanceCS,
-    base: Vec<(String, Value)>,
-    names: Vec<String>,
-    vrs: Vec<u32>,
-    /// [`OUTPUTS`].
-    outputs: [u32; OUTPUTS.len()],
+/// A flyer of the campaign's vehicle, `base`, to ground impact, each flight from fmi2Reset
+/// (a sample may disperse a fixed parameter: `m0`, `gamma0`, `rail_length`, `V0`).
+pub fn flyer(fmu: &Fmu, base: &[(String, Value)]) -> Result<Flyer, String> {
+    let needed = [&TOUCHDOWN[..], &["g_load_max", "q_max"]].concat();
+    fmu.vrs(&needed)
+        .map_err(|e| format!("dispersion needs the FMU output: {e}"))?;
+    let mut setup = base.to_vec();
+    // The flight goes to the ground, and ends there.
+    setup.push(("end_at_apogee".into(), Value::Boolean(false)));
+    if fmu.variables().get("after_impact").is_ok() {
+        setup.push(("after_impact".into(), Value::item("end")));
+    }
+    Flyer::resetting(fmu, &setup).map_err(|e| e.to_string())
 }
 
-impl<'a> ImpactFlyer<'a> {
-    /// An instance that flies `base` with the Real parameters `names` set per sample.
-    pub fn new(fmu: &'a Fmu, base: &[(String, Value)], names: &[String]) -> Result<Self, String> {
-        let (id, instance) = fmu.instance().map_err(|e| e.to_string())?;
-        let mut base = base.to_vec();
-        // The flight goes to the ground, and ends there.
-        base.push(("end_at_apogee".into(), Value::Boolean(false)));
-        if fmu.variables().get("after_impact").is_ok() {
-            base.push(("after_impact".into(), Value::item("end")));
-        }
-        let outputs = fmu
-            .vrs(&OUTPUTS)
-            .map_err(|e| format!("dispersion needs the FMU output: {e}"))?
-            .try_into()
-            .expect("the names of OUTPUTS");
-        Ok(Self {
-            fmu,
-            id,
-            instance,
-            base,
-            names: names.to_vec(),
-            vrs: fmu.vrs(names).map_err(|e| e.to_string())?,
-            outputs,
-        })
-    }
-
-    /// Reset and set up a flight of `values`, and initialize.
-    fn start(&mut self, values: &[f64]) -> fmu::Result<()> {
-        let (id, inst) = (self.id.as_str(), &mut self.instance);
-        fmu::call(id, || "fmi2Reset".into(), Common::reset(inst))?;
-        for (name, value) in &self.base {
-            fmu::set(self.fmu, inst, id, name, value)?;
-        }
-        for ((vr, x), name) in self.vrs.iter().zip(values).zip(&self.names) {
-            let what = || format!("setting {name} = {x}");
-            fmu::call(id, what, inst.set_real(&[*vr], &[*x]))?;
-        }
-        fmu::initialize(inst, id)
-    }
-
-    /// Fly until the FMU ends the flight at ground impact: its time.
-    fn fly_to_the_end(&mut self) -> fmu::Result<f64> {
-        let (id, inst) = (self.id.as_str(), &mut self.instance);
-        match inst.do_step(0.0, FLIGHT_LIMIT_S, true) {
-            Err(Fmi2Error::Discard) => fmu::call(
-                id,
-                || "fmi2GetRealStatus".into(),
-                inst.last_successful_time(),
-            ),
-            Ok(_) => Err(fmu::Error::Value(format!(
-                "no ground impact within {FLIGHT_LIMIT_S} s of flight"
-            ))),
-            Err(error) => fmu::call(id, || "fmi2DoStep".into(), Err(error)),
-        }
-    }
-
-    /// Fly one sample to ground impact. A refusal carries the FMU's own message.
-    pub fn fly(&mut self, values: &[f64]) -> Result<Outcome, String> {
-        self.try_fly(values).map_err(|e| e.to_string())
-    }
-
-    fn try_fly(&mut self, values: &[f64]) -> fmu::Result<Outcome> {
-        self.start(values)?;
-        let t_impact = self.fly_to_the_end()?;
-        let mut out = [0.0; OUTPUTS.len()];
-        let (id, inst) = (self.id.as_str(), &mut self.instance);
-        fmu::call(
-            id,
-            || "fmi2GetReal".into(),
-            inst.get_real(&self.outputs, &mut out),
-        )?;
-        Ok(Outcome {
-            h_max: out[0],
-            t_apogee: out[1],
-            r_impact: out[2],
-            t_impact,
-            g_load_max: out[3],
-            q_max: out[4],
-            v_impact: out[5],
-            east: out[6],
-            north: out[7],
-            apogee_east: out[8],
-            apogee_north: out[9],
-        })
-    }
-}
-
-impl Drop for ImpactFlyer<'_> {
-    fn drop(&mut self) {
-        crate::fmu_log::forget(&self.id);
-    }
+/// Fly one sample, the Real parameters `vrs` set to `values`. A refusal carries the FMU's
+/// own message.
+pub fn fly(flyer: &mut Flyer, vrs: &[u32], values: &[f64]) -> Result<Outcome, String> {
+    let summary = flyer.fly(vrs, values).map_err(|e| e.to_string())?;
+    Outcome::of(&summary)
 }
 
 /// Samples per job a worker takes at a time.
@@ -178,7 +76,8 @@ pub fn fly_in_order(
             let tx = tx.clone();
             let (next, handed, stopped) = (&next, &handed, &stopped);
             handles.push(s.spawn(move || -> Result<(), String> {
-                let mut flyer = ImpactFlyer::new(fmu, base, source.names())?;
+                let mut flyer = flyer(fmu, base)?;
+                let vrs = fmu.vrs(source.names()).map_err(|e| e.to_string())?;
                 loop {
                     let start = next.fetch_add(CHUNK, Ordering::Relaxed);
                     if start >= end {
@@ -203,7 +102,7 @@ pub fn fly_in_order(
                             return Ok(());
                         }
                         let (sample, values) = source.row(i);
-                        let result = flyer.fly(&values);
+                        let result = fly(&mut flyer, &vrs, &values);
                         let flown = Flown {
                             sample,
                             values,

@@ -41,7 +41,7 @@ use std::sync::Arc;
 use crate::fmu::Fmu;
 use crate::variables::Value;
 
-pub use flights::{fly_in_order, ImpactFlyer};
+pub use flights::fly_in_order;
 pub use outcome::{Flown, Outcome, RESULT_COLUMNS};
 pub use results::{csv, csv_header, csv_row, json, plots, report, Report, Run, Tally};
 pub use samples::{
@@ -148,8 +148,8 @@ pub fn campaign(
             (Source::Drawn { names, draws, n }, Some(plan.seed))
         }
     };
-    let nominal_flight = ImpactFlyer::new(fmu, &plan.base, &[])?
-        .fly(&[])
+    let nominal_flight = flights::flyer(fmu, &plan.base)
+        .and_then(|mut flyer| flights::fly(&mut flyer, &[], &[]))
         .map_err(|e| format!("the nominal vehicle does not fly: {e}"))?;
     for dir in [
         files.csv.as_deref().and_then(|p| p.parent()),
@@ -272,7 +272,8 @@ fn same_flight(
     path: &std::path::Path,
 ) -> Result<(), String> {
     let (sample, values) = source.row(i);
-    let result = ImpactFlyer::new(fmu, base, source.names())?.fly(&values);
+    let vrs = fmu.vrs(source.names()).map_err(|e| e.to_string())?;
+    let result = flights::fly(&mut flights::flyer(fmu, base)?, &vrs, &values);
     let mut again = String::new();
     csv_row(
         &Flown {

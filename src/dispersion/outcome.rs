@@ -3,6 +3,8 @@
 //! module of a campaign passes around (the flights make them, the CSV and the statistics
 //! read them), so this module depends on none of those.
 
+use crate::flight::{End, FlightSummary, FLIGHT_LIMIT_S};
+
 /// What one flight to ground impact gives.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outcome {
@@ -68,6 +70,37 @@ impl Outcome {
             self.apogee_east,
             self.apogee_north,
         ]
+    }
+
+    /// The outcome of a flight to ground impact: an error for a flight that ended
+    /// elsewhere, or on an FMU without the outputs (`flights::flyer` checks them first).
+    pub fn of(s: &FlightSummary) -> Result<Self, String> {
+        match s.end {
+            End::Impact => {}
+            End::Limit => {
+                return Err(format!(
+                    "no ground impact within {FLIGHT_LIMIT_S} s of flight"
+                ))
+            }
+            End::Apogee => return Err("the flight ended at its apogee, not the ground".into()),
+        }
+        let needs = |name: &str| format!("dispersion needs the FMU output {name}");
+        let t = s
+            .touchdown
+            .ok_or("the FMU reports no ground contact (t_impact = 0)")?;
+        Ok(Self {
+            h_max: s.apogee_m,
+            t_apogee: s.t_apogee_s,
+            r_impact: s.r_end_m,
+            t_impact: s.t_end_s,
+            g_load_max: s.g_load_max.ok_or_else(|| needs("g_load_max"))?,
+            q_max: s.q_max_pa.ok_or_else(|| needs("q_max"))?,
+            east: t.east_m,
+            north: t.north_m,
+            v_impact: t.v_impact_ms,
+            apogee_east: t.apogee_east_m,
+            apogee_north: t.apogee_north_m,
+        })
     }
 
     /// The outcome of [`Outcome::numbers`].
