@@ -1,32 +1,200 @@
-//! Worker threads, each with its own FMU instance (FMI allows parallel instances), flying
-//! batches of candidates: the finite-difference gradient and the line-search trials of one
-//! SQP iteration go out as one batch.
+//! The host's one worker pool, [`Workers`]: threads that each hold their own FMU instances
+//! (FMI allows parallel instances, never one instance on two threads at once), take jobs
+//! from one queue as they come free, and answer in the order the jobs were given. The
+//! optimizer flies its batches of candidates on it ([`Pool`]: the finite-difference
+//! gradient and the line-search trials of one SQP iteration go out as one batch), and a
+//! dispersion campaign its samples, a chunk a job (`dispersion/flights.rs`).
 //!
-//! A pool made `with_gradients` gives each worker a second instance, initialized with the
-//! FMU's `sensitivities` on, that flies the candidates whose gradient is asked for and reads
-//! the gradient outputs with the summary. Every flight counts once in `flights`; those of the
-//! second instances are also counted in `gradient_flights`.
+//! A worker that panics answers its job with the panic's message and ends (its instances
+//! may be left in any state); the others go on, and once none is left every job still
+//! owed is answered with an error. No panic crosses to the caller's thread.
 
+use std::collections::BTreeMap;
+use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::mpsc::{channel, Receiver, Sender};
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 
 use crate::flight::{End, FlightSummary, Flyer, FLIGHT_LIMIT_S};
 use crate::fmu::{Fmu, SENSITIVITIES};
 use crate::variables::Value;
 
-/// A candidate's index in its batch, its parameters, and whether to fly it with gradients.
-type Job = (usize, Vec<f64>, bool);
-type Answer = (usize, Flown);
+/// A job's answer, or why the worker could not give it (it panicked, or none is left).
+pub type Answer<A> = Result<A, String>;
+
+/// Worker threads answering jobs `J` with `A`, in the jobs' order.
+pub struct Workers<J, A> {
+    /// None once the pool is dropped: the workers' loops end.
+    jobs: Option<Sender<(u64, J)>>,
+    answers: Receiver<(u64, Answer<A>)>,
+    /// Answers that came before an earlier job's.
+    early: BTreeMap<u64, Answer<A>>,
+    /// Jobs given and answers taken so far: the next answer is job `taken`'s.
+    given: u64,
+    taken: u64,
+    handles: Vec<JoinHandle<()>>,
+}
+
+/// The default number of workers: one per core.
+pub fn default_workers() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
+    /// `workers` threads (at least one), each with the state `make` gives it (its FMU
+    /// instances), answering each job with `work`. Fails with the first worker's error if
+    /// any cannot make its state.
+    pub fn start<W, M, F>(workers: usize, make: M, work: F) -> Result<Self, String>
+    where
+        M: Fn() -> Result<W, String> + Send + Sync + 'static,
+        F: Fn(&mut W, J) -> A + Send + Sync + 'static,
+    {
+        let (make, work) = (Arc::new(make), Arc::new(work));
+        let (job_tx, job_rx) = channel::<(u64, J)>();
+        let queue = Arc::new(Mutex::new(job_rx));
+        let (answer_tx, answers) = channel();
+        let (ready_tx, ready) = channel::<Result<(), String>>();
+        let mut handles = Vec::new();
+        for _ in 0..workers.max(1) {
+            let (make, work, queue) = (make.clone(), work.clone(), queue.clone());
+            let (answer_tx, ready_tx) = (answer_tx.clone(), ready_tx.clone());
+            handles.push(std::thread::spawn(move || {
+                let made = catch_unwind(AssertUnwindSafe(|| make()))
+                    .unwrap_or_else(|p| Err(panicked("making its FMU instances", p)));
+                let mut state = match made {
+                    Ok(state) => {
+                        let _ = ready_tx.send(Ok(()));
+                        state
+                    }
+                    Err(e) => {
+                        let _ = ready_tx.send(Err(e));
+                        return;
+                    }
+                };
+                drop(ready_tx);
+                loop {
+                    // recv blocks holding the lock: the other idle workers wait for the
+                    // job after this one. A poisoned lock (no panic happens while it is
+                    // held) still holds the queue.
+                    let next = queue.lock().unwrap_or_else(|p| p.into_inner()).recv();
+                    let Ok((i, job)) = next else {
+                        return; // the pool is dropped
+                    };
+                    match catch_unwind(AssertUnwindSafe(|| work(&mut state, job))) {
+                        Ok(answer) => {
+                            if answer_tx.send((i, Ok(answer))).is_err() {
+                                return;
+                            }
+                        }
+                        Err(p) => {
+                            let _ = answer_tx.send((i, Err(panicked("flying", p))));
+                            return;
+                        }
+                    }
+                }
+            }));
+        }
+        drop(ready_tx);
+        let pool = Self {
+            jobs: Some(job_tx),
+            answers,
+            early: BTreeMap::new(),
+            given: 0,
+            taken: 0,
+            handles,
+        };
+        for _ in 0..pool.handles.len() {
+            match ready.recv() {
+                Ok(Ok(())) => {}
+                Ok(Err(e)) => return Err(e),
+                Err(_) => return Err("a worker ended before it was ready".into()),
+            }
+        }
+        Ok(pool)
+    }
+
+    /// Give a job; its answer comes from [`Workers::take`] after those of the jobs before.
+    pub fn give(&mut self, job: J) {
+        let i = self.given;
+        self.given += 1;
+        let sent = self.jobs.as_ref().is_some_and(|s| s.send((i, job)).is_ok());
+        if !sent {
+            self.early.insert(i, Err(NO_WORKER.into()));
+        }
+    }
+
+    /// Jobs given whose answers are not taken yet.
+    pub fn owed(&self) -> usize {
+        (self.given - self.taken) as usize
+    }
+
+    /// The answer to the first job whose answer is not taken yet, waiting for it; None if
+    /// every answer is taken.
+    pub fn take(&mut self) -> Option<Answer<A>> {
+        if self.taken == self.given {
+            return None;
+        }
+        let i = self.taken;
+        self.taken += 1;
+        while !self.early.contains_key(&i) {
+            match self.answers.recv() {
+                Ok((k, answer)) => {
+                    self.early.insert(k, answer);
+                }
+                // Every worker has ended (each answered the job it panicked on).
+                Err(_) => return Some(Err(NO_WORKER.into())),
+            }
+        }
+        self.early.remove(&i)
+    }
+
+    /// Give every job of `batch` and wait for their answers, in the batch's order.
+    pub fn run(&mut self, batch: impl IntoIterator<Item = J>) -> Vec<Answer<A>> {
+        let before = self.owed();
+        batch.into_iter().for_each(|job| self.give(job));
+        // Answers owed from before the batch are not the batch's.
+        (0..before).for_each(|_| drop(self.take()));
+        std::iter::from_fn(|| self.take()).collect()
+    }
+}
+
+const NO_WORKER: &str = "no worker is left to fly: every one has panicked";
+
+/// A panic's message, as an error of the job.
+fn panicked(doing: &str, payload: Box<dyn std::any::Any + Send>) -> String {
+    let message = payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "(no message)".into());
+    format!("a worker panicked {doing}: {message}")
+}
+
+impl<J, A> Drop for Workers<J, A> {
+    fn drop(&mut self) {
+        self.jobs = None; // closes the queue: the workers' loops end
+        for h in self.handles.drain(..) {
+            let _ = h.join();
+        }
+    }
+}
+
+/// A candidate's parameters, and whether to fly it with gradients.
+type Candidate = (Vec<f64>, bool);
 
 /// A flight's summary and the outputs read with it (none for a flight without gradients),
 /// or why it failed.
 pub type Flown = Result<(FlightSummary, Vec<f64>), String>;
 
+/// The optimizer's candidates, flown in batches on [`Workers`], each worker with an
+/// instance restored from its snapshot per candidate.
+///
+/// A pool made `with_gradients` gives each worker a second instance, initialized with the
+/// FMU's `sensitivities` on, that flies the candidates whose gradient is asked for and reads
+/// the gradient outputs with the summary. Every flight counts once in `flights`; those of the
+/// second instances are also counted in `gradient_flights`.
 pub struct Pool {
-    jobs: Vec<Sender<Job>>,
-    answers: Receiver<Answer>,
-    handles: Vec<JoinHandle<()>>,
+    workers: Workers<Candidate, Flown>,
     flights: usize,
     gradient_flights: usize,
     /// Wall time spent flying batches, s.
@@ -67,105 +235,69 @@ impl Pool {
         outputs: Option<Vec<String>>,
         workers: usize,
     ) -> Result<Self, String> {
-        let vrs = fmu.vrs(&names).map_err(|e| e.to_string())?;
+        let text = |e: crate::fmu::Error| e.to_string();
+        let vrs = fmu.vrs(&names).map_err(text)?;
         let output_vrs = match &outputs {
-            Some(o) => Some(fmu.vrs(o).map_err(|e| e.to_string())?),
+            Some(o) => Some(fmu.vrs(o).map_err(text)?),
             None => None,
         };
-        let (answer_tx, answers) = channel::<Answer>();
-        let (ready_tx, ready) = channel::<Result<(), String>>();
-        let mut jobs = Vec::new();
-        let mut handles = Vec::new();
-        for _ in 0..workers.max(1) {
-            let (job_tx, job_rx) = channel::<Job>();
-            jobs.push(job_tx);
-            let (fmu, setup, vrs) = (fmu.clone(), setup.clone(), vrs.clone());
-            let output_vrs = output_vrs.clone();
-            let (answer_tx, ready_tx) = (answer_tx.clone(), ready_tx.clone());
-            handles.push(std::thread::spawn(move || {
-                let made = Flyer::new(&fmu, &setup).and_then(|plain| {
-                    let sensitive = match &output_vrs {
-                        Some(_) => {
-                            let mut s = setup.clone();
-                            s.push((SENSITIVITIES.into(), Value::Boolean(true)));
-                            Some(Flyer::new(&fmu, &s)?)
-                        }
-                        None => None,
-                    };
-                    Ok((plain, sensitive))
-                });
-                let (mut plain, mut sensitive) = match made {
-                    Ok(f) => {
-                        let _ = ready_tx.send(Ok(()));
-                        f
-                    }
-                    Err(e) => {
-                        let _ = ready_tx.send(Err(e.to_string()));
-                        return;
-                    }
-                };
-                for (i, values, gradient) in job_rx {
-                    let r = match (gradient, &mut sensitive, &output_vrs) {
-                        (true, Some(flyer), Some(outputs)) => flyer
-                            .fly_reading(&vrs, &values, outputs)
-                            .map_err(|e| e.to_string())
-                            .and_then(|(s, g)| {
-                                // The gradient is h_max's at the apogee: a flight that
-                                // ends without one has none.
-                                if s.end != End::Limit {
-                                    Ok((s, g))
-                                } else {
-                                    Err(format!(
-                                        "no apogee within {FLIGHT_LIMIT_S} s: h_max has no \
-                                         gradient"
-                                    ))
-                                }
-                            }),
-                        (true, ..) => unreachable!("fly_with_gradients checks the pool"),
-                        (false, ..) => plain
-                            .fly(&vrs, &values)
-                            .map(|s| (s, Vec::new()))
-                            .map_err(|e| e.to_string()),
-                    };
-                    if answer_tx.send((i, r)).is_err() {
-                        return;
-                    }
+        let gradients = output_vrs.is_some();
+        let make = move || {
+            let plain = Flyer::new(&fmu, &setup).map_err(text)?;
+            let sensitive = match gradients {
+                true => {
+                    let mut s = setup.clone();
+                    s.push((SENSITIVITIES.into(), Value::Boolean(true)));
+                    Some(Flyer::new(&fmu, &s).map_err(text)?)
                 }
-            }));
-        }
-        for _ in 0..handles.len() {
-            ready.recv().map_err(|e| e.to_string())??;
-        }
+                false => None,
+            };
+            Ok((plain, sensitive))
+        };
+        let work = move |(plain, sensitive): &mut (Flyer, Option<Flyer>),
+                         (values, gradient): Candidate| {
+            match (gradient, sensitive, &output_vrs) {
+                (true, Some(flyer), Some(outputs)) => flyer
+                    .fly_reading(&vrs, &values, outputs)
+                    .map_err(text)
+                    .and_then(|(s, g)| {
+                        // The gradient is h_max's at the apogee: a flight that ends
+                        // without one has none.
+                        if s.end != End::Limit {
+                            Ok((s, g))
+                        } else {
+                            Err(format!(
+                                "no apogee within {FLIGHT_LIMIT_S} s: h_max has no gradient"
+                            ))
+                        }
+                    }),
+                (true, ..) => Err("this pool has no instances with sensitivities".into()),
+                (false, ..) => plain
+                    .fly(&vrs, &values)
+                    .map(|s| (s, Vec::new()))
+                    .map_err(text),
+            }
+        };
         Ok(Self {
-            jobs,
-            answers,
-            handles,
+            workers: Workers::start(workers, make, work)?,
             flights: 0,
             gradient_flights: 0,
             flight_s: 0.0,
-            gradients: outputs.is_some(),
+            gradients,
         })
     }
 
     fn run(&mut self, batch: &[Vec<f64>], gradient: bool) -> Vec<Flown> {
         let started = std::time::Instant::now();
-        for (i, values) in batch.iter().enumerate() {
-            self.jobs[i % self.jobs.len()]
-                .send((i, values.clone(), gradient))
-                .expect("worker alive");
-        }
-        let mut out: Vec<Option<Flown>> = vec![None; batch.len()];
-        for _ in 0..batch.len() {
-            let (i, r) = self.answers.recv().expect("worker alive");
-            out[i] = Some(r);
-        }
+        let jobs = batch.iter().map(|values| (values.clone(), gradient));
+        let out = self.workers.run(jobs);
         self.flights += batch.len();
         self.flight_s += started.elapsed().as_secs_f64();
         if gradient {
             self.gradient_flights += batch.len();
         }
         out.into_iter()
-            .map(|r| r.expect("every job answered"))
+            .map(|answer| answer.and_then(|f| f))
             .collect()
     }
 
@@ -209,11 +341,63 @@ impl Pool {
     }
 }
 
-impl Drop for Pool {
-    fn drop(&mut self) {
-        self.jobs.clear(); // closes the channels: the workers' loops end
-        for h in self.handles.drain(..) {
-            let _ = h.join();
-        }
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn answers_come_in_the_order_of_the_jobs_however_the_workers_go() {
+        // Later jobs are quicker: they finish first, and wait for the earlier ones.
+        let mut w = Workers::start(
+            3,
+            || Ok(0usize),
+            |done: &mut usize, k: u64| {
+                std::thread::sleep(std::time::Duration::from_millis(20 - k));
+                *done += 1;
+                k * k
+            },
+        )
+        .unwrap();
+        let answers: Vec<u64> = w.run(0..12).into_iter().map(Result::unwrap).collect();
+        assert_eq!(answers, (0..12).map(|k| k * k).collect::<Vec<_>>());
+        w.give(5);
+        assert_eq!(w.owed(), 1);
+        assert_eq!(w.take(), Some(Ok(25)));
+        assert_eq!(w.take(), None);
+    }
+
+    #[test]
+    fn a_panic_is_the_jobs_error_and_the_others_go_on() {
+        let mut w = Workers::start(
+            2,
+            || Ok(()),
+            |_: &mut (), k: u32| {
+                if k == 3 {
+                    panic!("job {k} breaks");
+                }
+                k
+            },
+        )
+        .unwrap();
+        let answers = w.run(0..6);
+        assert_eq!(answers[2], Ok(2));
+        let e = answers[3].as_ref().unwrap_err();
+        assert!(e.contains("panicked") && e.contains("job 3 breaks"), "{e}");
+        assert_eq!(answers[5], Ok(5), "the other worker flies on");
+        // Once no worker is left, every job is answered with an error.
+        let answers = w.run([3, 4]);
+        assert!(answers[0].is_err() && answers[1].is_err(), "{answers:?}");
+    }
+
+    #[test]
+    fn a_worker_that_cannot_start_fails_the_pool() {
+        let e = Workers::<(), ()>::start(2, || Err::<(), _>("no FMU".to_string()), |_, _| ())
+            .err()
+            .unwrap();
+        assert_eq!(e, "no FMU");
+        let e = Workers::<(), ()>::start(1, || -> Result<(), String> { panic!("boom") }, |_, _| ())
+            .err()
+            .unwrap();
+        assert!(e.contains("boom"), "{e}");
     }
 }

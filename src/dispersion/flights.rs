@@ -1,13 +1,13 @@
-//! Flying a campaign: one FMU instance per worker thread, every sample a fresh flight from
-//! fmi2Reset to ground impact.
+//! Flying a campaign: the samples in chunks on the worker pool (`pool.rs`), one flyer per
+//! worker, every sample a fresh flight from fmi2Reset to ground impact, and the flights
+//! handed on in the samples' order.
 
-use std::collections::BTreeMap;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc::channel;
-use std::sync::{Arc, Condvar, Mutex};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 
 use crate::flight::{Flyer, TOUCHDOWN};
 use crate::fmu::Fmu;
+use crate::pool::Workers;
 use crate::variables::Value;
 
 use super::outcome::{Flown, Outcome};
@@ -37,14 +37,18 @@ pub fn fly(flyer: &mut Flyer, vrs: &[u32], values: &[f64]) -> Result<Outcome, St
 
 /// Samples per job a worker takes at a time.
 const CHUNK: usize = 64;
-/// How far past the first sample not yet handed on a worker may fly: the reorder buffer
-/// never holds more than this many flights, however unevenly the workers go.
-const WINDOW: usize = 64 * CHUNK;
+/// Chunks given to the workers and not yet handed on, at most: the flights held, in the
+/// workers' hands and waiting for an earlier chunk, are never more than this many chunks,
+/// however unevenly the workers go.
+const WINDOW: usize = 64;
+
+/// A chunk's samples: their index in the source, number and values.
+type Chunk = Vec<(u64, Vec<f64>)>;
 
 /// Fly the samples `range` of `source` on `workers` threads (one instance each) and hand
 /// every flight to `sink` in the samples' order, as soon as it and all before it are flown:
-/// workers may finish out of order, and a small reorder buffer keyed by the sample's index
-/// (at most [`WINDOW`] flights) puts them back in order. `progress` is told of each flight.
+/// the pool answers chunks in the order they were given, however the workers go. `progress`
+/// is told of each flight handed on.
 ///
 /// When `stop` is set (Ctrl-C), the workers end after the flight in progress, and the
 /// flights handed on are those of an unbroken run of samples from `range.start`: the
@@ -56,7 +60,7 @@ pub fn fly_in_order(
     source: &Source,
     range: std::ops::Range<usize>,
     workers: usize,
-    stop: &AtomicBool,
+    stop: &'static AtomicBool,
     progress: &indicatif::ProgressBar,
     mut sink: impl FnMut(Flown) -> Result<(), String>,
 ) -> Result<usize, String> {
@@ -64,87 +68,70 @@ pub fn fly_in_order(
     if first >= end {
         return Ok(0);
     }
-    let next = AtomicUsize::new(first);
-    // The first sample not yet handed to `sink`, for the workers to wait on.
-    let handed = (Mutex::new(first), Condvar::new());
-    let halt = AtomicBool::new(false);
-    let stopped = || stop.load(Ordering::Relaxed) || halt.load(Ordering::Relaxed);
-    let (tx, rx) = channel::<(usize, Flown)>();
-    std::thread::scope(|s| -> Result<usize, String> {
-        let mut handles = Vec::new();
-        for _ in 0..workers.max(1).min(end - first) {
-            let tx = tx.clone();
-            let (next, handed, stopped) = (&next, &handed, &stopped);
-            handles.push(s.spawn(move || -> Result<(), String> {
-                let mut flyer = flyer(fmu, base)?;
-                let vrs = fmu.vrs(source.names()).map_err(|e| e.to_string())?;
-                loop {
-                    let start = next.fetch_add(CHUNK, Ordering::Relaxed);
-                    if start >= end {
-                        return Ok(());
-                    }
-                    // Chunks are taken in order, so the worker with the lowest one never
-                    // waits here: the others wait for it.
-                    let mut h = handed.0.lock().expect("no panic holds the lock");
-                    while start + CHUNK > *h + WINDOW {
-                        if stopped() {
-                            return Ok(());
-                        }
-                        h = handed
-                            .1
-                            .wait_timeout(h, std::time::Duration::from_millis(50))
-                            .expect("no panic holds the lock")
-                            .0;
-                    }
-                    drop(h);
-                    for i in start..(start + CHUNK).min(end) {
-                        if stopped() {
-                            return Ok(());
-                        }
-                        let (sample, values) = source.row(i);
-                        let result = fly(&mut flyer, &vrs, &values);
-                        let flown = Flown {
-                            sample,
-                            values,
-                            result,
-                        };
-                        if tx.send((i, flown)).is_err() {
-                            return Ok(());
-                        }
-                    }
-                }
-            }));
+    // Set when the campaign ends early: the workers' chunks still going end at once.
+    let halt = Arc::new(AtomicBool::new(false));
+    let make = {
+        let (fmu, base, names) = (fmu.clone(), base.to_vec(), source.names().to_vec());
+        move || {
+            let flyer = flyer(&fmu, &base)?;
+            Ok((flyer, fmu.vrs(&names).map_err(|e| e.to_string())?))
         }
-        drop(tx);
-        let mut pending = BTreeMap::new();
-        let mut at = first;
-        let mut failure = None;
-        for (i, flown) in rx {
-            progress.inc(1);
-            if failure.is_some() {
-                continue;
-            }
-            pending.insert(i, flown);
-            let before = at;
-            while let Some(flown) = pending.remove(&at) {
-                if let Err(e) = sink(flown) {
-                    failure = Some(e);
-                    halt.store(true, Ordering::Relaxed);
+    };
+    let work = {
+        let halt = halt.clone();
+        move |(flyer, vrs): &mut (Flyer, Vec<u32>), chunk: Chunk| {
+            let mut flown = Vec::with_capacity(chunk.len());
+            for (sample, values) in chunk {
+                if stop.load(Ordering::Relaxed) || halt.load(Ordering::Relaxed) {
                     break;
                 }
-                at += 1;
+                let result = fly(flyer, vrs, &values);
+                flown.push(Flown {
+                    sample,
+                    values,
+                    result,
+                });
             }
-            if at != before {
-                *handed.0.lock().expect("no panic holds the lock") = at;
-                handed.1.notify_all();
+            flown
+        }
+    };
+    let chunks = (end - first).div_ceil(CHUNK);
+    let mut pool = Workers::start(workers.max(1).min(chunks), make, work)?;
+    let ended_early = |e: String| {
+        halt.store(true, Ordering::Relaxed);
+        Err(e)
+    };
+    // Give the next chunk from the sample `given` on (the first not yet given).
+    let give = |pool: &mut Workers<Chunk, Vec<Flown>>, given: &mut usize| {
+        let to = (*given + CHUNK).min(end);
+        pool.give((*given..to).map(|i| source.row(i)).collect());
+        *given = to;
+    };
+    let mut given = first;
+    while pool.owed() < WINDOW && given < end {
+        give(&mut pool, &mut given);
+    }
+    let mut handed = 0;
+    while let Some(answer) = pool.take() {
+        let flown = match answer {
+            Ok(flown) => flown,
+            Err(e) => return ended_early(e),
+        };
+        // The chunk's samples, unless a stop cut it short.
+        let whole = flown.len() == CHUNK.min(end - first - handed);
+        for f in flown {
+            if let Err(e) = sink(f) {
+                return ended_early(e);
             }
+            handed += 1;
+            progress.inc(1);
         }
-        for h in handles {
-            h.join().map_err(|_| "a worker panicked".to_string())??;
+        if !whole {
+            break; // stopped: the later chunks' flights would leave a gap
         }
-        match failure {
-            Some(e) => Err(e),
-            None => Ok(at - first),
+        if given < end {
+            give(&mut pool, &mut given);
         }
-    })
+    }
+    Ok(handed)
 }

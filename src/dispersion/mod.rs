@@ -113,7 +113,7 @@ pub fn campaign(
     workers: usize,
     quiet: bool,
     files: &Files,
-    stop: &AtomicBool,
+    stop: &'static AtomicBool,
 ) -> Result<Ended, String> {
     let mut dispersed = Vec::new();
     for arg in &plan.sigma {
