@@ -41,6 +41,14 @@ pub fn within(what: &str, n: usize, lo: usize, hi: usize) -> Result<(), String> 
     }
 }
 
+/// A sampling interval (`--dt`): positive.
+pub fn interval(what: &str, dt: f64) -> Result<(), String> {
+    if dt.is_nan() || dt <= 0.0 {
+        return Err(format!("{what} {dt} must be positive"));
+    }
+    Ok(())
+}
+
 /// A number option that must be positive and finite.
 pub fn positive(what: &str, x: Option<f64>) -> Result<(), String> {
     match x {

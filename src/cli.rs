@@ -1,9 +1,10 @@
 //! The command line of `apogee` (compiled into the binary only: `mod cli` in src/main.rs).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use apogee::formulation::COEFFICIENT_BOUND;
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use apogee::problem::{Form, PeakOptions};
+use clap::{Args, Parser, Subcommand};
 
 #[derive(Parser)]
 #[command(version, about)]
@@ -14,13 +15,6 @@ pub struct Cli {
     pub fmu: Option<PathBuf>,
     #[command(subcommand)]
     pub command: Command,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-pub enum Form {
-    Fourier,
-    Free,
-    DualThrust,
 }
 
 #[derive(Subcommand)]
@@ -37,6 +31,19 @@ pub enum Command {
 }
 
 #[derive(Args)]
+#[command(
+    mut_arg("json", |a| a.help(
+        "The statistics as JSON (default: OUT/dispersion.json; with --no-out, only if given)"
+    )),
+    mut_arg("out", |a| a.default_value("target/dispersion").help(
+        "Plots (apogee_histogram.svg, impact_points.svg), the maps of the landing zone \
+         (landing.kml, landing.geojson) for a site with a latitude and longitude, and the CSV \
+         and JSON by default"
+    )),
+    mut_arg("no_out", |a| a.help(
+        "Write no CSV, plots or maps (and no JSON unless --json is given): the summary only"
+    )),
+)]
 pub struct DispersionArgs {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
@@ -59,23 +66,13 @@ pub struct DispersionArgs {
     /// Worker threads, each with its own FMU instance (default: all cores).
     #[arg(long)]
     pub workers: Option<usize>,
-    /// The statistics as JSON (default: OUT/dispersion.json; with --no-out, only if given).
-    #[arg(long)]
-    pub json: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: OutputArgs,
     /// One row per sample (default: OUT/dispersion.csv).
     #[arg(long, conflicts_with = "no_out")]
     pub csv: Option<PathBuf>,
-    /// Plots (apogee_histogram.svg, impact_points.svg), the maps of the landing zone
-    /// (landing.kml, landing.geojson) for a site with a latitude and longitude, and the
-    /// CSV and JSON by default.
-    #[arg(long, default_value = "target/dispersion", conflicts_with = "no_out")]
-    pub out: PathBuf,
-    /// Write no CSV, plots or maps (and no JSON unless --json is given): the summary only.
-    #[arg(long)]
-    pub no_out: bool,
-    /// No progress bar.
-    #[arg(long)]
-    pub quiet: bool,
+    #[command(flatten)]
+    pub progress: ProgressArgs,
     /// Go on with an interrupted campaign: keep the complete rows of its CSV (checked to be
     /// this campaign's first samples) and fly only the samples missing.
     #[arg(long, conflicts_with = "no_out")]
@@ -83,6 +80,13 @@ pub struct DispersionArgs {
 }
 
 #[derive(Args)]
+#[command(
+    mut_arg("json", |a| a.help("Write the results as JSON")),
+    mut_arg("out", |a| a.default_value("target/optimize").help(
+        "Write CSV and SVG plots of the thrust curves and trajectories here"
+    )),
+    mut_arg("no_out", |a| a.help("Write no CSV or plots")),
+)]
 pub struct OptimizeArgs {
     #[arg(long, value_enum, default_value = "fourier")]
     pub formulation: Form,
@@ -126,23 +130,22 @@ pub struct OptimizeArgs {
     /// Worker threads, each with its own FMU instance (default: all cores).
     #[arg(long)]
     pub workers: Option<usize>,
-    /// Write the results as JSON.
-    #[arg(long)]
-    pub json: Option<PathBuf>,
-    /// Write CSV and SVG plots of the thrust curves and trajectories here.
-    #[arg(long, default_value = "target/optimize", conflicts_with = "no_out")]
-    pub out: PathBuf,
-    /// Write no CSV or plots.
-    #[arg(long)]
-    pub no_out: bool,
-    /// No progress bar.
-    #[arg(long)]
-    pub quiet: bool,
+    #[command(flatten)]
+    pub output: OutputArgs,
+    #[command(flatten)]
+    pub progress: ProgressArgs,
     #[command(flatten)]
     pub vehicle: VehicleArgs,
 }
 
 #[derive(Args)]
+#[command(
+    mut_arg("json", |a| a.help("Write the flight summary as JSON")),
+    mut_arg("out", |a| a.help(
+        "Write CSV and SVG plots of the thrust curve and trajectory here"
+    )),
+    mut_arg("no_out", |a| a.help("Write no CSV or plots (as without --out)")),
+)]
 pub struct SimulateArgs {
     /// Thrust curve file: a table (`t, F` per line, header optional) or a RASP `.eng` motor
     /// (by its extension). Without it the Fourier series of --a0, --a, --b is flown.
@@ -169,12 +172,50 @@ pub struct SimulateArgs {
     /// Trajectory sampling interval for the CSV and plot, s.
     #[arg(long, default_value_t = 0.05)]
     pub dt: f64,
-    /// Write the flight summary as JSON.
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// Where a subcommand's results go: a JSON file, and a folder for its other files (CSV,
+/// plots, maps) unless `--no-out`. The same options of `optimize`, `simulate` and
+/// `dispersion`: each says in its `#[command(mut_arg)]` what it writes and its default
+/// folder (none for `simulate`). `fit` keeps its own `--out`: it writes no JSON.
+#[derive(Args)]
+pub struct OutputArgs {
+    /// Write the results as JSON.
     #[arg(long)]
     pub json: Option<PathBuf>,
-    /// Write CSV and SVG plots of the thrust curve and trajectory here.
-    #[arg(long)]
+    /// Write the files here.
+    #[arg(long, conflicts_with = "no_out")]
     pub out: Option<PathBuf>,
+    /// Write no files.
+    #[arg(long)]
+    pub no_out: bool,
+}
+
+impl OutputArgs {
+    /// The folder of the files: none with `--no-out`, or without `--out` and a default.
+    pub fn dir(&self) -> Option<&Path> {
+        match self.no_out {
+            true => None,
+            false => self.out.as_deref(),
+        }
+    }
+}
+
+/// The progress bar of the subcommands that fly many times (`optimize`, `dispersion`).
+#[derive(Args)]
+pub struct ProgressArgs {
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+impl ProgressArgs {
+    /// Whether to show no bar: asked so, or standard error is not a terminal.
+    pub fn quiet(&self) -> bool {
+        self.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr())
+    }
 }
 
 /// What flies: the vehicle file, its overrides, and `--set`. Precedence: the FMU's defaults
@@ -235,6 +276,16 @@ pub struct FitArgs {
     /// Write a plot of the data and the fit (fit.svg) and fit.csv here.
     #[arg(long)]
     pub out: Option<PathBuf>,
+}
+
+impl OptimizeArgs {
+    pub fn peak(&self) -> PeakOptions {
+        PeakOptions {
+            no_peak: self.no_peak,
+            thrust: self.peak_thrust,
+            ratio: self.peak_ratio,
+        }
+    }
 }
 
 impl VehicleArgs {

@@ -14,6 +14,7 @@ pub mod optimize;
 pub mod output;
 pub mod plot;
 pub mod pool;
+pub mod problem;
 pub mod qp;
 pub mod random;
 pub mod report;

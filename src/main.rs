@@ -1,5 +1,5 @@
 //! `apogee`: optimize (and fly) the thrust profile of the paper's sounding rocket through
-//! the Rocket3DOF FMU.
+//! the Rocket3DOF FMU. This file only parses, calls the library and prints.
 
 mod cli;
 
@@ -7,13 +7,12 @@ use std::sync::Arc;
 
 use apogee::curves::SeriesRequest;
 use apogee::fmu::Fmu;
-use apogee::formulation::{DualThrust, Formulation, Fourier, FreeTable, COEFFICIENT_BOUND};
-use apogee::optimize::{self, Options, PathLimits};
-use apogee::simulate;
-use apogee::vehicle::{self, Motor};
-use apogee::{checks, curves, dispersion, fit, output::write_json, report};
+use apogee::optimize::{self, Options};
+use apogee::pool::default_workers;
+use apogee::problem::{Offer, Problem, Request};
+use apogee::{checks, curves, dispersion, fit, output::write_json, report, simulate, vehicle};
 use clap::Parser;
-use cli::{Cli, Command, DispersionArgs, FitArgs, Form, OptimizeArgs, SimulateArgs};
+use cli::{Cli, Command, DispersionArgs, FitArgs, OptimizeArgs, SimulateArgs, VehicleArgs};
 
 fn main() {
     if let Err(e) = run(Cli::parse()) {
@@ -37,113 +36,73 @@ fn run(cli: Cli) -> Result<(), String> {
     }
 }
 
+/// The vehicle of `--vehicle`, its options and `--set`, its notes printed by `say`.
+fn resolve(
+    fmu: &Fmu,
+    v: &VehicleArgs,
+    motor: Option<vehicle::Motor>,
+    say: fn(&str),
+) -> Result<vehicle::Resolved, String> {
+    let resolved = vehicle::from_args(fmu, v.vehicle.as_deref(), &v.overrides(), motor)?;
+    resolved.notes.iter().for_each(|n| say(n));
+    Ok(resolved)
+}
+
+fn to_stdout(line: &str) {
+    println!("{line}");
+}
+
+fn to_stderr(line: &str) {
+    eprintln!("{line}");
+}
+
 fn optimize(fmu: Arc<Fmu>, args: OptimizeArgs) -> Result<(), String> {
-    let v = &args.vehicle;
-    let resolved = vehicle::from_args(&fmu, v.vehicle.as_deref(), &v.overrides(), None)?;
-    resolved.notes.iter().for_each(|n| eprintln!("{n}"));
-    let vehicle = resolved.vehicle;
-    let neutral = vehicle.neutral_thrust();
-    let file_peak = resolved.limits.peak_thrust;
-    let (peak, what) = match (args.no_peak, args.peak_thrust, args.peak_ratio, file_peak) {
-        (true, ..) => (None, String::new()),
-        (_, Some(p), ..) => (Some(p), format!("--peak-thrust {p}")),
-        (_, _, Some(r), _) => (Some(r * neutral), format!("--peak-ratio {r}")),
-        (_, _, _, Some(p)) => (Some(p), "the vehicle file's [limits] peak_thrust".into()),
-        _ => (Some(2.0 * neutral), "the default peak ratio 2".into()),
+    let resolved = resolve(&fmu, &args.vehicle, None, to_stderr)?;
+    let request = Request {
+        formulation: args.formulation,
+        harmonics: args.harmonics,
+        half_period: args.half_period,
+        peak: args.peak(),
+        nodes: args.nodes,
+        window: args.window,
+        max_g_load: args.max_g_load,
+        max_q: args.max_q,
+        original: args.original.as_deref(),
     };
-    checks::harmonics(args.harmonics, fmu.sizes())?;
-    checks::within("--nodes", args.nodes, 3, fmu.sizes().table_points)?;
-    checks::positive("--window", Some(args.window))?;
-    let window = match args.formulation {
-        Form::Fourier => Some(vehicle.t_burn),
-        Form::Free => Some(args.window * vehicle.t_burn),
-        Form::DualThrust => None, // its sustain lasts as long as it needs
+    let offer = Offer {
+        sizes: fmu.sizes(),
+        has: &|output| fmu.has(&[output]),
     };
-    if let (Some(p), Some(w)) = (peak, window) {
-        checks::peak(&what, p, vehicle.impulse(), w)?;
-    }
-    let limits = PathLimits {
-        max_g_load: args.max_g_load.or(resolved.limits.max_g_load),
-        max_q_pa: args.max_q.or(resolved.limits.max_q),
-    };
-    for (what, x, output) in [
-        ("--max-g-load", limits.max_g_load, "g_load_max"),
-        ("--max-q", limits.max_q_pa, "q_max"),
-    ] {
-        checks::positive(what, x)?;
-        if x.is_some() && !fmu.has(&[output]) {
-            return Err(format!(
-                "{what} needs the FMU output {output}, which this FMU lacks"
-            ));
-        }
-    }
-    let bounded = peak.unwrap_or(COEFFICIENT_BOUND);
-    let fourier = Fourier::new(vehicle, args.harmonics, args.half_period, peak);
-    // The vehicle's motor gives the propellant, Isp and burn; stage 1 starts from the
-    // neutral curve unless --original says otherwise.
-    let original = match (&args.original, args.formulation) {
-        (Some(_), Form::Free | Form::DualThrust) => {
-            return Err("--original applies to --formulation fourier".into())
-        }
-        (Some(path), _) => Some(fit_original(&fourier, &curves::load(path)?)?),
-        (None, _) => None,
-    };
-    let form: Box<dyn Formulation> = match args.formulation {
-        Form::Fourier => Box::new(fourier),
-        Form::Free => Box::new(FreeTable {
-            vehicle,
-            nodes: args.nodes,
-            window: args.window * vehicle.t_burn,
-            peak: bounded,
-        }),
-        Form::DualThrust => Box::new(DualThrust {
-            vehicle,
-            peak: bounded,
-        }),
-    };
-    let cores = || std::thread::available_parallelism().map_or(1, |n| n.get());
+    let problem = Problem::new(&request, resolved.vehicle, &resolved.limits, &offer)?;
+    problem.notes.iter().for_each(|n| to_stderr(n));
     let opts = Options {
-        workers: args.workers.unwrap_or_else(cores),
+        workers: args.workers.unwrap_or_else(default_workers),
         starts: args.starts,
         seed: args.seed,
-        original,
-        quiet: args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()),
-        before: resolved.before.clone(),
-        after: resolved.after.clone(),
-        limits,
+        original: problem.original,
+        quiet: args.progress.quiet(),
+        before: resolved.before,
+        after: resolved.after,
+        limits: problem.limits,
     };
-    let r = optimize::run(fmu.clone(), form.as_ref(), vehicle, &opts)?;
+    let form = problem.form.as_ref();
+    let r = optimize::run(fmu.clone(), form, resolved.vehicle, &opts)?;
     print!("{}", report::table(&r));
-    if let Some(p) = &args.json {
+    if let Some(p) = &args.output.json {
         write_json(p, &report::json(&r))?;
     }
-    if !args.no_out {
-        report::write_outputs(&fmu, form.as_ref(), &r, &args.out)?;
+    if let Some(dir) = args.output.dir() {
+        report::write_outputs(&fmu, form, &r, dir)?;
         println!(
             "wrote thrust_curves.{{csv,svg}} and trajectories.{{csv,svg}} to {}",
-            args.out.display()
+            dir.display()
         );
     }
     Ok(())
 }
 
-/// The original curve's Fourier fit, said on standard error.
-fn fit_original(fourier: &Fourier, curve: &curves::Curve) -> Result<Vec<f64>, String> {
-    let (z, fit) = fourier.fit(&curve.points)?;
-    eprintln!(
-        "original curve {}: {} points fitted by {} harmonics, RMS residual {:.1} N",
-        curve.name,
-        curve.points.len(),
-        fourier.harmonics,
-        fit.rms
-    );
-    Ok(z)
-}
-
 fn simulate(fmu: &Fmu, args: &SimulateArgs) -> Result<(), String> {
-    if args.dt.is_nan() || args.dt <= 0.0 {
-        return Err(format!("--dt {} must be positive", args.dt));
-    }
+    checks::interval("--dt", args.dt)?;
     let series = SeriesRequest {
         a0: args.a0,
         a: args.a.clone(),
@@ -151,38 +110,22 @@ fn simulate(fmu: &Fmu, args: &SimulateArgs) -> Result<(), String> {
         omega: args.omega,
         t_burn: args.t_burn,
     };
-    let given = args.a0.is_some() || !args.a.is_empty() || !args.b.is_empty();
-    let motor = match &args.curve {
-        Some(path) => Some(Motor::Table(curves::load(path)?)),
-        None if given || args.omega.is_some() => Some(Motor::Series(series.clone())),
-        None => None,
-    };
-    let v = &args.vehicle;
-    let resolved = vehicle::from_args(fmu, v.vehicle.as_deref(), &v.overrides(), motor)?;
-    resolved.notes.iter().for_each(|n| println!("{n}"));
-    let vehicle = resolved.vehicle;
+    let motor = simulate::motor(args.curve.as_deref(), &series)?;
+    let resolved = resolve(fmu, &args.vehicle, motor, to_stdout)?;
     let (flight, setup) = simulate::flight_of(fmu, &resolved, &series, args.t_burn)?;
-    flight.notes.iter().for_each(|note| println!("{note}"));
+    flight.notes.iter().for_each(|n| to_stdout(n));
     let names: Vec<String> = resolved.recovery.iter().map(|r| r.name.clone()).collect();
     let (summary, landing) = simulate::fly(fmu, &setup, &names)?;
-    print!("{}", simulate::report(&flight, &vehicle, &summary));
+    print!("{}", simulate::report(&flight, &resolved.vehicle, &summary));
     if let Some(l) = &landing {
         print!("{}", simulate::landing_report(l));
     }
-    if let Some(p) = &args.json {
-        let mut j = simulate::json(&flight, &vehicle, &summary);
-        if let Some(map) = j.as_object_mut() {
-            map.extend(simulate::landing_json(landing.as_ref()));
-        }
+    if let Some(p) = &args.output.json {
+        let j = simulate::json(&flight, &resolved.vehicle, &summary, landing.as_ref());
         write_json(p, &j)?;
     }
-    if let Some(dir) = &args.out {
-        // With recovery devices the trajectory goes on to the landing.
-        let to_ground = simulate::has_recovery(&setup);
-        let mut flyer = apogee::flight::Flyer::new(fmu, &setup).map_err(|e| e.to_string())?;
-        let samples = flyer
-            .trajectory(&[], &[], args.dt, to_ground)
-            .map_err(|e| e.to_string())?;
+    if let Some(dir) = args.output.dir() {
+        let samples = simulate::trajectory(fmu, &setup, args.dt)?;
         simulate::write_outputs(&flight, &samples, dir)?;
     }
     Ok(())
@@ -211,12 +154,9 @@ fn fit(fmu: &Fmu, args: &FitArgs) -> Result<(), String> {
 }
 
 fn dispersion(fmu: &Arc<Fmu>, args: DispersionArgs) -> Result<(), String> {
-    let cores = || std::thread::available_parallelism().map_or(1, |n| n.get());
-    let v = &args.vehicle;
-    let resolved = vehicle::from_args(fmu, v.vehicle.as_deref(), &v.overrides(), None)?;
-    resolved.notes.iter().for_each(|n| println!("{n}"));
+    let resolved = resolve(fmu, &args.vehicle, None, to_stdout)?;
     let (flight, base) = simulate::flight_of(fmu, &resolved, &SeriesRequest::default(), None)?;
-    flight.notes.iter().for_each(|note| println!("{note}"));
+    flight.notes.iter().for_each(|n| to_stdout(n));
     let plan = dispersion::Plan {
         base,
         sigma: args.sigma,
@@ -227,26 +167,12 @@ fn dispersion(fmu: &Arc<Fmu>, args: DispersionArgs) -> Result<(), String> {
         resume: args.resume,
         site: resolved.site,
     };
-    let out = if args.no_out {
-        dispersion::Files {
-            csv: None,
-            json: args.json,
-            plots: None,
-        }
-    } else {
-        dispersion::Files {
-            csv: Some(args.csv.unwrap_or_else(|| args.out.join("dispersion.csv"))),
-            json: Some(
-                args.json
-                    .unwrap_or_else(|| args.out.join("dispersion.json")),
-            ),
-            plots: Some(args.out),
-        }
-    };
-    let quiet = args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let json = args.output.json.clone();
+    let files = dispersion::Files::new(args.output.dir(), args.csv, json);
+    let quiet = args.progress.quiet();
     dispersion::stop_on_ctrl_c()?;
-    let workers = args.workers.unwrap_or_else(cores);
-    match dispersion::campaign(fmu, &plan, workers, quiet, &out, &dispersion::STOP)? {
+    let workers = args.workers.unwrap_or_else(default_workers);
+    match dispersion::campaign(fmu, &plan, workers, quiet, &files, &dispersion::STOP)? {
         dispersion::Ended::Done(summary) => print!("{summary}"),
         dispersion::Ended::Interrupted {
             written,
@@ -260,7 +186,7 @@ fn dispersion(fmu: &Arc<Fmu>, args: DispersionArgs) -> Result<(), String> {
                      command with --resume:\n  {}",
                     csv.display(),
                     total - written,
-                    resume_command()
+                    dispersion::resume_command(std::env::args())
                 ),
                 None => eprintln!(
                     "interrupted: {written} of {total} samples flown, nothing written \
@@ -271,21 +197,4 @@ fn dispersion(fmu: &Arc<Fmu>, args: DispersionArgs) -> Result<(), String> {
         }
     }
     Ok(())
-}
-
-/// This command line with `--resume` (shell-quoted where needed).
-fn resume_command() -> String {
-    let quote = |a: String| {
-        let plain = |c: char| c.is_ascii_alphanumeric() || "-_./=,:+@%".contains(c);
-        if !a.is_empty() && a.chars().all(plain) {
-            a
-        } else {
-            format!("'{}'", a.replace('\'', "'\\''"))
-        }
-    };
-    let mut words: Vec<String> = std::env::args().map(quote).collect();
-    if !words.iter().any(|w| w == "--resume") {
-        words.push("--resume".into());
-    }
-    words.join(" ")
 }

@@ -13,6 +13,7 @@ use crate::impulse;
 use crate::output::{self, create_dir, curves_csv, trajectories_csv, with_cutoff};
 use crate::plot::{self, Run, Series};
 use crate::variables::Value;
+use crate::vehicle::Motor;
 
 /// A curve ready to fly: its FMU set-up and what to report and plot about it.
 #[derive(Clone, Debug)]
@@ -227,11 +228,16 @@ pub fn report(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> String {
     out
 }
 
-/// The flight summary as `--json` writes it.
-pub fn json(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> serde_json::Value {
+/// The flight summary as `--json` writes it, with the landing's fields.
+pub fn json(
+    flight: &Flight,
+    vehicle: &Vehicle,
+    s: &FlightSummary,
+    landing: Option<&Landing>,
+) -> serde_json::Value {
     let (impulse, negative) = flight.impulse;
     let impact = (s.end == End::Impact).then_some(s.t_end_s);
-    serde_json::json!({
+    let mut j = serde_json::json!({
         "curve": flight.label,
         "t_burn_s": flight.t_burn,
         "impulse_ns": impulse,
@@ -249,7 +255,11 @@ pub fn json(flight: &Flight, vehicle: &Vehicle, s: &FlightSummary) -> serde_json
         "mach_max": s.mach_max,
         "g_load_max": s.g_load_max,
         "v_rail_ms": s.v_rail_ms,
-    })
+    });
+    if let Some(map) = j.as_object_mut() {
+        map.extend(landing_json(landing));
+    }
+    j
 }
 
 /// A recovery device's deployment.
@@ -435,6 +445,26 @@ pub fn landing_json(landing: Option<&Landing>) -> serde_json::Map<String, serde_
     }
 }
 
+/// The trajectory for the CSV and plots, sampled every `dt`: to the landing with recovery
+/// devices, else to the apogee.
+pub fn trajectory(fmu: &Fmu, setup: &[(String, Value)], dt: f64) -> Result<Vec<Sample>, String> {
+    let mut flyer = Flyer::new(fmu, setup).map_err(|e| e.to_string())?;
+    flyer
+        .trajectory(&[], &[], dt, has_recovery(setup))
+        .map_err(|e| e.to_string())
+}
+
+/// The motor `simulate` is asked to fly: the curve file, else a Fourier series where any
+/// coefficient or omega is given, else none (the vehicle's own, or the neutral curve).
+pub fn motor(curve: Option<&Path>, series: &SeriesRequest) -> Result<Option<Motor>, String> {
+    let given = series.a0.is_some() || !series.a.is_empty() || !series.b.is_empty();
+    Ok(match curve {
+        Some(path) => Some(Motor::Table(curves::load(path)?)),
+        None if given || series.omega.is_some() => Some(Motor::Series(series.clone())),
+        None => None,
+    })
+}
+
 /// The same files as optimize --out, for one curve: thrust_curves.{csv,svg} (a resampled
 /// table's file curve, then the flown one) and trajectories.{csv,svg}.
 pub fn write_outputs(flight: &Flight, samples: &[Sample], dir: &Path) -> Result<(), String> {
@@ -481,7 +511,6 @@ pub fn flight_of(
     series: &SeriesRequest,
     t_burn: Option<f64>,
 ) -> Result<(Flight, Vec<(String, Value)>), String> {
-    use crate::vehicle::Motor;
     let vehicle = resolved.vehicle;
     let mut flight = match &resolved.motor {
         Some(Motor::Table(c)) => table_flight(c.clone(), t_burn, &vehicle, fmu.sizes())?,
@@ -714,7 +743,7 @@ mod tests {
             text.contains(&format!("{neg:.3} N s not delivered")),
             "{text}"
         );
-        let j = json(&f, &VEHICLE, &summary(9000.0, 10.0));
+        let j = json(&f, &VEHICLE, &summary(9000.0, 10.0), None);
         assert_eq!(j["negative_impulse_ns"], neg);
         assert_eq!(j["impulse_ns"], pos);
         assert_eq!(j["fuel_impulse_ns"], 20_000.0);

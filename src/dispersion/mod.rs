@@ -34,7 +34,7 @@ mod results;
 mod samples;
 mod stream;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
@@ -47,6 +47,7 @@ pub use results::{csv, csv_header, csv_row, json, plots, report, Report, Run, Ta
 pub use samples::{
     draw, from_csv, nominal, parse_sigma, parse_uniform, Dispersed, Draws, Samples, Source, Spread,
 };
+pub use stream::resume_command;
 
 /// What a campaign flies: the base set-up (vehicle file, `--set`), and either draws of the
 /// dispersed parameters or the rows of a CSV.
@@ -71,6 +72,25 @@ pub struct Files {
     pub json: Option<PathBuf>,
     /// The folder of the plots and, with a site, the maps.
     pub plots: Option<PathBuf>,
+}
+
+impl Files {
+    /// The files of a campaign writing to the folder `dir`: the CSV and the JSON there unless
+    /// given elsewhere, the plots and maps; with no folder (`--no-out`) only a JSON given.
+    pub fn new(dir: Option<&Path>, csv: Option<PathBuf>, json: Option<PathBuf>) -> Self {
+        match dir {
+            None => Self {
+                csv: None,
+                json,
+                plots: None,
+            },
+            Some(dir) => Self {
+                csv: Some(csv.unwrap_or_else(|| dir.join("dispersion.csv"))),
+                json: Some(json.unwrap_or_else(|| dir.join("dispersion.json"))),
+                plots: Some(dir.to_path_buf()),
+            },
+        }
+    }
 }
 
 /// How a campaign ended.

@@ -221,6 +221,24 @@ pub fn read_prefix(
     }
 }
 
+/// The command line `words` (this process's, `std::env::args`) with `--resume`, shell-quoted
+/// where needed: what the message of an interrupted campaign tells the user to run.
+pub fn resume_command(words: impl IntoIterator<Item = String>) -> String {
+    let quote = |a: String| {
+        let plain = |c: char| c.is_ascii_alphanumeric() || "-_./=,:+@%".contains(c);
+        if !a.is_empty() && a.chars().all(plain) {
+            a
+        } else {
+            format!("'{}'", a.replace('\'', "'\\''"))
+        }
+    };
+    let mut words: Vec<String> = words.into_iter().map(quote).collect();
+    if !words.iter().any(|w| w == "--resume") {
+        words.push("--resume".into());
+    }
+    words.join(" ")
+}
+
 /// The fields of a CSV line (without its newline), each as `output::csv_field` wrote it:
 /// plain, or in quotes with a quote doubled. None if a quoted field is not closed, or is
 /// followed by anything but a comma.
@@ -302,6 +320,21 @@ mod tests {
             values,
             result,
         }
+    }
+
+    #[test]
+    fn the_resume_command_is_quoted_for_the_shell() {
+        let words = |w: &[&str]| w.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        assert_eq!(
+            resume_command(words(&["apogee", "dispersion", "--sigma", "CD=0.01"])),
+            "apogee dispersion --sigma CD=0.01 --resume"
+        );
+        assert_eq!(
+            resume_command(words(&["apogee", "--out", "my dir", "--set", "x=it's", ""])),
+            "apogee --out 'my dir' --set 'x=it'\\''s' '' --resume"
+        );
+        let again = words(&["apogee", "--resume", "--seed", "2"]);
+        assert_eq!(resume_command(again), "apogee --resume --seed 2");
     }
 
     #[test]
