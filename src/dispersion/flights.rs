@@ -22,7 +22,7 @@ pub fn flyer(fmu: &Fmu, base: &[(String, Value)]) -> Result<Flyer, String> {
     let mut setup = base.to_vec();
     // The flight goes to the ground, and ends there.
     setup.push(("end_at_apogee".into(), Value::Boolean(false)));
-    if fmu.variables().get("after_impact").is_ok() {
+    if fmu.has(&["after_impact"]) {
         setup.push(("after_impact".into(), Value::item("end")));
     }
     Flyer::resetting(fmu, &setup).map_err(|e| e.to_string())
