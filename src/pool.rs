@@ -9,10 +9,10 @@
 //! may be left in any state); the others go on, and once none is left every job still
 //! owed is answered with an error. No panic crosses to the caller's thread.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, VecDeque};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::mpsc::{channel, Receiver, Sender};
-use std::sync::{Arc, Mutex};
+use std::sync::mpsc::{channel, Receiver};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard, PoisonError};
 use std::thread::JoinHandle;
 
 use crate::flight::{End, FlightSummary, Flyer, FLIGHT_LIMIT_S};
@@ -22,10 +22,46 @@ use crate::variables::Value;
 /// A job's answer, or why the worker could not give it (it panicked, or none is left).
 pub type Answer<A> = Result<A, String>;
 
+/// The jobs not yet taken by a worker, each with its number. An idle worker waits on the
+/// condition variable, not on the lock, so that a job wakes one worker and no other.
+struct Queue<J> {
+    jobs: Mutex<Jobs<J>>,
+    given: Condvar,
+}
+
+struct Jobs<J> {
+    waiting: VecDeque<(u64, J)>,
+    /// Set when the pool is dropped: the workers end, and the jobs waiting are dropped.
+    closed: bool,
+}
+
+impl<J> Queue<J> {
+    /// The lock; a poisoned one still holds the queue (no panic happens while it is held).
+    fn lock(&self) -> MutexGuard<'_, Jobs<J>> {
+        self.jobs.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
+    /// The next job, waiting for one; None once the pool is dropped.
+    fn next(&self) -> Option<(u64, J)> {
+        let mut jobs = self.lock();
+        loop {
+            if jobs.closed {
+                return None;
+            }
+            if let Some(job) = jobs.waiting.pop_front() {
+                return Some(job);
+            }
+            jobs = self
+                .given
+                .wait(jobs)
+                .unwrap_or_else(PoisonError::into_inner);
+        }
+    }
+}
+
 /// Worker threads answering jobs `J` with `A`, in the jobs' order.
 pub struct Workers<J, A> {
-    /// None once the pool is dropped: the workers' loops end.
-    jobs: Option<Sender<(u64, J)>>,
+    queue: Arc<Queue<J>>,
     answers: Receiver<(u64, Answer<A>)>,
     /// Answers that came before an earlier job's.
     early: BTreeMap<u64, Answer<A>>,
@@ -50,8 +86,13 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
         F: Fn(&mut W, J) -> A + Send + Sync + 'static,
     {
         let (make, work) = (Arc::new(make), Arc::new(work));
-        let (job_tx, job_rx) = channel::<(u64, J)>();
-        let queue = Arc::new(Mutex::new(job_rx));
+        let queue = Arc::new(Queue {
+            jobs: Mutex::new(Jobs {
+                waiting: VecDeque::new(),
+                closed: false,
+            }),
+            given: Condvar::new(),
+        });
         let (answer_tx, answers) = channel();
         let (ready_tx, ready) = channel::<Result<(), String>>();
         let mut handles = Vec::new();
@@ -72,14 +113,7 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
                     }
                 };
                 drop(ready_tx);
-                loop {
-                    // recv blocks holding the lock: the other idle workers wait for the
-                    // job after this one. A poisoned lock (no panic happens while it is
-                    // held) still holds the queue.
-                    let next = queue.lock().unwrap_or_else(|p| p.into_inner()).recv();
-                    let Ok((i, job)) = next else {
-                        return; // the pool is dropped
-                    };
+                while let Some((i, job)) = queue.next() {
                     match catch_unwind(AssertUnwindSafe(|| work(&mut state, job))) {
                         Ok(answer) => {
                             if answer_tx.send((i, Ok(answer))).is_err() {
@@ -96,7 +130,7 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
         }
         drop(ready_tx);
         let pool = Self {
-            jobs: Some(job_tx),
+            queue,
             answers,
             early: BTreeMap::new(),
             given: 0,
@@ -117,10 +151,8 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
     pub fn give(&mut self, job: J) {
         let i = self.given;
         self.given += 1;
-        let sent = self.jobs.as_ref().is_some_and(|s| s.send((i, job)).is_ok());
-        if !sent {
-            self.early.insert(i, Err(NO_WORKER.into()));
-        }
+        self.queue.lock().waiting.push_back((i, job));
+        self.queue.given.notify_one();
     }
 
     /// Jobs given whose answers are not taken yet.
@@ -172,7 +204,8 @@ fn panicked(doing: &str, payload: Box<dyn std::any::Any + Send>) -> String {
 
 impl<J, A> Drop for Workers<J, A> {
     fn drop(&mut self) {
-        self.jobs = None; // closes the queue: the workers' loops end
+        self.queue.lock().closed = true;
+        self.queue.given.notify_all();
         for h in self.handles.drain(..) {
             let _ = h.join();
         }
