@@ -15,13 +15,18 @@ use crate::fmu::{call, failed, Error, Fmu, Result};
 use crate::fmu_log;
 use crate::variables::{Typed, Value, Variables};
 
+mod outputs;
+
+use outputs::{Reads, SampleOutputs, SummaryOutputs};
+
 /// Longest flight the host asks for, s; the FMU ends a flight at its apogee or at ground
-/// impact long before. A climb to the apogee takes a minute or two, but a descent under a
-/// canopy takes far longer: a main parachute comes down at 5 to 7 m/s, so a flight from
-/// 60 km or more outlasts 1e4 s (the limit the optimizer had). 1e5 s (28 hours) covers the
-/// descent from any apogee this model reaches, and costs nothing: a flight is one doStep
-/// to its end. Only a flight that never ends (a vehicle left at rest by `after_impact =
-/// rest`) reaches it.
+/// impact long before. A climb to the apogee takes a minute or two; a descent under a canopy
+/// takes far longer. Its rate grows as the air thins (as 1 / sqrt(rho)), so from any height
+/// it lasts at most about 2 H / v0 (H = 7 km, the air's scale height; v0 the rate at the
+/// ground): 40 minutes at a main parachute's 6 m/s, but 4 hours at the 1 m/s of a large
+/// canopy on a light vehicle, beyond the 1e4 s the optimizer had. 1e5 s (28 hours) cuts
+/// short no descent, and costs nothing: a flight is one doStep to its end. Only a flight
+/// that never ends (a vehicle left at rest by `after_impact = rest`) reaches it.
 pub const FLIGHT_LIMIT_S: f64 = 1.0e5;
 
 /// How a flight ended. A flight the FMU refused (a value out of range, a failed step)
@@ -120,177 +125,6 @@ pub enum Start {
     /// parameter can vary (`m0`, `gamma0`, `rail_length` are fixed after initialization),
     /// for a few microseconds a flight.
     Reset,
-}
-
-/// Where one output's value lands in the flight's one fmi2GetReal: resolved from its name
-/// when the flyer is made.
-#[derive(Clone, Copy, Debug)]
-struct Slot(usize);
-
-impl Slot {
-    fn of(self, read: &[f64]) -> f64 {
-        read[self.0]
-    }
-}
-
-/// The value references one fmi2GetReal reads, gathered output by output.
-#[derive(Default)]
-struct Reads(Vec<u32>);
-
-impl Reads {
-    fn slot(&mut self, fmu: &Fmu, name: &str) -> Result<Slot> {
-        self.0.push(fmu.vr(name)?);
-        Ok(Slot(self.0.len() - 1))
-    }
-
-    /// Slots for all of `names`, or an error naming the first the FMU lacks.
-    fn all<const N: usize>(&mut self, fmu: &Fmu, names: [&str; N]) -> Result<[Slot; N]> {
-        let mut slots = [Slot(0); N];
-        for (slot, name) in slots.iter_mut().zip(names) {
-            *slot = self.slot(fmu, name)?;
-        }
-        Ok(slots)
-    }
-
-    /// Slots for all of `names` if the FMU has them all.
-    fn all_if_declared<const N: usize>(
-        &mut self,
-        fmu: &Fmu,
-        names: [&str; N],
-    ) -> Option<[Slot; N]> {
-        fmu.has(&names).then(|| self.all(fmu, names).ok()).flatten()
-    }
-
-    fn optional(&mut self, fmu: &Fmu, name: &str) -> Option<Slot> {
-        self.all_if_declared(fmu, [name]).map(|[s]| s)
-    }
-}
-
-/// The outputs of a [`FlightSummary`].
-struct SummaryOutputs {
-    h_max: Slot,
-    t_apogee: Slot,
-    fuel_used: Slot,
-    negative_impulse: Slot,
-    r: Slot,
-    q_max: Option<Slot>,
-    mach_max: Option<Slot>,
-    g_load_max: Option<Slot>,
-    v_rail: Option<Slot>,
-    touchdown: Option<TouchdownOutputs>,
-}
-
-struct TouchdownOutputs {
-    east: Slot,
-    north: Slot,
-    v_impact: Slot,
-    t_impact: Slot,
-    apogee_east: Slot,
-    apogee_north: Slot,
-}
-
-impl SummaryOutputs {
-    /// The summary's outputs; the touchdown's only for a flight to the ground.
-    fn resolve(fmu: &Fmu, reads: &mut Reads, to_ground: bool) -> Result<Self> {
-        let [h_max, t_apogee, fuel_used, negative_impulse, r] = reads.all(
-            fmu,
-            ["h_max", "t_apogee", "fuel_used", "negative_impulse", "r"],
-        )?;
-        let touchdown = to_ground
-            .then(|| reads.all_if_declared(fmu, TOUCHDOWN))
-            .flatten()
-            .map(
-                |[east, north, v_impact, t_impact, apogee_east, apogee_north]| TouchdownOutputs {
-                    east,
-                    north,
-                    v_impact,
-                    t_impact,
-                    apogee_east,
-                    apogee_north,
-                },
-            );
-        Ok(Self {
-            h_max,
-            t_apogee,
-            fuel_used,
-            negative_impulse,
-            r,
-            q_max: reads.optional(fmu, "q_max"),
-            mach_max: reads.optional(fmu, "mach_max"),
-            g_load_max: reads.optional(fmu, "g_load_max"),
-            v_rail: reads.optional(fmu, "v_rail"),
-            touchdown,
-        })
-    }
-
-    fn summary(&self, read: &[f64], end: End, t_end_s: f64) -> FlightSummary {
-        let optional = |s: Option<Slot>| s.map(|s| s.of(read));
-        let touchdown = self.touchdown.as_ref().map(|t| Touchdown {
-            east_m: t.east.of(read),
-            north_m: t.north.of(read),
-            v_impact_ms: t.v_impact.of(read),
-            t_impact_s: t.t_impact.of(read),
-            apogee_east_m: t.apogee_east.of(read),
-            apogee_north_m: t.apogee_north.of(read),
-        });
-        FlightSummary {
-            end,
-            t_end_s,
-            apogee_m: self.h_max.of(read),
-            t_apogee_s: self.t_apogee.of(read),
-            fuel_used_kg: self.fuel_used.of(read),
-            negative_impulse_ns: self.negative_impulse.of(read),
-            r_end_m: self.r.of(read),
-            q_max_pa: optional(self.q_max),
-            mach_max: optional(self.mach_max),
-            g_load_max: optional(self.g_load_max),
-            v_rail_ms: optional(self.v_rail),
-            // t_impact is 0 before ground contact.
-            touchdown: touchdown.filter(|t| t.t_impact_s > 0.0),
-        }
-    }
-}
-
-/// The outputs of a [`Sample`].
-struct SampleOutputs {
-    reads: Reads,
-    h: Slot,
-    r: Slot,
-    v: Slot,
-    vz: Slot,
-    m: Slot,
-    f: Slot,
-    d: Slot,
-}
-
-impl SampleOutputs {
-    fn resolve(fmu: &Fmu) -> Result<Self> {
-        let mut reads = Reads::default();
-        let [h, r, v, vz, m, f, d] = reads.all(fmu, ["h", "r", "V", "vz", "m", "F", "D"])?;
-        Ok(Self {
-            reads,
-            h,
-            r,
-            v,
-            vz,
-            m,
-            f,
-            d,
-        })
-    }
-
-    fn sample(&self, t: f64, read: &[f64]) -> Sample {
-        Sample {
-            t,
-            h: self.h.of(read),
-            r: self.r.of(read),
-            v: self.v.of(read),
-            vz: self.vz.of(read),
-            m: self.m.of(read),
-            f: self.f.of(read),
-            d: self.d.of(read),
-        }
-    }
 }
 
 /// One entry of a set-up, resolved once: the value reference and the value its set call
@@ -525,11 +359,11 @@ impl Flyer {
     ) -> Result<(FlightSummary, Vec<f64>)> {
         self.begin(vrs, values)?;
         let (end, t_end) = self.fly_to_the_end(values)?;
-        let summary_len = self.reads.0.len();
+        let summary_len = self.reads.vrs().len();
         let read: Cow<[u32]> = if also.is_empty() {
-            self.reads.0.as_slice().into()
+            self.reads.vrs().into()
         } else {
-            [self.reads.0.as_slice(), also].concat().into()
+            [self.reads.vrs(), also].concat().into()
         };
         let mut out = vec![0.0; read.len()];
         call(
@@ -613,11 +447,11 @@ impl Flyer {
 
     fn sample(&mut self, t: f64) -> Result<Sample> {
         let outputs = &self.samples;
-        let mut read = vec![0.0; outputs.reads.0.len()];
+        let mut read = vec![0.0; outputs.vrs().len()];
         call(
             &self.name,
             || "fmi2GetReal".into(),
-            self.instance.get_real(&outputs.reads.0, &mut read),
+            self.instance.get_real(outputs.vrs(), &mut read),
         )?;
         Ok(outputs.sample(t, &read))
     }
