@@ -18,6 +18,7 @@
 //!   their zones: mean point, 1/2/3 sigma ellipses, R50/R90/R95.
 
 //!
+//! - `outcome`: what a flown sample gives, and the CSV's columns of it;
 //! - `samples`: the dispersed parameters and the draws, or the rows of a CSV;
 //! - `flights`: the flights, on every core;
 //! - `landing`: the zone of a cloud of (east, north) points;
@@ -28,24 +29,25 @@
 mod flights;
 pub mod landing;
 pub mod maps;
+mod outcome;
 mod results;
 mod samples;
 mod stream;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
 use crate::fmu::Fmu;
 use crate::variables::Value;
 
-pub use flights::{fly_in_order, Flown, ImpactFlyer, Outcome};
-pub use results::{
-    csv, csv_header, csv_row, json, plots, report, Report, Run, Tally, RESULT_COLUMNS,
-};
+pub use flights::fly_in_order;
+pub use outcome::{Flown, Outcome, RESULT_COLUMNS};
+pub use results::{csv, csv_header, csv_row, json, plots, report, Report, Run, Tally};
 pub use samples::{
     draw, from_csv, nominal, parse_sigma, parse_uniform, Dispersed, Draws, Samples, Source, Spread,
 };
+pub use stream::resume_command;
 
 /// What a campaign flies: the base set-up (vehicle file, `--set`), and either draws of the
 /// dispersed parameters or the rows of a CSV.
@@ -70,6 +72,25 @@ pub struct Files {
     pub json: Option<PathBuf>,
     /// The folder of the plots and, with a site, the maps.
     pub plots: Option<PathBuf>,
+}
+
+impl Files {
+    /// The files of a campaign writing to the folder `dir`: the CSV and the JSON there unless
+    /// given elsewhere, the plots and maps; with no folder (`--no-out`) only a JSON given.
+    pub fn new(dir: Option<&Path>, csv: Option<PathBuf>, json: Option<PathBuf>) -> Self {
+        match dir {
+            None => Self {
+                csv: None,
+                json,
+                plots: None,
+            },
+            Some(dir) => Self {
+                csv: Some(csv.unwrap_or_else(|| dir.join("dispersion.csv"))),
+                json: Some(json.unwrap_or_else(|| dir.join("dispersion.json"))),
+                plots: Some(dir.to_path_buf()),
+            },
+        }
+    }
 }
 
 /// How a campaign ended.
@@ -112,7 +133,7 @@ pub fn campaign(
     workers: usize,
     quiet: bool,
     files: &Files,
-    stop: &AtomicBool,
+    stop: &'static AtomicBool,
 ) -> Result<Ended, String> {
     let mut dispersed = Vec::new();
     for arg in &plan.sigma {
@@ -147,8 +168,8 @@ pub fn campaign(
             (Source::Drawn { names, draws, n }, Some(plan.seed))
         }
     };
-    let nominal_flight = ImpactFlyer::new(fmu, &plan.base, &[])?
-        .fly(&[])
+    let nominal_flight = flights::flyer(fmu, &plan.base)
+        .and_then(|mut flyer| flights::fly(&mut flyer, &[], &[]))
         .map_err(|e| format!("the nominal vehicle does not fly: {e}"))?;
     for dir in [
         files.csv.as_deref().and_then(|p| p.parent()),
@@ -271,7 +292,8 @@ fn same_flight(
     path: &std::path::Path,
 ) -> Result<(), String> {
     let (sample, values) = source.row(i);
-    let result = ImpactFlyer::new(fmu, base, source.names())?.fly(&values);
+    let vrs = fmu.vrs(source.names()).map_err(|e| e.to_string())?;
+    let result = flights::fly(&mut flights::flyer(fmu, base)?, &vrs, &values);
     let mut again = String::new();
     csv_row(
         &Flown {
