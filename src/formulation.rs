@@ -4,6 +4,7 @@
 //! linear constraints; the SQP does the rest.
 
 use crate::curves::{self, flyable, Fit, FourierSeries, STEP_WIDTH};
+use crate::random::Rng;
 use crate::sqp::Constraints;
 use crate::variables::{Value, Variables};
 
@@ -114,10 +115,6 @@ fn diagonal(n: usize, scale: f64) -> Vec<Vec<f64>> {
 
 /// Points of the grid that represents a Fourier curve as breakpoints.
 pub const FOURIER_BREAKPOINTS: usize = 1001;
-
-/// The multi-start points' generator (the crate's one, `random.rs`; named here too for the
-/// tests of `qp.rs`, which take it from this module).
-pub use crate::random::Rng;
 
 // The paper's Fourier series -------------------------------------------------------------------
 

@@ -674,7 +674,7 @@ pub fn violation(qp: &Qp, x: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::formulation::Rng;
+    use crate::random::Rng;
 
     /// An owned problem, for the tests.
     struct Owned {
