@@ -261,6 +261,20 @@ pub fn specific_force(mode: &Mode, f: &Forces, m: f64) -> f64 {
     }
 }
 
+/// How fast the velocity relaxes under drag, 1/s: for a drag D along -(v - w) growing as
+/// |v - w|^2, the largest magnitude among the eigenvalues of d(dv/dt)/dv, 2 D / (m |v - w|)
+/// (along the air-relative velocity; D / (m |v - w|) across it). Under a canopy it is large,
+/// 2 g / v_t at the terminal speed v_t (3.2/s under the recovery example's main), and it is
+/// what an explicit method's step must stay inside. Zero at rest in the air.
+#[inline]
+pub fn drag_relaxation_rate(f: &Forces, m: f64) -> f64 {
+    if f.airspeed > 0.0 {
+        2.0 * f.drag / (m * f.airspeed)
+    } else {
+        0.0
+    }
+}
+
 /// Net acceleration along the launch direction while the vehicle rests on the pad; lift-off
 /// when it becomes positive.
 #[inline]

@@ -426,6 +426,12 @@ impl Flight {
         fresh.map(|k| self.cd_segment = k).is_some()
     }
 
+    /// A recovery device has deployed: the flight is under a canopy, its steps held inside
+    /// DOPRI5's stability interval.
+    pub(crate) fn under_canopy(&self, p: &Params) -> bool {
+        p.chute_n > 0 && self.chutes.count() > 0
+    }
+
     pub(crate) fn lift_off(&mut self, p: &Params) {
         self.phase = if p.rail_length > 0.0 {
             Phase::Rail
@@ -519,6 +525,7 @@ impl Flight {
                 k1_valid = false;
             }
             let mode = self.mode_with(p, &setup);
+            let canopy = self.under_canopy(p);
             if mode.phase == Phase::Pad && !mode.thrust_on {
                 // Resting on the pad with the motor off, nothing changes (every derivative
                 // is zero): jump, rather than walk a long wait in steps of MAX_STEP, to the
@@ -576,7 +583,22 @@ impl Flight {
                 self.stats.rhs_evaluations += 1;
             }
             let t_limit = self.time_limit(p, t_end);
-            let h_wanted = self.h_next.min(MAX_STEP);
+            let mut h_wanted = self.h_next.min(MAX_STEP);
+            if canopy {
+                // Under a canopy the velocity relaxes to the terminal one at the rate
+                // `dynamics::drag_relaxation_rate`, and a step beyond DOPRI5's real
+                // stability interval over it grows that mode until the error estimate rejects
+                // the step: the controller, which only sees the error, pushed the steps
+                // under the recovery example's main past the interval's 1.02 s and had one in
+                // a dozen rejected. Held inside the interval, the steps stay where they are
+                // stable: from the main's deployment to the ground 763 -> 744 RHS, 8.9 -> 5.7
+                // rejected steps (`examples/landing_cost.rs`, 100 samples).
+                let f = k1_forces.expect("k1 is evaluated before any step");
+                let rate = dynamics::drag_relaxation_rate(&f, self.y[M]);
+                if rate > 0.0 {
+                    h_wanted = h_wanted.min(STABLE_FRACTION * integrator::REAL_STABILITY / rate);
+                }
+            }
             let to_limit = h_wanted >= t_limit - self.t;
             let h = if to_limit { t_limit - self.t } else { h_wanted };
             // A step too short to move the time (h = 0 from `initial_step` when the
@@ -1320,6 +1342,12 @@ impl Flight {
         }
     }
 }
+
+/// The fraction of DOPRI5's real stability interval a step under a canopy may take
+/// (`Flight::advance_logged`): |R| = 0.65 per step there for the relaxing mode, a margin for
+/// a rate estimated at the step's start. 0.907 and 0.968 of it took 745 and 746 RHS from the
+/// recovery example's main to the ground, 0.93 took 744.
+const STABLE_FRACTION: f64 = 0.93;
 
 /// Words of the sensitivities in [`Flight::to_words`]: S, dh_max/dp, dq_max/dp and
 /// dg_load_max/dp.

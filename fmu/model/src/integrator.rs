@@ -74,6 +74,11 @@ pub const ERROR_WEIGHTS: [f64; STAGES] = [E1, 0.0, E3, E4, E5, E6, E7];
 /// The continuous extension's last coefficient's weights per stage (see [`Step::at`]).
 pub const DENSE_WEIGHTS: [f64; STAGES] = [D1, 0.0, D3, D4, D5, D6, D7];
 
+/// Where DOPRI5's region of absolute stability meets the negative real axis: its stability
+/// function R(z) = sum over k <= 5 of z^k / k! + z^6 / 600 has |R(-3.3066)| = 1. A mode
+/// decaying at rate r is damped by a step h only while h r stays below this.
+pub const REAL_STABILITY: f64 = 3.3066;
+
 /// Error weights: |e_i| / (atol_i + rtol max(|y_i|, |y_new_i|)).
 #[derive(Clone, Copy, Debug)]
 pub struct Tolerance<const N: usize> {
