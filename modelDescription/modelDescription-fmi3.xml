@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Rocket3DOF" instantiationToken="{4449d9cf-56a6-fd78-12da-f8c6c6f5144a}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Rocket3DOF" instantiationToken="{109819a2-6188-aa75-95cd-2a8ba280d612}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Rocket3DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false"/>
   <UnitDefinitions>
@@ -175,6 +175,7 @@
     <Float64 name="chute_fill" valueReference="439" description="time from deployment to the full drag area of recovery device k (linear growth) (k = 1..4)" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0 0 0 0" min="0" max="1000">
       <Dimension start="4"/>
     </Float64>
+    <Float64 name="descent_tol_factor" valueReference="637" description="factor on the integrator&apos;s relative tolerance once a recovery device has deployed (the product at most 1e-2); 1: the same tolerance for the whole flight" causality="parameter" variability="tunable" initial="exact" start="100" min="1" max="1000000"/>
     <Float64 name="h" valueReference="277" description="height above the launch pad" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="r" valueReference="278" description="horizontal distance from the pad" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="V" valueReference="279" description="speed" causality="output" variability="continuous" initial="calculated" declaredType="m_per_s"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{23e4309f-85fe-7e80-429f-5386d17e4bbd}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="16">
+<fmiModelDescription fmiVersion="2.0" modelName="Rocket3DOF" guid="{7ed0a578-3e09-a5e7-22b7-f5b21611ec71}" description="3-DOF point-mass sounding rocket over a flat, non-rotating Earth with an ISA 1976 atmosphere; thrust from a Fourier series, a table or an input (Abdulkerim 2022)" version="0.1.0" generationTool="rocket3dof 0.1.0 (Rust, quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="16">
   <ModelExchange modelIdentifier="Rocket3DOF" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Rocket3DOF" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -1057,6 +1057,9 @@
     <ScalarVariable name="chute_fill[4]" valueReference="442" description="time from deployment to the full drag area of recovery device 4 (linear growth)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0" min="0" max="1000"/>
     </ScalarVariable>
+    <ScalarVariable name="descent_tol_factor" valueReference="637" description="factor on the integrator&apos;s relative tolerance once a recovery device has deployed (the product at most 1e-2); 1: the same tolerance for the whole flight" causality="parameter" variability="tunable" initial="exact">
+      <Real start="100" min="1" max="1000000"/>
+    </ScalarVariable>
     <ScalarVariable name="h" valueReference="277" description="height above the launch pad" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
@@ -1406,22 +1409,22 @@
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="der(downrange)" valueReference="394" description="time derivative of the state downrange" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="446"/>
+      <Real unit="m/s" derivative="447"/>
     </ScalarVariable>
     <ScalarVariable name="der(h)" valueReference="395" description="time derivative of the state h" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="320"/>
+      <Real unit="m/s" derivative="321"/>
     </ScalarVariable>
     <ScalarVariable name="der(vx)" valueReference="396" description="time derivative of the state vx" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="324"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(vz)" valueReference="397" description="time derivative of the state vz" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="325"/>
     </ScalarVariable>
+    <ScalarVariable name="der(vz)" valueReference="397" description="time derivative of the state vz" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="326"/>
+    </ScalarVariable>
     <ScalarVariable name="der(m)" valueReference="398" description="time derivative of the state m (propellant flow)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="kg/s" derivative="326"/>
+      <Real unit="kg/s" derivative="327"/>
     </ScalarVariable>
     <ScalarVariable name="der(negative_impulse)" valueReference="399" description="time derivative of the state negative_impulse" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" derivative="339"/>
+      <Real unit="N" derivative="340"/>
     </ScalarVariable>
     <ScalarVariable name="t_impact" valueReference="400" description="time of ground contact (0 before)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
@@ -1445,10 +1448,10 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(crossrange)" valueReference="448" description="time derivative of the state crossrange" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="447"/>
+      <Real unit="m/s" derivative="448"/>
     </ScalarVariable>
     <ScalarVariable name="der(vy)" valueReference="449" description="time derivative of the state vy" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="448"/>
+      <Real unit="m/s2" derivative="449"/>
     </ScalarVariable>
     <ScalarVariable name="t_deploy[1]" valueReference="450" description="deployment time of recovery device 1 (0 before)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
@@ -2014,7 +2017,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="320"/>
       <Unknown index="321"/>
       <Unknown index="322"/>
       <Unknown index="323"/>
@@ -2130,14 +2132,14 @@
       <Unknown index="433"/>
       <Unknown index="434"/>
       <Unknown index="435"/>
-      <Unknown index="442"/>
+      <Unknown index="436"/>
       <Unknown index="443"/>
       <Unknown index="444"/>
       <Unknown index="445"/>
       <Unknown index="446"/>
       <Unknown index="447"/>
       <Unknown index="448"/>
-      <Unknown index="451"/>
+      <Unknown index="449"/>
       <Unknown index="452"/>
       <Unknown index="453"/>
       <Unknown index="454"/>
@@ -2324,19 +2326,19 @@
       <Unknown index="635"/>
       <Unknown index="636"/>
       <Unknown index="637"/>
+      <Unknown index="638"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="436"/>
       <Unknown index="437"/>
       <Unknown index="438"/>
       <Unknown index="439"/>
       <Unknown index="440"/>
       <Unknown index="441"/>
-      <Unknown index="449"/>
+      <Unknown index="442"/>
       <Unknown index="450"/>
+      <Unknown index="451"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="320"/>
       <Unknown index="321"/>
       <Unknown index="322"/>
       <Unknown index="323"/>
@@ -2654,6 +2656,7 @@
       <Unknown index="635"/>
       <Unknown index="636"/>
       <Unknown index="637"/>
+      <Unknown index="638"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -7,12 +7,12 @@ under parachutes.
 
 Tolerances (issue 18): landing point within 0.5 m, ``t_impact`` within 0.01 s, ``v_impact``
 within 0.1 %. The reference is converged far below them (test_the_reference_is_converged);
-the FMU at its default rel_tol 1e-8 is within a millimetre (docs/verification.md has the
-measured numbers), so the tolerances leave room for the FMU's integration only, and
-test_the_tolerances_catch_model_errors shows that the plausible mistakes (canopies that
-replace each other, speed and direction interpolated instead of the components, no fill
-time, the turn of the wind the wrong way) move the landing point by more than 4 times the
-tolerance.
+the FMU at its defaults (rel_tol 1e-8, under the canopies 100 times that) is within 2.1 mm
+(docs/verification.md has the measured numbers), so the tolerances leave room for the FMU's
+integration only, and test_the_tolerances_catch_model_errors shows that the plausible
+mistakes (canopies that replace each other, speed and direction interpolated instead of the
+components, no fill time, the turn of the wind the wrong way) move the landing point by more
+than 4 times the tolerance.
 
 Flown: FMI 2.0 co-simulation (the FMU's own integrator, one doStep to the end, after_impact
 = rest), FMI 2.0 model exchange (fmpy's CVode at rtol 1e-10, the FMU's event indicators) on
@@ -415,14 +415,29 @@ def test_descent_rate_is_the_terminal_rate_at_the_pads_density(fmu_path):
 # ---------------------------------------------------------------------------------------------
 
 
-def test_the_landing_does_not_depend_on_the_communication_step(fmu_path):
+@pytest.mark.parametrize("descent_tol_factor, landing_m, t_impact_s", [
+    # One tolerance for the whole flight (rel_tol 1e-8): within a millimetre.
+    (1.0, 1e-3, 1e-6),
+    # The default: under the canopies at 100 times rel_tol (flight.rs `descent_rtol`), the
+    # discretisation the communication points cut moves the landing by millimetres (2.2 mm
+    # and 3.5e-6 s when written; the one doStep lands 0.3 mm from the reference).
+    (None, 5e-3, 1e-5),
+])
+def test_the_landing_does_not_depend_on_the_communication_step(fmu_path, descent_tol_factor,
+                                                               landing_m, t_impact_s):
     """0.5 s steps through the whole descent, then 10 s steps at rest: the same landing as
     one doStep, and with after_impact = rest the landing values stay, the speeds are 0."""
     name = "c_drogue_main_shear"
-    one = co_simulation(name, fmu_path)
+    start = dict(VEHICLES[name].start_values())
+    if descent_tol_factor is not None:
+        start["descent_tol_factor"] = descent_tol_factor
     t_end = stop_time(name)
     with RocketFMU(fmu_path) as model, model.instance() as inst:
-        inst.initialize(VEHICLES[name].start_values(), stop_time=t_end + 100.0)
+        inst.initialize(start, stop_time=t_end)
+        assert inst.step_to(t_end), inst.log_text()
+        one = inst.get_many(RESULTS)
+    with RocketFMU(fmu_path) as model, model.instance() as inst:
+        inst.initialize(start, stop_time=t_end + 100.0)
         t = 0.0
         while t < t_end:
             t = min(t + 0.5, t_end)
@@ -433,14 +448,40 @@ def test_the_landing_does_not_depend_on_the_communication_step(fmu_path):
         later = inst.get_many(RESULTS + ["V", "vx", "vz", "q", "mach", "D", "accel", "F", "h",
                                          "landed"])
     d = math.hypot(first["east"] - one["east"], first["north"] - one["north"])
-    print(f"0.5 s steps against one doStep: landing {d:.2e} m, "
-          f"t_impact {first['t_impact'] - one['t_impact']:+.2e} s")
-    assert d < 1e-3 and abs(first["t_impact"] - one["t_impact"]) < 1e-6
+    print(f"descent_tol_factor {descent_tol_factor}: 0.5 s steps against one doStep: landing "
+          f"{d:.2e} m, t_impact {first['t_impact'] - one['t_impact']:+.2e} s")
+    assert d < landing_m and abs(first["t_impact"] - one["t_impact"]) < t_impact_s
     for n in RESULTS:
         assert later[n] == first[n], n
     assert later["landed"] and later["h"] == 0.0
     for n in ("V", "vx", "vz", "q", "mach", "D", "accel", "F"):
         assert later[n] == 0.0, n
+
+
+# Under the canopies the FMU integrates at descent_tol_factor (default 100) times its
+# tolerance (fmu/model/src/flight.rs, `descent_rtol`; docs/benchmarks.md). What that costs the
+# landing, far inside the issue's 0.5 m: at most 2.1 mm from the reference over these
+# vehicles when written (FMI 3.0's 10 s communication steps included).
+DESCENT_LANDING_TOL_M = 1e-2
+
+
+@pytest.mark.parametrize("name", [n for n in ALL if ALL[n].chutes])
+def test_the_descent_tolerance_moves_the_landing_by_millimetres(name, fmu_path):
+    """The default descent tolerance against the reference and against the FMU's own flight
+    at one tolerance (descent_tol_factor = 1): the same landing to 1 cm, the same impact."""
+    fl = reference_flight(name)
+    loose = co_simulation(name, fmu_path)
+    with RocketFMU(fmu_path) as model, model.instance() as inst:
+        inst.initialize({**ALL[name].start_values(), "descent_tol_factor": 1.0},
+                        stop_time=stop_time(name))
+        assert inst.step_to(stop_time(name)), inst.log_text()
+        one = inst.get_many(RESULTS)
+    for what, other in (("the reference", fl.outputs()), ("one tolerance", one)):
+        d = math.hypot(loose["east"] - other["east"], loose["north"] - other["north"])
+        print(f"{name}: {d:.2e} m from {what}, t_impact {loose['t_impact'] - other['t_impact']:+.1e} s")
+        assert d < DESCENT_LANDING_TOL_M, (name, what)
+        assert abs(loose["t_impact"] - other["t_impact"]) < 1e-3, (name, what)
+        assert math.isclose(loose["v_impact"], other["v_impact"], rel_tol=1e-5), (name, what)
 
 
 def test_a_snapshot_between_the_drogue_and_the_main_flies_to_the_same_landing(fmu_path):

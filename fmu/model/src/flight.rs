@@ -426,8 +426,8 @@ impl Flight {
         fresh.map(|k| self.cd_segment = k).is_some()
     }
 
-    /// A recovery device has deployed: the flight is under a canopy, its steps held inside
-    /// DOPRI5's stability interval.
+    /// A recovery device has deployed: the flight is under a canopy, with the tolerance
+    /// [`descent_rtol`] and its steps held inside DOPRI5's stability interval.
     pub(crate) fn under_canopy(&self, p: &Params) -> bool {
         p.chute_n > 0 && self.chutes.count() > 0
     }
@@ -462,28 +462,9 @@ impl Flight {
         t_end: f64,
         log: &mut impl FnMut(Milestone),
     ) -> Result<Outcome, FlightError> {
-        // Absolute floors per component (m, m, m/s, m/s, kg, N s). The velocity floor is
-        // scaled by the launch speed: just after lift-off vx is V0 cos(gamma0) ~ 1.7e-7 m/s
-        // and its direction is still turning fast, so a 1e-10 m/s floor let the launch
-        // transient through with a 6 cm downrange error at 30 s (found against the scipy
-        // reference); scaled, it is below 1 mm.
-        //
-        // The relative part weighs position and velocity as vectors (by |r| and |v|), not per
-        // component: in a near-vertical flight vx stays ~1e-4 of V, and weighting it by its
-        // own size made the integrator resolve it to 1e-10 of itself for the whole flight.
-        //
-        // The crossrange pair (y, vy) joins the position and the velocity vectors; it is not
-        // counted in the norm's mean, so a flight in the launch plane takes the steps it
-        // took before the third dimension.
-        let v_scale = p.v0.clamp(1e-6, 1.0);
         let setup = Setup::of(p);
-        let (vtol, rtol8) = (rtol * v_scale, rtol);
-        let tol = Tolerance {
-            rtol,
-            atol: [rtol8, rtol8, vtol, vtol, rtol8, rtol8, rtol8, vtol],
-            group: [0, 0, 1, 1, 2, 3, 0, 1],
-            count: 6.0,
-        };
+        // Under a canopy the tolerance is `descent_tol_factor` times looser (`descent_rtol`).
+        let rtol_canopy = descent_rtol(p, rtol);
         let mut k1 = [0.0; N];
         let mut k1_valid = false;
         let mut rejected = false;
@@ -526,6 +507,8 @@ impl Flight {
             }
             let mode = self.mode_with(p, &setup);
             let canopy = self.under_canopy(p);
+            let rtol_now = if canopy { rtol_canopy } else { rtol };
+            let tol = &tolerance(p, rtol_now);
             if mode.phase == Phase::Pad && !mode.thrust_on {
                 // Resting on the pad with the motor off, nothing changes (every derivative
                 // is zero): jump, rather than walk a long wait in steps of MAX_STEP, to the
@@ -578,8 +561,7 @@ impl Flight {
                 continue;
             }
             if self.h_next <= 0.0 {
-                self.h_next =
-                    integrator::initial_step(&mut f, self.t, &self.y, &k1, &tol, MAX_STEP);
+                self.h_next = integrator::initial_step(&mut f, self.t, &self.y, &k1, tol, MAX_STEP);
                 self.stats.rhs_evaluations += 1;
             }
             let t_limit = self.time_limit(p, t_end);
@@ -588,11 +570,12 @@ impl Flight {
                 // Under a canopy the velocity relaxes to the terminal one at the rate
                 // `dynamics::drag_relaxation_rate`, and a step beyond DOPRI5's real
                 // stability interval over it grows that mode until the error estimate rejects
-                // the step: the controller, which only sees the error, pushed the steps
-                // under the recovery example's main past the interval's 1.02 s and had one in
-                // a dozen rejected. Held inside the interval, the steps stay where they are
-                // stable: from the main's deployment to the ground 763 -> 744 RHS, 8.9 -> 5.7
-                // rejected steps (`examples/landing_cost.rs`, 100 samples).
+                // the step: the controller, which only sees the error, then cycled through
+                // steps of 0.9, 0.9, 1.27 and 1.29 s (the last rejected) under the recovery
+                // example's main at the descent's 1e-6. Held inside the interval, the steps
+                // stay where they are stable: from the main's deployment to the ground
+                // 539 -> 490 RHS, 16.9 -> 5.0 rejected steps (`examples/landing_cost.rs`,
+                // 100 samples; docs/benchmarks.md).
                 let f = k1_forces.expect("k1 is evaluated before any step");
                 let rate = dynamics::drag_relaxation_rate(&f, self.y[M]);
                 if rate > 0.0 {
@@ -608,7 +591,7 @@ impl Flight {
                 return Err(FlightError::StepSizeUnderflow { t: self.t, h });
             }
             begin_step(k1_forces);
-            let s = integrator::step(&mut f, self.t, &self.y, &k1, h, &tol);
+            let s = integrator::step(&mut f, self.t, &self.y, &k1, h, tol);
             self.stats.rhs_evaluations += 6;
             // With sensitivities, their error counts too (a higher harmonic's sensitivity
             // oscillates where the state may be smooth: with the state's error alone a[6]'s
@@ -617,7 +600,7 @@ impl Flight {
             let mut sens_error = None;
             if let Some(w) = work.as_mut().filter(|_| s.error <= 1.0) {
                 tangent::step(p, &mode, &s, &record.borrow().forces, &self.tangent.s, w);
-                let rtol_s = tangent::tolerance(rtol);
+                let rtol_s = tangent::tolerance(rtol_now);
                 sens_error = Some(tangent::error(p, h, &self.tangent.s, rtol_s, w));
             }
             let error = s.error.max(sens_error.unwrap_or(0.0));
@@ -659,10 +642,24 @@ impl Flight {
             if let Some((theta, event)) = self.first_event(p, mode, &s, &ends) {
                 // Take the step again, exactly to the event, so the state there has the
                 // method's full order; keep the controller's proposal for after it.
-                let h_event = theta * h;
+                let mut h_event = theta * h;
                 begin_step(k1_forces);
-                let s_event = integrator::step(&mut f, self.t, &self.y, &k1, h_event, &tol);
+                let mut s_event = integrator::step(&mut f, self.t, &self.y, &k1, h_event, tol);
                 self.stats.rhs_evaluations += 6;
+                if let Event::ChuteAltitude(k) = event {
+                    // A deployment's height is an output: once more to where this step's
+                    // own end crosses it (a Newton step on the end's height). The root lies
+                    // on the continuous extension, which differs from the step's end by about
+                    // the tolerance: the main of tests/simulate.rs opened 4.3e-5 m above its
+                    // 300 m under the drogue at the descent's 1e-6, 3e-12 m after this step.
+                    let (miss, rate) = (s_event.y_new[Z] - p.chute_altitude[k], s_event.k_new[Z]);
+                    if miss != 0.0 && rate < 0.0 {
+                        h_event = (h_event - miss / rate).min(h);
+                        begin_step(k1_forces);
+                        s_event = integrator::step(&mut f, self.t, &self.y, &k1, h_event, tol);
+                        self.stats.rhs_evaluations += 6;
+                    }
+                }
                 let end = quantities(&s_event.y_new);
                 if let Some(w) = work.as_mut() {
                     let forces = record.borrow().forces;
@@ -1343,10 +1340,48 @@ impl Flight {
     }
 }
 
+/// The state's error weights at relative tolerance `rtol`.
+///
+/// Absolute floors per component (m, m, m/s, m/s, kg, N s). The velocity floor is scaled by
+/// the launch speed: just after lift-off vx is V0 cos(gamma0) ~ 1.7e-7 m/s and its direction
+/// is still turning fast, so a 1e-10 m/s floor let the launch transient through with a 6 cm
+/// downrange error at 30 s (found against the scipy reference); scaled, it is below 1 mm.
+///
+/// The relative part weighs position and velocity as vectors (by |r| and |v|), not per
+/// component: in a near-vertical flight vx stays ~1e-4 of V, and weighting it by its own size
+/// made the integrator resolve it to 1e-10 of itself for the whole flight.
+///
+/// The crossrange pair (y, vy) joins the position and the velocity vectors; it is not counted
+/// in the norm's mean, so a flight in the launch plane takes the steps it took before the
+/// third dimension.
+fn tolerance(p: &Params, rtol: f64) -> Tolerance<N> {
+    let v_scale = p.v0.clamp(1e-6, 1.0);
+    let (vtol, rtol8) = (rtol * v_scale, rtol);
+    Tolerance {
+        rtol,
+        atol: [rtol8, rtol8, vtol, vtol, rtol8, rtol8, rtol8, vtol],
+        group: [0, 0, 1, 1, 2, 3, 0, 1],
+        count: 6.0,
+    }
+}
+
+/// The relative tolerance under a canopy (once a recovery device has deployed): the flight's
+/// `rtol` times `descent_tol_factor`, at most 1e-2 (`rel_tol`'s own limit) and never tighter
+/// than `rtol`.
+///
+/// Why looser there: under a canopy the velocity relaxes to the terminal one within
+/// v_t / (2 g) (0.3 s under the recovery example's main, 1.3 s under its drogue), so its
+/// errors decay instead of accumulating, and the landing point, which is what the descent
+/// is flown for, needs centimetres, not the apogee's micrometres. At the default tolerance the
+/// integrator resolved the velocity to 6e-8 m/s per step there.
+pub fn descent_rtol(p: &Params, rtol: f64) -> f64 {
+    (rtol * p.descent_tol_factor).min(1e-2).max(rtol)
+}
+
 /// The fraction of DOPRI5's real stability interval a step under a canopy may take
 /// (`Flight::advance_logged`): |R| = 0.65 per step there for the relaxing mode, a margin for
-/// a rate estimated at the step's start. 0.907 and 0.968 of it took 745 and 746 RHS from the
-/// recovery example's main to the ground, 0.93 took 744.
+/// a rate estimated at the step's start. 0.907 and 0.97 of it took 495 and 480 RHS from the
+/// recovery example's main to the ground, 0.93 took 490.
 const STABLE_FRACTION: f64 = 0.93;
 
 /// Words of the sensitivities in [`Flight::to_words`]: S, dh_max/dp, dq_max/dp and

@@ -293,6 +293,13 @@ parameters! {
     /// Time from deployment to the full drag area (linear), s.
     chute_fill: [f64; CHUTES] = [0.0; CHUTES],
         439, "chute_fill", CHUTES, Real, FixedParameter, S, range(0.0, 1e3), "time from deployment to the full drag area of recovery device {} (linear growth)";
+    /// Factor on the integrator's relative tolerance once a recovery device has deployed
+    /// (`flight::descent_rtol`): under a canopy the velocity relaxes to the terminal one
+    /// within v_t / (2 g), so its errors do not accumulate, and the landing needs millimetres
+    /// at most. The default was chosen by measurement (docs/benchmarks.md, "The descent under
+    /// canopies"). 1: one tolerance for the whole flight.
+    descent_tol_factor: f64 = 100.0,
+        637, "descent_tol_factor", 1, Real, TunableParameter, None, range(1.0, 1e6), "factor on the integrator's relative tolerance once a recovery device has deployed (the product at most 1e-2); 1: the same tolerance for the whole flight";
 }
 
 impl Params {

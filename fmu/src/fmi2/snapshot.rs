@@ -17,7 +17,7 @@ use super::sim::{Machine, Sim};
 /// `R3DOF3ST`; the layout is the same.
 const MAGIC_LEN: usize = 8;
 /// Bump when the layout changes; older bytes are then refused with a clear message.
-pub const VERSION: u32 = 9;
+pub const VERSION: u32 = 10;
 /// state, start_time, stop_time, tolerance, time, last_successful_time, ended, and the
 /// interface type of the instance that saved it (0 model exchange, 1 co-simulation: the
 /// fmi2Type and fmi3's order), so that a state goes back only to its own type.
