@@ -665,7 +665,7 @@ impl Flight {
                     let forces = record.borrow().forces;
                     tangent::step(p, &mode, &s_event, &forces, &self.tangent.s, w);
                 }
-                let at = self.peaks.over_step(p, &mode, &s_event, start, end);
+                let at = self.maxima_over_step(p, &mode, &s_event, start, end, canopy, &record);
                 if let Some(w) = work.as_ref() {
                     self.maxima_in_step(p, &mode, &s_event, w, at);
                 }
@@ -686,7 +686,7 @@ impl Flight {
                 } else {
                     sens_limit(self.controller.accepted(h, s.error, rejected), rejected)
                 };
-                let at = self.peaks.over_step(p, &mode, &s, start, end);
+                let at = self.maxima_over_step(p, &mode, &s, start, end, canopy, &record);
                 if let Some(w) = work.as_ref() {
                     self.maxima_in_step(p, &mode, &s, w, at);
                 }
@@ -765,6 +765,38 @@ impl Flight {
             }
         }
         Ok(())
+    }
+
+    /// The maxima over the accepted step `s` whose ends have the values `start` and `end`
+    /// (`Peaks::over_step`). Under a canopy, a step whose every stage (their forces in
+    /// `record`) is far below the maxima (`Peaks::far_above`) is not searched: there the
+    /// quantities stay a small fraction of their maxima (the recovery example descends at
+    /// 19 Pa under its main, against a q_max of 24 kPa), and the search's value at mid-step
+    /// cost a dense-output evaluation and the forces there (docs/benchmarks.md).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn maxima_over_step(
+        &mut self,
+        p: &Params,
+        mode: &Mode,
+        s: &Step<N>,
+        start: peaks::Quantities,
+        end: peaks::Quantities,
+        canopy: bool,
+        record: &RefCell<StageRecord>,
+    ) -> [Option<f64>; 3] {
+        if canopy {
+            let record = record.borrow();
+            let far = (0..integrator::STAGES).all(|i| {
+                record.forces[i]
+                    .as_ref()
+                    .is_some_and(|f| self.peaks.far_above(f, s.stages[i][M]))
+            });
+            if far {
+                return [None; 3];
+            }
+        }
+        self.peaks.over_step(p, mode, s, start, end)
     }
 
     /// Where in the step `s` from the current state (a fraction of it) an apogee lies, if one

@@ -69,6 +69,20 @@ impl Peaks {
         std::array::from_fn(|i| after[i] > before[i])
     }
 
+    /// Whether the forces `f` on a mass `m` are at most half of every maximum so far: q and
+    /// the Mach number, and the g-load bounded by (thrust + drag + |lift|) / (m g0). A step
+    /// whose stages all are holds no new maximum: its search (`over_step`) only raises one
+    /// through a parabola whose three values reach above the maximum, a concave parabola
+    /// through three values of at most M / 2 stays below 9 / 16 M on the step, and the
+    /// value at mid-step lies between stages 0.3 and 0.8 of an accepted step, which resolve
+    /// the solution to the tolerance.
+    #[inline]
+    pub fn far_above(&self, f: &Forces, m: f64) -> bool {
+        f.q <= 0.5 * self.q_max
+            && f.mach() <= 0.5 * self.mach_max
+            && f.thrust + f.drag + f.lift.abs() <= 0.5 * self.g_load_max * G0 * m
+    }
+
     /// Take an accepted step whose ends have the values `start` and `end`. Returns, for each
     /// quantity whose maximum the step raised, where in the step (a fraction of it) the new
     /// maximum lies.

@@ -115,3 +115,41 @@ fn an_altitude_deployment_opens_at_its_height() {
         assert!(miss.abs() < 1e-9, "factor {factor}: {miss} m");
     }
 }
+
+/// A maximum under a canopy is still searched inside the steps: a drogue opened 25 s into
+/// the fall from the apogee decelerates the rocket at 17 g while it fills, above the boost's
+/// 11.8 g, and the flight in one call finds the same g_load_max as one cut into 1 ms pieces
+/// around the opening (whose steps sample the peak wherever it lies).
+#[test]
+fn a_maximum_under_a_canopy_is_searched() {
+    let mut p = Params {
+        chute_n: 1,
+        rail_length: 5.0,
+        gamma0: 85f64.to_radians(),
+        ..Params::default()
+    };
+    (p.chute_cds[0], p.chute_delay[0], p.chute_fill[0]) = (3.0, 25.0, 3.0);
+    let (_, whole, _) = fly(&p, 1e-8);
+    let t0 = whole.t_deploy[0];
+    let mut cut = Flight::new(&p);
+    cut.advance(&p, 1e-8, t0).unwrap();
+    let boost = cut.outputs(&p).g_load_max;
+    let mut t = t0;
+    while t < t0 + 2.0 * p.chute_fill[0] {
+        t += 1e-3;
+        cut.advance(&p, 1e-8, t).unwrap();
+    }
+    let sampled = cut.outputs(&p).g_load_max;
+    assert!(
+        sampled > 1.3 * boost,
+        "{sampled} g against the boost's {boost}"
+    );
+    // (3.8e-7 when written, the descent's tolerance 1e-6; the step ends alone gave the
+    // boost's 11.8 g.)
+    let relative = whole.g_load_max / sampled - 1.0;
+    assert!(
+        relative.abs() < 1e-5,
+        "{} against {sampled}: {relative:e}",
+        whole.g_load_max
+    );
+}
