@@ -13,9 +13,10 @@
 //! each sample in one `advance`, as the FMU's doStep does.
 use std::path::PathBuf;
 
+use apogee::curves::SeriesRequest;
 use apogee::dispersion::{parse_sigma, Draws};
 use apogee::fmu::{default_path, Fmu};
-use apogee::simulate::{flight_of, SeriesRequest};
+use apogee::simulate::flight_of;
 use apogee::variables::Value as HostValue;
 use apogee::vehicle::{self, Overrides};
 use rocket3dof_model::vars::{self, Value};
