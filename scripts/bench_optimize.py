@@ -52,6 +52,8 @@ def summary(runs: list) -> dict:
     """Medians and bests of a case's runs (the first run's apogee and flights: they repeat)."""
     first = runs[0]
     med = lambda key: statistics.median(r[key] for r in runs)
+    # flight_s and qp_s are new with issue 19: a binary from before has neither (None).
+    med_new = lambda key: med(key) if all(key in r for r in runs) else None
     stage1 = [r["stages"][1] for r in runs]
     return {
         "apogee_m": first["apogee_m"],
@@ -59,8 +61,8 @@ def summary(runs: list) -> dict:
         "gradient_flights": first.get("gradient_flights"),
         "wall_s_median": med("wall_s"),
         "wall_s_best": min(r["wall_s"] for r in runs),
-        "flight_s_median": med("flight_s"),
-        "qp_s_median": med("qp_s"),
+        "flight_s_median": med_new("flight_s"),
+        "qp_s_median": med_new("qp_s"),
         "stage1_flights": stage1[0]["flights"],
         "stage1_apogee_m": stage1[0]["apogee_m"],
         "stage1_wall_s_median": statistics.median(s["wall_s"] for s in stage1),
@@ -112,6 +114,7 @@ def main(argv=None) -> int:
     header = (f"{'case':15} {'binary':7} {'apogee m':>10} {'flights':>8} {'wall s':>16} {'flight s':>9}"
               f" {'qp s':>7} {'stage 1':>16} {'g_load_max':>10} {'q_max Pa':>9} {'met':>5}  gradients")
     lines.append(header)
+    opt = lambda x, width, digits: f"{x:{width}.{digits}f}" if x is not None else f"{'-':>{width}}"
     for case in CASES:
         for name in binaries:
             r = results[name][case]
@@ -122,8 +125,8 @@ def main(argv=None) -> int:
                 grads += f"; limits: {limits.get('method')}"
             lines.append(
                 f"{case:15} {name:7} {r['apogee_m']:10.3f} {r['flights']:8d} "
-                f"{r['wall_s_median']:7.3f} ({r['wall_s_best']:.3f}) {r['flight_s_median']:9.3f} "
-                f"{r['qp_s_median']:7.3f} {r['stage1_flights']:4d} fl {r['stage1_wall_s_median']:.3f} s "
+                f"{r['wall_s_median']:7.3f} ({r['wall_s_best']:.3f}) {opt(r['flight_s_median'], 9, 3)} "
+                f"{opt(r['qp_s_median'], 7, 3)} {r['stage1_flights']:4d} fl {r['stage1_wall_s_median']:.3f} s "
                 f"{r['g_load_max']:10.4f} {r['q_max_pa']:9.0f} {str(r['limits_met']):>5}  {grads}")
     f = results["optimize_fmpy.py"]
     lines.append(
@@ -135,8 +138,9 @@ def main(argv=None) -> int:
         for case in CASES:
             b, a = results["before"][case], results["after"][case]
             lines.append(f"{case:15} after / before: wall {a['wall_s_median'] / b['wall_s_median']:.3f}, "
-                         f"flights {a['flights'] / b['flights']:.3f}, qp_s "
-                         f"{a['qp_s_median'] / max(b['qp_s_median'], 1e-12):.4f}")
+                         f"flights {a['flights'] / b['flights']:.3f}"
+                         + (f", qp_s {a['qp_s_median'] / max(b['qp_s_median'], 1e-12):.4f}"
+                            if b["qp_s_median"] is not None else ""))
     a = results["after"]["paper"]
     lines.append(f"paper stage 1 / fmpy's SLSQP: wall {a['stage1_wall_s_median'] / f['stage1_wall_s_median']:.3f}, "
                  f"flights {a['stage1_flights']} / {f['stage1_flights']}")

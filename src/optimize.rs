@@ -518,6 +518,34 @@ fn progress(total: u64, quiet: bool, label: &str) -> indicatif::ProgressBar {
     bar
 }
 
+/// The multi-start's short SQP runs from `starts`, one after the other on `problem`, each
+/// trying to beat the best of `first` and of the runs before it (`Settings::beat`, with the
+/// quasi-Newton matrix started from `hessian`); the outcomes in the starts' order.
+fn run_starts(
+    problem: &mut dyn Problem,
+    starts: &[&Vec<f64>],
+    first: &sqp::Outcome,
+    quick: &Settings,
+    hessian: &nalgebra::DMatrix<f64>,
+    bar: &indicatif::ProgressBar,
+) -> Vec<sqp::Outcome> {
+    let mut best = first.clone();
+    let mut outcomes = Vec::with_capacity(starts.len());
+    for z0 in starts {
+        let run = Settings {
+            beat: (best.violation() <= RANK_TOLERANCE).then_some(best.f),
+            ..quick.clone()
+        };
+        let out = sqp::minimize_from(problem, (*z0).clone(), &run, Some(hessian));
+        if out.better_than(&best, RANK_TOLERANCE) {
+            best = out.clone();
+        }
+        outcomes.push(out);
+        bar.inc(1);
+    }
+    outcomes
+}
+
 /// Run the formulation's stages.
 pub fn run(
     fmu: Arc<Fmu>,
@@ -633,68 +661,68 @@ pub fn run(
         .into_iter()
         .filter_map(|start| sqp::project(&start, &form.constraints(&start)).ok())
         .collect();
-    // The runs go in rounds of one per worker, each on a pool of its own; a round's runs
-    // all try to beat the best before the round, so the result does not depend on which
-    // thread finishes first.
+    // One lane of runs per worker, each lane on a pool of its own, taking every lanes-th start
+    // and each run trying to beat the best of stage 1 and of its own lane's runs before it:
+    // no lane waits for another, and the result does not depend on which finishes first.
     let lanes = opts.workers.clamp(1, starts.len().max(1));
-    let mut lane_pools = if lanes > 1 {
-        (0..lanes)
-            .map(|_| new_pool(1))
-            .collect::<Result<Vec<_>, _>>()?
-    } else {
-        Vec::new()
-    };
     let local_hessian = local.hessian.clone();
     let mut best = local;
-    // What the lanes' runs spent (the main thread's own runs count in its pool and clock).
+    // What the lanes' pools flew and their threads' QPs took (the main thread's own runs
+    // count in its pool and clock).
     let mut spent_in_lanes = Spent::default();
-    for round in starts.chunks(lanes) {
-        let run = Settings {
-            beat: (best.violation() <= RANK_TOLERANCE).then_some(best.f),
-            ..quick.clone()
-        };
-        let hessian = &local_hessian;
-        let outcomes: Vec<(sqp::Outcome, f64)> = if lane_pools.is_empty() {
-            let out = sqp::minimize_from(&mut objective, round[0].clone(), &run, Some(hessian));
-            vec![(out, 0.0)]
-        } else {
-            let (limits, limit_outputs) = (opts.limits, objective.limit_outputs);
-            let jacobian = &objective.jacobian;
-            std::thread::scope(|scope| {
-                let runs: Vec<_> = round
-                    .iter()
-                    .zip(lane_pools.iter_mut())
-                    .map(|(z0, pool)| {
-                        let run = &run;
-                        scope.spawn(move || {
-                            let mut lane = Objective {
-                                form,
-                                pool,
-                                limits,
-                                jacobian: jacobian.clone(),
-                                limit_outputs,
-                            };
-                            let out = sqp::minimize_from(&mut lane, z0.clone(), run, Some(hessian));
-                            // The QP clock is the thread's: this one's is all this run's.
-                            (out, sqp::qp_seconds())
-                        })
+    let outcomes: Vec<sqp::Outcome> = if lanes == 1 {
+        let all: Vec<&Vec<f64>> = starts.iter().collect();
+        run_starts(&mut objective, &all, &best, &quick, &local_hessian, &bar)
+    } else {
+        let mut lane_pools = (0..lanes)
+            .map(|_| new_pool(1))
+            .collect::<Result<Vec<_>, _>>()?;
+        let (limits, limit_outputs) = (opts.limits, objective.limit_outputs);
+        let (jacobian, first, quick, hessian, bar) =
+            (&objective.jacobian, &best, &quick, &local_hessian, &bar);
+        let by_lane: Vec<(Vec<sqp::Outcome>, f64)> = std::thread::scope(|scope| {
+            let runs: Vec<_> = lane_pools
+                .iter_mut()
+                .enumerate()
+                .map(|(i, pool)| {
+                    let mine: Vec<&Vec<f64>> = starts.iter().skip(i).step_by(lanes).collect();
+                    scope.spawn(move || {
+                        let mut lane = Objective {
+                            form,
+                            pool,
+                            limits,
+                            jacobian: jacobian.clone(),
+                            limit_outputs,
+                        };
+                        let outs = run_starts(&mut lane, &mine, first, quick, hessian, bar);
+                        // The QP clock is the thread's: all of it is this lane's.
+                        (outs, sqp::qp_seconds())
                     })
-                    .collect();
-                runs.into_iter()
-                    .map(|h| h.join().expect("an SQP run does not panic"))
-                    .collect()
-            })
-        };
-        for (out, qp_s) in outcomes {
-            spent_in_lanes.qp_s += qp_s;
-            if out.better_than(&best, RANK_TOLERANCE) {
-                best = out;
-            }
-            bar.inc(1);
+                })
+                .collect();
+            runs.into_iter()
+                .map(|h| h.join().expect("an SQP run does not panic"))
+                .collect()
+        });
+        for lane in &lane_pools {
+            spent_in_lanes = spent_in_lanes.plus(Spent::flown(lane));
         }
-    }
-    for lane in &lane_pools {
-        spent_in_lanes = spent_in_lanes.plus(Spent::flown(lane));
+        // Back into the starts' order: start k is lane k % lanes's (k / lanes)-th run.
+        let mut by_lane: Vec<_> = by_lane
+            .into_iter()
+            .map(|(outs, qp_s)| {
+                spent_in_lanes.qp_s += qp_s;
+                outs.into_iter()
+            })
+            .collect();
+        (0..starts.len())
+            .filter_map(|k| by_lane[k % lanes].next())
+            .collect()
+    };
+    for out in outcomes {
+        if out.better_than(&best, RANK_TOLERANCE) {
+            best = out;
+        }
     }
     bar.finish_and_clear();
     let polished = sqp::minimize(&mut objective, best.z.clone(), &settings);
