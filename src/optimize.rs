@@ -680,7 +680,7 @@ pub fn run(
         let (limits, limit_outputs) = (opts.limits, objective.limit_outputs);
         let (jacobian, first, quick, hessian, bar) =
             (&objective.jacobian, &best, &quick, &local_hessian, &bar);
-        let by_lane: Vec<(Vec<sqp::Outcome>, f64)> = std::thread::scope(|scope| {
+        let by_lane: Result<Vec<(Vec<sqp::Outcome>, f64)>, String> = std::thread::scope(|scope| {
             let runs: Vec<_> = lane_pools
                 .iter_mut()
                 .enumerate()
@@ -701,9 +701,13 @@ pub fn run(
                 })
                 .collect();
             runs.into_iter()
-                .map(|h| h.join().expect("an SQP run does not panic"))
+                .map(|h| {
+                    h.join()
+                        .map_err(|_| "a run of the multi-start stage panicked".to_string())
+                })
                 .collect()
         });
+        let by_lane = by_lane?;
         for lane in &lane_pools {
             spent_in_lanes = spent_in_lanes.plus(Spent::flown(lane));
         }
