@@ -463,8 +463,10 @@ impl Flight {
         log: &mut impl FnMut(Milestone),
     ) -> Result<Outcome, FlightError> {
         let setup = Setup::of(p);
-        // Under a canopy the tolerance is `descent_tol_factor` times looser (`descent_rtol`).
+        // Under a canopy the tolerance is `descent_tol_factor` times looser (`descent_rtol`):
+        // both error weights made once, the step's picked by the phase.
         let rtol_canopy = descent_rtol(p, rtol);
+        let (tol_flight, tol_canopy) = (tolerance(p, rtol), tolerance(p, rtol_canopy));
         let mut k1 = [0.0; N];
         let mut k1_valid = false;
         let mut rejected = false;
@@ -507,8 +509,11 @@ impl Flight {
             }
             let mode = self.mode_with(p, &setup);
             let canopy = self.under_canopy(p);
-            let rtol_now = if canopy { rtol_canopy } else { rtol };
-            let tol = &tolerance(p, rtol_now);
+            let (rtol_now, tol) = if canopy {
+                (rtol_canopy, &tol_canopy)
+            } else {
+                (rtol, &tol_flight)
+            };
             if mode.phase == Phase::Pad && !mode.thrust_on {
                 // Resting on the pad with the motor off, nothing changes (every derivative
                 // is zero): jump, rather than walk a long wait in steps of MAX_STEP, to the
