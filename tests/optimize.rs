@@ -344,7 +344,7 @@ fn where_the_time_goes(j: &serde_json::Value, what: &str) {
         let get = |k: &str| x[k].as_f64().unwrap_or_else(|| panic!("{what}: no {k}"));
         (get("wall_s"), get("flight_s"), get("qp_s"))
     };
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()) as f64;
+    let threads = apogee::pool::default_workers() as f64;
     let (wall, flight, qp) = parts(j);
     println!("{what}: wall {wall:.3} s, flights {flight:.3} s, QP {qp:.3} s");
     assert!(
