@@ -6,6 +6,7 @@
 use std::cell::RefCell;
 
 use crate::atmosphere::{layer_base, layer_of, LAYERS};
+use crate::coast::Sensitivities;
 use crate::dynamics::{self, Forces, Mode, Phase, State, M, N, NEG_IMPULSE, VX, VY, VZ, X, Y, Z};
 use crate::hybrid::{Event, Milestone};
 use crate::integrator::{self, Step, Tolerance};
@@ -336,6 +337,12 @@ impl Flight {
         }
     }
 
+    /// The motor will not burn again: it flamed out, or the burn window or the table has
+    /// ended.
+    pub(crate) fn motor_done(&self, p: &Params) -> bool {
+        self.flamed_out || self.t >= p.t_burn || self.t >= thrust::window(p).end
+    }
+
     /// The motor may burn at time `t`: inside the burn window, propellant left.
     pub(crate) fn thrust_on_at(&self, p: &Params, t: f64) -> bool {
         !self.flamed_out && t < p.t_burn && thrust::window(p).contains(&t)
@@ -474,7 +481,7 @@ impl Flight {
         let mut start = [0.0; 3];
         // Scratch space of the sensitivities, only when they are on (24 kB: zeroed once per
         // call, not per step).
-        let mut work = p.sensitivities.then(tangent::Work::new);
+        let mut work = p.sensitivities.then(Sensitivities::new);
         // The forces at every stage of the step being taken, and those of k1.
         let record = RefCell::new(StageRecord::default());
         let mut k1_forces = None::<Forces>;
@@ -545,7 +552,7 @@ impl Flight {
                 f(self.t, &self.y, &mut k1);
                 k1_forces = Some(record.borrow().last());
                 if let Some(w) = work.as_mut() {
-                    w.restart();
+                    w.restart(p, self.motor_done(p), &self.tangent.s);
                 }
                 self.stats.rhs_evaluations += 1;
                 k1_valid = true;
@@ -604,9 +611,9 @@ impl Flight {
             // (A step the state's error rejects is not taken through them.)
             let mut sens_error = None;
             if let Some(w) = work.as_mut().filter(|_| s.error <= 1.0) {
-                tangent::step(p, &mode, &s, &record.borrow().forces, &self.tangent.s, w);
+                w.step(p, &mode, &s, &record.borrow().forces, &self.tangent.s);
                 let rtol_s = tangent::tolerance(rtol_now);
-                sens_error = Some(tangent::error(p, h, &self.tangent.s, rtol_s, w));
+                sens_error = Some(w.error(h, &self.tangent.s, rtol_s));
             }
             let error = s.error.max(sens_error.unwrap_or(0.0));
             // Each error proposes a step size, the smaller one is taken: the state's through
@@ -668,7 +675,7 @@ impl Flight {
                 let end = quantities(&s_event.y_new);
                 if let Some(w) = work.as_mut() {
                     let forces = record.borrow().forces;
-                    tangent::step(p, &mode, &s_event, &forces, &self.tangent.s, w);
+                    w.step(p, &mode, &s_event, &forces, &self.tangent.s);
                 }
                 let at = self.maxima_over_step(p, &mode, &s_event, start, end, canopy, &record);
                 if let Some(w) = work.as_ref() {
@@ -729,7 +736,7 @@ impl Flight {
         mode: Mode,
         s: &Step<N>,
         t_new: f64,
-        sens: Option<&tangent::Work>,
+        sens: Option<&Sensitivities>,
         log: &mut impl FnMut(Milestone),
     ) -> Result<(), FlightError> {
         if !s.y_new.iter().all(|v| v.is_finite()) {
@@ -743,7 +750,7 @@ impl Flight {
                 self.t_h_max = self.t + theta * s.h;
                 self.note_apogee_position(&top);
                 if let Some(w) = sens {
-                    self.tangent.h_max = tangent::height_at(p, s, &self.tangent.s, theta, w);
+                    self.tangent.h_max = w.height_at(p, s, &self.tangent.s, theta);
                 }
             }
             if !self.apogee_reached {
@@ -757,7 +764,7 @@ impl Flight {
         self.t = t_new;
         self.y = s.y_new;
         if let Some(w) = sens {
-            self.tangent.s = *w.end();
+            w.copy_end(&mut self.tangent.s);
         }
         if self.y[Z] > self.h_max {
             self.h_max = self.y[Z];
@@ -926,7 +933,7 @@ impl Flight {
         p: &Params,
         mode: &Mode,
         s: &Step<N>,
-        w: &tangent::Work,
+        w: &Sensitivities,
         at: [Option<f64>; 3],
     ) {
         let (q, g) = (at[0], at[2]);
@@ -941,7 +948,7 @@ impl Flight {
             let sens = if theta == 1.0 {
                 *w.end()
             } else {
-                tangent::rows_at(p, s, &self.tangent.s, theta, w, &maxima::ROWS)
+                w.rows_at(p, s, &self.tangent.s, theta, &maxima::ROWS)
             };
             self.take_maxima(p, mode, s.t + theta * s.h, &y, &f, &sens, which);
         }

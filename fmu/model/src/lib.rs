@@ -19,6 +19,7 @@
 
 pub mod aero;
 pub mod atmosphere;
+pub mod coast;
 pub mod dynamics;
 pub mod enumeration;
 pub mod flight;

@@ -38,6 +38,9 @@ pub const ROW_OF: [usize; ROWS] = [X, Z, VX, VZ, VY, M];
 pub const LANES: usize = (1 + TABLE_POINTS).next_multiple_of(4);
 /// The lane of CD.
 pub const CD_LANE: usize = 0;
+/// The lanes of a compact [`Work`]: CD and one per row of S (the columns of the state
+/// transition matrix, `coast.rs`), padded to a whole AVX2 vector.
+pub const COMPACT_LANES: usize = (1 + ROWS).next_multiple_of(4);
 
 /// The forces at each stage of a state step, where the flight recorded them.
 pub type StageForces = [Option<Forces>; STAGES];
@@ -59,14 +62,19 @@ pub struct Work {
     /// still right. [`Work::restart`] says it is not (a new start: an event, a jump).
     start_valid: bool,
     forcing: Forcing,
-    /// The lanes [`step`] takes (those in use, padded to a multiple of 4).
+    /// The lanes the last [`step`] took (a multiple of 4, [`Work::lanes_for`]); those beyond
+    /// are zero in `k` and `stage`.
     lanes: usize,
+    /// A compact work (`coast.rs`): [`COMPACT_LANES`] lanes whatever the thrust model.
+    compact: bool,
     /// The mass row of `k[0]`, and of the last stage, is zero: with the closed-form forcing
     /// on, S's mass row is all in G and the stages need not combine it.
     start_mass_zero: bool,
     last_mass_zero: bool,
-    /// The last step took the crossrange velocity's row (`Mode::cross`).
+    /// The last step took the crossrange velocity's row (`Mode::cross`), and the x row (on
+    /// the rail).
     cross: bool,
+    x_row: bool,
 }
 
 /// The part of the thrust lanes' forcing integrated in closed form over the current step.
@@ -173,10 +181,61 @@ impl Work {
             thrust: [0.0; LANES],
             start_valid: false,
             forcing: Forcing::off(),
-            lanes: LANES,
+            lanes: 0,
+            compact: false,
             start_mass_zero: false,
             last_mass_zero: false,
             cross: false,
+            x_row: false,
+        }
+    }
+
+    /// A work of [`COMPACT_LANES`] lanes, for the transition matrix of `coast.rs`.
+    pub fn compact() -> Self {
+        Self {
+            compact: true,
+            ..Self::new()
+        }
+    }
+
+    /// The lanes a step that ends at `t_end` takes, a multiple of 4: a compact work's
+    /// [`COMPACT_LANES`]; else CD's and those of the thrust parameters begun by then
+    /// (`thrust::parameters_begun`). The others' sensitivities are zero, and stay zero
+    /// until their parameter acts: a table's point acts only from the segment that ends at
+    /// it, and the free formulation's 61 points are begun one by one over its burn.
+    fn lanes_for(&self, p: &Params, t_end: f64) -> usize {
+        if self.compact {
+            COMPACT_LANES
+        } else {
+            (1 + thrust::parameters_begun(p, t_end)).next_multiple_of(4)
+        }
+    }
+
+    /// The lanes the last [`step`] took.
+    pub fn lanes(&self) -> usize {
+        self.lanes
+    }
+
+    /// S at the end of the last [`step`] into `s`, over the lanes it took (those beyond are
+    /// zero in both: a 3 kB copy of all of them at every step was 2 % of a flight).
+    pub fn copy_end(&self, s: &mut Lanes) {
+        copy_lanes(&self.stage, self.lanes, s);
+    }
+
+    /// The last step took the crossrange velocity's row.
+    pub fn cross(&self) -> bool {
+        self.cross
+    }
+
+    /// Whether the last step moved row `r` of S (the others it left as they were): x only
+    /// on the rail, vy only out of the launch plane, m not in a compact work (whose lanes
+    /// no thrust forces: their mass rows have no derivative).
+    pub fn took_row(&self, r: usize) -> bool {
+        match r {
+            ROW_X => self.x_row,
+            ROW_VY => self.cross,
+            ROW_M => !self.compact,
+            _ => true,
         }
     }
 
@@ -535,7 +594,7 @@ fn step_body(
     s: &Lanes,
     work: &mut Work,
 ) {
-    let n = lanes(p).next_multiple_of(4);
+    let n = work.lanes_for(p, step.t + step.h);
     let Work {
         k,
         stage: si,
@@ -546,7 +605,18 @@ fn step_body(
         start_mass_zero,
         last_mass_zero,
         cross: cross_taken,
+        x_row: x_row_taken,
+        compact: _,
     } = work;
+    if n < *lanes_taken {
+        // Fewer lanes than the last step: not expected (steps end at the table's points, so
+        // the lanes only grow), but then the lanes it leaves are zero again, as S is there.
+        for rows in k.iter_mut().chain(std::iter::once(&mut *si)) {
+            for row in rows.iter_mut() {
+                row[n..*lanes_taken].fill(0.0);
+            }
+        }
+    }
     *lanes_taken = n;
     *cross_taken = mode.cross;
     let stage = |i: usize, basis: Basis, thrust: &mut [f64; LANES]| {
@@ -562,6 +632,7 @@ fn step_body(
     // launch plane.
     let x_row = mode.phase == Phase::Rail;
     let cross = mode.cross;
+    *x_row_taken = x_row;
     let first_row = if x_row { ROW_X } else { ROW_Z };
     if !x_row {
         si[ROW_X] = s[ROW_X];
@@ -673,27 +744,85 @@ pub fn next_step_size(h: f64, error: f64, after_rejection: bool) -> f64 {
 /// its length, as the state's), with a floor of 1e-3 of the largest lane of its kind (thrust
 /// parameters, CD) so that a sensitivity a thousand times smaller than the others is not
 /// resolved to rtol of itself.
-pub fn error(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f64 {
+/// `e` is scratch space (kept by the caller: zeroing it per step was 3 % of a flight).
+pub fn error(h: f64, s: &Lanes, rtol: f64, work: &Work, e: &mut ErrorRows) -> f64 {
+    error_rows(h, work, e);
+    error_of(s, work.end(), e, work.lanes, work.cross, rtol)
+}
+
+/// The rows of the error estimate, h sum_j e_j K_j, lane by lane: z, vz, and out of the
+/// launch plane (`Work::cross`) vy and vx (the rows [`error_of`] weighs).
+pub type ErrorRows = [[f64; LANES]; 4];
+
+/// The rows of [`error_of`] of the step just taken by `work` into `e`, over its lanes (the
+/// others, and the rows out of the plane in it, are left as they were).
+pub fn error_rows(h: f64, work: &Work, e: &mut ErrorRows) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2, checked just above.
-        return unsafe { error_avx2(p, h, s, rtol, work) };
+        unsafe { error_rows_avx2(h, work, e) };
+        return;
     }
-    error_body(p, h, s, rtol, work)
+    error_rows_body(h, work, e);
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn error_avx2(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f64 {
-    error_body(p, h, s, rtol, work)
+unsafe fn error_rows_avx2(h: f64, work: &Work, e: &mut ErrorRows) {
+    error_rows_body(h, work, e);
+}
+
+#[inline(always)]
+fn error_rows_body(h: f64, work: &Work, e: &mut ErrorRows) {
+    let n = work.lanes.min(LANES);
+    let mut w = [0.0; STAGES];
+    for (w, e) in w.iter_mut().zip(ERROR_WEIGHTS) {
+        *w = h * e;
+    }
+    let taken = if work.cross { 4 } else { 2 };
+    for (e, &row) in e.iter_mut().zip(&ERROR_ROWS).take(taken) {
+        let e = &mut e[..n];
+        e.fill(0.0);
+        for (j, k) in work.k.iter().enumerate() {
+            for (e, k) in e.iter_mut().zip(&k[row][..n]) {
+                *e += w[j] * k;
+            }
+        }
+    }
+}
+
+/// The rows of S that [`error_rows`] holds, in its order.
+pub const ERROR_ROWS: [usize; 4] = [ROW_Z, ROW_VZ, ROW_VY, ROW_VX];
+
+/// The error of [`error`] from its rows `e` (of the step from `s` to `s_new`) over the
+/// first `n` lanes (a multiple of 4), `cross` out of the launch plane.
+pub fn error_of(s: &Lanes, s_new: &Lanes, e: &ErrorRows, n: usize, cross: bool, rtol: f64) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked just above.
+        return unsafe { error_of_avx2(s, s_new, e, n, cross, rtol) };
+    }
+    error_of_body(s, s_new, e, n, cross, rtol)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn error_of_avx2(
+    s: &Lanes,
+    s_new: &Lanes,
+    e: &ErrorRows,
+    n: usize,
+    cross: bool,
+    rtol: f64,
+) -> f64 {
+    error_of_body(s, s_new, e, n, cross, rtol)
 }
 
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // lane l of several arrays, in chunks of 4 (a vector)
-fn error_body(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f64 {
+fn error_of_body(s: &Lanes, s_new: &Lanes, e: &ErrorRows, n: usize, cross: bool, rtol: f64) -> f64 {
     const V: usize = 4;
-    let n = lanes(p).next_multiple_of(V);
-    let (s_new, k) = (work.end(), &work.k);
+    let n = n.min(LANES);
     // 1 for the thrust lanes, 0 for CD's: the floors differ by kind.
     let thrust = |l: usize| f64::from(u8::from(l != CD_LANE));
     // The size of each lane's position and velocity vectors (rows x, z and vx, vz): the
@@ -720,43 +849,27 @@ fn error_body(p: &Params, h: f64, s: &Lanes, rtol: f64, work: &Work) -> f64 {
     for (floor, m) in floors.iter_mut().zip(&largest) {
         *floor = 1e-3 * at_least(at_least(m[0], m[1]), at_least(m[2], m[3]));
     }
-    let mut w = [0.0; STAGES];
-    for (w, e) in w.iter_mut().zip(ERROR_WEIGHTS) {
-        *w = h * e;
-    }
     let mut worst = [0.0f64; V];
     // Out of the launch plane the crossrange velocity's row too, weighted as the velocity's:
     // the path maxima depend on it (with the planar rows alone a turning crosswind's
     // dg_load_max/da[9] was 2.7e-5 off at rel_tol 1e-13, tests/sensitivities.rs).
-    let (rows, groups) = if work.cross {
-        ([ROW_Z, ROW_VZ, ROW_VY, ROW_VX], [0, 1, 1, 1])
-    } else {
-        ([ROW_Z, ROW_VZ, ROW_VZ, ROW_VZ], [0, 1, 1, 1])
-    };
-    let taken = if work.cross { 4 } else { 2 };
+    let groups = [0, 1, 1, 1];
+    let taken = if cross { 4 } else { 2 };
     for c in 0..n / V {
-        // (The lanes innermost, so that they make the vector.)
-        let mut e = [[0.0; V]; 4];
-        for (j, k) in k.iter().enumerate() {
-            for (e, &row) in e.iter_mut().zip(&rows).take(taken) {
-                for i in 0..V {
-                    e[i] += w[j] * k[row][c * V + i];
-                }
-            }
-        }
         for i in 0..V {
             let l = c * V + i;
             let mut q = 0.0;
             for (e, &g) in e.iter().zip(&groups).take(taken) {
                 let size = sizes[g][l];
                 let floor = thrust(l) * floors[g] + (1.0 - thrust(l)) * 1e-3 * size;
-                let e = e[i] / (rtol * (size + floor) + f64::MIN_POSITIVE);
+                let e = e[l] / (rtol * (size + floor) + f64::MIN_POSITIVE);
                 q += e * e;
             }
             worst[i] = at_least(worst[i], q);
         }
     }
-    // (The sum of squares over the two rows, the largest over the lanes; NaN stays NaN.)
+    // (The sum of squares over the rows, the largest over the lanes, halved: in the plane
+    // the mean over z and vz. NaN stays NaN.)
     let error = (worst.into_iter().fold(0.0, at_least) / 2.0).sqrt();
     if error.is_nan() {
         f64::INFINITY
@@ -820,6 +933,7 @@ pub fn rows_at(
         );
     }
     let mut out = [[0.0; LANES]; ROWS];
+    let n = work.lanes.min(LANES);
     for &r in rows {
         // G's coefficient and basis integral for this row, at theta and at the step's end.
         let (b, g, g_end) = match r {
@@ -830,7 +944,7 @@ pub fn rows_at(
             ROW_M => (f.b0[2], &phi, &f.phi),
             _ => (0.0, &phi, &f.phi),
         };
-        for l in 0..lanes(p) {
+        for l in 0..n {
             let y0 = s[r][l];
             let y1 = work.end()[r][l] - b * g_end[l];
             let dy = y1 - y0;
@@ -844,6 +958,14 @@ pub fn rows_at(
         }
     }
     out
+}
+
+/// The first `n` lanes of every row of `from` into `to`.
+pub fn copy_lanes(from: &Lanes, n: usize, to: &mut Lanes) {
+    let n = n.min(LANES);
+    for (to, from) in to.iter_mut().zip(from) {
+        to[..n].copy_from_slice(&from[..n]);
+    }
 }
 
 /// S += (f- - f+) dtau/dp, the jump at an event at time tau(p), lane by lane.

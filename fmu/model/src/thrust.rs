@@ -125,6 +125,25 @@ pub fn gradient(p: &Params, t: f64, out: &mut [f64]) {
     }
 }
 
+/// How many of the thrust parameters (in the order of [`parameter_count`]) have a nonzero
+/// [`gradient`] anywhere before `t_end`: all of the series'; for the table, the points up
+/// to the end of the segment holding `t_end` (a point's weight is zero before the segment
+/// that ends at it begins). The sensitivities of the others are still zero at `t_end`.
+pub fn parameters_begun(p: &Params, t_end: f64) -> usize {
+    match p.thrust_model {
+        ThrustModel::Table => {
+            let n = parameter_count_of_table(p);
+            let ts = &p.table_t[..n];
+            let k = ts
+                .iter()
+                .position(|&tk| tk >= t_end)
+                .unwrap_or(n.saturating_sub(1));
+            (k.max(1) + 1).min(n)
+        }
+        _ => parameter_count(p),
+    }
+}
+
 /// The series' basis integrated once and twice from `t0` to `t0 + tau`, in the order of
 /// [`gradient`]: `dphi` = int_t0^t phi and `dpsi` = int_t0^t dphi, in closed form from the
 /// basis at the two ends (`start` at t0, `now` at t, both from [`gradient`]) and

@@ -225,6 +225,44 @@ fn a_table_curve() {
     check("table", p, 1e-5);
 }
 
+/// A table of 24 points, as the free formulation's (`apogee optimize --formulation free`):
+/// its points begin to act one segment after another, so a flight takes their lanes as they
+/// begin (`tangent::Work::lanes_for`); the fuel runs out at about 5.5 s, and from there
+/// the thrust lanes are carried by the state transition matrix (`coast.rs`). Out of the
+/// launch plane in a crosswind, so that the crossrange row goes through both.
+#[test]
+fn a_long_table_curve_that_flames_out() {
+    let a0 = Params::default().a0;
+    let mut p = Params {
+        thrust_model: ThrustModel::Table,
+        table_n: 24,
+        rail_length: 5.0,
+        t_burn: 14.0,
+        ..Params::default()
+    };
+    for k in 0..24 {
+        let t = 14.0 * k as f64 / 23.0;
+        p.table_t[k] = t;
+        // A boost of 1.5 s, then a sustain with a ripple (which the optimum of the free
+        // formulation has too).
+        let ripple = 0.1 * (k as f64 * 1.7).sin();
+        p.table_f[k] = a0 * if t < 1.5 { 2.5 } else { 0.6 + ripple };
+    }
+    p.wind_n = 2;
+    p.wind_h[..2].copy_from_slice(&[0.0, 5000.0]);
+    p.wind_speed[..2].copy_from_slice(&[6.0, 20.0]);
+    p.wind_from[..2].copy_from_slice(&[4.4, 5.0]);
+    let (_, fl) = h_max(&Params {
+        sensitivities: true,
+        ..p
+    });
+    assert!(fl.flamed_out, "the fuel runs out before the table's end");
+    check("long table", p, 1e-5);
+    for quantity in [Quantity::DynamicPressure, Quantity::GLoad] {
+        check_quantity("long table", p, 1e-5, MAXIMA_STEP, quantity);
+    }
+}
+
 #[test]
 fn a_non_default_cd_with_a_rail() {
     let p = Params {
