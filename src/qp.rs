@@ -406,8 +406,211 @@ impl Factors {
 
 /// Solve `qp`, adding the violated constraints of `warm` (a previous optimum's active set)
 /// first. Entries of `warm` that do not exist in `qp` are ignored.
+///
+/// Where `warm` holds the bounds of many variables (a quarter or more of them, in a problem
+/// of [`REDUCE_FROM`] variables or more), their variables are first fixed there and the
+/// smaller QP of the others solved ([`solve_reduced`]): the factorization costs the cube of
+/// the variables, and each constraint added their square (the free formulation's QPs have
+/// about 30 of their 61 at a bound, each added one by one otherwise). That is the optimum when the
+/// fixed bounds' multipliers come out non-negative (the KKT conditions of a strictly convex
+/// QP, so the same solution as the whole problem's); the bounds whose multipliers do not are
+/// released and the smaller QP solved again, at most [`RELEASES`] times before the whole
+/// problem is solved instead.
 pub fn solve(qp: &Qp, warm: &[Constraint]) -> Result<Solution, QpError> {
     let n = check(qp)?;
+    let mut fixed: Vec<Option<Constraint>> = vec![None; n];
+    for &c in warm {
+        match c {
+            Constraint::Lower(i) if i < n && qp.lower[i].is_finite() => fixed[i] = Some(c),
+            Constraint::Upper(i) if i < n && qp.upper[i].is_finite() => fixed[i] = Some(c),
+            _ => {}
+        }
+    }
+    let mut extra_iterations = 0;
+    for _ in 0..RELEASES {
+        let count = fixed.iter().flatten().count();
+        if n < REDUCE_FROM || count < n / 4 || count == n {
+            break;
+        }
+        match solve_reduced(qp, &fixed, warm) {
+            Ok(Reduced::Optimal(mut sol)) => {
+                sol.iterations += extra_iterations;
+                return Ok(sol);
+            }
+            Ok(Reduced::Release(release, iterations)) => {
+                extra_iterations += iterations;
+                for i in release {
+                    fixed[i] = None;
+                }
+            }
+            // (Infeasible with those bounds fixed, say: the whole problem decides.)
+            Err(_) => break,
+        }
+    }
+    let mut sol = solve_dense(qp, warm)?;
+    sol.iterations += extra_iterations;
+    Ok(sol)
+}
+
+/// How many times [`solve`] releases bounds of its warm start before it solves the whole
+/// problem.
+const RELEASES: usize = 3;
+/// The fewest variables for which [`solve`] fixes its warm start's bounds first: below, the
+/// whole problem is cheap, and the paper's 13-variable QPs under `--max-g-load 20` released
+/// their warm bounds more often than not (the trust region's bounds move between iterations).
+const REDUCE_FROM: usize = 32;
+
+/// What the QP with some variables fixed at a bound gave.
+enum Reduced {
+    /// The whole problem's optimum.
+    Optimal(Solution),
+    /// The fixed bounds whose multipliers came out negative, and the active-set changes
+    /// that took.
+    Release(Vec<usize>, usize),
+}
+
+/// `qp` with each variable `i` whose `fixed[i]` is a bound held there: the QP of the other
+/// variables (H's principal block, the linear term and the rows moved by the fixed values),
+/// solved by [`solve_dense`], and the multipliers of the fixed bounds from the whole
+/// problem's Lagrangian gradient at its solution.
+fn solve_reduced(
+    qp: &Qp,
+    fixed: &[Option<Constraint>],
+    warm: &[Constraint],
+) -> Result<Reduced, QpError> {
+    let n = fixed.len();
+    let value = |i: usize| match fixed[i] {
+        Some(Constraint::Lower(_)) => Some(qp.lower[i]),
+        Some(Constraint::Upper(_)) => Some(qp.upper[i]),
+        _ => None,
+    };
+    let free: Vec<usize> = (0..n).filter(|&i| fixed[i].is_none()).collect();
+    // The index of each free variable in the smaller problem.
+    let mut slot = vec![usize::MAX; n];
+    for (k, &i) in free.iter().enumerate() {
+        slot[i] = k;
+    }
+    let x_fixed: Vec<f64> = (0..n).map(|i| value(i).unwrap_or(0.0)).collect();
+    let h = qp.hessian;
+    let hessian = DMatrix::from_fn(free.len(), free.len(), |a, b| h[(free[a], free[b])]);
+    let linear: Vec<f64> = free
+        .iter()
+        .map(|&i| qp.linear[i] + (0..n).map(|j| h[(i, j)] * x_fixed[j]).sum::<f64>())
+        .collect();
+    let restrict = |rows: &[Row]| -> Vec<(Vec<f64>, f64)> {
+        rows.iter()
+            .map(|r| {
+                let moved: f64 = r.a.iter().zip(&x_fixed).map(|(a, x)| a * x).sum();
+                (free.iter().map(|&i| r.a[i]).collect(), r.b - moved)
+            })
+            .collect()
+    };
+    let (eq, ineq) = (restrict(qp.eq), restrict(qp.ineq));
+    fn as_rows(rows: &[(Vec<f64>, f64)]) -> Vec<Row<'_>> {
+        rows.iter().map(|(a, b)| Row { a, b: *b }).collect()
+    }
+    let (eq_rows, ineq_rows) = (as_rows(&eq), as_rows(&ineq));
+    let lower: Vec<f64> = free.iter().map(|&i| qp.lower[i]).collect();
+    let upper: Vec<f64> = free.iter().map(|&i| qp.upper[i]).collect();
+    let warm_free: Vec<Constraint> = warm
+        .iter()
+        .filter_map(|&c| match c {
+            Constraint::Lower(i) if i < n => {
+                (slot[i] != usize::MAX).then(|| Constraint::Lower(slot[i]))
+            }
+            Constraint::Upper(i) if i < n => {
+                (slot[i] != usize::MAX).then(|| Constraint::Upper(slot[i]))
+            }
+            Constraint::Lower(_) | Constraint::Upper(_) => None,
+            other => Some(other),
+        })
+        .collect();
+    let small = solve_dense(
+        &Qp {
+            hessian: &hessian,
+            linear: &linear,
+            eq: &eq_rows,
+            ineq: &ineq_rows,
+            lower: &lower,
+            upper: &upper,
+        },
+        &warm_free,
+    )?;
+    let mut x = x_fixed;
+    for (k, &i) in free.iter().enumerate() {
+        x[i] = small.x[k];
+    }
+    // The Lagrangian's gradient, H x + c - sum of row multipliers times normals: at a fixed
+    // variable it is its bound's multiplier (+ for a lower bound, - for an upper one).
+    let hx = h * nalgebra::DVector::from_column_slice(&x);
+    let mut gradient: Vec<f64> = hx.iter().zip(qp.linear).map(|(h, c)| h + c).collect();
+    for (rows, multipliers) in [(qp.eq, &small.eq), (qp.ineq, &small.ineq)] {
+        for (row, m) in rows.iter().zip(multipliers) {
+            if *m != 0.0 {
+                for (g, a) in gradient.iter_mut().zip(row.a) {
+                    *g -= m * a;
+                }
+            }
+        }
+    }
+    let scale = 1.0
+        + hx.iter()
+            .chain(qp.linear)
+            .fold(0.0_f64, |m, v| m.max(v.abs()));
+    let negative = -1e-10 * scale;
+    let (mut lower_m, mut upper_m) = (vec![0.0; n], vec![0.0; n]);
+    let mut release = Vec::new();
+    for i in 0..n {
+        let multiplier = match fixed[i] {
+            Some(Constraint::Lower(_)) => gradient[i],
+            Some(Constraint::Upper(_)) => -gradient[i],
+            _ => continue,
+        };
+        if multiplier < negative {
+            release.push(i);
+        }
+        match fixed[i] {
+            Some(Constraint::Lower(_)) => lower_m[i] = multiplier.max(0.0),
+            _ => upper_m[i] = multiplier.max(0.0),
+        }
+    }
+    if !release.is_empty() {
+        return Ok(Reduced::Release(release, small.iterations));
+    }
+    for (k, &i) in free.iter().enumerate() {
+        lower_m[i] = small.lower[k];
+        upper_m[i] = small.upper[k];
+    }
+    let mut active: Vec<Constraint> = small
+        .active
+        .iter()
+        .map(|&c| match c {
+            Constraint::Lower(k) => Constraint::Lower(free[k]),
+            Constraint::Upper(k) => Constraint::Upper(free[k]),
+            other => other,
+        })
+        .collect();
+    active.extend(fixed.iter().flatten());
+    let objective = x
+        .iter()
+        .zip(hx.iter().zip(qp.linear))
+        .map(|(x, (h, c))| x * (0.5 * h + c))
+        .sum();
+    Ok(Reduced::Optimal(Solution {
+        x,
+        objective,
+        eq: small.eq,
+        ineq: small.ineq,
+        lower: lower_m,
+        upper: upper_m,
+        active,
+        iterations: small.iterations,
+    }))
+}
+
+/// [`solve`] on the whole problem (`qp` checked).
+fn solve_dense(qp: &Qp, warm: &[Constraint]) -> Result<Solution, QpError> {
+    let n = qp.linear.len();
     let chol = nalgebra::Cholesky::new(qp.hessian.clone()).ok_or(QpError::NotConvex)?;
     let l = chol.l();
     // Refuse a factor so ill-conditioned that the inverse would be noise.
@@ -1035,6 +1238,93 @@ mod tests {
                 .chain(&ours.upper)
                 .all(|w| *w >= 0.0));
         }
+    }
+
+    /// Problems of REDUCE_FROM variables or more whose warm start fixes a quarter of them or
+    /// more at bounds: solved with those variables fixed first (`solve_reduced`), they agree
+    /// with clarabel whether the warm start is right (its own active set), half right (the
+    /// active bounds and as many inactive ones, which must be released), or wrong (every
+    /// bound on the other side: released, or the whole problem solved).
+    #[test]
+    fn fixing_the_warm_starts_bounds_gives_the_whole_problems_optimum() {
+        let mut rng = Rng::new(17);
+        let (mut reduced_cheaper, mut cases) = (0, 0);
+        for case in 0..24 {
+            let n = REDUCE_FROM + 3 * case % 30;
+            let mut p = random_problem(&mut rng, n, 1 + case % 2, 4);
+            // Bounds on every variable, so that about half end up active.
+            for i in 0..n {
+                if p.lower[i] == f64::NEG_INFINITY {
+                    p.lower[i] = -1.0 - rng.uniform(0.0, 0.5);
+                    p.upper[i] = 1.0 + rng.uniform(0.0, 0.5);
+                }
+            }
+            let theirs = by_clarabel(&p);
+            let cold = p.solve(&[]).unwrap();
+            let bounds: Vec<Constraint> = cold
+                .active
+                .iter()
+                .copied()
+                .filter(|c| matches!(c, Constraint::Lower(_) | Constraint::Upper(_)))
+                .collect();
+            assert!(
+                bounds.len() >= n / 4,
+                "case {case}: {} of {n} bounds active",
+                bounds.len()
+            );
+            let inactive = (0..n).filter(|&i| {
+                !bounds.contains(&Constraint::Lower(i)) && !bounds.contains(&Constraint::Upper(i))
+            });
+            let half: Vec<Constraint> = bounds
+                .iter()
+                .copied()
+                .chain(inactive.take(bounds.len()).map(Constraint::Lower))
+                .collect();
+            let wrong: Vec<Constraint> = bounds
+                .iter()
+                .map(|c| match *c {
+                    Constraint::Lower(i) => Constraint::Upper(i),
+                    Constraint::Upper(i) => Constraint::Lower(i),
+                    other => other,
+                })
+                .collect();
+            for (what, warm) in [("own", &cold.active), ("half", &half), ("wrong", &wrong)] {
+                let sol = p.solve(warm).unwrap();
+                let gap = sol
+                    .x
+                    .iter()
+                    .zip(&theirs)
+                    .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+                assert!(
+                    gap < 1e-8,
+                    "case {case} ({what}, n = {n}): |x - x_clarabel| = {gap:e}"
+                );
+                assert!(p.violation(&sol.x) < 1e-10, "case {case} ({what})");
+                // The bounds' multipliers are those of the whole problem's: >= 0, and the
+                // same as the cold solve's.
+                for (a, b) in sol
+                    .lower
+                    .iter()
+                    .chain(&sol.upper)
+                    .zip(cold.lower.iter().chain(&cold.upper))
+                {
+                    assert!(
+                        *a >= 0.0 && (a - b).abs() < 1e-7 * (1.0 + b.abs()),
+                        "case {case} ({what}): multiplier {a}, cold {b}"
+                    );
+                }
+                assert!(
+                    (sol.objective - cold.objective).abs() < 1e-9 * (1.0 + cold.objective.abs())
+                );
+                if what == "own" {
+                    cases += 1;
+                    reduced_cheaper += usize::from(sol.iterations < cold.iterations / 2);
+                }
+            }
+        }
+        // From its own active set the smaller QP has only its free variables' constraints to
+        // add: far fewer steps than the cold solve.
+        assert_eq!(reduced_cheaper, cases);
     }
 
     /// Warm-started from its own active set, a problem takes no more steps and gives the same
