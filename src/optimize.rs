@@ -674,47 +674,46 @@ pub fn run(
         let all: Vec<&Vec<f64>> = starts.iter().collect();
         run_starts(&mut objective, &all, &best, &quick, &local_hessian, &bar)
     } else {
-        let mut lane_pools = (0..lanes)
-            .map(|_| new_pool(1))
-            .collect::<Result<Vec<_>, _>>()?;
         let (limits, limit_outputs) = (opts.limits, objective.limit_outputs);
         let (jacobian, first, quick, hessian, bar) =
             (&objective.jacobian, &best, &quick, &local_hessian, &bar);
-        let by_lane: Result<Vec<(Vec<sqp::Outcome>, f64)>, String> = std::thread::scope(|scope| {
-            let runs: Vec<_> = lane_pools
-                .iter_mut()
-                .enumerate()
-                .map(|(i, pool)| {
+        let new_pool = &new_pool;
+        // Each lane makes its pool (a worker on its own thread: `Workers::start_on_caller`).
+        type Lane = (Vec<sqp::Outcome>, f64, Spent);
+        let by_lane: Result<Vec<Lane>, String> = std::thread::scope(|scope| {
+            let runs: Vec<_> = (0..lanes)
+                .map(|i| {
                     let mine: Vec<&Vec<f64>> = starts.iter().skip(i).step_by(lanes).collect();
-                    scope.spawn(move || {
+                    scope.spawn(move || -> Result<Lane, String> {
+                        let mut pool = new_pool(1)?;
                         let mut lane = Objective {
                             form,
-                            pool,
+                            pool: &mut pool,
                             limits,
                             jacobian: jacobian.clone(),
                             limit_outputs,
                         };
                         let outs = run_starts(&mut lane, &mine, first, quick, hessian, bar);
                         // The QP clock is the thread's: all of it is this lane's.
-                        (outs, sqp::qp_seconds())
+                        Ok((outs, sqp::qp_seconds(), Spent::flown(&pool)))
                     })
                 })
                 .collect();
             runs.into_iter()
                 .map(|h| {
                     h.join()
-                        .map_err(|_| "a run of the multi-start stage panicked".to_string())
+                        .map_err(|_| "a run of the multi-start stage panicked".to_string())?
                 })
                 .collect()
         });
         let by_lane = by_lane?;
-        for lane in &lane_pools {
-            spent_in_lanes = spent_in_lanes.plus(Spent::flown(lane));
+        for (_, _, spent) in &by_lane {
+            spent_in_lanes = spent_in_lanes.plus(*spent);
         }
         // Back into the starts' order: start k is lane k % lanes's (k / lanes)-th run.
         let mut by_lane: Vec<_> = by_lane
             .into_iter()
-            .map(|(outs, qp_s)| {
+            .map(|(outs, qp_s, _)| {
                 spent_in_lanes.qp_s += qp_s;
                 outs.into_iter()
             })

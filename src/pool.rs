@@ -5,6 +5,10 @@
 //! gradient and the line-search trials of one SQP iteration go out as one batch), and a
 //! dispersion campaign its samples, a chunk a job (`dispersion/flights.rs`).
 //!
+//! The optimizer's pool has one of its workers on the caller's own thread
+//! ([`Workers::start_on_caller`]), which takes jobs while the caller waits: its first stage's
+//! batches of one candidate then stay on that thread.
+//!
 //! A worker that panics answers its job with the panic's message and ends (its instances
 //! may be left in any state); the others go on, and once none is left every job still
 //! owed is answered with an error. No panic crosses to the caller's thread.
@@ -59,6 +63,10 @@ impl<J> Queue<J> {
     }
 }
 
+/// The worker on the caller's thread ([`Workers::start_on_caller`]): its state and work in
+/// one closure, which answers a job or says how it panicked.
+type CallerWorker<J, A> = Box<dyn FnMut(J) -> Answer<A>>;
+
 /// Worker threads answering jobs `J` with `A`, in the jobs' order.
 pub struct Workers<J, A> {
     queue: Arc<Queue<J>>,
@@ -69,6 +77,9 @@ pub struct Workers<J, A> {
     given: u64,
     taken: u64,
     handles: Vec<JoinHandle<()>>,
+    /// A worker on the caller's thread, which takes waiting jobs while the caller waits for
+    /// an answer (None without one, or once it has panicked).
+    caller: Option<CallerWorker<J, A>>,
 }
 
 /// The default number of workers: one per core.
@@ -80,7 +91,38 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
     /// `workers` threads (at least one), each with the state `make` gives it (its FMU
     /// instances), answering each job with `work`. Fails with the first worker's error if
     /// any cannot make its state.
-    pub fn start<W, M, F>(workers: usize, make: M, work: F) -> Result<Self, String>
+    pub fn start<W: 'static, M, F>(workers: usize, make: M, work: F) -> Result<Self, String>
+    where
+        M: Fn() -> Result<W, String> + Send + Sync + 'static,
+        F: Fn(&mut W, J) -> A + Send + Sync + 'static,
+    {
+        Self::start_with(workers.max(1), false, make, work)
+    }
+
+    /// As [`Workers::start`], with one of the `workers` on the caller's thread: it makes its
+    /// state here and answers jobs whenever the caller waits for one. A batch of one job
+    /// then needs no other thread: the SQP's first stage flies one candidate at a time, and
+    /// handing each to a thread and back cost 88 us a flight with two workers (a flight of
+    /// the paper's neutral curve with sensitivities takes 205 us). The workers are no longer
+    /// `Send` then: they stay on the thread that started them.
+    pub fn start_on_caller<W: 'static, M, F>(
+        workers: usize,
+        make: M,
+        work: F,
+    ) -> Result<Self, String>
+    where
+        M: Fn() -> Result<W, String> + Send + Sync + 'static,
+        F: Fn(&mut W, J) -> A + Send + Sync + 'static,
+    {
+        Self::start_with(workers.max(1) - 1, true, make, work)
+    }
+
+    fn start_with<W: 'static, M, F>(
+        threads: usize,
+        on_caller: bool,
+        make: M,
+        work: F,
+    ) -> Result<Self, String>
     where
         M: Fn() -> Result<W, String> + Send + Sync + 'static,
         F: Fn(&mut W, J) -> A + Send + Sync + 'static,
@@ -96,7 +138,7 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
         let (answer_tx, answers) = channel();
         let (ready_tx, ready) = channel::<Result<(), String>>();
         let mut handles = Vec::new();
-        for _ in 0..workers.max(1) {
+        for _ in 0..threads {
             let (make, work, queue) = (make.clone(), work.clone(), queue.clone());
             let (answer_tx, ready_tx) = (answer_tx.clone(), ready_tx.clone());
             handles.push(std::thread::spawn(move || {
@@ -129,6 +171,25 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
             }));
         }
         drop(ready_tx);
+        let caller = if on_caller {
+            let made = catch_unwind(AssertUnwindSafe(|| make()))
+                .unwrap_or_else(|p| Err(panicked("making its FMU instances", p)));
+            let mut state = match made {
+                Ok(state) => state,
+                Err(e) => {
+                    queue.lock().closed = true;
+                    queue.given.notify_all();
+                    return Err(e);
+                }
+            };
+            let worker: CallerWorker<J, A> = Box::new(move |job| {
+                catch_unwind(AssertUnwindSafe(|| work(&mut state, job)))
+                    .map_err(|p| panicked("flying", p))
+            });
+            Some(worker)
+        } else {
+            None
+        };
         let pool = Self {
             queue,
             answers,
@@ -136,6 +197,7 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
             given: 0,
             taken: 0,
             handles,
+            caller,
         };
         for _ in 0..pool.handles.len() {
             match ready.recv() {
@@ -169,6 +231,19 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
         let i = self.taken;
         self.taken += 1;
         while !self.early.contains_key(&i) {
+            // A worker on this thread takes a waiting job rather than wait.
+            if let Some(caller) = self.caller.as_mut() {
+                let job = self.queue.lock().waiting.pop_front();
+                if let Some((k, job)) = job {
+                    let answer = caller(job);
+                    if answer.is_err() {
+                        // It panicked: its instances may be left in any state.
+                        self.caller = None;
+                    }
+                    self.early.insert(k, answer);
+                    continue;
+                }
+            }
             match self.answers.recv() {
                 Ok((k, answer)) => {
                     self.early.insert(k, answer);
@@ -312,7 +387,7 @@ impl Pool {
             }
         };
         Ok(Self {
-            workers: Workers::start(workers, make, work)?,
+            workers: Workers::start_on_caller(workers, make, work)?,
             flights: 0,
             gradient_flights: 0,
             flight_s: 0.0,
@@ -420,6 +495,59 @@ mod tests {
         // Once no worker is left, every job is answered with an error.
         let answers = w.run([3, 4]);
         assert!(answers[0].is_err() && answers[1].is_err(), "{answers:?}");
+    }
+
+    /// With a worker on the caller's thread, a pool of one flies every job there, and a pool
+    /// of three answers in the jobs' order with some jobs flown there; once that worker has
+    /// panicked the others fly on.
+    #[test]
+    fn a_worker_on_the_callers_thread_answers_in_order_and_panics_apart() {
+        let caller = std::thread::current().id();
+        let mut one = Workers::start_on_caller(
+            1,
+            || Ok(()),
+            |_: &mut (), k: u64| (k, std::thread::current().id()),
+        )
+        .unwrap();
+        for (k, answer) in one.run(0..5).into_iter().enumerate() {
+            assert_eq!(answer, Ok((k as u64, caller)));
+        }
+        let mut three = Workers::start_on_caller(
+            3,
+            || Ok(()),
+            |_: &mut (), k: u64| {
+                std::thread::sleep(std::time::Duration::from_millis(12 - k));
+                (k * k, std::thread::current().id())
+            },
+        )
+        .unwrap();
+        let answers = three.run(0..12);
+        let squares: Vec<u64> = answers.iter().map(|a| a.as_ref().unwrap().0).collect();
+        assert_eq!(squares, (0..12).map(|k| k * k).collect::<Vec<_>>());
+        assert!(answers.iter().any(|a| a.as_ref().unwrap().1 == caller));
+        assert!(answers.iter().any(|a| a.as_ref().unwrap().1 != caller));
+        // A panic of the caller's worker (the only one) is its job's error; after it no
+        // worker is left.
+        let mut breaks = Workers::start_on_caller(
+            1,
+            || Ok(()),
+            |_: &mut (), k: u32| {
+                if k == 1 {
+                    panic!("job {k} breaks");
+                }
+                k
+            },
+        )
+        .unwrap();
+        let answers = breaks.run(0..3);
+        assert_eq!(answers[0], Ok(0));
+        let e = answers[1].as_ref().unwrap_err();
+        assert!(e.contains("panicked") && e.contains("job 1 breaks"), "{e}");
+        assert_eq!(answers[2], Err(NO_WORKER.to_string()));
+        let e = Workers::<(), ()>::start_on_caller(2, || Err::<(), _>("no FMU".into()), |_, _| ())
+            .err()
+            .unwrap();
+        assert_eq!(e, "no FMU");
     }
 
     #[test]
