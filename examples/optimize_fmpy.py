@@ -81,7 +81,7 @@ DEFAULT_FMU = REPO / "target" / "fmu" / "Rocket3DOF.fmu"
 
 COEFFICIENT_BOUND = 1e5  # the paper's coefficient bounds, N
 THRUST_MARGIN = 1e-3  # F is kept this far inside [0, peak] at the grid points, N
-FLIGHT_RTOL = 1e-9  # integrator tolerance of every flight (as the Rust optimizer)
+FLIGHT_RTOL = 1e-8  # integrator tolerance of every flight (as the Rust optimizer)
 SENSITIVITY_PREFIX = "dh_max_d"  # the FMU's output d h_max / d p is named dh_max_d<p>
 FLIGHT_LIMIT_S = 1e4  # the one doStep's length; the FMU ends the flight at apogee long before
 APOGEE_UNIT = 1e4  # the objective is -apogee in units of 10 km

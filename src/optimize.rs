@@ -204,10 +204,16 @@ impl PathLimits {
 
 const APOGEE_UNIT: f64 = 1e4;
 
-/// Integrator tolerance of every flight the optimizer makes: the apogee is then within 3 um
-/// of the converged value (`cargo run --release -p rocket3dof --example flight_cost`), far
-/// below what the finite-difference steps resolve, at 2/3 of the default's cost.
-pub const FLIGHT_RTOL: f64 = 1e-9;
+/// Integrator tolerance of every flight the optimizer makes: the FMU's default. The free
+/// formulation's optimum's apogee is then 17 um from its value at 1e-12 (the default rocket's
+/// 1.4 um, `rel_tol`'s doc), and the sensitivities' own tolerance is 3e-3
+/// (`tangent::tolerance`: the thrust derivatives within 5.4e-5 of the largest). It was 1e-9
+/// until the flights' cost was most of the run's: at 1e-8 a flight with sensitivities takes
+/// about 0.6 of its time at 1e-9, and the whole runs of issue 19's cases took 0.58 to 0.84 of
+/// theirs, to the same optima within 3 mm; with two path limits active the multi-start can
+/// end on another local optimum (`--max-g-load 20 --max-q 170000`: 12943.408 m against
+/// 12944.371 m), docs/optimizer.md.
+pub const FLIGHT_RTOL: f64 = 1e-8;
 
 /// A flight whose apogee is below this did not leave the pad, m: a curve whose thrust at
 /// ignition is below the weight ends at once (the FMU's apogee of its first instants, a

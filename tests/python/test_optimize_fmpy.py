@@ -53,7 +53,10 @@ MAXITER = 100  # SLSQP converges from the neutral curve in ~70 iterations (~1 s,
 FLIGHT_BUDGET = 10_000  # flights are deterministic: a runtime guard that does not depend on the machine
 
 APOGEE_TOL_M = 0.1  # Python vs Rust optimum (module docstring)
-NEUTRAL_TOL_M = 1e-6  # Python vs Rust neutral flight: the same FMU call
+# Python vs Rust neutral flight: the example flies it on its instance with sensitivities, the
+# CLI on a plain one, and the sensitivities take steps of their own (docs/sensitivities.md):
+# at the optimizers' rel_tol 1e-8 the two apogees differ by 3.1e-6 m (1e-6 was enough at 1e-9).
+NEUTRAL_TOL_M = 1e-5
 REFLY_TOL_M = 1e-3  # re-flown here with other communication steps (h_max is root-found inside doStep)
 FUEL_TOL_KG = 1e-6
 MIN_THRUST_TOL_N = 1e-3
@@ -209,7 +212,7 @@ def test_python_optimum_reflies(side, results, fmu_path, vehicle):
     c = python_result["coefficients"]
     start = dict(c, thrust_model=1, end_at_apogee=True, omega=python_result["omega"], t_burn=vehicle["t_burn"])
     res = simulate_fmu(fmu_path, start_values=start, stop_time=200.0, output_interval=0.5,
-                       relative_tolerance=1e-9,  # the example's rel_tol (fmpy passes it to setupExperiment)
+                       relative_tolerance=1e-8,  # the example's rel_tol (fmpy passes it to setupExperiment)
                        output=["h_max", "fuel_used", "negative_impulse", "apogee_reached"])
     last = res[-1]
     print(f"\nre-flown: h_max {last['h_max']:.6f} m (example {python_result['apogee_m']:.6f} m), "

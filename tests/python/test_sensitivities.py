@@ -78,7 +78,7 @@ import pytest
 from rocket_harness.fmu import FLIGHT_LIMIT_S, SENSITIVITY_PARAMETERS, sensitivity_output
 
 REL_TOL = 1e-13  # integrator tolerance of the flights that read the FMU's derivatives
-OPTIMIZER_REL_TOL = 1e-9  # examples/optimize_fmpy.py's (and the Rust optimizer's)
+OPTIMIZER_REL_TOL = 1e-8  # examples/optimize_fmpy.py's (and the Rust optimizer's)
 ON_OFF_FLOOR_M = 1e-9  # at rel_tol 1e-12 (scaled with the tolerance): test_h_max_with_sensitivities_on
 REFERENCE_NOISE_M = 1e-8  # the order of h_max's noise at FD_REL_TOL: test_h_max_with_sensitivities_on
 TOL_FACTORS = (0.7, 0.85, 1.0, 1.2, 1.4)  # of the tolerance, in test_h_max_with_sensitivities_on

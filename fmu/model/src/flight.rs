@@ -479,8 +479,8 @@ impl Flight {
         let mut rejected = false;
         let mut steps = 0u64;
         let mut start = [0.0; 3];
-        // Scratch space of the sensitivities, only when they are on (24 kB: zeroed once per
-        // call, not per step).
+        // The sensitivities' stepping, only when they are on (its 24 kB works are made at the
+        // first restart that needs each, once per call, not per step).
         let mut work = p.sensitivities.then(Sensitivities::new);
         // The forces at every stage of the step being taken, and those of k1.
         let record = RefCell::new(StageRecord::default());
