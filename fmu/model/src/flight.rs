@@ -781,7 +781,7 @@ impl Flight {
 
     /// The maxima over the accepted step `s` whose ends have the values `start` and `end`
     /// (`Peaks::over_step`). Under a canopy, a step whose every stage (their forces in
-    /// `record`) is far below the maxima (`Peaks::far_above`) is not searched: there the
+    /// `record`) is far below the maxima (`Peaks::far_below_maxima`) is not searched: there the
     /// quantities stay a small fraction of their maxima (the recovery example descends at
     /// 19 Pa under its main, against a q_max of 24 kPa), and the search's value at mid-step
     /// cost a dense-output evaluation and the forces there (docs/benchmarks.md).
@@ -802,7 +802,7 @@ impl Flight {
             let far = (0..integrator::STAGES).all(|i| {
                 record.forces[i]
                     .as_ref()
-                    .is_some_and(|f| self.peaks.far_above(f, s.stages[i][M]))
+                    .is_some_and(|f| self.peaks.far_below_maxima(f, s.stages[i][M]))
             });
             if far {
                 return [None; 3];

@@ -77,7 +77,7 @@ impl Peaks {
     /// value at mid-step lies between stages 0.3 and 0.8 of an accepted step, which resolve
     /// the solution to the tolerance.
     #[inline]
-    pub fn far_above(&self, f: &Forces, m: f64) -> bool {
+    pub fn far_below_maxima(&self, f: &Forces, m: f64) -> bool {
         f.q <= 0.5 * self.q_max
             && f.mach() <= 0.5 * self.mach_max
             && f.thrust + f.drag + f.lift.abs() <= 0.5 * self.g_load_max * G0 * m
