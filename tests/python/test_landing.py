@@ -371,6 +371,40 @@ def test_the_tolerances_catch_model_errors(name, fmu_path):
     assert len(caught) >= 3
 
 
+@pytest.mark.parametrize("when", ["ascent", "under the drogue"])
+def test_a_wind_turned_in_flight_lands_where_the_reference_does(when, fmu_path):
+    """wind_from and wind_turn are tunable: a host that sets them between two doSteps (in the
+    ascent, 20 s after lift-off; or under the drogue, 30 s after the apogee) gets the landing
+    of the reference whose air has the new directions from that time on
+    (``reference3d.simulate(retuned=...)``), within the tolerances; and the change moves the
+    landing by far more than them (the test would see a change that took no effect)."""
+    name = "c_drogue_main_shear"
+    before = VEHICLES[name]
+    after = before.replace(wind_from=deg([70.0, 100.0, 140.0, 180.0]), wind_turn=D(25.0))
+    t_change = 20.0 if when == "ascent" else reference_flight(name).t_apogee + 30.0
+    fl = ref.simulate(before, retuned=(t_change, after))
+    unchanged = reference_flight(name)
+    moved = math.hypot(fl.east - unchanged.east, fl.north - unchanged.north)
+    assert moved > 20 * LANDING_TOL_M, moved
+    stop = math.ceil(fl.t_impact + 30.0)
+    with RocketFMU(fmu_path) as model, model.instance() as inst:
+        inst.initialize(before.start_values(), stop_time=stop)
+        assert inst.step_to(t_change), inst.log_text()
+        changed = {f"wind_from[{k + 1}]": v for k, v in enumerate(after.wind_from)}
+        changed["wind_turn"] = after.wind_turn
+        inst.set_many(changed)
+        assert inst.step_to(stop), f"doStep discarded\n{inst.log_text()}"
+        out = inst.get_many(["east", "north", "t_impact", "v_impact", "landed"])
+    d = math.hypot(out["east"] - fl.east, out["north"] - fl.north)
+    print(f"{name}, wind turned at t = {t_change:.1f} s ({when}): landing {d:.2e} m from the "
+          f"reference, t_impact {out['t_impact'] - fl.t_impact:+.2e} s; the change moved the "
+          f"reference's landing by {moved:.1f} m")
+    assert bool(out["landed"])
+    assert d < LANDING_TOL_M, (d, out, fl.east, fl.north)
+    assert abs(out["t_impact"] - fl.t_impact) < T_IMPACT_TOL_S
+    assert math.isclose(out["v_impact"], fl.v_impact, rel_tol=V_IMPACT_REL_TOL)
+
+
 # ---------------------------------------------------------------------------------------------
 # Analytic: the descent rate under parachutes
 # ---------------------------------------------------------------------------------------------

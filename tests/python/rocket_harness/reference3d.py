@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Callable, Dict, List, Optional, Sequence
+from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -275,8 +275,12 @@ def _chute_area_function(rocket: Rocket3D, t_deploy: List[Optional[float]], t0: 
 
 
 def simulate(rocket: Rocket3D, t_end: float = 5000.0, rtol: float = RTOL,
-             atol: float = ATOL) -> Flight3D:
-    """Fly ``rocket`` to ground impact (or t_end)."""
+             atol: float = ATOL, retuned: Optional[Tuple[float, Rocket3D]] = None) -> Flight3D:
+    """Fly ``rocket`` to ground impact (or t_end).
+
+    ``retuned = (t, other)``: from time t on the air is ``other``'s (its wind: a host that sets
+    the tunable wind parameters between two communication points); t is a segment boundary,
+    so no integration step straddles the change. Everything else stays ``rocket``'s."""
     e = rocket.launch_direction
     y = np.concatenate([[0.0, 0.0, 0.0], rocket.V0 * e, [rocket.m0]])
     t = 0.0
@@ -288,6 +292,8 @@ def simulate(rocket: Rocket3D, t_end: float = 5000.0, rtol: float = RTOL,
     sg = math.sin(rocket.gamma0)
     breakpoints = set(p for p in rocket.time_breakpoints() if p < t_end)
     breakpoints.add(t_end)
+    if retuned is not None and 0.0 < retuned[0] < t_end:
+        breakpoints.add(retuned[0])
     scale = rocket.thrust_scale
     levels = rocket.levels()
 
@@ -351,7 +357,8 @@ def simulate(rocket: Rocket3D, t_end: float = 5000.0, rtol: float = RTOL,
             kinds.append(("impact", None))
 
         ph = phase
-        sol = solve_ivp(lambda tt, yy: derivatives(rocket, tt, yy, ph, F_of(tt), cda_of(tt)),
+        air_of = retuned[1] if retuned is not None and t >= retuned[0] else rocket
+        sol = solve_ivp(lambda tt, yy: derivatives(air_of, tt, yy, ph, F_of(tt), cda_of(tt)),
                         (t, t_next), y, method="DOP853", rtol=rtol, atol=atol,
                         events=events or None, dense_output=True)
         if sol.status == -1:
