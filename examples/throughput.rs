@@ -137,7 +137,7 @@ fn main() {
         }
     }
     let fmu = Arc::new(Fmu::load(&default_path()).expect("load target/fmu/Rocket3DOF.fmu"));
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let cores = apogee::pool::default_workers();
     let mut worker_counts = vec![1, 2, cores];
     worker_counts.sort_unstable();
     worker_counts.dedup();
