@@ -577,8 +577,8 @@ pub fn run(
         };
         gradient_outputs(&names, &limits)
     });
-    // A pool of `workers` threads, each with an instance (and one with sensitivities when the
-    // SQP takes the FMU's gradients).
+    // A pool of `workers` workers (one on this thread), each with an instance (and one with
+    // sensitivities when the SQP takes the FMU's gradients).
     let new_pool = |workers: usize| match &outputs {
         Some(outputs) => Pool::with_gradients(
             fmu.clone(),

@@ -312,8 +312,9 @@ pub struct Pool {
 }
 
 impl Pool {
-    /// `workers` threads whose instances are initialized with `setup` and fly candidates by
-    /// setting the Real parameters `names`.
+    /// `workers` workers (one on the calling thread, `Workers::start_on_caller`) whose
+    /// instances are initialized with `setup` and fly candidates by setting the Real
+    /// parameters `names`.
     pub fn new(
         fmu: Arc<Fmu>,
         setup: Vec<(String, Value)>,
