@@ -411,11 +411,11 @@ impl Factors {
 /// of [`REDUCE_FROM`] variables or more), their variables are first fixed there and the
 /// smaller QP of the others solved ([`solve_reduced`]): the factorization costs the cube of
 /// the variables, and each constraint added their square (the free formulation's QPs have
-/// about 30 of their 61 at a bound, each added one by one otherwise). That is the optimum when the
-/// fixed bounds' multipliers come out non-negative (the KKT conditions of a strictly convex
-/// QP, so the same solution as the whole problem's); the bounds whose multipliers do not are
-/// released and the smaller QP solved again, at most [`RELEASES`] times before the whole
-/// problem is solved instead.
+/// about 30 of their 61 at a bound, each added one by one otherwise). That is the optimum
+/// when the fixed bounds' multipliers come out non-negative (the KKT conditions of a
+/// strictly convex QP, so the same solution as the whole problem's); the bounds whose
+/// multipliers do not are released and the smaller QP solved again, at most [`RELEASES`]
+/// times before the whole problem is solved instead.
 pub fn solve(qp: &Qp, warm: &[Constraint]) -> Result<Solution, QpError> {
     let n = check(qp)?;
     let mut fixed: Vec<Option<Constraint>> = vec![None; n];
