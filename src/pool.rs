@@ -142,9 +142,7 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
             let (make, work, queue) = (make.clone(), work.clone(), queue.clone());
             let (answer_tx, ready_tx) = (answer_tx.clone(), ready_tx.clone());
             handles.push(std::thread::spawn(move || {
-                let made = catch_unwind(AssertUnwindSafe(|| make()))
-                    .unwrap_or_else(|p| Err(panicked("making its FMU instances", p)));
-                let mut state = match made {
+                let mut state = match made(&*make) {
                     Ok(state) => {
                         let _ = ready_tx.send(Ok(()));
                         state
@@ -156,25 +154,18 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
                 };
                 drop(ready_tx);
                 while let Some((i, job)) = queue.next() {
-                    match catch_unwind(AssertUnwindSafe(|| work(&mut state, job))) {
-                        Ok(answer) => {
-                            if answer_tx.send((i, Ok(answer))).is_err() {
-                                return;
-                            }
-                        }
-                        Err(p) => {
-                            let _ = answer_tx.send((i, Err(panicked("flying", p))));
-                            return;
-                        }
+                    let answer = answered(&*work, &mut state, job);
+                    // A worker that panicked ends: its instances may be left in any state.
+                    let panicked = answer.is_err();
+                    if answer_tx.send((i, answer)).is_err() || panicked {
+                        return;
                     }
                 }
             }));
         }
         drop(ready_tx);
         let caller = if on_caller {
-            let made = catch_unwind(AssertUnwindSafe(|| make()))
-                .unwrap_or_else(|p| Err(panicked("making its FMU instances", p)));
-            let mut state = match made {
+            let mut state = match made(&*make) {
                 Ok(state) => state,
                 Err(e) => {
                     queue.lock().closed = true;
@@ -182,10 +173,7 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
                     return Err(e);
                 }
             };
-            let worker: CallerWorker<J, A> = Box::new(move |job| {
-                catch_unwind(AssertUnwindSafe(|| work(&mut state, job)))
-                    .map_err(|p| panicked("flying", p))
-            });
+            let worker: CallerWorker<J, A> = Box::new(move |job| answered(&*work, &mut state, job));
             Some(worker)
         } else {
             None
@@ -266,6 +254,17 @@ impl<J: Send + 'static, A: Send + 'static> Workers<J, A> {
 }
 
 const NO_WORKER: &str = "no worker is left to fly: every one has panicked";
+
+/// A worker's state from `make`, or why there is none (its error, or how it panicked).
+fn made<W>(make: &dyn Fn() -> Result<W, String>) -> Result<W, String> {
+    catch_unwind(AssertUnwindSafe(make))
+        .unwrap_or_else(|p| Err(panicked("making its FMU instances", p)))
+}
+
+/// `work`'s answer to `job` on `state`, or how it panicked.
+fn answered<W, J, A>(work: &dyn Fn(&mut W, J) -> A, state: &mut W, job: J) -> Answer<A> {
+    catch_unwind(AssertUnwindSafe(|| work(state, job))).map_err(|p| panicked("flying", p))
+}
 
 /// A panic's message, as an error of the job.
 fn panicked(doing: &str, payload: Box<dyn std::any::Any + Send>) -> String {
