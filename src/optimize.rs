@@ -479,14 +479,6 @@ impl Spent {
         }
     }
 
-    /// What the pool has flown (no QP time: that is counted by thread).
-    fn flown(pool: &Pool) -> Self {
-        Self {
-            qp_s: 0.0,
-            ..Self::now(pool)
-        }
-    }
-
     fn plus(self, other: Spent) -> Self {
         Self {
             flights: self.flights + other.flights,
@@ -685,7 +677,7 @@ pub fn run(
             (&objective.jacobian, &best, &quick, &local_hessian, &bar);
         let new_pool = &new_pool;
         // Each lane makes its pool (a worker on its own thread: `Workers::start_on_caller`).
-        type Lane = (Vec<sqp::Outcome>, f64, Spent);
+        type Lane = (Vec<sqp::Outcome>, Spent);
         let by_lane: Result<Vec<Lane>, String> = std::thread::scope(|scope| {
             let runs: Vec<_> = (0..lanes)
                 .map(|i| {
@@ -700,8 +692,8 @@ pub fn run(
                             limit_outputs,
                         };
                         let outs = run_starts(&mut lane, &mine, first, quick, hessian, bar);
-                        // The QP clock is the thread's: all of it is this lane's.
-                        Ok((outs, sqp::qp_seconds(), Spent::flown(&pool)))
+                        // The pool is the lane's, and so is the thread's QP clock.
+                        Ok((outs, Spent::now(&pool)))
                     })
                 })
                 .collect();
@@ -713,14 +705,11 @@ pub fn run(
                 .collect()
         });
         let by_lane = by_lane?;
-        for (_, _, spent) in &by_lane {
-            spent_in_lanes = spent_in_lanes.plus(*spent);
-        }
         // Back into the starts' order: start k is lane k % lanes's (k / lanes)-th run.
         let mut by_lane: Vec<_> = by_lane
             .into_iter()
-            .map(|(outs, qp_s, _)| {
-                spent_in_lanes.qp_s += qp_s;
+            .map(|(outs, spent)| {
+                spent_in_lanes = spent_in_lanes.plus(spent);
                 outs.into_iter()
             })
             .collect();
