@@ -22,9 +22,7 @@
 use crate::dynamics::{self, Mode};
 use crate::integrator::Step;
 use crate::params::Params;
-use crate::tangent::{
-    self, ErrorRows, Lanes, Work, CD_LANE, COMPACT_LANES, ERROR_ROWS, LANES, ROWS, ROW_Z,
-};
+use crate::tangent::{self, ErrorRows, Lanes, Work, CD_LANE, COMPACT_LANES, LANES, ROWS, ROW_Z};
 
 /// The sensitivities' stepping of one `Flight::advance`: lane by lane while the thrust
 /// parameters may still act, through the transition matrix after ([`Coast`]).
@@ -267,4 +265,4 @@ fn through_body(compact: &[[f64; LANES]], base: &Lanes, n: usize, out: &mut [[f6
 }
 
 // The compact lanes hold CD and one column per row of S.
-const _: () = assert!(COMPACT_LANES > ROWS && ERROR_ROWS.len() == 4);
+const _: () = assert!(COMPACT_LANES > ROWS);

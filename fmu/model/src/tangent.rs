@@ -211,11 +211,6 @@ impl Work {
         }
     }
 
-    /// The lanes the last [`step`] took.
-    pub fn lanes(&self) -> usize {
-        self.lanes
-    }
-
     /// S at the end of the last [`step`] into `s`, over the lanes it took (those beyond are
     /// zero in both: a 3 kB copy of all of them at every step was 2 % of a flight).
     pub fn copy_end(&self, s: &mut Lanes) {
@@ -792,7 +787,7 @@ fn error_rows_body(h: f64, work: &Work, e: &mut ErrorRows) {
 }
 
 /// The rows of S that [`error_rows`] holds, in its order.
-pub const ERROR_ROWS: [usize; 4] = [ROW_Z, ROW_VZ, ROW_VY, ROW_VX];
+const ERROR_ROWS: [usize; 4] = [ROW_Z, ROW_VZ, ROW_VY, ROW_VX];
 
 /// The error of [`error`] from its rows `e` (of the step from `s` to `s_new`) over the
 /// first `n` lanes (a multiple of 4), `cross` out of the launch plane.
@@ -888,18 +883,6 @@ fn at_least(a: f64, b: f64) -> f64 {
     } else {
         b
     }
-}
-
-/// d(height)/dp at `t + theta h` inside the step just taken from `s` by [`step`] (the
-/// continuous extension of `Step::at`, lane by lane).
-pub fn height_at(
-    p: &Params,
-    step: &Step<{ dynamics::N }>,
-    s: &Lanes,
-    theta: f64,
-    work: &Work,
-) -> [f64; LANES] {
-    rows_at(p, step, s, theta, work, &[ROW_Z])[ROW_Z]
 }
 
 /// The rows `rows` of S at `t + theta h` inside the step just taken from `s` by [`step`]
